@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(interactive_grasping_hand VERSION 0.1.0 LANGUAGES CXX)
+
+# Top level: one target (or a few) per folder; each target exposes only its own
+# include directory, so the dependency rules of DESIGN.md §3 are enforced by the
+# build (a planner source cannot even find a drivers header).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(HAND_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" ON)
+option(HAND_BUILD_TESTS "Build the tests" ON)
+option(HAND_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(HAND_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+set(HAND_SANITIZERS "" CACHE STRING "Sanitizers to enable, e.g. address,undefined or thread")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+include(cmake/HandWarnings.cmake)
+include(cmake/HandDependencies.cmake)
+
+# Where the hand and object models live, for binaries run from the build tree
+# and for tests; installed binaries use /usr/share/handctl.
+set(HAND_DATA_DIR ${CMAKE_SOURCE_DIR}/models)
+set(HAND_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
+
+add_subdirectory(hal)
+add_subdirectory(drivers)
+add_subdirectory(planner)
+add_subdirectory(firmware)
+add_subdirectory(sim)
+
+if(HAND_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/HandPackaging.cmake)

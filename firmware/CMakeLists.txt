@@ -1,0 +1,9 @@
+# firmware/: the controller (lifecycle, RT loop, interaction state machine,
+# safety envelope, configuration) and the hardware composition root handctl.
+add_library(firmware INTERFACE)
+target_include_directories(firmware INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(firmware INTERFACE hal drivers planner)
+
+add_executable(handctl src/handctl_main.cpp)
+target_link_libraries(handctl PRIVATE firmware hand_warnings)
+install(TARGETS handctl RUNTIME DESTINATION bin COMPONENT controller)

@@ -1,0 +1,14 @@
+# planner/: pure computation (models, quality, search, closing, on-line
+# planner). Depends on Eigen, ODE, Qhull and friends; never on drivers/ and it
+# starts no threads of its own. One sub-library per capability; `planner` is
+# the umbrella target the firmware and the tools link.
+add_library(planner INTERFACE)
+
+foreach(part core models quality search closing online)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+    target_link_libraries(planner INTERFACE planner_${part})
+  endif()
+endforeach()
+
+add_subdirectory(tool)

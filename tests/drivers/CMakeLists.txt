@@ -1,0 +1,3 @@
+hand_add_gtest(drivers_tests
+  SOURCES posix_clock_test.cpp
+  LIBRARIES drivers)
