@@ -1,0 +1,10 @@
+# planner_online: the on-line planner (paper §2-3): the data it exchanges with
+# the RT loop (solution_snapshot.hpp), the stage-1/stage-2 pipeline with its
+# lock-free hand-offs, solution ranking and the executor and clock interfaces.
+add_library(planner_online STATIC
+  src/approach_distance.cpp
+  src/candidate_outbox.cpp
+  src/online_planner.cpp
+  src/solution_list.cpp)
+target_include_directories(planner_online PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(planner_online PUBLIC planner_core Boost::headers PRIVATE hand_warnings)

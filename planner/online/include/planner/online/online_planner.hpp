@@ -1,0 +1,142 @@
+// The on-line planner (paper §2.2-3): stage 1 (annealing) and N stage-2
+// testers run concurrently; candidates flow through a bounded lock-free queue;
+// at the start of every planning slice the user's wrist pose is read and the
+// search re-targeted; up to K solutions are re-ranked and published as an
+// immutable SolutionSnapshot through a latest-value box the RT loop reads
+// without locks.
+//
+// Threads come from the caller (Executor); time from the caller
+// (MonotonicClock). run_deterministic_slice() runs everything on the calling
+// thread with step counts instead of deadlines, for reproducible tests.
+#pragma once
+
+#include <atomic>
+#include <boost/lockfree/policies.hpp>
+#include <boost/lockfree/queue.hpp>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "planner/core/latest_value_box.hpp"
+#include "planner/core/pose.hpp"
+#include "planner/online/candidate.hpp"
+#include "planner/online/candidate_outbox.hpp"
+#include "planner/online/executor.hpp"
+#include "planner/online/monotonic_clock.hpp"
+#include "planner/online/planner_counters.hpp"
+#include "planner/online/solution_list.hpp"
+#include "planner/online/solution_snapshot.hpp"
+#include "planner/online/stage_interfaces.hpp"
+#include "planner/online/tested_grasp.hpp"
+
+namespace planner::online {
+
+struct OnlinePlannerConfig {
+  // Wrist pose read and solutions re-ranked at most this far apart.
+  std::int64_t slice_period_ns = 200'000'000;
+  // Stage 1 checks the clock, flushes candidates and collects results after
+  // every batch of this many steps.
+  std::size_t stage1_steps_per_batch = 25;
+  std::size_t max_solutions = kMaxSolutions;  // K
+  // Stage 1's sorted candidate buffer (GraspIt! keeps 20).
+  std::size_t outbox_capacity = 20;
+  // The lock-free queue to the testers. Kept short on purpose: the backlog
+  // waits in the sorted outbox, so the testers always get the best candidates.
+  std::size_t candidate_queue_capacity = 8;
+  std::size_t result_queue_capacity = 32;
+  SolutionRanking ranking{};
+  // The hand (palm) frame in the tracked wrist frame (the sensor mount).
+  Pose X_WristHand = Pose::Identity();
+  // Deterministic mode: work per run_deterministic_slice().
+  std::size_t deterministic_stage1_steps = 200;
+  std::size_t deterministic_tests = 4;
+};
+
+class OnlinePlanner {
+ public:
+  // `testers` are used one per thread (threaded) or the first only
+  // (deterministic). Every reference must outlive the planner.
+  // initial_X_ObjectWrist is used until the first value in wrist_input.
+  // Allocates all its memory here.
+  OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& search,
+                std::span<GraspTester* const> testers, const MonotonicClock& clock,
+                LatestValueBox<WristPoseInput>& wrist_input,
+                LatestValueBox<SolutionSnapshot>& snapshot_output,
+                const Pose& initial_X_ObjectWrist);
+  ~OnlinePlanner();
+  OnlinePlanner(const OnlinePlanner&) = delete;
+  OnlinePlanner& operator=(const OnlinePlanner&) = delete;
+
+  // Threaded mode: starts the stage-1 worker and one worker per tester on
+  // `executor`. Returns false (and starts nothing more) if a thread could not
+  // be started; call stop() then.
+  bool start(Executor& executor);
+  // Asks every worker to stop, wakes idle testers and joins the executor.
+  // Returns within about one stage-1 batch plus one closing check. Idempotent.
+  void stop() noexcept;
+  bool running() const noexcept { return executor_ != nullptr; }
+
+  // Deterministic mode (never together with start()): one slice on the
+  // calling thread: read the wrist, run deterministic_stage1_steps search
+  // steps, test up to deterministic_tests candidates with the first tester,
+  // re-rank and publish.
+  void run_deterministic_slice() noexcept;
+
+  PlannerCountersSnapshot counters() const noexcept { return counters_.load(); }
+
+  // The ranked solutions with contacts and closing details. Only while not
+  // running (after stop() or between deterministic slices).
+  std::size_t solution_count() const noexcept { return solutions_.size(); }
+  const TestedGrasp& solution(std::size_t rank) const noexcept { return solutions_[rank]; }
+
+ private:
+  class Stage1Worker;
+  class TesterWorker;
+  using CandidateQueue =
+      boost::lockfree::queue<CandidatePreGrasp, boost::lockfree::fixed_sized<true>>;
+  using ResultQueue = boost::lockfree::queue<TestedGrasp, boost::lockfree::fixed_sized<true>>;
+
+  void begin_slice(std::int64_t now_ns) noexcept;
+  std::size_t run_search_batch(std::size_t steps) noexcept;
+  bool flush_outbox() noexcept;
+  bool collect_results() noexcept;
+  void publish(std::int64_t now_ns) noexcept;
+  void run_stage1_loop() noexcept;
+  void run_tester_loop(GraspTester& tester, TestedGrasp& scratch) noexcept;
+  void test_one(GraspTester& tester, const CandidatePreGrasp& candidate,
+                TestedGrasp& scratch) noexcept;
+
+  OnlinePlannerConfig config_;
+  PreGraspSearch& search_;
+  std::vector<GraspTester*> testers_;
+  const MonotonicClock& clock_;
+  LatestValueBox<WristPoseInput>& wrist_input_;
+  LatestValueBox<SolutionSnapshot>& snapshot_output_;
+
+  // Stage-1 thread state.
+  CandidateOutbox outbox_;
+  SolutionList solutions_;
+  Pose X_ObjectHandNow_;
+  WristPoseInput last_wrist_{};
+  bool have_wrist_input_ = false;
+  std::uint64_t target_generation_ = 0;
+  std::uint64_t snapshot_sequence_ = 0;
+  std::uint64_t dropped_reported_ = 0;
+  bool started_clock_ = false;
+
+  // Shared between threads.
+  CandidateQueue candidate_queue_;
+  ResultQueue result_queue_;
+  std::atomic<bool> stop_requested_{false};
+  std::atomic<std::uint64_t> tester_wakeups_{0};  // bumped on push and on stop
+  PlannerCounters counters_;
+
+  std::vector<std::unique_ptr<Worker>> workers_;
+  std::vector<TestedGrasp> tester_scratch_;
+  TestedGrasp collected_scratch_{};  // stage-1 thread: results popped here
+  Executor* executor_ = nullptr;
+};
+
+}  // namespace planner::online

@@ -1,0 +1,59 @@
+// What the on-line planner has done, readable from any thread while it runs
+// (relaxed atomics: each is a monotone count, no ordering implied).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+namespace planner::online {
+
+struct PlannerCountersSnapshot {
+  std::uint64_t slices = 0;
+  std::uint64_t retargets = 0;
+  std::uint64_t stage1_steps = 0;
+  std::uint64_t candidates_queued = 0;   // handed to the testers
+  std::uint64_t candidates_dropped = 0;  // worst dropped because the queue was full
+  std::uint64_t stage2_closings = 0;     // closing checks finished
+  std::uint64_t stage2_capped = 0;       // of which hit the step cap or time budget
+  std::uint64_t stage2_accepted = 0;     // of which were solutions
+  std::uint64_t results_dropped = 0;     // solutions lost because the result queue was full
+  std::uint64_t snapshots_published = 0;
+  // Planner clock when the first solution was published; -1 before.
+  std::int64_t first_solution_ns = -1;
+  std::int64_t started_ns = 0;  // planner clock at start() or the first slice
+};
+
+struct PlannerCounters {
+  std::atomic<std::uint64_t> slices{0};
+  std::atomic<std::uint64_t> retargets{0};
+  std::atomic<std::uint64_t> stage1_steps{0};
+  std::atomic<std::uint64_t> candidates_queued{0};
+  std::atomic<std::uint64_t> candidates_dropped{0};
+  std::atomic<std::uint64_t> stage2_closings{0};
+  std::atomic<std::uint64_t> stage2_capped{0};
+  std::atomic<std::uint64_t> stage2_accepted{0};
+  std::atomic<std::uint64_t> results_dropped{0};
+  std::atomic<std::uint64_t> snapshots_published{0};
+  std::atomic<std::int64_t> first_solution_ns{-1};
+  std::atomic<std::int64_t> started_ns{0};
+
+  PlannerCountersSnapshot load() const noexcept {
+    constexpr auto relaxed = std::memory_order_relaxed;
+    PlannerCountersSnapshot copy;
+    copy.slices = slices.load(relaxed);
+    copy.retargets = retargets.load(relaxed);
+    copy.stage1_steps = stage1_steps.load(relaxed);
+    copy.candidates_queued = candidates_queued.load(relaxed);
+    copy.candidates_dropped = candidates_dropped.load(relaxed);
+    copy.stage2_closings = stage2_closings.load(relaxed);
+    copy.stage2_capped = stage2_capped.load(relaxed);
+    copy.stage2_accepted = stage2_accepted.load(relaxed);
+    copy.results_dropped = results_dropped.load(relaxed);
+    copy.snapshots_published = snapshots_published.load(relaxed);
+    copy.first_solution_ns = first_solution_ns.load(relaxed);
+    copy.started_ns = started_ns.load(relaxed);
+    return copy;
+  }
+};
+
+}  // namespace planner::online

@@ -1,0 +1,36 @@
+// The two planning stages as the on-line planner sees them. The real ones
+// (annealing in planner/search, closing checks in planner/closing) are
+// adapted to these; tests use fakes.
+#pragma once
+
+#include <cstddef>
+
+#include "planner/core/pose.hpp"
+#include "planner/online/candidate.hpp"
+#include "planner/online/candidate_outbox.hpp"
+#include "planner/online/tested_grasp.hpp"
+
+namespace planner::online {
+
+// Stage 1: searches pre-grasps in a cone around the current hand pose.
+// Called only from the planner's stage-1 thread.
+class PreGraspSearch {
+ public:
+  virtual ~PreGraspSearch() = default;
+  // The user's hand moved: the search now pivots around X_ObjectHand.
+  virtual void retarget(const Pose& X_ObjectHand) noexcept = 0;
+  // Runs at most max_steps search steps and adds the candidates it finds to
+  // `outbox` (which drops the worst when full). Returns the steps run.
+  virtual std::size_t search(std::size_t max_steps, CandidateOutbox& outbox) noexcept = 0;
+};
+
+// Stage 2: one tester per thread, each with its own collision world.
+class GraspTester {
+ public:
+  virtual ~GraspTester() = default;
+  // Closes the hand from `candidate` and fills `result` (the closed posture,
+  // contacts, quality, closing status). Returns result.accepted. Bounded work.
+  virtual bool test(const CandidatePreGrasp& candidate, TestedGrasp& result) noexcept = 0;
+};
+
+}  // namespace planner::online

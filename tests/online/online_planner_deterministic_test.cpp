@@ -1,0 +1,161 @@
+// The on-line planner in deterministic mode (one thread, fixed seed), driven
+// by fake stages: slices, re-targeting, ranking, dropping and publication.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "fake_stages.hpp"
+#include "planner/online/online_planner.hpp"
+#include "test_support/allocation_counter.hpp"
+
+namespace {
+
+using namespace online_test;
+using planner::LatestValueBox;
+using planner::online::GraspTester;
+using planner::online::OnlinePlanner;
+using planner::online::OnlinePlannerConfig;
+using planner::online::SolutionSnapshot;
+using planner::online::WristPoseInput;
+
+Pose wrist_at(double x_m, double y_m, double z_m) {
+  Pose X_ObjectWrist = Pose::Identity();
+  X_ObjectWrist.translation() = Vector3(x_m, y_m, z_m);
+  return X_ObjectWrist;
+}
+
+struct Rig {
+  explicit Rig(std::uint64_t seed, OnlinePlannerConfig config = {})
+      : search(seed),
+        planner(config, search, testers, clock, wrist_box, snapshot_box, wrist_at(0, 0, -0.15)) {}
+  FakeSearch search;
+  FakeTester tester{2};
+  std::array<GraspTester*, 1> testers{&tester};
+  ManualClock clock;
+  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  OnlinePlanner planner;
+
+  void run_slices(int count) {
+    for (int i = 0; i < count; ++i) {
+      planner.run_deterministic_slice();
+      clock.advance_ns(200'000'000);
+    }
+  }
+};
+
+TEST(OnlinePlannerDeterministic, PublishesSolutionsTheTesterAccepted) {
+  Rig rig(7);
+  rig.run_slices(5);
+  const SolutionSnapshot* snapshot = rig.snapshot_box.read();
+  ASSERT_NE(snapshot, nullptr);
+  EXPECT_GT(snapshot->solution_count, 0u);
+  EXPECT_LE(snapshot->solution_count, planner::online::kMaxSolutions);
+  const auto counters = rig.planner.counters();
+  EXPECT_EQ(counters.stage2_closings, rig.tester.tested());
+  EXPECT_GT(counters.stage2_accepted, 0u);
+  EXPECT_LT(counters.stage2_accepted, counters.stage2_closings);  // the fake rejects half
+  EXPECT_EQ(counters.slices, 5u);
+  EXPECT_GE(counters.first_solution_ns, counters.started_ns);
+}
+
+TEST(OnlinePlannerDeterministic, SameSeedGivesTheSameSnapshots) {
+  Rig first(42);
+  Rig second(42);
+  first.run_slices(6);
+  second.run_slices(6);
+  const SolutionSnapshot* a = first.snapshot_box.read();
+  const SolutionSnapshot* b = second.snapshot_box.read();
+  ASSERT_NE(a, nullptr);
+  ASSERT_NE(b, nullptr);
+  ASSERT_EQ(a->solution_count, b->solution_count);
+  ASSERT_GT(a->solution_count, 0u);
+  for (std::uint32_t i = 0; i < a->solution_count; ++i) {
+    EXPECT_EQ(a->solutions[i].solution_id, b->solutions[i].solution_id);
+    EXPECT_EQ(a->solutions[i].X_ObjectHand, b->solutions[i].X_ObjectHand);
+    EXPECT_EQ(a->solutions[i].closed_dofs_rad, b->solutions[i].closed_dofs_rad);
+  }
+}
+
+TEST(OnlinePlannerDeterministic, DifferentSeedsGiveDifferentSolutions) {
+  Rig first(1);
+  Rig second(2);
+  first.run_slices(4);
+  second.run_slices(4);
+  const SolutionSnapshot* a = first.snapshot_box.read();
+  const SolutionSnapshot* b = second.snapshot_box.read();
+  ASSERT_TRUE(a != nullptr && b != nullptr && a->solution_count > 0 && b->solution_count > 0);
+  EXPECT_NE(a->solutions[0].X_ObjectHand, b->solutions[0].X_ObjectHand);
+}
+
+TEST(OnlinePlannerDeterministic, ReadsTheWristAtEverySliceAndRetargetsTheSearch) {
+  Rig rig(3);
+  rig.run_slices(1);
+  EXPECT_EQ(rig.search.retargets(), 1u);  // the initial pose, at construction
+  WristPoseInput wrist;
+  wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.3, 0.0, -0.1));
+  wrist.time_ns = 5;
+  rig.wrist_box.write(wrist);
+  rig.run_slices(1);
+  EXPECT_EQ(rig.search.retargets(), 2u);
+  EXPECT_NEAR(rig.search.target().translation().x(), 0.3, 1e-12);
+  rig.run_slices(2);  // no new wrist pose: no re-target
+  EXPECT_EQ(rig.search.retargets(), 2u);
+  EXPECT_EQ(rig.planner.counters().retargets, 1u);
+}
+
+TEST(OnlinePlannerDeterministic, RerankPutsSolutionsNearTheNewWristFirst) {
+  OnlinePlannerConfig config;
+  config.deterministic_tests = 8;
+  Rig rig(11, config);
+  rig.run_slices(3);  // solutions around x = 0
+  WristPoseInput wrist;
+  wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.2, 0.0, -0.15));
+  wrist.time_ns = 1;
+  rig.wrist_box.write(wrist);
+  rig.run_slices(4);  // now also solutions around x = 0.2
+  const SolutionSnapshot* snapshot = rig.snapshot_box.read();
+  ASSERT_NE(snapshot, nullptr);
+  ASSERT_GT(snapshot->solution_count, 1u);
+  // The best-ranked solution was found around the new wrist pose.
+  EXPECT_NEAR(snapshot->solutions[0].X_ObjectHand[3], 0.2, 0.021);
+}
+
+TEST(OnlinePlannerDeterministic, FullQueueDropsTheWorstAndStageOneKeepsGoing) {
+  OnlinePlannerConfig config;
+  config.deterministic_tests = 0;  // testers never consume
+  config.candidate_queue_capacity = 4;
+  config.outbox_capacity = 5;
+  Rig rig(5, config);
+  rig.run_slices(3);  // 600 steps, 60 candidates; room for 4 + 5
+  const auto counters = rig.planner.counters();
+  EXPECT_EQ(counters.stage1_steps, 600u);
+  EXPECT_EQ(counters.candidates_queued, 4u);
+  EXPECT_EQ(counters.candidates_dropped, 60u - 4u - 5u);
+  EXPECT_EQ(counters.stage2_closings, 0u);
+}
+
+TEST(OnlinePlannerDeterministic, SnapshotSequenceAndHeartbeatAdvance) {
+  Rig rig(9);
+  rig.run_slices(1);
+  const SolutionSnapshot* first = rig.snapshot_box.read();
+  ASSERT_NE(first, nullptr);
+  const std::uint64_t first_sequence = first->sequence;
+  const std::int64_t first_heartbeat = first->planner_heartbeat_ns;
+  rig.run_slices(1);
+  const SolutionSnapshot* second = rig.snapshot_box.read();
+  ASSERT_NE(second, nullptr);
+  EXPECT_GT(second->sequence, first_sequence);
+  EXPECT_GT(second->planner_heartbeat_ns, first_heartbeat);
+}
+
+TEST(OnlinePlannerDeterministic, SlicesAllocateNothingAfterConstruction) {
+  Rig rig(13);
+  rig.run_slices(1);  // lets the lock-free queues touch their pools once
+  test_support::AllocationScope scope;
+  rig.run_slices(10);
+  EXPECT_EQ(scope.allocations(), 0u);
+}
+
+}  // namespace

@@ -1,0 +1,161 @@
+// The on-line planner with real threads: concurrency, never blocking stage 1
+// on the testers, a lock-free reader, and clean shutdown under load. Labelled
+// `threads` so the TSan preset runs it.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "fake_stages.hpp"
+#include "planner/online/online_planner.hpp"
+
+namespace {
+
+using namespace online_test;
+using namespace std::chrono_literals;
+using planner::LatestValueBox;
+using planner::online::GraspTester;
+using planner::online::OnlinePlanner;
+using planner::online::OnlinePlannerConfig;
+using planner::online::SolutionSnapshot;
+using planner::online::WristPoseInput;
+
+Pose wrist_at(double x_m) {
+  Pose X_ObjectWrist = Pose::Identity();
+  X_ObjectWrist.translation() = Vector3(x_m, 0.0, -0.15);
+  return X_ObjectWrist;
+}
+
+// Waits (bounded) until `done()` holds; false on time-out.
+template <typename Predicate>
+bool wait_until(Predicate done, std::chrono::milliseconds limit = 5000ms) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      return false;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  return true;
+}
+
+TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
+  FakeSearch search(1, 20);
+  std::array<FakeTester, 3> testers{FakeTester(2, 20000), FakeTester(2, 20000),
+                                    FakeTester(2, 20000)};
+  std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1], &testers[2]};
+  SteadyClock clock;
+  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  OnlinePlannerConfig config;
+  config.slice_period_ns = 20'000'000;
+  OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+                        wrist_at(0.0));
+  ThreadExecutor executor;
+  ASSERT_TRUE(planner.start(executor));
+  EXPECT_EQ(executor.started(), 4u);
+
+  // The "RT loop": reads snapshots and writes wrist poses, lock-free.
+  std::uint64_t last_sequence = 0;
+  bool sequence_monotone = true;
+  bool saw_solution = false;
+  const auto deadline = std::chrono::steady_clock::now() + 400ms;
+  int tick = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (const SolutionSnapshot* snapshot = snapshot_box.read(); snapshot != nullptr) {
+      sequence_monotone = sequence_monotone && snapshot->sequence >= last_sequence;
+      last_sequence = snapshot->sequence;
+      saw_solution = saw_solution || snapshot->solution_count > 0;
+      EXPECT_LE(snapshot->solution_count, planner::online::kMaxSolutions);
+    }
+    WristPoseInput wrist;
+    wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.001 * (tick % 50)));
+    wrist.time_ns = ++tick;
+    wrist_box.write(wrist);
+    std::this_thread::sleep_for(2ms);
+  }
+  planner.stop();
+  EXPECT_FALSE(planner.running());
+  EXPECT_TRUE(sequence_monotone);
+  EXPECT_TRUE(saw_solution);
+  const auto counters = planner.counters();
+  EXPECT_GT(counters.retargets, 1u);
+  EXPECT_GT(counters.slices, 5u);
+  std::uint64_t tested = 0;
+  std::size_t testers_that_worked = 0;
+  for (const FakeTester& tester : testers) {
+    tested += tester.tested();
+    testers_that_worked += tester.tested() > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(counters.stage2_closings, tested);
+  EXPECT_LE(counters.stage2_closings, counters.candidates_queued);
+  EXPECT_GE(testers_that_worked, 2u);
+}
+
+TEST(OnlinePlannerThreads, StageOneNeverWaitsForStuckTesters) {
+  FakeSearch search(2, 5);
+  BlockingTester stuck;
+  std::array<GraspTester*, 1> testers{&stuck};
+  SteadyClock clock;
+  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  OnlinePlannerConfig config;
+  config.slice_period_ns = 10'000'000;
+  OnlinePlanner planner(config, search, testers, clock, wrist_box, snapshot_box, wrist_at(0));
+  ThreadExecutor executor;
+  ASSERT_TRUE(planner.start(executor));
+  ASSERT_TRUE(wait_until([&] { return stuck.entered() > 0; }));
+  const auto before = planner.counters();
+  std::this_thread::sleep_for(100ms);
+  const auto after = planner.counters();
+  EXPECT_GT(after.stage1_steps, before.stage1_steps);
+  EXPECT_GT(after.slices, before.slices);
+  EXPECT_GT(after.snapshots_published, before.snapshots_published);
+  EXPECT_GT(after.candidates_dropped, before.candidates_dropped);  // the worst are dropped
+  stuck.release();
+  planner.stop();
+}
+
+TEST(OnlinePlannerThreads, ShutsDownPromptlyUnderLoad) {
+  for (int round = 0; round < 5; ++round) {
+    FakeSearch search(static_cast<std::uint64_t>(round), 2);
+    std::array<FakeTester, 2> testers{FakeTester(3, 50000), FakeTester(3, 50000)};
+    std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1]};
+    SteadyClock clock;
+    LatestValueBox<WristPoseInput> wrist_box;
+    LatestValueBox<SolutionSnapshot> snapshot_box;
+    OnlinePlannerConfig config;
+    OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+                          wrist_at(0));
+    ThreadExecutor executor;
+    ASSERT_TRUE(planner.start(executor));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10 * round));
+    const auto stop_begin = std::chrono::steady_clock::now();
+    planner.stop();
+    const auto stop_time = std::chrono::steady_clock::now() - stop_begin;
+    EXPECT_LT(stop_time, 500ms);
+    EXPECT_FALSE(planner.running());
+  }
+}
+
+TEST(OnlinePlannerThreads, DestructorStopsARunningPlanner) {
+  FakeSearch search(4);
+  FakeTester tester(2, 1000);
+  std::array<GraspTester*, 1> testers{&tester};
+  SteadyClock clock;
+  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  ThreadExecutor executor;
+  {
+    OnlinePlanner planner(OnlinePlannerConfig{}, search, testers, clock, wrist_box, snapshot_box,
+                          wrist_at(0));
+    ASSERT_TRUE(planner.start(executor));
+    std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_GT(tester.tested(), 0u);
+}
+
+}  // namespace
