@@ -1,6 +1,15 @@
 # drivers/: Linux implementations of hal/ and the device protocols above them.
 # May depend on hal/ only.
 add_library(drivers STATIC
-  src/posix_clock.cpp)
+  src/posix_clock.cpp
+  src/barrett/conversions.cpp
+  src/barrett/frame_codec.cpp
+  src/barrett/hand_link.cpp
+  src/barrett/hand_setup.cpp
+  src/barrett/properties.cpp
+  src/flock/commands.cpp
+  src/flock/flock_tracker.cpp
+  src/flock/pose_conversion.cpp
+  src/flock/record_parser.cpp)
 target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(drivers PUBLIC hal PRIVATE hand_warnings)

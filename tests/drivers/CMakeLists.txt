@@ -1,3 +1,7 @@
 hand_add_gtest(drivers_tests
   SOURCES posix_clock_test.cpp
+          barrett_frame_codec_test.cpp
+          barrett_hand_link_test.cpp
+          barrett_hand_setup_test.cpp
+          flock_parser_test.cpp
   LIBRARIES drivers)

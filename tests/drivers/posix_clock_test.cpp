@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "drivers/linux/posix_clock.hpp"
+
+#include <gtest/gtest.h>
 
 TEST(PosixClock, IsMonotonic) {
   drivers::PosixClock clock;
