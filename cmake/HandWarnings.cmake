@@ -13,3 +13,17 @@ if(HAND_SANITIZERS)
   add_compile_options(-fsanitize=${HAND_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${HAND_SANITIZERS})
 endif()
+
+# libFuzzer builds (host-fuzz preset): all project code carries coverage
+# instrumentation, so the fuzzer is guided by the parser under test and not
+# only by its entry point; the fuzz targets add -fsanitize=fuzzer themselves
+# (tests/CMakeLists.txt, hand_add_fuzzer).
+if(HAND_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HAND_BUILD_FUZZERS needs clang (libFuzzer); CMAKE_CXX_COMPILER is "
+                        "${CMAKE_CXX_COMPILER} (${CMAKE_CXX_COMPILER_ID}); use the host-fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -26,6 +26,42 @@ function(hand_add_gtest name)
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
+# hand_add_fuzzer(<name> SOURCES ... LIBRARIES ... [SEEDS <folder>])
+# A libFuzzer target, built only in the host-fuzz preset (HAND_BUILD_FUZZERS,
+# clang). Its test fuzzes for a bounded 20 s (label fuzz); new inputs and any
+# crash reproducer go to the build tree, never into the SEEDS folder.
+if(HAND_BUILD_FUZZERS)
+  add_custom_target(hand_fuzzers)
+endif()
+function(hand_add_fuzzer name)
+  if(NOT HAND_BUILD_FUZZERS)
+    return()
+  endif()
+  cmake_parse_arguments(ARG "" "SEEDS" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "hand_add_fuzzer(${name}): no SOURCES given")
+  endif()
+  add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/fuzz)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBRARIES} hand_warnings)
+  target_compile_definitions(${name} PRIVATE
+    HAND_DATA_DIR="${HAND_DATA_DIR}" HAND_SHARED_DIR="${HAND_SHARED_DIR}")
+  add_dependencies(hand_fuzzers ${name})
+
+  set(work_corpus ${CMAKE_CURRENT_BINARY_DIR}/${name}.corpus)
+  file(MAKE_DIRECTORY ${work_corpus})
+  set(corpora ${work_corpus})
+  if(ARG_SEEDS)
+    list(APPEND corpora ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SEEDS})
+  endif()
+  add_test(NAME fuzz.${name}
+           COMMAND ${name} -max_total_time=20 -timeout=10 -rss_limit_mb=2048
+                   -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}. ${corpora})
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 90)
+endfunction()
+
 add_subdirectory(support)
 
 file(GLOB test_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
