@@ -11,6 +11,11 @@ add_library(drivers STATIC
   src/flock/commands.cpp
   src/flock/flock_tracker.cpp
   src/flock/pose_conversion.cpp
-  src/flock/record_parser.cpp)
+  src/flock/record_parser.cpp
+  src/linux/evdev_command_input.cpp
+  src/linux/socketcan_bus.cpp
+  src/linux/socketcan_error_frames.cpp
+  src/linux/termios_serial_port.cpp
+  src/linux/text_command_input.cpp)
 target_include_directories(drivers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(drivers PUBLIC hal PRIVATE hand_warnings)
