@@ -1,0 +1,49 @@
+// The data the on-line planner and the RT loop exchange (DESIGN.md §2): the
+// wrist pose going to the planner, ranked grasp solutions coming back. Plain
+// fixed-size structs so they fit a LatestValueBox: no pointers, no heap.
+// Poses are row-major 4x4 (planner::to_row_major), in metres, object frame.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+
+namespace planner::online {
+
+// Enough for the 20-DOF human hand model; the Barrett uses 4.
+inline constexpr std::size_t kMaxSolutionDofs = 20;
+// GraspIt!'s on-line planner keeps the 10 nearest solutions (graspit-planner.md §1).
+inline constexpr std::size_t kMaxSolutions = 10;
+
+using RowMajorPose = std::array<double, 16>;
+
+inline constexpr RowMajorPose kIdentityPose{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+struct GraspSolution {
+  std::uint64_t solution_id = 0;  // unique per planner run; stable while the solution lives
+  std::uint32_t dof_count = 0;
+  std::array<double, kMaxSolutionDofs> pregrasp_dofs_rad{};  // posture before closing
+  std::array<double, kMaxSolutionDofs> closed_dofs_rad{};    // posture after closing on the object
+  RowMajorPose X_ObjectHand = kIdentityPose;                 // hand pose of the grasp
+  double epsilon = 0.0;  // Ferrari-Canny epsilon of the closed grasp
+  double volume = 0.0;   // grasp wrench space volume
+};
+
+struct SolutionSnapshot {
+  std::uint64_t sequence = 0;             // incremented by the planner on every publish
+  std::int64_t planner_heartbeat_ns = 0;  // planner's hal::Clock time at publish
+  std::uint32_t solution_count = 0;       // valid entries at the front of solutions
+  std::array<GraspSolution, kMaxSolutions> solutions{};
+};
+
+struct WristPoseInput {
+  RowMajorPose X_ObjectWrist = kIdentityPose;
+  std::int64_t time_ns = 0;  // tracker sample time on the controller's hal::Clock
+};
+
+static_assert(std::is_trivially_copyable_v<GraspSolution>);
+static_assert(std::is_trivially_copyable_v<SolutionSnapshot>);
+static_assert(std::is_trivially_copyable_v<WristPoseInput>);
+
+}  // namespace planner::online
