@@ -30,14 +30,13 @@ class OnlinePlanner::Stage1Worker final : public Worker {
 
 class OnlinePlanner::TesterWorker final : public Worker {
  public:
-  TesterWorker(OnlinePlanner& planner, GraspTester& tester, TestedGrasp& scratch)
-      : planner_(planner), tester_(tester), scratch_(scratch) {}
-  void run() noexcept override { planner_.run_tester_loop(tester_, scratch_); }
+  TesterWorker(OnlinePlanner& planner, std::size_t lane_index)
+      : planner_(planner), lane_index_(lane_index) {}
+  void run() noexcept override { planner_.run_tester_loop(lane_index_); }
 
  private:
   OnlinePlanner& planner_;
-  GraspTester& tester_;
-  TestedGrasp& scratch_;
+  std::size_t lane_index_;
 };
 
 OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& search,
@@ -54,8 +53,7 @@ OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& 
       outbox_(config.outbox_capacity),
       solutions_(config.max_solutions, config.ranking),
       X_ObjectHandNow_(initial_X_ObjectWrist * config.X_WristHand),
-      candidate_queue_(config.candidate_queue_capacity),
-      result_queue_(config.result_queue_capacity),
+      lanes_in_use_(testers.size()),
       tester_scratch_(testers.size()) {
   if (testers_.empty()) {
     throw std::invalid_argument("OnlinePlanner: at least one stage-2 tester is needed");
@@ -70,10 +68,13 @@ OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& 
     throw std::invalid_argument(
         "OnlinePlanner: slice period, batch size and queue capacities must be positive");
   }
+  lanes_.reserve(testers_.size());
   workers_.reserve(testers_.size() + 1);
   workers_.push_back(std::make_unique<Stage1Worker>(*this));
   for (std::size_t i = 0; i < testers_.size(); ++i) {
-    workers_.push_back(std::make_unique<TesterWorker>(*this, *testers_[i], tester_scratch_[i]));
+    lanes_.push_back(std::make_unique<TesterLane>(config.candidate_queue_capacity,
+                                                  config.result_queue_capacity));
+    workers_.push_back(std::make_unique<TesterWorker>(*this, i));
   }
   search_.retarget(X_ObjectHandNow_);
 }
@@ -105,8 +106,10 @@ void OnlinePlanner::stop() noexcept {
     return;
   }
   stop_requested_.store(true, std::memory_order_release);
-  tester_wakeups_.fetch_add(1, std::memory_order_release);
-  tester_wakeups_.notify_all();
+  for (const auto& lane : lanes_) {
+    lane->wakeups.fetch_add(1, std::memory_order_release);
+    lane->wakeups.notify_all();
+  }
   executor_->join_all();
   executor_ = nullptr;
   // Results finished after the last slice still count.
@@ -145,33 +148,46 @@ std::size_t OnlinePlanner::run_search_batch(std::size_t steps) noexcept {
 }
 
 bool OnlinePlanner::flush_outbox() noexcept {
-  bool pushed = false;
-  CandidatePreGrasp candidate;
-  while (outbox_.pop_best(candidate)) {
-    candidate.target_generation = target_generation_;
-    if (!candidate_queue_.bounded_push(candidate)) {
-      outbox_.push_back_best(candidate);  // queue full: it waits, sorted, in the outbox
-      break;
+  bool pushed_any = false;
+  // Bounded: each pass pushes one candidate or stops; at most the total
+  // lane capacity can be pushed.
+  while (!outbox_.empty()) {
+    // The emptiest lane: a tester with nothing queued gets the best candidate.
+    std::size_t best_lane = lanes_in_use_;
+    std::size_t best_room = 0;
+    for (std::size_t i = 0; i < lanes_in_use_; ++i) {
+      const std::size_t room = lanes_[i]->candidates.write_available();
+      if (room > best_room) {
+        best_room = room;
+        best_lane = i;
+      }
     }
-    pushed = true;
+    if (best_lane == lanes_in_use_) {
+      break;  // every lane full: the backlog waits, sorted, in the outbox
+    }
+    CandidatePreGrasp candidate;
+    outbox_.pop_best(candidate);
+    candidate.target_generation = target_generation_;
+    TesterLane& lane = *lanes_[best_lane];
+    lane.candidates.push(candidate);
+    lane.wakeups.fetch_add(1, std::memory_order_release);
+    lane.wakeups.notify_one();
     counters_.candidates_queued.fetch_add(1, kRelaxed);
+    pushed_any = true;
   }
-  if (pushed) {
-    tester_wakeups_.fetch_add(1, std::memory_order_release);
-    tester_wakeups_.notify_all();
-  }
-  return pushed;
+  return pushed_any;
 }
 
 bool OnlinePlanner::collect_results() noexcept {
   bool changed = false;
-  // Bounded: at most the queue's capacity is waiting, plus what testers add
-  // meanwhile; cap the drain so a fast tester cannot starve stage 1.
-  for (std::size_t i = 0; i < config_.result_queue_capacity; ++i) {
-    if (!result_queue_.pop(collected_scratch_)) {
-      break;
+  for (const auto& lane : lanes_) {
+    // Bounded by the lane's capacity, so a fast tester cannot starve stage 1.
+    for (std::size_t i = 0; i < config_.result_queue_capacity; ++i) {
+      if (!lane->results.pop(collected_scratch_)) {
+        break;
+      }
+      changed = solutions_.offer(collected_scratch_, X_ObjectHandNow_) || changed;
     }
-    changed = solutions_.offer(collected_scratch_, X_ObjectHandNow_) || changed;
   }
   return changed;
 }
@@ -209,8 +225,9 @@ void OnlinePlanner::run_stage1_loop() noexcept {
   }
 }
 
-void OnlinePlanner::test_one(GraspTester& tester, const CandidatePreGrasp& candidate,
-                             TestedGrasp& scratch) noexcept {
+void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& candidate) noexcept {
+  GraspTester& tester = *testers_[lane_index];
+  TestedGrasp& scratch = tester_scratch_[lane_index];
   scratch = TestedGrasp{};
   const bool accepted = tester.test(candidate, scratch);
   scratch.candidate_id = candidate.id;
@@ -223,30 +240,32 @@ void OnlinePlanner::test_one(GraspTester& tester, const CandidatePreGrasp& candi
   }
   if (accepted) {
     counters_.stage2_accepted.fetch_add(1, kRelaxed);
-    if (!result_queue_.bounded_push(scratch)) {
+    if (!lanes_[lane_index]->results.push(scratch)) {
       counters_.results_dropped.fetch_add(1, kRelaxed);
     }
   }
 }
 
-void OnlinePlanner::run_tester_loop(GraspTester& tester, TestedGrasp& scratch) noexcept {
+void OnlinePlanner::run_tester_loop(std::size_t lane_index) noexcept {
+  TesterLane& lane = *lanes_[lane_index];
   CandidatePreGrasp candidate;
   while (true) {
-    // Read the wake-up count before looking at the queue, so a push between
+    // Read the wake-up count before looking at the lane, so a push between
     // the failed pop and the wait is never missed.
-    const std::uint64_t wakeups = tester_wakeups_.load(std::memory_order_acquire);
+    const std::uint64_t wakeups = lane.wakeups.load(std::memory_order_acquire);
     if (stop_requested_.load(std::memory_order_acquire)) {
       return;
     }
-    if (candidate_queue_.pop(candidate)) {
-      test_one(tester, candidate, scratch);
+    if (lane.candidates.pop(candidate)) {
+      test_one(lane_index, candidate);
       continue;
     }
-    tester_wakeups_.wait(wakeups, std::memory_order_acquire);
+    lane.wakeups.wait(wakeups, std::memory_order_acquire);
   }
 }
 
 void OnlinePlanner::run_deterministic_slice() noexcept {
+  lanes_in_use_ = 1;  // everything goes through the first tester
   const std::int64_t now_ns = clock_.now_ns();
   if (!started_clock_) {
     counters_.started_ns.store(now_ns, kRelaxed);
@@ -266,14 +285,14 @@ void OnlinePlanner::run_deterministic_slice() noexcept {
   }
   CandidatePreGrasp candidate;
   for (std::size_t i = 0; i < config_.deterministic_tests; ++i) {
-    if (!candidate_queue_.pop(candidate)) {
-      flush_outbox();
-      if (!candidate_queue_.pop(candidate)) {
-        break;
-      }
+    if (!lanes_[0]->candidates.pop(candidate)) {
+      break;
     }
-    test_one(*testers_[0], candidate, tester_scratch_[0]);
+    test_one(0, candidate);
     flush_outbox();
+    if (lanes_[0]->results.write_available() == 0) {
+      collect_results();
+    }
   }
   if (collect_results()) {
     solutions_.rerank(X_ObjectHandNow_);

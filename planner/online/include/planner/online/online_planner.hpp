@@ -1,5 +1,6 @@
 // The on-line planner (paper §2.2-3): stage 1 (annealing) and N stage-2
-// testers run concurrently; candidates flow through a bounded lock-free queue;
+// testers run concurrently; candidates flow through bounded lock-free queues
+// (one single-producer/single-consumer lane per tester, each way);
 // at the start of every planning slice the user's wrist pose is read and the
 // search re-targeted; up to K solutions are re-ranked and published as an
 // immutable SolutionSnapshot through a latest-value box the RT loop reads
@@ -11,8 +12,7 @@
 #pragma once
 
 #include <atomic>
-#include <boost/lockfree/policies.hpp>
-#include <boost/lockfree/queue.hpp>
+#include <boost/lockfree/spsc_queue.hpp>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -42,10 +42,12 @@ struct OnlinePlannerConfig {
   std::size_t max_solutions = kMaxSolutions;  // K
   // Stage 1's sorted candidate buffer (GraspIt! keeps 20).
   std::size_t outbox_capacity = 20;
-  // The lock-free queue to the testers. Kept short on purpose: the backlog
-  // waits in the sorted outbox, so the testers always get the best candidates.
-  std::size_t candidate_queue_capacity = 8;
-  std::size_t result_queue_capacity = 32;
+  // Each tester's lock-free candidate lane. Kept short on purpose: the
+  // backlog waits in the sorted outbox, so a tester always gets the best
+  // candidate there is when it becomes free.
+  std::size_t candidate_queue_capacity = 2;
+  // Each tester's lane of finished solutions back to stage 1.
+  std::size_t result_queue_capacity = 8;
   SolutionRanking ranking{};
   // The hand (palm) frame in the tracked wrist frame (the sensor mount).
   Pose X_WristHand = Pose::Identity();
@@ -94,9 +96,16 @@ class OnlinePlanner {
  private:
   class Stage1Worker;
   class TesterWorker;
-  using CandidateQueue =
-      boost::lockfree::queue<CandidatePreGrasp, boost::lockfree::fixed_sized<true>>;
-  using ResultQueue = boost::lockfree::queue<TestedGrasp, boost::lockfree::fixed_sized<true>>;
+  // Why SPSC lanes rather than one multi-consumer queue: Boost's MPMC queue
+  // reads recycled nodes by design, which ThreadSanitizer (rightly, by the
+  // C++ memory model) reports as a race; per-tester lanes are race-free.
+  struct TesterLane {
+    TesterLane(std::size_t candidate_capacity, std::size_t result_capacity)
+        : candidates(candidate_capacity), results(result_capacity) {}
+    boost::lockfree::spsc_queue<CandidatePreGrasp> candidates;  // stage 1 -> tester
+    boost::lockfree::spsc_queue<TestedGrasp> results;           // tester -> stage 1
+    std::atomic<std::uint64_t> wakeups{0};                      // bumped on push and on stop
+  };
 
   void begin_slice(std::int64_t now_ns) noexcept;
   std::size_t run_search_batch(std::size_t steps) noexcept;
@@ -104,9 +113,8 @@ class OnlinePlanner {
   bool collect_results() noexcept;
   void publish(std::int64_t now_ns) noexcept;
   void run_stage1_loop() noexcept;
-  void run_tester_loop(GraspTester& tester, TestedGrasp& scratch) noexcept;
-  void test_one(GraspTester& tester, const CandidatePreGrasp& candidate,
-                TestedGrasp& scratch) noexcept;
+  void run_tester_loop(std::size_t lane_index) noexcept;
+  void test_one(std::size_t lane_index, const CandidatePreGrasp& candidate) noexcept;
 
   OnlinePlannerConfig config_;
   PreGraspSearch& search_;
@@ -126,16 +134,16 @@ class OnlinePlanner {
   std::uint64_t dropped_reported_ = 0;
   bool started_clock_ = false;
 
+  std::size_t lanes_in_use_;  // all testers, or 1 in deterministic mode
+
   // Shared between threads.
-  CandidateQueue candidate_queue_;
-  ResultQueue result_queue_;
+  std::vector<std::unique_ptr<TesterLane>> lanes_;
   std::atomic<bool> stop_requested_{false};
-  std::atomic<std::uint64_t> tester_wakeups_{0};  // bumped on push and on stop
   PlannerCounters counters_;
 
   std::vector<std::unique_ptr<Worker>> workers_;
-  std::vector<TestedGrasp> tester_scratch_;
-  TestedGrasp collected_scratch_{};  // stage-1 thread: results popped here
+  std::vector<TestedGrasp> tester_scratch_;  // one per tester thread
+  TestedGrasp collected_scratch_{};          // stage-1 thread: results popped here
   Executor* executor_ = nullptr;
 };
 
