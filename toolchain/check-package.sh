@@ -46,8 +46,11 @@ done
 
 # Depends: each name must be a real package of the target architecture.
 depends=$(dpkg-deb -f "$deb" Depends | tr ',' '\n' | sed -E 's/\(.*\)//; s/^ +//; s/ +$//' | grep -v '^$')
+# One apt-cache call for all (each call re-reads the package lists).
+mapfile -t depends_qualified < <(sed "s/\$/:$arch/" <<<"$depends")
+known=$(apt-cache show --no-all-versions "${depends_qualified[@]}" 2>/dev/null | sed -n 's/^Package: //p' || true)
 for package in $depends; do
-  if ! apt-cache show --no-all-versions "$package:$arch" >/dev/null 2>&1; then
+  if ! grep -qxF "$package" <<<"$known"; then
     fail "Depends names '$package', which is not a Debian $arch package"
   fi
 done

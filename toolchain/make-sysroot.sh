@@ -67,21 +67,26 @@ roots+=("${all_packages[@]}")
 # Dependency closure (Depends and Pre-Depends only). apt-cache prints virtual
 # packages in <angle brackets> and host-architecture packages unqualified;
 # keep target-architecture packages and the architecture-independent ones.
+mapfile -t entries < <(apt-cache depends --recurse --no-recommends --no-suggests --no-conflicts \
+  --no-breaks --no-replaces --no-enhances "${roots[@]}" | grep -v '^ ' | grep -v '^<' | sort -u)
+# Unqualified entries are either architecture-independent or host packages;
+# one apt-cache call tells which (each call re-reads the package lists).
+mapfile -t unqualified < <(printf '%s\n' "${entries[@]}" | grep -v ':')
+arch_independent=$(apt-cache show --no-all-versions "${unqualified[@]}" 2>/dev/null |
+  awk '/^Package: /{name=$2} /^Architecture: all$/{print name}' | sort -u)
 closure=()
-while read -r entry; do
+for entry in "${entries[@]}"; do
   name=${entry%%:*}
   if [[ "$entry" == *:* ]]; then
     [ "${entry#*:}" = "$arch" ] || continue
   else
-    arch_of=$(apt-cache show --no-all-versions "$entry" 2>/dev/null | sed -n 's/^Architecture: //p' | head -n1)
-    [ "$arch_of" = "all" ] || continue
+    grep -qxF "$entry" <<<"$arch_independent" || continue
   fi
   if [[ "$name" =~ $toolchain_provided ]]; then
     continue
   fi
   closure+=("$entry")
-done < <(apt-cache depends --recurse --no-recommends --no-suggests --no-conflicts \
-           --no-breaks --no-replaces --no-enhances "${roots[@]}" | grep -v '^ ' | grep -v '^<' | sort -u)
+done
 
 if [ ${#closure[@]} -eq 0 ]; then
   echo "make-sysroot: no packages resolved for $arch; is the $arch package list present (apt-get update)?" >&2
