@@ -43,6 +43,7 @@ void BarrettHandEmulator::power_up(Puck& puck, std::size_t index) noexcept {
   puck.is_finger = index != kSpreadIndex;
   puck.joint = PuckJointModel(puck.is_finger, config_.power_up_motor_counts[index]);
   puck.encoder_offset_counts = config_.power_up_motor_counts[index];
+  puck.joint_encoder_offset_counts = puck.joint.joint_encoder_counts();
   puck.target_counts = puck.joint.motor_counts();
   puck.homing = false;
   auto& p = puck.properties;
@@ -93,9 +94,7 @@ std::int32_t BarrettHandEmulator::property(std::size_t puck_index,
     case prop::P:
       return as_int(puck.joint.motor_counts() - puck.encoder_offset_counts);
     case prop::JP:
-      return as_int(puck.joint.joint_encoder_counts() - puck.encoder_offset_counts *
-                                                            barrett_units::kJointEncoderRatio /
-                                                            barrett_units::kFingerInnerRatio);
+      return as_int(puck.joint.joint_encoder_counts() - puck.joint_encoder_offset_counts);
     case prop::SG:
       return as_int(std::clamp(
           kStrainNoLoad + kStrainPerNewtonMetre * puck.contact.fingertip_torque_nm, 0.0, 4095.0));
@@ -169,6 +168,7 @@ void BarrettHandEmulator::advance_puck(Puck& puck, std::size_t index, double dt_
     } else if (now_ns - puck.stop_reached_ns >= config_.hi_settle_ns) {
       puck.homing = false;
       puck.encoder_offset_counts = puck.joint.motor_counts();
+      puck.joint_encoder_offset_counts = puck.joint.joint_encoder_counts();
       puck.target_counts = puck.joint.motor_counts();
       set_mode(puck, p[prop::HOLD] != 0 ? Mode::pid : Mode::idle);
     }

@@ -58,22 +58,29 @@ bool PuckJointModel::drive_to(double target_counts, double max_velocity_counts_p
                               const FingerContact& contact) noexcept {
   target_counts = std::clamp(target_counts, 0.0, range_counts());
   const double error = target_counts - motor_counts_;
-  if (std::abs(error) < 0.5 && std::abs(velocity_counts_per_s_) < max_accel_counts_per_s2 * dt_s) {
+  // Arrived once at the target with no more speed than one substep can shed;
+  // the last braking step is taken here so that it, too, respects max_accel.
+  if (std::abs(error) < 0.5 &&
+      std::abs(velocity_counts_per_s_) <= max_accel_counts_per_s2 * dt_s * (1.0 + 1e-9)) {
     velocity_counts_per_s_ = 0.0;
     return true;
   }
-  // Fastest speed from which the acceleration limit can still stop at the target.
-  const double braking_speed = std::sqrt(2.0 * max_accel_counts_per_s2 * std::abs(error));
+  // Fastest speed from which braking by max_accel per substep still stops
+  // exactly at the target: n substeps of braking cover a·dt²·n(n+1)/2, and
+  // the remainder is spread evenly over those substeps.
+  const double distance = std::abs(error);
+  const double unit = max_accel_counts_per_s2 * dt_s * dt_s;
+  const double n = std::floor(std::sqrt(0.25 + 2.0 * distance / unit) - 0.5);
+  const double remainder = distance - unit * n * (n + 1.0) / 2.0;
+  const double braking_speed = n * max_accel_counts_per_s2 * dt_s + remainder / ((n + 1.0) * dt_s);
   const double speed = std::min({max_velocity_counts_per_s, braking_speed, std::abs(error) / dt_s});
   integrate(std::copysign(speed, error), max_accel_counts_per_s2, dt_s, contact);
   const double after = target_counts - motor_counts_;
   if (after == 0.0 || (after > 0.0) != (error > 0.0)) {
-    motor_counts_ = target_counts;  // passed it within this substep
-    velocity_counts_per_s_ = 0.0;
+    motor_counts_ = target_counts;  // reached within this substep; the next one stops
     if (!broken_away_) {
       inner_link_motor_counts_ = motor_counts_;
     }
-    return true;
   }
   return false;
 }

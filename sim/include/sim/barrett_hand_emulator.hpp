@@ -94,8 +94,9 @@ class BarrettHandEmulator {
     bool is_finger = true;
     std::array<std::int32_t, barrett::kPropertyCount> properties{};
     PuckJointModel joint{true, 0.0};
-    double encoder_offset_counts = 0.0;  // true position that reads as P = 0
-    double target_counts = 0.0;          // true position the PID/trapezoid aims at
+    double encoder_offset_counts = 0.0;        // true position that reads as P = 0
+    double joint_encoder_offset_counts = 0.0;  // JP reading subtracted (zeroed by HI)
+    double target_counts = 0.0;                // true position the PID/trapezoid aims at
     bool homing = false;
     bool at_open_stop = false;
     hal::TimeNs stop_reached_ns = 0;
