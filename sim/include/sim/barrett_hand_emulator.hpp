@@ -18,6 +18,7 @@
 #include "hal/clock.hpp"
 #include "sim/barrett_puck_protocol.hpp"
 #include "sim/puck_joint_model.hpp"
+#include "sim/stepped_device.hpp"
 
 namespace sim {
 
@@ -55,13 +56,13 @@ struct BarrettEmulatorCounters {
   std::uint64_t send_failures = 0;  // the bus refused a reply (full, bus-off)
 };
 
-class BarrettHandEmulator {
+class BarrettHandEmulator final : public SteppedDevice {
  public:
   BarrettHandEmulator(hal::CanBus& bus, const BarrettEmulatorConfig& config,
                       hal::TimeNs power_up_ns = 0) noexcept;
 
   // \note allocation-free; call from one thread
-  void step(hal::TimeNs now_ns) noexcept;
+  void step(hal::TimeNs now_ns) noexcept override;
 
   // The physics that decides contacts; nullptr: free space. Not owned.
   void set_contact_hook(FingerContactHook* hook) noexcept { contact_hook_ = hook; }

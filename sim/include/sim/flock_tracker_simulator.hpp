@@ -16,6 +16,7 @@
 #include "hal/clock.hpp"
 #include "hal/serial_port.hpp"
 #include "sim/flock_record_encoder.hpp"
+#include "sim/stepped_device.hpp"
 
 namespace sim {
 
@@ -57,14 +58,14 @@ struct FlockTrackerCounters {
   std::uint64_t records_skipped = 0;  // more records due in one step than it emits
 };
 
-class FlockTrackerSimulator {
+class FlockTrackerSimulator final : public SteppedDevice {
  public:
   FlockTrackerSimulator(hal::SerialPort& port, const WristTrajectory& trajectory,
                         const FlockTrackerConfig& config) noexcept;
 
   // Reads and obeys pending commands, then writes the records due by now.
   // \note allocation-free; call from one thread
-  void step(hal::TimeNs now_ns) noexcept;
+  void step(hal::TimeNs now_ns) noexcept override;
 
   bool streaming() const noexcept { return streaming_; }
   FlockRecordFormat format() const noexcept { return format_; }
