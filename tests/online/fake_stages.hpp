@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "planner/online/executor.hpp"
-#include "planner/online/monotonic_clock.hpp"
+#include "planner/core/monotonic_clock.hpp"
 #include "planner/online/stage_interfaces.hpp"
 
 namespace online_test {
@@ -135,7 +135,7 @@ class BlockingTester final : public planner::online::GraspTester {
   std::atomic<std::uint64_t> entered_{0};
 };
 
-class ManualClock final : public planner::online::MonotonicClock {
+class ManualClock final : public planner::MonotonicClock {
  public:
   std::int64_t now_ns() const noexcept override { return now_ns_.load(); }
   void advance_ns(std::int64_t step_ns) { now_ns_.fetch_add(step_ns); }
@@ -144,7 +144,7 @@ class ManualClock final : public planner::online::MonotonicClock {
   std::atomic<std::int64_t> now_ns_{1'000'000'000};
 };
 
-class SteadyClock final : public planner::online::MonotonicClock {
+class SteadyClock final : public planner::MonotonicClock {
  public:
   std::int64_t now_ns() const noexcept override {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(

@@ -24,7 +24,7 @@
 #include "planner/online/candidate.hpp"
 #include "planner/online/candidate_outbox.hpp"
 #include "planner/online/executor.hpp"
-#include "planner/online/monotonic_clock.hpp"
+#include "planner/core/monotonic_clock.hpp"
 #include "planner/online/planner_counters.hpp"
 #include "planner/online/solution_list.hpp"
 #include "planner/online/solution_snapshot.hpp"

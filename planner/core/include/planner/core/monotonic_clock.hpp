@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace planner::online {
+namespace planner {
 
 class MonotonicClock {
  public:
@@ -15,4 +15,4 @@ class MonotonicClock {
   virtual std::int64_t now_ns() const noexcept = 0;
 };
 
-}  // namespace planner::online
+}  // namespace planner

@@ -1,0 +1,84 @@
+// The whole stage-2 check of one pre-grasp (paper §2.2): close the hand
+// (HandCloser), take the ODE contacts at the closed posture, and compute the
+// exact 6-D Ferrari-Canny epsilon (and the GWS volume) with the quality
+// module's fast method. A grasp is accepted when the closing converged, it
+// has force closure and epsilon exceeds a threshold.
+//
+// One instance per thread: construct it on the thread that runs check(),
+// inside an models::OdeThreadScope (it owns an ODE CollisionWorld).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "planner/closing/closing_config.hpp"
+#include "planner/closing/grasp_contacts.hpp"
+#include "planner/closing/hand_closer.hpp"
+#include "planner/closing/link_surface_samples.hpp"
+#include "planner/core/monotonic_clock.hpp"
+#include "planner/models/collision_world.hpp"
+#include "planner/models/signed_distance_field.hpp"
+#include "planner/quality/grasp_quality.hpp"
+
+namespace planner::closing {
+
+struct GraspCheckConfig {
+  ClosingConfig closing;
+  ContactModelConfig contacts;
+  // Acceptance: force closure and epsilon above this (torque scaled by the
+  // object's max radius, unit normal forces, L1 GWS). 0.05 rejects the
+  // grasps that close only by a sliver (one finger barely touching, contacts
+  // nearly coplanar) and whose lift tests mostly fail; see the issue report.
+  double epsilon_threshold = 0.05;
+  bool compute_volume = true;
+  std::size_t max_quality_contacts = 16;
+  std::size_t max_raw_contacts = 96;
+  // Facet pool of the quality solver (~250 bytes each); a grasp needing more
+  // is rejected as capacity_exceeded and counted.
+  std::size_t max_facets = 50'000;
+};
+
+struct GraspCheckResult {
+  quality::QualityResult quality;
+  bool force_closure = false;
+  bool accepted = false;
+  std::size_t contact_count = 0;
+  double max_penetration_m = 0.0;
+  bool raw_contacts_truncated = false;
+};
+
+class GraspCheck {
+ public:
+  GraspCheck(const models::HandModel& hand, const models::ObjectModel& object,
+             const models::SignedDistanceField& object_distance, const LinkSurfaceSamples& samples,
+             const GraspCheckConfig& config, const MonotonicClock* clock);
+
+  // \note allocation-free after construction; bounded (ClosingConfig caps).
+  const GraspCheckResult& check(const Pose& X_ObjectHand,
+                                std::span<const double> pregrasp_dofs) noexcept;
+
+  const GraspCheckResult& result() const noexcept { return result_; }
+  const ClosingResult& closing() const noexcept { return closer_.result(); }
+  std::span<const ContactRecord> contacts() const noexcept {
+    return {records_.data(), result_.contact_count};
+  }
+  std::span<const Pose> link_poses() const noexcept { return closer_.link_poses(); }
+  const GraspCheckConfig& config() const noexcept { return config_; }
+  models::CollisionWorld& world() noexcept { return world_; }
+
+ private:
+  GraspCheckConfig config_;
+  const models::ObjectModel& object_;
+  models::CollisionWorld world_;
+  HandCloser closer_;
+  GraspContactModel contact_model_;
+  quality::GraspEvaluator evaluator_;
+  quality::WrenchFrame frame_;
+  std::vector<models::CollisionContact> raw_;
+  std::vector<quality::Contact> quality_contacts_;
+  std::vector<ContactRecord> records_;
+  GraspCheckResult result_;
+};
+
+}  // namespace planner::closing
