@@ -1,22 +1,93 @@
-# Default configuration of handctl on the prosthesis computer.
-# Every key is documented in README.md ("Configuration").
-hand: barrett
+# handctl configuration for the Barrett BH8-282 with a Flock of Birds tracker.
+# Installed to /etc/handctl/handctl.yaml. Units are SI (m, rad, s, N·m);
+# poses are row-major 4x4 lists, X_AB = pose of frame B in frame A.
+# Unknown keys are errors; optional keys show their defaults.
+
+hand:
+  model: barrett_bh8_282
+  # Torque limit of the hand's own close-with-torque-stop, and its ceiling.
+  close_torque_nm: 0.4
+  max_close_torque_nm: 0.6
+  # Planner hand frame in the wrist (tracker-mounting) frame.
+  X_WristHand: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+  # Order matters: targets and feedback use it. Barrett ranges: spread
+  # 0..180 deg, fingers 0..140 deg (inner link).
+  dofs:
+    - name: spread
+      min_rad: 0.0
+      max_rad: 3.1416
+      open_rad: 0.0
+      opens_with_distance: false   # the spread keeps the grasp's value
+      max_velocity_rad_s: 1.0
+      max_acceleration_rad_s2: 20.0
+      max_step_rad: 0.01
+    - name: finger1
+      min_rad: 0.0
+      max_rad: 2.4435
+      open_rad: 0.0
+      max_velocity_rad_s: 2.0
+      max_acceleration_rad_s2: 40.0
+      max_step_rad: 0.02
+    - name: finger2
+      min_rad: 0.0
+      max_rad: 2.4435
+      open_rad: 0.0
+      max_velocity_rad_s: 2.0
+      max_acceleration_rad_s2: 40.0
+      max_step_rad: 0.02
+    - name: finger3
+      min_rad: 0.0
+      max_rad: 2.4435
+      open_rad: 0.0
+      max_velocity_rad_s: 2.0
+      max_acceleration_rad_s2: 40.0
+      max_step_rad: 0.02
+
 can:
   interface: can0
+
 tracker:
   port: /dev/ttyUSB0
   baud: 115200
-  format: position-angles
-  range_in: 36
+  format: position-angles          # or position-matrix
+  range_in: 36                     # transmitter range: 36, 72 or 144 inches
+  # Wrist frame in the sensor frame (how the bird is mounted on the hand).
+  X_SensorWrist: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+
 input:
   device: /dev/input/by-id/usb-button-event-kbd
   close_key: KEY_C
   open_key: KEY_O
+
 object:
   mesh: mug
   X_WorldObject: [1, 0, 0, 0.5,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+
+# Tracker transmitter in the world frame.
 X_WorldTracker: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+
 rt:
   rate_hz: 500
-  priority: 80
-  cpu: 0
+
+watchdogs:
+  tracker_silent_s: 0.1     # longer silence: hold the posture, refuse to close
+  planner_stall_s: 1.0      # older planner heartbeat: keep the last solution, report
+  max_overruns_per_s: 5     # more RT overruns within one second: fault
+
+interaction:
+  open_distance_m: 0.2      # fully open at this wrist-to-grasp distance (GraspIt!: 200 mm)
+  max_distance: 1.0         # solutions farther by the approach distance are dropped
+  hysteresis: 0.1
+  tie_tolerance: 0.02
+  angle_scale_rad: 0.7854   # pi/4 of rotation counts as distance 1
+  lateral_scale_m: 0.05     # 50 mm sideways counts as distance 1
+  order_tolerance_rad: 0.02
+  close_settle_s: 0.1
+  close_timeout_s: 3.0
+  reopen_distance_m: 0.05   # after "open", move this far before pre-shaping again
+
+threads:
+  rt_loop: {policy: fifo, priority: 80, cpu: 0, stack_kib: 256}
+  planner_stage1: {policy: other, cpu: 1}
+  planner_stage2_tester: {policy: other, cpu: 1}
+  logger: {policy: other}

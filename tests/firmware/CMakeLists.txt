@@ -6,3 +6,23 @@ hand_add_gtest(latest_value_box_threads_tests
   SOURCES latest_value_box_threads_test.cpp
   LIBRARIES planner_core Threads::Threads
   LABELS threads)
+
+hand_add_gtest(firmware_tests
+  SOURCES
+    config_parser_test.cpp
+    control_loop_test.cpp
+    interaction_test.cpp
+    lifecycle_test.cpp
+    log_ring_test.cpp
+    safety_envelope_test.cpp
+    solution_selection_test.cpp
+  LIBRARIES firmware)
+
+hand_add_gtest(firmware_lockstep_tests
+  SOURCES lockstep_test.cpp
+  LIBRARIES firmware)
+
+hand_add_gtest(firmware_thread_tests
+  SOURCES realtime_setup_test.cpp
+  LIBRARIES firmware
+  LABELS threads)

@@ -1,0 +1,106 @@
+// One cycle of the RT loop (issue 8): tracker and inputs, wrist pose into the
+// object frame and out to the planner, newest solutions in, interaction state
+// machine, safety envelope, motor commands, motor feedback and watchdogs,
+// telemetry. run_cycle() is separate from the periodic driver so lockstep
+// tests and the simulator call it directly with their own time.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <optional>
+
+#include "firmware/controller_config.hpp"
+#include "firmware/interaction.hpp"
+#include "firmware/lifecycle.hpp"
+#include "firmware/log_ring.hpp"
+#include "firmware/ports/hand_actuator.hpp"
+#include "firmware/ports/wrist_tracker.hpp"
+#include "firmware/safety_envelope.hpp"
+#include "firmware/telemetry.hpp"
+#include "firmware/wrist_frame.hpp"
+#include "hal/command_input.hpp"
+#include "planner/core/latest_value_box.hpp"
+#include "planner/online/solution_snapshot.hpp"
+
+namespace firmware {
+
+using WristPoseBox = planner::LatestValueBox<planner::online::WristPoseInput>;
+using SnapshotBox = planner::LatestValueBox<planner::online::SolutionSnapshot>;
+using TelemetryBox = planner::LatestValueBox<ControlTelemetry>;
+
+struct ControlLoopPorts {
+  HandActuator& actuator;
+  WristTracker& tracker;
+  hal::CommandInput& commands;
+  WristPoseBox& wrist_to_planner;       // RT loop writes
+  SnapshotBox& snapshots_from_planner;  // RT loop reads
+  TelemetryBox& telemetry;              // RT loop writes
+  Lifecycle& lifecycle;
+  LogRing& log;
+};
+
+class ControlLoop {
+ public:
+  // Configuration time: copies what it needs into fixed-size members.
+  ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports) noexcept;
+
+  // One cycle at time now_ns (the loop's own clock). Motors are commanded
+  // only while the lifecycle is armed; entering fault stops them once.
+  // \note real-time safe
+  void run_cycle(hal::TimeNs now_ns) noexcept;
+
+  // The periodic driver's measurements, carried into the telemetry.
+  // \note real-time safe
+  void set_cycle_measurements(std::uint64_t overruns, std::int64_t last_compute_ns,
+                              std::int64_t max_compute_ns) noexcept;
+
+  // Set by the "shutdown" user command. Any thread.
+  bool shutdown_requested() const noexcept {
+    return shutdown_requested_.load(std::memory_order_acquire);
+  }
+
+  // RT thread (or after it stopped): the telemetry of the latest cycle.
+  const ControlTelemetry& telemetry() const noexcept { return telemetry_; }
+  InteractionState interaction_state() const noexcept { return interaction_.state(); }
+  std::span<const double> setpoint() const noexcept { return envelope_.setpoint(); }
+
+ private:
+  void poll_tracker(hal::TimeNs now_ns) noexcept;
+  void poll_commands(hal::TimeNs now_ns) noexcept;
+  void read_snapshot(hal::TimeNs now_ns) noexcept;
+  void command_hand(hal::TimeNs now_ns) noexcept;
+  void read_feedback_and_watch(hal::TimeNs now_ns) noexcept;
+  // False (and the fault raised, motors stopped) when the actuator is lost.
+  bool watch_actuator_health(hal::TimeNs now_ns) noexcept;
+  void enter_safe_state_once() noexcept;
+  void count_failure(hal::TimeNs now_ns, hal::Status status) noexcept;
+
+  ControlLoopPorts ports_;
+  WristFrame wrist_frame_;
+  planner::Pose X_WristHand_;
+  SafetyEnvelope envelope_;
+  InteractionStateMachine interaction_;
+  hal::TimeNs tracker_silent_ns_;
+  hal::TimeNs planner_stall_ns_;
+
+  // State carried between cycles (RT thread only).
+  hal::WristSample sample_{};
+  std::optional<planner::Pose> X_ObjectWrist_;
+  hal::TimeNs last_sample_ns_ = 0;
+  bool have_sample_ = false;
+  bool tracker_ok_ = false;
+  const planner::online::SolutionSnapshot* snapshot_ = nullptr;
+  bool close_requested_ = false;
+  bool open_requested_ = false;
+  hal::TimeNs close_event_ns_ = 0;
+  HandFeedback feedback_{};
+  bool have_feedback_ = false;
+  bool envelope_synced_ = false;  // setpoint follows the commanded posture
+  bool safe_state_entered_ = false;
+  InteractionState previous_interaction_ = InteractionState::approach;
+  ControlTelemetry telemetry_{};
+  std::atomic<bool> shutdown_requested_{false};
+};
+
+}  // namespace firmware

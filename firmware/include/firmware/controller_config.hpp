@@ -1,0 +1,62 @@
+// Everything handctl reads from its YAML configuration, already validated
+// and in SI units (config_parser.hpp builds it; README "Configuration").
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "firmware/interaction.hpp"
+#include "firmware/safety_envelope.hpp"
+#include "firmware/thread_table.hpp"
+#include "firmware/wrist_frame.hpp"
+
+namespace firmware {
+
+struct DofConfig {
+  std::string name;
+  DofLimits limits;
+  double open_rad = 0.0;
+  bool opens_with_distance = true;
+};
+
+struct TrackerConfig {
+  std::string port;
+  std::uint32_t baud = 115200;
+  std::string format = "position-angles";  // or position-matrix
+  double range_in = 36.0;                  // 36 or 72 inch transmitter range
+};
+
+struct InputConfig {
+  std::string device;
+  std::string close_key = "KEY_C";
+  std::string open_key = "KEY_O";
+};
+
+struct WatchdogConfig {
+  double tracker_silent_s = 0.100;
+  double planner_stall_s = 1.0;
+  std::uint32_t max_overruns_per_s = 5;
+};
+
+struct ControllerConfig {
+  std::string hand_model;
+  std::vector<DofConfig> dofs;
+  double close_torque_nm = 0.0;
+  double max_close_torque_nm = 0.0;
+  std::string can_interface;
+  TrackerConfig tracker;
+  InputConfig input;
+  std::string object_mesh;
+  MountingTransforms mounting;
+  double rate_hz = 500.0;
+  WatchdogConfig watchdogs;
+  InteractionParams interaction;  // dof-dependent fields filled from dofs
+  ThreadTable threads = kDefaultThreadTable;
+
+  double period_s() const noexcept { return 1.0 / rate_hz; }
+  EnvelopeLimits envelope_limits() const noexcept;
+  InteractionParams interaction_params() const noexcept;
+};
+
+}  // namespace firmware

@@ -1,0 +1,61 @@
+// Event codes of the controller's log. The RT path writes only a code and a
+// few numbers; log_format.cpp turns them into text on the logger thread.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace firmware {
+
+enum class LogEvent : std::uint16_t {
+  lifecycle_transition,      // args: from state, to state, reason
+  lifecycle_refused,         // args: state, requested transition, reason
+  interaction_transition,    // args: from, to, solution id
+  solution_selected,         // args: solution id, distance, epsilon
+  tracker_lost,              // args: silent time s
+  tracker_recovered,         // args: silent time s
+  close_refused_no_tracker,  // args: -
+  planner_stalled,           // args: heartbeat age s
+  planner_recovered,         // args: -
+  actuator_fault,            // args: health code
+  overrun_budget_exceeded,   // args: overruns in window, budget
+  command_received,          // args: command code, latency s
+  setpoint_rejected,         // args: dof index (non-finite target held)
+  actuator_command_failed,   // args: hal::Status code
+};
+
+constexpr std::string_view to_string(LogEvent event) noexcept {
+  switch (event) {
+    case LogEvent::lifecycle_transition:
+      return "lifecycle_transition";
+    case LogEvent::lifecycle_refused:
+      return "lifecycle_refused";
+    case LogEvent::interaction_transition:
+      return "interaction_transition";
+    case LogEvent::solution_selected:
+      return "solution_selected";
+    case LogEvent::tracker_lost:
+      return "tracker_lost";
+    case LogEvent::tracker_recovered:
+      return "tracker_recovered";
+    case LogEvent::close_refused_no_tracker:
+      return "close_refused_no_tracker";
+    case LogEvent::planner_stalled:
+      return "planner_stalled";
+    case LogEvent::planner_recovered:
+      return "planner_recovered";
+    case LogEvent::actuator_fault:
+      return "actuator_fault";
+    case LogEvent::overrun_budget_exceeded:
+      return "overrun_budget_exceeded";
+    case LogEvent::command_received:
+      return "command_received";
+    case LogEvent::setpoint_rejected:
+      return "setpoint_rejected";
+    case LogEvent::actuator_command_failed:
+      return "actuator_command_failed";
+  }
+  return "unknown";
+}
+
+}  // namespace firmware

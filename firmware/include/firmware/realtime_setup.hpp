@@ -1,0 +1,56 @@
+// Real-time set-up of the process and its threads (DESIGN.md §4): locked
+// memory, pre-faulted stacks, CPU affinity, SCHED_FIFO. Each step reports
+// what failed and why; the caller refuses to arm unless best-effort mode was
+// asked for, and then the run report lists the failures.
+#pragma once
+
+#include <pthread.h>
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "firmware/thread_table.hpp"
+
+namespace firmware {
+
+struct RtSetupReport {
+  std::vector<std::string> failures;  // one clear sentence per failed step
+  bool ok() const noexcept { return failures.empty(); }
+};
+
+// mlockall(MCL_CURRENT | MCL_FUTURE). Configuration time.
+void lock_process_memory(RtSetupReport& report);
+
+// Touches `bytes` of the calling thread's stack so later use cannot page-fault.
+// Call at thread start, before the first real-time cycle.
+void prefault_stack(std::size_t bytes) noexcept;
+
+// A thread started with its ThreadSpec applied (stack size, policy, priority,
+// CPU). If the scheduling attributes are refused (no CAP_SYS_NICE, no such
+// CPU) and best_effort is set, the thread is started with default attributes
+// and the refusal goes into the report; without best_effort nothing starts.
+class SpecifiedThread {
+ public:
+  SpecifiedThread() = default;
+  SpecifiedThread(const SpecifiedThread&) = delete;
+  SpecifiedThread& operator=(const SpecifiedThread&) = delete;
+  ~SpecifiedThread();
+
+  // Configuration time. Returns whether the thread runs.
+  bool start(const ThreadSpec& spec, bool best_effort, std::function<void()> body,
+             RtSetupReport& report);
+  void join();
+  bool running() const noexcept { return started_; }
+
+ private:
+  static void* trampoline(void* self) noexcept;
+
+  pthread_t thread_{};
+  bool started_ = false;
+  std::size_t prefault_bytes_ = 0;
+  std::function<void()> body_;
+};
+
+}  // namespace firmware

@@ -1,0 +1,40 @@
+// What the RT loop reports about itself every cycle, published through a
+// LatestValueBox so the status line and the report never touch RT state.
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/interaction.hpp"
+#include "firmware/lifecycle.hpp"
+#include "firmware/ports/hand_actuator.hpp"
+#include "firmware/ports/wrist_tracker.hpp"
+#include "hal/clock.hpp"
+
+namespace firmware {
+
+struct ControlTelemetry {
+  std::uint64_t cycle = 0;
+  hal::TimeNs time_ns = 0;
+  LifecycleState lifecycle = LifecycleState::unconfigured;
+  InteractionState interaction = InteractionState::approach;
+  ActuatorHealth actuator_health = ActuatorHealth::ok;
+  bool tracker_ok = false;
+  bool planner_seen = false;     // a snapshot has arrived at least once
+  bool planner_stalled = false;  // its heartbeat is older than the stall time
+  std::uint32_t solution_count = 0;
+  bool has_selection = false;
+  std::uint64_t selected_solution_id = 0;
+  double selected_distance = 0.0;           // the reference's approach distance (1 = cut-off)
+  double selected_translation_m = 0.0;      // wrist to the selected grasp
+  std::int64_t last_close_latency_ns = -1;  // input event time to close command sent
+  std::uint64_t close_commands = 0;
+  std::uint64_t close_refused = 0;
+  std::uint64_t rejected_targets = 0;
+  std::uint64_t actuator_command_failures = 0;
+  TrackerCounters tracker;
+  std::uint64_t overruns = 0;        // filled by the periodic driver
+  std::int64_t last_compute_ns = 0;  // filled by the periodic driver
+  std::int64_t max_compute_ns = 0;   // filled by the periodic driver
+};
+
+}  // namespace firmware

@@ -1,0 +1,36 @@
+// The wrist pose in the object frame, from a tracker sample and the fixed
+// mounting transforms of the configuration:
+//   X_ObjectWrist = X_WorldObject^-1 * X_WorldTracker * X_TrackerSensor * X_SensorWrist
+// The hand frame of the planner's solutions (its +z is the approach
+// direction, as for GraspIt!'s Barrett model) is X_WristHand from the wrist.
+#pragma once
+
+#include "hal/wrist_sample.hpp"
+#include "planner/core/pose.hpp"
+
+namespace firmware {
+
+struct MountingTransforms {
+  planner::Pose X_WorldObject = planner::Pose::Identity();
+  planner::Pose X_WorldTracker = planner::Pose::Identity();
+  planner::Pose X_SensorWrist = planner::Pose::Identity();
+  planner::Pose X_WristHand = planner::Pose::Identity();
+};
+
+// X_TrackerSensor of a sample (row-major rotation, position in metres).
+// \note real-time safe (fixed-size Eigen, no allocation)
+planner::Pose tracker_sensor_pose(const hal::WristSample& sample) noexcept;
+
+class WristFrame {
+ public:
+  explicit WristFrame(const MountingTransforms& mounting) noexcept;
+
+  // \note real-time safe
+  planner::Pose object_wrist(const hal::WristSample& sample) const noexcept;
+
+ private:
+  planner::Pose X_ObjectTracker_;  // X_WorldObject^-1 * X_WorldTracker, folded once
+  planner::Pose X_SensorWrist_;
+};
+
+}  // namespace firmware

@@ -1,0 +1,266 @@
+// The RT loop's cycle. Everything here runs on the RT thread after arming:
+// no allocation, no locks, no blocking calls, no exceptions.
+#include "firmware/control_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace firmware {
+
+namespace {
+
+// Bounds the work of one cycle even if a device floods us with input.
+constexpr int kMaxCommandEventsPerCycle = 16;
+
+hal::TimeNs seconds_to_ns(double seconds) noexcept {
+  return static_cast<hal::TimeNs>(std::llround(seconds * 1e9));
+}
+
+double ns_to_seconds(hal::TimeNs nanoseconds) noexcept {
+  return static_cast<double>(nanoseconds) * 1e-9;
+}
+
+TransitionReason fault_reason_of(ActuatorHealth health) noexcept {
+  return health == ActuatorHealth::bus_fault ? TransitionReason::actuator_bus_fault
+                                             : TransitionReason::actuator_not_answering;
+}
+
+}  // namespace
+
+ControlLoop::ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports) noexcept
+    : ports_(ports),
+      wrist_frame_(config.mounting),
+      X_WristHand_(config.mounting.X_WristHand),
+      envelope_(config.envelope_limits(), config.period_s()),
+      interaction_(config.interaction_params()),
+      tracker_silent_ns_(seconds_to_ns(config.watchdogs.tracker_silent_s)),
+      planner_stall_ns_(seconds_to_ns(config.watchdogs.planner_stall_s)) {}
+
+void ControlLoop::set_cycle_measurements(std::uint64_t overruns, std::int64_t last_compute_ns,
+                                         std::int64_t max_compute_ns) noexcept {
+  telemetry_.overruns = overruns;
+  telemetry_.last_compute_ns = last_compute_ns;
+  telemetry_.max_compute_ns = max_compute_ns;
+}
+
+void ControlLoop::run_cycle(hal::TimeNs now_ns) noexcept {
+  ++telemetry_.cycle;
+  telemetry_.time_ns = now_ns;
+  const LifecycleState at_start = ports_.lifecycle.state();
+  if (at_start != LifecycleState::unconfigured && at_start != LifecycleState::shut_down) {
+    poll_tracker(now_ns);
+    poll_commands(now_ns);
+    read_snapshot(now_ns);
+    // A command read above may have changed the state.
+    const LifecycleState state = ports_.lifecycle.state();
+    if (state == LifecycleState::armed) {
+      safe_state_entered_ = false;
+      // A motor known to be lost gets no motion command, not even this cycle.
+      if (watch_actuator_health(now_ns)) {
+        command_hand(now_ns);
+      }
+    } else {
+      envelope_synced_ = false;
+      if (state == LifecycleState::fault) {
+        enter_safe_state_once();
+      }
+    }
+    read_feedback_and_watch(now_ns);
+  }
+  close_requested_ = false;
+  open_requested_ = false;
+
+  telemetry_.lifecycle = ports_.lifecycle.state();
+  telemetry_.interaction = interaction_.state();
+  telemetry_.tracker_ok = tracker_ok_;
+  telemetry_.tracker = ports_.tracker.counters();
+  telemetry_.rejected_targets = envelope_.rejected_targets();
+  ports_.telemetry.write(telemetry_);
+}
+
+void ControlLoop::poll_tracker(hal::TimeNs now_ns) noexcept {
+  if (ports_.tracker.poll(sample_) == hal::Status::ok &&
+      sample_.status == hal::WristSampleStatus::valid) {
+    last_sample_ns_ = now_ns;
+    have_sample_ = true;
+    X_ObjectWrist_ = wrist_frame_.object_wrist(sample_);
+    planner::online::WristPoseInput& out = ports_.wrist_to_planner.writer_slot();
+    out.X_ObjectWrist = planner::to_row_major(*X_ObjectWrist_);
+    out.time_ns = sample_.time_ns != 0 ? sample_.time_ns : now_ns;
+    ports_.wrist_to_planner.publish();
+  }
+  const bool ok = have_sample_ && now_ns - last_sample_ns_ <= tracker_silent_ns_;
+  if (ok != tracker_ok_ && have_sample_) {
+    ports_.log.push(now_ns, ok ? LogEvent::tracker_recovered : LogEvent::tracker_lost,
+                    ns_to_seconds(now_ns - last_sample_ns_));
+  }
+  tracker_ok_ = ok;
+}
+
+void ControlLoop::poll_commands(hal::TimeNs now_ns) noexcept {
+  hal::CommandEvent event;
+  for (int polled = 0; polled < kMaxCommandEventsPerCycle; ++polled) {
+    if (ports_.commands.poll(event) != hal::Status::ok) {
+      break;
+    }
+    ports_.log.push(now_ns, LogEvent::command_received, static_cast<double>(event.command),
+                    ns_to_seconds(now_ns - event.time_ns));
+    switch (event.command) {
+      case hal::UserCommand::close:
+        close_requested_ = true;
+        open_requested_ = false;
+        close_event_ns_ = event.time_ns;
+        break;
+      case hal::UserCommand::open:
+        open_requested_ = true;
+        close_requested_ = false;
+        break;
+      case hal::UserCommand::stop:
+        ports_.lifecycle.raise_fault(now_ns, TransitionReason::user_stop);
+        break;
+      case hal::UserCommand::clear_fault:
+        ports_.lifecycle.clear_fault(now_ns);
+        break;
+      case hal::UserCommand::shutdown:
+        shutdown_requested_.store(true, std::memory_order_release);
+        break;
+    }
+  }
+}
+
+void ControlLoop::read_snapshot(hal::TimeNs now_ns) noexcept {
+  // A stalled planner leaves its last snapshot in the box: we keep using it.
+  snapshot_ = ports_.snapshots_from_planner.read();
+  telemetry_.planner_seen = snapshot_ != nullptr;
+  if (snapshot_ == nullptr) {
+    telemetry_.solution_count = 0;
+    return;
+  }
+  telemetry_.solution_count = std::min<std::uint32_t>(
+      snapshot_->solution_count, static_cast<std::uint32_t>(planner::online::kMaxSolutions));
+  const hal::TimeNs heartbeat_age_ns = now_ns - snapshot_->planner_heartbeat_ns;
+  const bool stalled = heartbeat_age_ns > planner_stall_ns_;
+  if (stalled != telemetry_.planner_stalled) {
+    ports_.log.push(now_ns, stalled ? LogEvent::planner_stalled : LogEvent::planner_recovered,
+                    ns_to_seconds(heartbeat_age_ns));
+  }
+  telemetry_.planner_stalled = stalled;
+}
+
+void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
+  if (!have_feedback_) {
+    return;  // never command a posture without knowing where the hand is
+  }
+  const InteractionState before = interaction_.state();
+  // While the hand closes or holds by itself, the setpoint follows its real
+  // posture, so a later "open" starts from where the fingers are.
+  if (!envelope_synced_ || before == InteractionState::closing ||
+      before == InteractionState::holding) {
+    envelope_.reset({feedback_.position_rad.data(), feedback_.dof_count});
+    envelope_synced_ = true;
+  }
+
+  InteractionInputs inputs;
+  inputs.now_ns = now_ns;
+  if (X_ObjectWrist_) {
+    inputs.X_ObjectHand = *X_ObjectWrist_ * X_WristHand_;
+  }
+  inputs.tracker_ok = tracker_ok_;
+  inputs.snapshot = snapshot_;
+  inputs.close_requested = close_requested_;
+  inputs.open_requested = open_requested_;
+  inputs.hand_moving = feedback_.moving;
+  inputs.setpoint_rad = envelope_.setpoint();
+  const InteractionOutputs outputs = interaction_.step(inputs);
+
+  if (interaction_.state() != before) {
+    ports_.log.push(now_ns, LogEvent::interaction_transition, static_cast<double>(before),
+                    static_cast<double>(interaction_.state()),
+                    outputs.selection ? static_cast<double>(outputs.selection->solution_id) : -1.0);
+  }
+  if (outputs.close_refused) {
+    ++telemetry_.close_refused;
+    ports_.log.push(now_ns, LogEvent::close_refused_no_tracker);
+  }
+  if (outputs.selection) {
+    if (!telemetry_.has_selection ||
+        telemetry_.selected_solution_id != outputs.selection->solution_id) {
+      ports_.log.push(now_ns, LogEvent::solution_selected,
+                      static_cast<double>(outputs.selection->solution_id),
+                      outputs.selection->distance.value,
+                      snapshot_->solutions[outputs.selection->index].epsilon);
+    }
+    telemetry_.selected_solution_id = outputs.selection->solution_id;
+    telemetry_.selected_distance = outputs.selection->distance.value;
+    telemetry_.selected_translation_m = outputs.selection->distance.translation_m;
+  }
+  telemetry_.has_selection = outputs.selection.has_value();
+
+  hal::Status status = hal::Status::ok;
+  const HandCommand& command = outputs.command;
+  switch (command.kind) {
+    case HandCommandKind::position: {
+      const std::span<const double> setpoint =
+          envelope_.apply({command.targets_rad.data(), envelope_.dof_count()});
+      status = ports_.actuator.set_position_targets(setpoint);
+      break;
+    }
+    case HandCommandKind::close:
+      status =
+          ports_.actuator.close_with_torque_stop(envelope_.limit_close_torque(command.torque_nm));
+      ++telemetry_.close_commands;
+      telemetry_.last_close_latency_ns = now_ns - close_event_ns_;
+      break;
+    case HandCommandKind::hold:
+      status = ports_.actuator.hold();
+      break;
+    case HandCommandKind::none:
+      break;
+  }
+  if (status != hal::Status::ok && status != hal::Status::would_block) {
+    count_failure(now_ns, status);
+  }
+}
+
+void ControlLoop::read_feedback_and_watch(hal::TimeNs now_ns) noexcept {
+  HandFeedback feedback;
+  if (ports_.actuator.read_feedback(feedback) == hal::Status::ok) {
+    feedback_ = feedback;
+    have_feedback_ = true;
+  }
+  watch_actuator_health(now_ns);
+}
+
+bool ControlLoop::watch_actuator_health(hal::TimeNs now_ns) noexcept {
+  const ActuatorHealth health = ports_.actuator.health();
+  if (health != ActuatorHealth::ok && health != telemetry_.actuator_health) {
+    ports_.log.push(now_ns, LogEvent::actuator_fault, static_cast<double>(health));
+  }
+  telemetry_.actuator_health = health;
+  if (health == ActuatorHealth::ok) {
+    return true;
+  }
+  const LifecycleState state = ports_.lifecycle.state();
+  if (state == LifecycleState::armed || state == LifecycleState::configured) {
+    ports_.lifecycle.raise_fault(now_ns, fault_reason_of(health));
+  }
+  if (ports_.lifecycle.state() == LifecycleState::fault) {
+    enter_safe_state_once();  // in this very cycle, not the next
+  }
+  return false;
+}
+
+void ControlLoop::enter_safe_state_once() noexcept {
+  if (!safe_state_entered_) {
+    ports_.actuator.stop();
+    safe_state_entered_ = true;
+    envelope_synced_ = false;
+  }
+}
+
+void ControlLoop::count_failure(hal::TimeNs now_ns, hal::Status status) noexcept {
+  ++telemetry_.actuator_command_failures;
+  ports_.log.push(now_ns, LogEvent::actuator_command_failed, static_cast<double>(status));
+}
+
+}  // namespace firmware

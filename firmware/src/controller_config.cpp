@@ -1,0 +1,29 @@
+// Views of the configuration in the fixed-size forms the RT objects take.
+#include "firmware/controller_config.hpp"
+
+#include <algorithm>
+
+namespace firmware {
+
+EnvelopeLimits ControllerConfig::envelope_limits() const noexcept {
+  EnvelopeLimits limits;
+  limits.dof_count = static_cast<std::uint32_t>(std::min(dofs.size(), kMaxHandDofs));
+  for (std::size_t dof = 0; dof < limits.dof_count; ++dof) {
+    limits.dofs[dof] = dofs[dof].limits;
+  }
+  limits.max_close_torque_nm = max_close_torque_nm;
+  return limits;
+}
+
+InteractionParams ControllerConfig::interaction_params() const noexcept {
+  InteractionParams params = interaction;
+  params.dof_count = static_cast<std::uint32_t>(std::min(dofs.size(), kMaxHandDofs));
+  for (std::size_t dof = 0; dof < params.dof_count; ++dof) {
+    params.open_posture_rad[dof] = dofs[dof].open_rad;
+    params.opens_with_distance[dof] = dofs[dof].opens_with_distance;
+  }
+  params.close_torque_nm = close_torque_nm;
+  return params;
+}
+
+}  // namespace firmware

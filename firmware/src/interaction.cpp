@@ -1,0 +1,160 @@
+// Interaction state machine (paper §3) and the opening-first posture order.
+#include "firmware/interaction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace firmware {
+
+std::string_view to_string(InteractionState state) noexcept {
+  switch (state) {
+    case InteractionState::approach:
+      return "approach";
+    case InteractionState::preshape:
+      return "preshape";
+    case InteractionState::closing:
+      return "closing";
+    case InteractionState::holding:
+      return "holding";
+  }
+  return "unknown";
+}
+
+void order_opening_first(std::span<const double> setpoint, std::span<const double> desired,
+                         const InteractionParams& params, std::span<double> out) noexcept {
+  const std::size_t count = std::min(
+      {setpoint.size(), desired.size(), out.size(), static_cast<std::size_t>(params.dof_count)});
+  const double tolerance = params.order_tolerance_rad;
+  auto opens = [&](std::size_t dof) {
+    const double open = params.open_posture_rad[dof];
+    return std::abs(desired[dof] - open) < std::abs(setpoint[dof] - open) - tolerance;
+  };
+  bool finger_opening = false;
+  bool other_moving = false;
+  for (std::size_t dof = 0; dof < count; ++dof) {
+    if (params.opens_with_distance[dof]) {
+      finger_opening = finger_opening || opens(dof);
+    } else {
+      other_moving = other_moving || std::abs(desired[dof] - setpoint[dof]) > tolerance;
+    }
+  }
+  for (std::size_t dof = 0; dof < count; ++dof) {
+    bool move = false;
+    if (finger_opening) {
+      move = params.opens_with_distance[dof] && opens(dof);
+    } else if (other_moving) {
+      move = !params.opens_with_distance[dof];
+    } else {
+      move = true;
+    }
+    out[dof] = move ? desired[dof] : setpoint[dof];
+  }
+}
+
+InteractionStateMachine::InteractionStateMachine(const InteractionParams& params) noexcept
+    : params_(params), selector_(params.selection, params.dof_count) {}
+
+void InteractionStateMachine::fill_open_posture(std::span<const double> setpoint,
+                                                HandCommand& command) const noexcept {
+  std::array<double, kMaxHandDofs> desired{};
+  for (std::size_t dof = 0; dof < params_.dof_count; ++dof) {
+    // DOFs that do not open (the spread) stay where they are.
+    desired[dof] = params_.opens_with_distance[dof] || dof >= setpoint.size()
+                       ? params_.open_posture_rad[dof]
+                       : setpoint[dof];
+  }
+  command.kind = HandCommandKind::position;
+  order_opening_first(setpoint, {desired.data(), params_.dof_count}, params_,
+                      {command.targets_rad.data(), params_.dof_count});
+}
+
+void InteractionStateMachine::fill_preshape(const planner::online::GraspSolution& solution,
+                                            double translation_m, std::span<const double> setpoint,
+                                            HandCommand& command) const noexcept {
+  // The reference's quickOpen(distance / 200 mm): open each finger by that
+  // fraction of the way from the pre-grasp back to the open posture.
+  const double open_fraction = std::clamp(translation_m / params_.open_distance_m, 0.0, 1.0);
+  std::array<double, kMaxHandDofs> desired{};
+  for (std::size_t dof = 0; dof < params_.dof_count; ++dof) {
+    const double pregrasp = solution.pregrasp_dofs_rad[dof];
+    desired[dof] = params_.opens_with_distance[dof]
+                       ? pregrasp + open_fraction * (params_.open_posture_rad[dof] - pregrasp)
+                       : pregrasp;
+  }
+  command.kind = HandCommandKind::position;
+  order_opening_first(setpoint, {desired.data(), params_.dof_count}, params_,
+                      {command.targets_rad.data(), params_.dof_count});
+}
+
+InteractionOutputs InteractionStateMachine::step(const InteractionInputs& inputs) noexcept {
+  InteractionOutputs outputs;
+  HandCommand& command = outputs.command;
+
+  // The user's commands first: they decide the state of this very cycle, so
+  // "close" reaches the actuator in the cycle it is read.
+  if (inputs.open_requested) {
+    state_ = InteractionState::approach;
+    selector_.forget();
+    opened_at_m_ = inputs.X_ObjectHand
+                       ? std::optional<planner::Vector3>(inputs.X_ObjectHand->translation())
+                       : std::nullopt;
+  }
+  if (inputs.close_requested && state_ != InteractionState::closing &&
+      state_ != InteractionState::holding) {
+    if (!inputs.tracker_ok) {
+      outputs.close_refused = true;
+    } else {
+      state_ = InteractionState::closing;
+      closing_since_ns_ = inputs.now_ns;
+      command.kind = HandCommandKind::close;
+      command.torque_nm = params_.close_torque_nm;
+      return outputs;
+    }
+  }
+
+  switch (state_) {
+    case InteractionState::closing: {
+      const double closing_s =
+          static_cast<double>(inputs.now_ns - closing_since_ns_) / hal::kNanosecondsPerSecond;
+      if ((closing_s >= params_.close_settle_s && !inputs.hand_moving) ||
+          closing_s >= params_.close_timeout_s) {
+        state_ = InteractionState::holding;
+        command.kind = HandCommandKind::hold;
+      }
+      return outputs;
+    }
+    case InteractionState::holding:
+      return outputs;
+    case InteractionState::approach:
+    case InteractionState::preshape:
+      break;
+  }
+
+  if (!inputs.tracker_ok || !inputs.X_ObjectHand) {
+    // Hold the posture: keep tracking the present setpoint (the envelope
+    // brings any motion to rest), pick nothing new.
+    command.kind = HandCommandKind::position;
+    std::copy(inputs.setpoint_rad.begin(), inputs.setpoint_rad.end(), command.targets_rad.begin());
+    return outputs;
+  }
+
+  const planner::Pose& X_ObjectHand = *inputs.X_ObjectHand;
+  if (opened_at_m_ &&
+      (X_ObjectHand.translation() - *opened_at_m_).norm() >= params_.reopen_distance_m) {
+    opened_at_m_.reset();
+  }
+  if (inputs.snapshot != nullptr && !opened_at_m_) {
+    outputs.selection = selector_.select(*inputs.snapshot, X_ObjectHand);
+  }
+  if (outputs.selection) {
+    state_ = InteractionState::preshape;
+    fill_preshape(inputs.snapshot->solutions[outputs.selection->index],
+                  outputs.selection->distance.translation_m, inputs.setpoint_rad, command);
+  } else {
+    state_ = InteractionState::approach;
+    fill_open_posture(inputs.setpoint_rad, command);
+  }
+  return outputs;
+}
+
+}  // namespace firmware

@@ -1,0 +1,79 @@
+// Solution choice for the pre-shape.
+#include "firmware/solution_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace firmware {
+
+ApproachDistance approach_distance(const planner::Pose& X_ObjectHandNow,
+                                   const planner::Pose& X_ObjectHandSolution,
+                                   const SelectionParams& params) noexcept {
+  const planner::Pose X_NowSolution = X_ObjectHandNow.inverse() * X_ObjectHandSolution;
+  const planner::Vector3 offset_m = X_NowSolution.translation();
+  const Eigen::AngleAxisd rotation(X_NowSolution.rotation());
+  ApproachDistance result;
+  result.angle_rad = std::abs(rotation.angle());
+  result.lateral_m = std::hypot(offset_m.x(), offset_m.y());
+  result.translation_m = offset_m.norm();
+  result.ahead = offset_m.z() >= 0.0;
+  result.value = std::max(result.angle_rad / params.angle_scale_rad,
+                          result.lateral_m / params.lateral_scale_m);
+  return result;
+}
+
+bool solution_is_usable(const planner::online::GraspSolution& solution,
+                        std::size_t hand_dof_count) noexcept {
+  if (solution.dof_count != hand_dof_count || hand_dof_count > planner::online::kMaxSolutionDofs) {
+    return false;
+  }
+  for (std::size_t dof = 0; dof < hand_dof_count; ++dof) {
+    if (!std::isfinite(solution.pregrasp_dofs_rad[dof])) {
+      return false;
+    }
+  }
+  return std::all_of(solution.X_ObjectHand.begin(), solution.X_ObjectHand.end(),
+                     [](double value) { return std::isfinite(value); });
+}
+
+std::optional<Selection> SolutionSelector::select(const planner::online::SolutionSnapshot& snapshot,
+                                                  const planner::Pose& X_ObjectHandNow) noexcept {
+  const std::size_t count =
+      std::min<std::size_t>(snapshot.solution_count, planner::online::kMaxSolutions);
+  std::optional<Selection> best;
+  std::optional<Selection> current;
+  for (std::size_t index = 0; index < count; ++index) {
+    const planner::online::GraspSolution& solution = snapshot.solutions[index];
+    if (!solution_is_usable(solution, hand_dof_count_)) {
+      continue;
+    }
+    const ApproachDistance distance =
+        approach_distance(X_ObjectHandNow, planner::from_row_major(solution.X_ObjectHand), params_);
+    if (distance.value > params_.max_distance) {
+      continue;  // the user moved away from it: dropped
+    }
+    const Selection candidate{index, solution.solution_id, distance};
+    if (current_id_ && *current_id_ == solution.solution_id) {
+      current = candidate;
+    }
+    if (!best) {
+      best = candidate;
+      continue;
+    }
+    const double difference = distance.value - best->distance.value;
+    const bool nearer = difference < -params_.tie_tolerance;
+    const bool tie_but_better = std::abs(difference) <= params_.tie_tolerance &&
+                                solution.epsilon > snapshot.solutions[best->index].epsilon;
+    if (nearer || tie_but_better) {
+      best = candidate;
+    }
+  }
+  // Keep the present choice unless the best one is clearly nearer.
+  if (current && best && best->distance.value > current->distance.value - params_.hysteresis) {
+    best = current;
+  }
+  current_id_ = best ? std::optional<std::uint64_t>(best->solution_id) : std::nullopt;
+  return best;
+}
+
+}  // namespace firmware

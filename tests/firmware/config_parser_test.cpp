@@ -1,0 +1,199 @@
+// handctl configuration: the shipped file parses; each kind of bad key gives
+// an error naming the key, its line and the problem.
+#include "firmware/config_parser.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace {
+
+const std::string kShippedConfig = std::string(HAND_DATA_DIR) + "/../firmware/config/handctl.yaml";
+
+// A small valid file; tests break one key at a time.
+std::string minimal(const std::string& extra = "", const std::string& dof_extra = "",
+                    const std::string& torque = "0.4") {
+  return "hand:\n"
+         "  model: barrett\n"
+         "  close_torque_nm: " +
+         torque +
+         "\n"
+         "  max_close_torque_nm: 0.6\n"
+         "  dofs:\n"
+         "    - name: finger1\n"
+         "      min_rad: 0\n"
+         "      max_rad: 2.44\n"
+         "      open_rad: 0\n"
+         "      max_velocity_rad_s: 2\n"
+         "      max_acceleration_rad_s2: 40\n"
+         "      max_step_rad: 0.02\n" +
+         dof_extra +
+         "can: {interface: vcan0}\n"
+         "tracker: {port: /dev/ttyUSB0}\n"
+         "input: {device: /dev/input/event3}\n"
+         "object:\n"
+         "  mesh: mug\n"
+         "  X_WorldObject: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n"
+         "X_WorldTracker: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n" +
+         extra;
+}
+
+firmware::ConfigError error_of(const std::string& text) {
+  const firmware::ConfigResult result = firmware::parse_config(text, "test.yaml");
+  EXPECT_FALSE(result.ok()) << "expected an error for:\n" << text;
+  return result.error;
+}
+
+TEST(ConfigParser, ShippedConfigurationParses) {
+  const firmware::ConfigResult result = firmware::load_config_file(kShippedConfig);
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  const firmware::ControllerConfig& config = *result.config;
+  EXPECT_EQ(config.hand_model, "barrett_bh8_282");
+  ASSERT_EQ(config.dofs.size(), 4U);
+  EXPECT_EQ(config.dofs[0].name, "spread");
+  EXPECT_FALSE(config.dofs[0].opens_with_distance);
+  EXPECT_TRUE(config.dofs[1].opens_with_distance);
+  EXPECT_DOUBLE_EQ(config.dofs[1].limits.max_rad, 2.4435);
+  EXPECT_EQ(config.can_interface, "can0");
+  EXPECT_EQ(config.tracker.baud, 115200U);
+  EXPECT_DOUBLE_EQ(config.rate_hz, 500.0);
+  EXPECT_DOUBLE_EQ(config.watchdogs.tracker_silent_s, 0.1);
+  EXPECT_DOUBLE_EQ(config.interaction.open_distance_m, 0.2);
+  EXPECT_NEAR(config.mounting.X_WorldObject.translation().x(), 0.5, 1e-12);
+  const auto& rt = firmware::thread_spec(config.threads, firmware::ThreadRole::rt_loop);
+  EXPECT_EQ(rt.policy, firmware::SchedulingPolicy::fifo);
+  EXPECT_EQ(rt.priority, 80);
+  EXPECT_EQ(rt.cpu, 0);
+  EXPECT_EQ(rt.stack_bytes, 256U * 1024U);
+}
+
+TEST(ConfigParser, MinimalFileGetsTheDefaults) {
+  const firmware::ConfigResult result = firmware::parse_config(minimal(), "test.yaml");
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  EXPECT_DOUBLE_EQ(result.config->rate_hz, 500.0);
+  EXPECT_DOUBLE_EQ(result.config->watchdogs.tracker_silent_s, 0.1);
+  EXPECT_EQ(result.config->tracker.format, "position-angles");
+}
+
+TEST(ConfigParser, ThreadOverridesChangeOnlyTheGivenFields) {
+  const auto result = firmware::parse_config(
+      minimal("threads:\n  rt_loop: {priority: 60}\n  logger: {cpu: 1}\n"), "test.yaml");
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  const auto& rt = firmware::thread_spec(result.config->threads, firmware::ThreadRole::rt_loop);
+  EXPECT_EQ(rt.priority, 60);
+  EXPECT_EQ(rt.cpu, 0);
+  EXPECT_EQ(firmware::thread_spec(result.config->threads, firmware::ThreadRole::logger).cpu, 1);
+}
+
+TEST(ConfigParser, UnknownKeyIsNamedWithItsLine) {
+  const auto error = error_of(minimal("rt:\n  rate_hzz: 500\n"));
+  EXPECT_EQ(error.key, "rt.rate_hzz");
+  EXPECT_EQ(error.line, 21);
+  EXPECT_NE(error.problem.find("unknown key"), std::string::npos);
+  EXPECT_NE(error.problem.find("rate_hz"), std::string::npos);  // lists what is allowed
+  EXPECT_EQ(error.message().rfind("test.yaml:21: key 'rt.rate_hzz': unknown key", 0), 0U);
+}
+
+TEST(ConfigParser, MissingRequiredKeyIsNamed) {
+  std::string text = minimal();
+  text.replace(text.find("can: {interface: vcan0}\n"), 24, "");
+  EXPECT_EQ(error_of(text).key, "can");
+  EXPECT_NE(error_of(text).problem.find("required"), std::string::npos);
+}
+
+TEST(ConfigParser, WrongTypeIsNamed) {
+  const auto error = error_of(minimal("rt:\n  rate_hz: fast\n"));
+  EXPECT_EQ(error.key, "rt.rate_hz");
+  EXPECT_EQ(error.problem, "must be a number, got 'fast'");
+}
+
+TEST(ConfigParser, OutOfRangeIsNamed) {
+  const auto error = error_of(minimal("rt:\n  rate_hz: 0\n"));
+  EXPECT_EQ(error.key, "rt.rate_hz");
+  EXPECT_NE(error.problem.find("must be in [10, 10000]"), std::string::npos);
+}
+
+TEST(ConfigParser, InconsistentJointLimitsAreNamed) {
+  std::string text = minimal();
+  text.replace(text.find("max_rad: 2.44"), 13, "max_rad: -1");
+  EXPECT_EQ(error_of(text).key, "hand.dofs[0].max_rad");
+}
+
+TEST(ConfigParser, OpenPostureOutsideTheLimitsIsNamed) {
+  std::string text = minimal();
+  text.replace(text.find("open_rad: 0"), 11, "open_rad: 3");
+  EXPECT_EQ(error_of(text).key, "hand.dofs[0].open_rad");
+}
+
+TEST(ConfigParser, CloseTorqueAboveItsCeilingIsNamed) {
+  const auto error = error_of(minimal("", "", "0.9"));
+  EXPECT_EQ(error.key, "hand.close_torque_nm");
+}
+
+TEST(ConfigParser, PoseWithWrongLengthIsNamed) {
+  std::string text = minimal();
+  text.replace(text.find("X_WorldTracker: [1,0,0,0"), 24, "X_WorldTracker: [1,1,0,0,0");
+  const auto error = error_of(text);
+  EXPECT_EQ(error.key, "X_WorldTracker");
+  EXPECT_NE(error.problem.find("16 numbers"), std::string::npos);
+}
+
+TEST(ConfigParser, NonRigidPoseIsNamed) {
+  std::string text = minimal();
+  text.replace(text.find("X_WorldTracker: [1,0,0,0"), 24, "X_WorldTracker: [2,0,0,0");
+  const auto error = error_of(text);
+  EXPECT_EQ(error.key, "X_WorldTracker");
+  EXPECT_NE(error.problem.find("orthonormal"), std::string::npos);
+}
+
+TEST(ConfigParser, BadChoiceIsNamedWithTheChoices) {
+  const auto error =
+      error_of(minimal().replace(minimal().find("tracker: {port: /dev/ttyUSB0}"), 29,
+                                 "tracker: {port: /dev/ttyUSB0, format: quaternion}"));
+  EXPECT_EQ(error.key, "tracker.format");
+  EXPECT_NE(error.problem.find("position-angles, position-matrix"), std::string::npos);
+}
+
+TEST(ConfigParser, UnsupportedBaudRateIsNamed) {
+  const auto error = error_of(minimal().replace(minimal().find("tracker: {port: /dev/ttyUSB0}"), 29,
+                                                "tracker: {port: /dev/ttyUSB0, baud: 12345}"));
+  EXPECT_EQ(error.key, "tracker.baud");
+}
+
+TEST(ConfigParser, UnknownThreadIsNamed) {
+  EXPECT_EQ(error_of(minimal("threads:\n  gui: {priority: 3}\n")).key, "threads.gui");
+}
+
+TEST(ConfigParser, FifoThreadWithoutPriorityIsRejected) {
+  EXPECT_EQ(error_of(minimal("threads:\n  logger: {policy: fifo}\n")).key,
+            "threads.logger.priority");
+}
+
+TEST(ConfigParser, TooManyDofsAreRejected) {
+  std::string dofs;
+  for (int index = 0; index < 21; ++index) {
+    dofs +=
+        "    - {name: d, min_rad: 0, max_rad: 1, open_rad: 0, max_velocity_rad_s: 1, "
+        "max_acceleration_rad_s2: 1, max_step_rad: 0.01}\n";
+  }
+  EXPECT_EQ(error_of(minimal("", dofs)).key, "hand.dofs");
+}
+
+TEST(ConfigParser, InvalidYamlReportsTheLine) {
+  const auto error = error_of("hand:\n  model: [unclosed\n");
+  EXPECT_TRUE(error.key.empty());
+  EXPECT_GT(error.line, 0);
+  EXPECT_NE(error.problem.find("not valid YAML"), std::string::npos);
+}
+
+TEST(ConfigParser, MissingFileIsReported) {
+  const auto result = firmware::load_config_file("/nonexistent/handctl.yaml");
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.message(), "/nonexistent/handctl.yaml: cannot open the file");
+}
+
+TEST(ConfigParser, EmptyFileIsReported) {
+  EXPECT_EQ(error_of("").problem, "the file is empty");
+}
+
+}  // namespace

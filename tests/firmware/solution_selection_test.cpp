@@ -1,0 +1,108 @@
+// Solution choice: the reference's distance, tie-break, hysteresis, drop.
+#include "firmware/solution_selection.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "doubles.hpp"
+
+namespace {
+
+using firmware_test::solution_at;
+
+planner::Pose hand_at(double x_m, double y_m, double z_m) {
+  planner::Pose pose = planner::Pose::Identity();
+  pose.translation() = planner::Vector3(x_m, y_m, z_m);
+  return pose;
+}
+
+planner::online::SolutionSnapshot snapshot_of(
+    std::initializer_list<planner::online::GraspSolution> solutions) {
+  planner::online::SolutionSnapshot snapshot;
+  for (const auto& solution : solutions) {
+    snapshot.solutions[snapshot.solution_count++] = solution;
+  }
+  return snapshot;
+}
+
+TEST(ApproachDistance, IgnoresMotionAlongTheApproachAxis) {
+  const firmware::SelectionParams params;
+  const auto distance = firmware::approach_distance(hand_at(0, 0, -0.15), hand_at(0, 0, 0), params);
+  EXPECT_NEAR(distance.value, 0.0, 1e-12);
+  EXPECT_TRUE(distance.ahead);
+  EXPECT_NEAR(distance.translation_m, 0.15, 1e-12);
+}
+
+TEST(ApproachDistance, ScalesLateralOffsetBy50mmAndAngleByQuarterPi) {
+  const firmware::SelectionParams params;
+  EXPECT_NEAR(firmware::approach_distance(hand_at(0, 0, 0), hand_at(0.025, 0, 0), params).value,
+              0.5, 1e-12);
+  planner::Pose turned = planner::Pose::Identity();
+  turned.rotate(Eigen::AngleAxisd(std::numbers::pi / 8.0, planner::Vector3::UnitX()));
+  const auto distance = firmware::approach_distance(hand_at(0, 0, 0), turned, params);
+  EXPECT_NEAR(distance.value, 0.5, 1e-12);
+  EXPECT_NEAR(distance.angle_rad, std::numbers::pi / 8.0, 1e-12);
+}
+
+TEST(ApproachDistance, TellsWhetherTheSolutionIsBehind) {
+  const firmware::SelectionParams params;
+  EXPECT_FALSE(firmware::approach_distance(hand_at(0, 0, 0.1), hand_at(0, 0, 0), params).ahead);
+}
+
+TEST(SolutionSelector, PicksTheNearestByTheApproachDistance) {
+  firmware::SolutionSelector selector({}, 4);
+  const auto snapshot =
+      snapshot_of({solution_at(1, 0.030, 0, 0, 0.1, {}), solution_at(2, 0.010, 0, 0, 0.1, {}),
+                   solution_at(3, 0.020, 0, 0, 0.9, {})});
+  const auto selection = selector.select(snapshot, hand_at(0, 0, -0.1));
+  ASSERT_TRUE(selection.has_value());
+  EXPECT_EQ(selection->solution_id, 2U);
+}
+
+TEST(SolutionSelector, BreaksTiesByQuality) {
+  firmware::SolutionSelector selector({}, 4);
+  const auto snapshot =
+      snapshot_of({solution_at(1, 0.010, 0, 0, 0.1, {}), solution_at(2, 0, 0.0105, 0, 0.3, {})});
+  const auto selection = selector.select(snapshot, hand_at(0, 0, -0.1));
+  ASSERT_TRUE(selection.has_value());
+  EXPECT_EQ(selection->solution_id, 2U);  // within the tie tolerance, higher epsilon
+}
+
+TEST(SolutionSelector, HysteresisKeepsTheChoiceUntilAnotherIsClearlyNearer) {
+  firmware::SolutionSelector selector({}, 4);  // hysteresis 0.1 = 5 mm sideways
+  const auto first = snapshot_of({solution_at(1, 0.020, 0, 0, 0.1, {})});
+  ASSERT_EQ(selector.select(first, hand_at(0, 0, -0.1))->solution_id, 1U);
+
+  const auto slightly_nearer =
+      snapshot_of({solution_at(1, 0.020, 0, 0, 0.1, {}), solution_at(2, 0.017, 0, 0, 0.1, {})});
+  EXPECT_EQ(selector.select(slightly_nearer, hand_at(0, 0, -0.1))->solution_id, 1U);
+
+  const auto clearly_nearer =
+      snapshot_of({solution_at(1, 0.020, 0, 0, 0.1, {}), solution_at(2, 0.010, 0, 0, 0.1, {})});
+  EXPECT_EQ(selector.select(clearly_nearer, hand_at(0, 0, -0.1))->solution_id, 2U);
+}
+
+TEST(SolutionSelector, DropsSolutionsBeyondTheCutOff) {
+  firmware::SolutionSelector selector({}, 4);
+  const auto snapshot = snapshot_of({solution_at(1, 0.060, 0, 0, 0.9, {})});  // 1.2 > 1.0
+  EXPECT_FALSE(selector.select(snapshot, hand_at(0, 0, -0.1)).has_value());
+}
+
+TEST(SolutionSelector, IgnoresUnusableSolutions) {
+  firmware::SolutionSelector selector({}, 4);
+  auto wrong_dofs = solution_at(1, 0, 0, 0, 0.9, {});
+  wrong_dofs.dof_count = 3;
+  auto not_finite = solution_at(2, 0, 0, 0, 0.9, {});
+  not_finite.pregrasp_dofs_rad[1] = std::numeric_limits<double>::quiet_NaN();
+  auto bad_pose = solution_at(3, 0, 0, 0, 0.9, {});
+  bad_pose.X_ObjectHand[3] = std::numeric_limits<double>::infinity();
+  auto too_many = snapshot_of({wrong_dofs, not_finite, bad_pose});
+  EXPECT_FALSE(selector.select(too_many, hand_at(0, 0, -0.1)).has_value());
+  too_many.solution_count = 1000;  // a corrupt count is bounded by the capacity
+  EXPECT_FALSE(selector.select(too_many, hand_at(0, 0, -0.1)).has_value());
+}
+
+}  // namespace
