@@ -1,6 +1,7 @@
 # firmware/: the controller (lifecycle, RT loop, interaction state machine,
 # safety envelope, configuration) and the hardware composition root handctl.
 add_library(firmware STATIC
+  src/barrett_hand_actuator.cpp
   src/config_parser.cpp
   src/control_loop.cpp
   src/controller_config.cpp
@@ -15,7 +16,7 @@ add_library(firmware STATIC
   src/wrist_frame.cpp)
 target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(firmware
-  PUBLIC hal planner_core planner_online Boost::headers Threads::Threads
+  PUBLIC hal drivers planner_core planner_online Boost::headers Threads::Threads
   PRIVATE yaml-cpp hand_warnings)
 
 add_executable(handctl src/handctl_main.cpp)

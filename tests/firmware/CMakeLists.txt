@@ -26,3 +26,8 @@ hand_add_gtest(firmware_thread_tests
   SOURCES realtime_setup_test.cpp
   LIBRARIES firmware
   LABELS threads)
+
+hand_add_gtest(firmware_adapter_tests
+  SOURCES adapters_test.cpp
+  LIBRARIES firmware sim drivers
+  LABELS integration)

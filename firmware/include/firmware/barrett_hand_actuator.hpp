@@ -1,0 +1,66 @@
+// HandActuator over the Barrett driver's RT API (drivers::barrett::HandLink on
+// a hal::CanBus). DOF order: spread, F1, F2, F3 (handctl.yaml's hand.dofs).
+// The hand must have been brought up and homed (HandSetup) and its pucks'
+// TSTOP set for streaming before the loop arms; that is the composition
+// root's job, at configuration time.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "drivers/barrett/conversions.hpp"
+#include "drivers/barrett/hand_link.hpp"
+#include "drivers/barrett/properties.hpp"
+#include "firmware/ports/hand_actuator.hpp"
+#include "hal/can_bus.hpp"
+
+namespace firmware {
+
+struct BarrettActuatorConfig {
+  drivers::barrett::JointConversion conversion{};
+  // A close counts as finished once no joint moved more than this between
+  // feedbacks (0.05 rad/s at 500 Hz) for still_feedbacks feedbacks in a row
+  // (50 ms): slow enough to catch the start of a trapezoidal close.
+  double moving_threshold_rad = 1e-4;
+  std::uint32_t still_feedbacks = 25;
+};
+
+class BarrettHandActuator final : public HandActuator {
+ public:
+  static constexpr std::size_t kDofCount = 4;
+
+  // bus is the one link talks on (the close command's MT/CMD writes go on it
+  // directly: HandLink has no call for them).
+  BarrettHandActuator(drivers::barrett::HandLink& link, hal::CanBus& bus,
+                      const drivers::barrett::PropertyTable& table,
+                      const BarrettActuatorConfig& config) noexcept;
+
+  std::size_t dof_count() const noexcept override { return kDofCount; }
+  // Switches the pucks to PID once, then SET P to each (radians -> counts).
+  hal::Status set_position_targets(std::span<const double> targets_rad) noexcept override;
+  // MT = the finger torque limit, then CMD C (close to CT) to F1..F3: each
+  // puck closes until it stalls, the TorqueSwitch adapting the fingertip.
+  hal::Status close_with_torque_stop(double torque_limit_nm) noexcept override;
+  hal::Status hold() noexcept override;
+  hal::Status stop() noexcept override;
+  // Drains the bus, updates health, and asks for the next positions.
+  hal::Status read_feedback(HandFeedback& feedback) noexcept override;
+  ActuatorHealth health() const noexcept override { return health_; }
+
+ private:
+  hal::Status set_on_fingers(drivers::barrett::Property property, std::int32_t value) noexcept;
+
+  drivers::barrett::HandLink& link_;
+  hal::CanBus& bus_;
+  drivers::barrett::PropertyTable table_;
+  BarrettActuatorConfig config_;
+  bool in_pid_mode_ = false;
+  ActuatorHealth health_ = ActuatorHealth::ok;
+  std::uint64_t position_replies_seen_ = 0;
+  std::array<double, kDofCount> previous_rad_{};
+  bool have_previous_ = false;
+  std::uint32_t still_count_ = 0;
+};
+
+}  // namespace firmware

@@ -1,0 +1,204 @@
+// The adapters over the real drivers, against the simulated devices in
+// lockstep: BarrettHandActuator (HandLink on the virtual CAN bus, puck
+// emulator on the other end) under the full ControlLoop, and
+// FlockWristTracker (FlockTracker on a serial pipe).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "doubles.hpp"
+#include "drivers/barrett/hand_link.hpp"
+#include "drivers/barrett/hand_setup.hpp"
+#include "drivers/flock/flock_tracker.hpp"
+#include "firmware/barrett_hand_actuator.hpp"
+#include "firmware/control_loop.hpp"
+#include "firmware/flock_wrist_tracker.hpp"
+#include "sim/barrett_hand_emulator.hpp"
+#include "sim/device_stepping_clock.hpp"
+#include "sim/flock_record_encoder.hpp"
+#include "sim/serial_pipe.hpp"
+#include "sim/simulated_clock.hpp"
+#include "sim/virtual_can_bus.hpp"
+#include "test_support/allocation_counter.hpp"
+
+namespace {
+
+namespace barrett = drivers::barrett;
+using firmware::InteractionState;
+using firmware::LifecycleState;
+using firmware_test::solution_at;
+
+constexpr hal::TimeNs kPeriodNs = 2'000'000;
+
+// Controller + Barrett adapter + emulated hand, 500 Hz loop, 1 ms device steps.
+struct HandLoopRig {
+  HandLoopRig() : emulator(bus.endpoint(1), sim::BarrettEmulatorConfig{}) {
+    clock.add_device(emulator);
+    barrett::HandSetup setup(bus.endpoint(0), clock);
+    std::vector<barrett::NodeInfo> found;
+    std::string problem;
+    brought_up = setup.bring_up(found, problem) == hal::Status::ok &&
+                 setup.initialise_hand() == hal::Status::ok;
+    table = setup.hand_table();
+    link = std::make_unique<barrett::HandLink>(bus.endpoint(0), clock, table,
+                                               barrett::HandLinkConfig{});
+    actuator = std::make_unique<firmware::BarrettHandActuator>(*link, bus.endpoint(0), table,
+                                                               firmware::BarrettActuatorConfig{});
+    loop = std::make_unique<firmware::ControlLoop>(
+        config, firmware::ControlLoopPorts{*actuator, tracker, commands, wrist_box, snapshot_box,
+                                           telemetry_box, lifecycle, *log});
+    lifecycle.configure(clock.now_ns());
+    lifecycle.arm(clock.now_ns());
+  }
+
+  void cycle(double wrist_z_m) {
+    clock.sleep_until_ns(clock.now_ns() + kPeriodNs);
+    tracker.deliver_at(0, 0, wrist_z_m, clock.now_ns());
+    loop->run_cycle(clock.now_ns());
+  }
+  void publish(const planner::online::GraspSolution& solution) {
+    auto& snapshot = snapshot_box.writer_slot();
+    snapshot = {};
+    snapshot.planner_heartbeat_ns = clock.now_ns();
+    snapshot.solutions[0] = solution;
+    snapshot.solution_count = 1;
+    snapshot_box.publish();
+  }
+  std::int32_t puck_mode(std::size_t puck) const {
+    return emulator.property(puck, *table.id(barrett::Property::mode));
+  }
+
+  firmware::ControllerConfig config = firmware_test::barrett_test_config();
+  sim::SimulatedClock time;
+  sim::DeviceSteppingClock clock{time};
+  sim::VirtualCanBus bus{2};
+  sim::BarrettHandEmulator emulator;
+  bool brought_up = false;
+  barrett::PropertyTable table;
+  std::unique_ptr<barrett::HandLink> link;
+  std::unique_ptr<firmware::BarrettHandActuator> actuator;
+  firmware_test::FakeTracker tracker;
+  firmware_test::FakeCommandInput commands;
+  firmware::WristPoseBox wrist_box;
+  firmware::SnapshotBox snapshot_box;
+  firmware::TelemetryBox telemetry_box;
+  std::unique_ptr<firmware::LogRing> log = std::make_unique<firmware::LogRing>();
+  firmware::Lifecycle lifecycle{*log};
+  std::unique_ptr<firmware::ControlLoop> loop;
+};
+
+TEST(BarrettHandActuator, LoopPreShapesTheEmulatedHandThenClosesAndHolds) {
+  auto rig = std::make_unique<HandLoopRig>();
+  ASSERT_TRUE(rig->brought_up);
+  const auto solution = solution_at(3, 0, 0, 0, 0.3, {0.4, 1.0, 0.9, 0.8});
+  for (int cycle = 0; cycle < 1500; ++cycle) {  // 3 s at 20 mm: opened by 1/10
+    rig->publish(solution);
+    rig->cycle(-0.02);
+  }
+  ASSERT_EQ(rig->loop->interaction_state(), InteractionState::preshape);
+  EXPECT_NEAR(rig->emulator.spread_angle_rad(), 0.4, 2e-3);
+  EXPECT_NEAR(rig->emulator.finger_angles(0).inner_rad, 0.9 * 1.0, 2e-3);
+  EXPECT_NEAR(rig->emulator.finger_angles(2).inner_rad, 0.9 * 0.8, 2e-3);
+
+  rig->commands.press(hal::UserCommand::close, rig->clock.now_ns());
+  rig->cycle(-0.02);
+  EXPECT_EQ(rig->loop->interaction_state(), InteractionState::closing);
+  const std::int32_t expected_mt = barrett::puck_torque_from_joint_nm(
+      rig->config.close_torque_nm, barrett::JointConversion{}.finger_inner_ratio,
+      barrett::JointConversion{});
+  rig->cycle(-0.02);
+  EXPECT_EQ(rig->emulator.property(0, *rig->table.id(barrett::Property::mt)), expected_mt);
+  for (int cycle = 0; cycle < 3000 && rig->loop->interaction_state() == InteractionState::closing;
+       ++cycle) {
+    rig->cycle(-0.02);
+  }
+  EXPECT_EQ(rig->loop->interaction_state(), InteractionState::holding);
+  // Free space: the fingers closed well past the pre-shape.
+  EXPECT_GT(rig->emulator.finger_angles(0).inner_rad, 1.5);
+  EXPECT_NEAR(rig->emulator.spread_angle_rad(), 0.4, 2e-3);  // the spread did not close
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::armed);
+}
+
+TEST(BarrettHandActuator, CyclesOverTheRealDriverDoNotAllocate) {
+  auto rig = std::make_unique<HandLoopRig>();
+  ASSERT_TRUE(rig->brought_up);
+  const auto solution = solution_at(3, 0, 0, 0, 0.3, {0.4, 1.0, 0.9, 0.8});
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    rig->cycle(-0.05);
+  }
+  test_support::AllocationScope scope;
+  for (int cycle = 0; cycle < 2000; ++cycle) {
+    rig->publish(solution);
+    rig->cycle(-0.05 + 0.00002 * cycle);
+  }
+  EXPECT_EQ(scope.allocations(), 0U);  // loop, adapter, driver and emulator together
+}
+
+TEST(BarrettHandActuator, SilentPuckLatchesAFaultAndIdlesTheOthers) {
+  auto rig = std::make_unique<HandLoopRig>();
+  ASSERT_TRUE(rig->brought_up);
+  for (int cycle = 0; cycle < 100; ++cycle) {
+    rig->cycle(-0.3);
+  }
+  ASSERT_EQ(rig->lifecycle.state(), LifecycleState::armed);
+  EXPECT_EQ(rig->puck_mode(0), static_cast<std::int32_t>(barrett::Mode::pid));
+  rig->emulator.set_puck_silent(1, true);
+  for (int cycle = 0; cycle < 20 && rig->lifecycle.state() == LifecycleState::armed; ++cycle) {
+    rig->cycle(-0.3);
+  }
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  EXPECT_EQ(rig->lifecycle.fault_reason(), firmware::TransitionReason::actuator_not_answering);
+  rig->cycle(-0.3);
+  for (const std::size_t puck : {0U, 2U, 3U}) {
+    EXPECT_EQ(rig->puck_mode(puck), static_cast<std::int32_t>(barrett::Mode::idle)) << puck;
+  }
+}
+
+TEST(BarrettHandActuator, HostBusOffLatchesABusFault) {
+  auto rig = std::make_unique<HandLoopRig>();
+  ASSERT_TRUE(rig->brought_up);
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    rig->cycle(-0.3);
+  }
+  rig->bus.endpoint(0).inject_state(hal::CanBusState::bus_off);
+  rig->cycle(-0.3);
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  EXPECT_EQ(rig->lifecycle.fault_reason(), firmware::TransitionReason::actuator_bus_fault);
+}
+
+TEST(FlockWristTracker, DeliversDecodedSamplesAndCountsRejectedBytes) {
+  sim::SimulatedClock time;
+  sim::DeviceSteppingClock clock{time};
+  sim::SerialPipe pipe{1024};
+  drivers::flock::TrackerConfig config;
+  drivers::flock::FlockTracker driver(pipe.host_end(), clock, config);
+  ASSERT_EQ(driver.start_listen_only(), hal::Status::ok);
+  firmware::FlockWristTracker tracker(driver);
+
+  hal::WristSample sample;
+  EXPECT_EQ(tracker.poll(sample), hal::Status::would_block);
+
+  sim::TrackerPose pose;
+  pose.position_m = {0.10, -0.05, 0.20};
+  std::array<std::uint8_t, sim::kMaxFlockRecordBytes> record{};
+  const std::size_t length =
+      sim::encode_flock_record(sim::FlockRecordFormat::position_angles, pose, 36.0, record);
+  const std::array<std::uint8_t, 3> noise{0x01, 0x02, 0x03};  // no phasing bit: dropped
+  std::size_t written = 0;
+  ASSERT_EQ(pipe.device_end().write(noise, written), hal::Status::ok);
+  ASSERT_EQ(pipe.device_end().write({record.data(), length}, written), hal::Status::ok);
+
+  ASSERT_EQ(tracker.poll(sample), hal::Status::ok);
+  EXPECT_NEAR(sample.position_m[0], 0.10, 1e-3);
+  EXPECT_NEAR(sample.position_m[1], -0.05, 1e-3);
+  EXPECT_NEAR(sample.position_m[2], 0.20, 1e-3);
+  EXPECT_EQ(tracker.counters().samples, 1U);
+  EXPECT_EQ(tracker.counters().rejected_bytes, 3U);
+  EXPECT_EQ(tracker.poll(sample), hal::Status::would_block);
+}
+
+}  // namespace
