@@ -31,3 +31,8 @@ hand_add_gtest(firmware_adapter_tests
   SOURCES adapters_test.cpp
   LIBRARIES firmware sim drivers
   LABELS integration)
+
+hand_add_gtest(firmware_realtime_run
+  SOURCES realtime_run_test.cpp
+  LIBRARIES firmware drivers
+  LABELS bench)
