@@ -200,6 +200,38 @@ void BarrettHandEmulator::advance_puck(Puck& puck, std::size_t index, double dt_
       puck.joint.stop();
       break;
   }
+  apply_stall_timeout(puck, now_ns);
+}
+
+void BarrettHandEmulator::apply_stall_timeout(Puck& puck, hal::TimeNs now_ns) noexcept {
+  // TSTOP: a motor that is told to move but stands still this long counts as
+  // stopped, and the puck leaves its mode (why streaming needs TSTOP = 0).
+  constexpr double kStillCountsPerS = 100.0;
+  constexpr double kMoveErrorCounts = 50.0;
+  const auto& p = puck.properties;
+  const auto mode = static_cast<Mode>(p[prop::MODE]);
+  bool driving = false;
+  if (mode == Mode::pid || mode == Mode::trapezoidal) {
+    driving = std::abs(puck.target_counts - puck.joint.motor_counts()) > kMoveErrorCounts;
+  } else if (mode == Mode::torque) {
+    driving = p[prop::T] != 0;
+  } else if (mode == Mode::velocity) {
+    driving = p[prop::V] != 0;
+  }
+  const bool still = std::abs(puck.joint.velocity_counts_per_s()) < kStillCountsPerS;
+  if (!config_.emulate_tstop || p[prop::TSTOP] <= 0 || !driving || !still) {
+    puck.stalled_since_ns = -1;
+    return;
+  }
+  if (puck.stalled_since_ns < 0) {
+    puck.stalled_since_ns = now_ns;
+  } else if (now_ns - puck.stalled_since_ns >=
+             static_cast<hal::TimeNs>(p[prop::TSTOP]) * 1'000'000) {
+    puck.stalled_since_ns = -1;
+    ++counters_.stall_stops;
+    puck.target_counts = puck.joint.motor_counts();
+    set_mode(puck, p[prop::HOLD] != 0 ? Mode::pid : Mode::idle);
+  }
 }
 
 void BarrettHandEmulator::handle_frame(const hal::CanFrame& frame, hal::TimeNs now_ns) noexcept {

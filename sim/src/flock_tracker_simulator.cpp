@@ -77,6 +77,13 @@ void FlockTrackerSimulator::step(hal::TimeNs now_ns) noexcept {
     started_ = true;
     next_record_ns_ = now_ns;
   }
+  if (rts_source_ != nullptr) {
+    hold_in_reset(rts_source_->peer_rts(), now_ns);
+  }
+  if (in_reset_ || now_ns < booted_at_ns_) {
+    discard_input();
+    return;
+  }
   std::uint8_t buffer[64];
   std::size_t bytes_read = 0;
   while (port_.read(buffer, bytes_read) == hal::Status::ok && bytes_read > 0) {
@@ -96,6 +103,28 @@ void FlockTrackerSimulator::step(hal::TimeNs now_ns) noexcept {
       ++counters_.records_skipped;
     }
     next_record_ns_ += record_period_ns_;
+  }
+}
+
+void FlockTrackerSimulator::hold_in_reset(bool asserted, hal::TimeNs now_ns) noexcept {
+  if (asserted && !in_reset_) {
+    ++counters_.resets;
+    streaming_ = false;
+    format_ = config_.format;
+    position_scaling_ = config_.position_scaling;
+    record_period_ns_ = period_from_rate(config_.record_rate_hz);
+    pending_needed_ = 0;
+    pending_args_.clear();
+  } else if (!asserted && in_reset_) {
+    booted_at_ns_ = now_ns + config_.reset_boot_ns;
+  }
+  in_reset_ = asserted;
+}
+
+void FlockTrackerSimulator::discard_input() noexcept {
+  std::uint8_t buffer[64];
+  std::size_t bytes_read = 0;
+  while (port_.read(buffer, bytes_read) == hal::Status::ok && bytes_read > 0) {
   }
 }
 

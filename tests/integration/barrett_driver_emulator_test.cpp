@@ -39,6 +39,10 @@ struct HandRig {
     ASSERT_EQ(setup.bring_up(found, problem), hal::Status::ok) << problem;
     nodes = found;
     ASSERT_EQ(setup.initialise_hand(), hal::Status::ok);
+    // Streaming needs TSTOP = 0 (devices.md): otherwise a finger blocked by
+    // an object leaves PID after TSTOP, and the next streamed SET P, written
+    // outside PID, redefines its encoder.
+    ASSERT_EQ(setup.set_group(barrett::kGroupHand, barrett::Property::tstop, 0), hal::Status::ok);
     table = setup.hand_table();
   }
 

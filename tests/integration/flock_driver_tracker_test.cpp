@@ -32,6 +32,7 @@ class CircleSweep final : public sim::WristTrajectory {
 struct TrackerRig {
   explicit TrackerRig(const sim::FlockTrackerConfig& config)
       : simulator(pipe.device_end(), path, config) {
+    simulator.follow_rts_of(pipe.device_end());
     clock.add_device(simulator);
   }
 
@@ -79,11 +80,16 @@ Comparison run_and_compare(TrackerRig& rig, drivers::flock::FlockTracker& tracke
 }
 
 TEST(FlockDriverAgainstTracker, StartUpStreamsPositionAnglesThatMatchTheTrajectory) {
-  TrackerRig rig({});
+  sim::FlockTrackerConfig unit;
+  unit.streaming_at_power_up = true;  // the RTS reset must stop this first
+  unit.format = sim::FlockRecordFormat::position_matrix;
+  TrackerRig rig(unit);
   drivers::flock::FlockTracker tracker(rig.pipe.host_end(), rig.clock, {});
   ASSERT_EQ(tracker.start(), hal::Status::ok);
   const Comparison result = run_and_compare(rig, tracker, 2000 * kMs);
   EXPECT_TRUE(rig.simulator.streaming());
+  EXPECT_EQ(rig.simulator.counters().resets, 1u);
+  EXPECT_EQ(rig.simulator.format(), sim::FlockRecordFormat::position_angles);
   EXPECT_GE(result.records, 199u);
   // 14-bit words: 36 in / 8192 = 0.11 mm; angles pi / 8192 rad.
   EXPECT_LT(result.worst_position_error_m, 36.0 * 0.0254 / 8192.0);

@@ -401,3 +401,52 @@ TEST(BarrettHandEmulator, BadFramesAreCountedAndIgnored) {
 }
 
 }  // namespace
+
+namespace {
+
+class FingertipStop final : public sim::FingerContactHook {
+ public:
+  sim::FingerContact finger_contact(std::size_t finger,
+                                    const sim::FingerLinkAngles& angles) noexcept override {
+    sim::FingerContact contact;
+    contact.fingertip_held = finger == 0 && angles.fingertip_rad >= 0.3;
+    return contact;
+  }
+};
+
+TEST(BarrettHandEmulator, TstopEndsAStalledMoveAfterTstopMilliseconds) {
+  EmulatorBench bench;
+  FingertipStop object;
+  bench.emulator.set_contact_hook(&object);
+  bench.wake_all();
+  hi_duration(bench, 11, 0);
+  bench.set_property(11, kE, 150000);
+  bench.set_property(11, kMode, 5);
+  // Reaching the object takes about 0.5 s (fingertip 0.3 rad = inner 0.9 rad).
+  hal::TimeNs stalled_at = 0;
+  while (bench.emulator.property(0, kMode) == 5 && bench.now < 5000 * kMs) {
+    bench.run_for(kMs);
+    if (stalled_at == 0 && bench.emulator.joint(0).velocity_counts_per_s() == 0.0) {
+      stalled_at = bench.now;
+    }
+  }
+  EXPECT_EQ(bench.emulator.property(0, kMode), 0);
+  EXPECT_NEAR(static_cast<double>(bench.now - stalled_at) * 1e-9, 0.250, 0.003);
+  EXPECT_EQ(bench.emulator.counters().stall_stops, 1u);
+}
+
+TEST(BarrettHandEmulator, TstopZeroKeepsTheMoveGoing) {
+  EmulatorBench bench;
+  FingertipStop object;
+  bench.emulator.set_contact_hook(&object);
+  bench.wake_all();
+  hi_duration(bench, 11, 0);
+  bench.set_property(11, 78, 0);  // TSTOP = 0, as streaming needs
+  bench.set_property(11, kMode, 3);
+  bench.set_property(11, kP, 150000);
+  bench.run_for(3000 * kMs);
+  EXPECT_EQ(bench.emulator.property(0, kMode), 3);
+  EXPECT_EQ(bench.emulator.counters().stall_stops, 0u);
+}
+
+}  // namespace

@@ -238,3 +238,24 @@ TEST(FlockTrackerSimulator, NoiseHasTheConfiguredSpread) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(FlockTrackerSimulator, RtsResetSilencesTheUnitAndRestoresItsDefaults) {
+  FlockTrackerConfig config;
+  config.streaming_at_power_up = true;
+  Rig rig(config);
+  rig.tracker.follow_rts_of(rig.pipe.device_end());
+  rig.command({'Z'});
+  EXPECT_EQ(rig.run_for(100 * kMs).size(), 10u * 24u);
+  rig.pipe.host_end().set_modem_lines(true, false);
+  EXPECT_TRUE(rig.run_for(1000 * kMs).empty());
+  rig.pipe.host_end().set_modem_lines(false, false);
+  rig.command({'@'});  // ignored while the unit boots (1 s)
+  EXPECT_TRUE(rig.run_for(1500 * kMs).empty());
+  rig.command({'@'});
+  EXPECT_EQ(rig.run_for(100 * kMs).size(), 10u * 12u) << "POSITION/ANGLES again after reset";
+  EXPECT_EQ(rig.tracker.counters().resets, 1u);
+}
+
+}  // namespace

@@ -44,6 +44,9 @@ struct BarrettEmulatorConfig {
   std::array<double, 4> power_up_motor_counts = {20000.0, 20000.0, 20000.0, 8000.0};
   // Time HI spends at the open stop before it zeroes the encoder and ends.
   hal::TimeNs hi_settle_ns = 200'000'000;
+  // TSTOP: a puck told to move whose motor stands still for TSTOP ms leaves
+  // its mode (IDLE, or PID holding where it is when HOLD is set).
+  bool emulate_tstop = true;
   // Frames answered per step at most, so that a flood cannot stall the runner.
   std::size_t max_frames_per_step = 512;
 };
@@ -54,6 +57,7 @@ struct BarrettEmulatorCounters {
   std::uint64_t frames_malformed = 0;  // bad DLC, unknown property, SET byte 1 not 0
   std::uint64_t replies_sent = 0;
   std::uint64_t send_failures = 0;  // the bus refused a reply (full, bus-off)
+  std::uint64_t stall_stops = 0;    // moves ended by TSTOP
 };
 
 class BarrettHandEmulator final : public SteppedDevice {
@@ -102,12 +106,14 @@ class BarrettHandEmulator final : public SteppedDevice {
     bool at_open_stop = false;
     hal::TimeNs stop_reached_ns = 0;
     bool silent = false;
+    hal::TimeNs stalled_since_ns = -1;  // -1: moving or not asked to
     FingerContact contact;
   };
 
   void power_up(Puck& puck, std::size_t index) noexcept;
   void advance_dynamics(hal::TimeNs now_ns) noexcept;
   void advance_puck(Puck& puck, std::size_t index, double dt_s, hal::TimeNs now_ns) noexcept;
+  void apply_stall_timeout(Puck& puck, hal::TimeNs now_ns) noexcept;
   void handle_frame(const hal::CanFrame& frame, hal::TimeNs now_ns) noexcept;
   void handle_for_puck(Puck& puck, const hal::CanFrame& frame, hal::TimeNs now_ns) noexcept;
   void handle_set(Puck& puck, std::uint8_t property_id, std::int32_t value,

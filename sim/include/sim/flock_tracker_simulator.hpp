@@ -16,6 +16,7 @@
 #include "hal/clock.hpp"
 #include "hal/serial_port.hpp"
 #include "sim/flock_record_encoder.hpp"
+#include "sim/serial_pipe.hpp"
 #include "sim/stepped_device.hpp"
 
 namespace sim {
@@ -45,6 +46,8 @@ struct FlockTrackerConfig {
   double byte_drop_probability = 0.0;
   std::uint64_t seed = 1;
   boost::container::static_vector<TrackerSilence, 8> silences;  // no bytes at all in these
+  // After RTS drops (end of a reset) the unit ignores input this long.
+  hal::TimeNs reset_boot_ns = 1'000'000'000;
 };
 
 struct FlockTrackerCounters {
@@ -56,6 +59,7 @@ struct FlockTrackerCounters {
   std::uint64_t commands = 0;
   std::uint64_t unknown_command_bytes = 0;
   std::uint64_t records_skipped = 0;  // more records due in one step than it emits
+  std::uint64_t resets = 0;
 };
 
 class FlockTrackerSimulator final : public SteppedDevice {
@@ -66,6 +70,13 @@ class FlockTrackerSimulator final : public SteppedDevice {
   // Reads and obeys pending commands, then writes the records due by now.
   // \note allocation-free; call from one thread
   void step(hal::TimeNs now_ns) noexcept override;
+
+  // RTS resets the unit (devices.md §D): while it is held high the tracker is
+  // silent and forgets its settings; after it drops, the unit boots for
+  // reset_boot_ns. Either call hold_in_reset() from the runner, or let the
+  // tracker follow the RTS line the host drives on a SerialPipe.
+  void hold_in_reset(bool asserted, hal::TimeNs now_ns) noexcept;
+  void follow_rts_of(const SerialPipeEnd& device_end) noexcept { rts_source_ = &device_end; }
 
   bool streaming() const noexcept { return streaming_; }
   FlockRecordFormat format() const noexcept { return format_; }
@@ -83,7 +94,12 @@ class FlockTrackerSimulator final : public SteppedDevice {
   void write_bytes(const std::uint8_t* bytes, std::size_t size, bool may_drop) noexcept;
   bool silenced(hal::TimeNs now_ns) const noexcept;
 
+  void discard_input() noexcept;
+
   hal::SerialPort& port_;
+  const SerialPipeEnd* rts_source_ = nullptr;
+  bool in_reset_ = false;
+  hal::TimeNs booted_at_ns_ = 0;
   const WristTrajectory& trajectory_;
   FlockTrackerConfig config_;
   FlockRecordFormat format_;

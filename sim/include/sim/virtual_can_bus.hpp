@@ -11,7 +11,10 @@
 // so send() and receive() are wait-free and allocate nothing. The claim holds
 // when each endpoint is used by one thread at a time (the emulator's thread
 // owns its endpoint, the RT loop owns the firmware's). Frames carry a global
-// sequence number, and receive() takes the lowest one among its rings.
+// sequence number, and receive() takes the lowest one among its rings; with
+// two senders on two threads a frame may still arrive after a later-numbered
+// one that was pushed first (like losing arbitration), never out of order
+// from one sender.
 // set_filters() and set_receive_own() are configuration time: call them before
 // other threads send.
 #pragma once
