@@ -1,0 +1,25 @@
+# planner_models: hand models (URDF + YAML hand description, couplings,
+# eigengrasps, virtual contacts, forward kinematics), object models (meshes,
+# primitives, mass properties, the built-in object set), the signed-distance
+# field and the ODE collision world.
+find_package(tinyxml2 REQUIRED)
+add_library(planner_models STATIC
+  src/triangle_mesh.cpp
+  src/primitives.cpp
+  src/mesh_loader.cpp
+  src/mass_properties.cpp
+  src/object_model.cpp
+  src/object_set.cpp
+  src/hand_model.cpp
+  src/hand_loader.cpp
+  src/package_path.cpp
+  src/signed_distance_field.cpp
+  src/mesh_distance.cpp
+  src/ode_thread.cpp
+  src/collision_world.cpp)
+target_include_directories(planner_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                           PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(planner_models
+  PUBLIC planner_core Eigen3::Eigen PkgConfig::ODE
+  PRIVATE ${urdfdom_LIBRARIES} yaml-cpp assimp::assimp tinyxml2::tinyxml2 PkgConfig::CCD hand_warnings)
+target_compile_definitions(planner_models PRIVATE HAND_MODELS_DIR="${HAND_DATA_DIR}")

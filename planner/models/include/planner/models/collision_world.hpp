@@ -1,0 +1,78 @@
+// Hand-versus-world collision checks and contact generation in ODE: the
+// object as a trimesh, its obstacles, and the hand's link geoms placed from
+// FK link poses. One instance per thread (ODE geoms are not thread-safe),
+// created after an OdeThreadScope on that thread. After construction the
+// queries allocate nothing (proved by tests/models/collision_world_test).
+//
+// Colliders used (Debian's ODE 0.16 is built without libccd, so only its
+// native pairs, chosen so every pair we create has one):
+// - link box / capsule / sphere vs object trimesh: dCollideBTL, dCollideCCTL,
+//   dCollideSTL (OPCODE-based; contacts from the triangles touched);
+// - link trimesh (third-party mesh links) vs object trimesh: the OPCODE
+//   trimesh-trimesh collider (slower; used only for imported hands);
+// - link vs table box: box-box (dBoxBox), capsule-box, sphere-box;
+// - cylinder obstacles (stands) become trimeshes so they meet every link
+//   shape through the trimesh colliders above;
+// - URDF cylinder link shapes become dCylinder (cylinder-box and
+//   cylinder-trimesh are native); cylinder-capsule/sphere/cylinder pairs have
+//   no native collider and report no contact (documented limitation).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+
+namespace planner::models {
+
+// Bit i selects link i (hands have at most 64 links).
+using LinkMask = std::uint64_t;
+inline constexpr LinkMask kAllLinks = ~LinkMask{0};
+
+struct CollisionContact {
+  enum class Other { object, obstacle, link };
+  Vector3 position_m = Vector3::Zero();  // in the object frame
+  // Unit; points out of the other body toward the hand link (ODE: "into
+  // geom 1" with geom 1 the link).
+  Vector3 normal = Vector3::UnitZ();
+  double depth_m = 0.0;  // penetration, >= 0
+  int link = -1;
+  Other other = Other::object;
+  int other_index = -1;  // obstacle index or link index; -1 for the object
+};
+
+struct CollisionWorldOptions {
+  int max_contacts_per_pair = 8;
+  bool check_self_collision = true;
+  bool include_obstacles = true;
+};
+
+class CollisionWorld {
+ public:
+  CollisionWorld(const HandModel& hand, const ObjectModel& object,
+                 CollisionWorldOptions options = {});
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  // True if any link in `links` touches the object, an obstacle or (with
+  // self-collision on) another hand link. Stops at the first contact
+  // (ODE asked for one contact, CONTACTS_UNIMPORTANT).
+  bool hand_collides(std::span<const Pose> X_ObjectLink, LinkMask links = kAllLinks) noexcept;
+
+  // Fills `out` with up to out.size() contacts of the links in `links`;
+  // returns how many were written. Sets *truncated when some were dropped.
+  std::size_t contacts(std::span<const Pose> X_ObjectLink, LinkMask links,
+                       std::span<CollisionContact> out, bool* truncated = nullptr) noexcept;
+
+  std::size_t obstacle_count() const noexcept;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace planner::models

@@ -1,0 +1,44 @@
+// An object to grasp: its mesh in the object frame, mass properties, max
+// radius, a default pose in the world and the support obstacles it stands on.
+// Immutable after construction; share it across threads by const reference.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/models/mass_properties.hpp"
+#include "planner/models/triangle_mesh.hpp"
+
+namespace planner::models {
+
+// A static obstacle near the object (table, stand), in the object frame.
+struct Obstacle {
+  enum class Shape { box, cylinder };
+  std::string name;
+  Shape shape = Shape::box;
+  Vector3 box_size_m = Vector3::Zero();  // box only
+  double radius_m = 0.0;                 // cylinder only, axis along z
+  double height_m = 0.0;                 // cylinder only
+  Pose X_ObjectObstacle = Pose::Identity();
+};
+
+struct ObjectModel {
+  std::string name;
+  TriangleMesh mesh;  // object frame, metres
+  MassProperties mass;
+  double max_radius_m = 0.0;  // from mass.center_of_mass_m
+  Pose X_WorldObject = Pose::Identity();
+  std::vector<Obstacle> obstacles;
+  // Load-time remarks (for example "not watertight: mass properties are a
+  // best effort"); empty for a clean mesh.
+  std::vector<std::string> warnings;
+};
+
+// Validates the mesh (throws naming `name`), computes mass properties and
+// max radius and records a warning when the mesh is not closed.
+ObjectModel make_object(std::string name, TriangleMesh mesh);
+
+// Reads a mesh file (OBJ, STL, OFF, PLY, DAE); see load_mesh.
+ObjectModel load_object(const std::string& path, double scale = 1.0);
+
+}  // namespace planner::models

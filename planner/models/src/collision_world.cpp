@@ -1,0 +1,270 @@
+// ODE geoms for the object, obstacles and hand links; the collision queries.
+#include "planner/models/collision_world.hpp"
+
+#include <ode/ode.h>
+
+#include <stdexcept>
+
+#include "planner/models/primitives.hpp"
+
+namespace planner::models {
+namespace {
+
+// Trimesh data must outlive its geoms; ODE keeps pointers into these arrays.
+struct TriMeshStore {
+  std::vector<dReal> vertices;
+  std::vector<dTriIndex> indices;
+  dTriMeshDataID data = nullptr;
+
+  explicit TriMeshStore(const TriangleMesh& mesh) {
+    for (const auto& v : mesh.vertices_m) {
+      vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
+    }
+    for (const auto& t : mesh.triangles) {
+      indices.insert(indices.end(), {t[0], t[1], t[2]});
+    }
+    data = dGeomTriMeshDataCreate();
+    dGeomTriMeshDataBuildDouble(data, vertices.data(), 3 * sizeof(dReal),
+                                static_cast<int>(mesh.vertices_m.size()), indices.data(),
+                                static_cast<int>(indices.size()), 3 * sizeof(dTriIndex));
+  }
+  ~TriMeshStore() { dGeomTriMeshDataDestroy(data); }
+  TriMeshStore(const TriMeshStore&) = delete;
+  TriMeshStore& operator=(const TriMeshStore&) = delete;
+};
+
+void place(dGeomID geom, const Pose& X_ObjectGeom) {
+  const Vector3& p = X_ObjectGeom.translation();
+  dGeomSetPosition(geom, p.x(), p.y(), p.z());
+  dMatrix3 rotation;
+  const Matrix3 r = X_ObjectGeom.linear();
+  for (int row = 0; row < 3; ++row) {
+    for (int column = 0; column < 3; ++column) {
+      rotation[row * 4 + column] = r(row, column);
+    }
+    rotation[row * 4 + 3] = 0.0;
+  }
+  dGeomSetRotation(geom, rotation);
+}
+
+bool aabbs_overlap(dGeomID a, dGeomID b) {
+  dReal first[6];
+  dReal second[6];
+  dGeomGetAABB(a, first);
+  dGeomGetAABB(b, second);
+  return first[0] <= second[1] && second[0] <= first[1] && first[2] <= second[3] &&
+         second[2] <= first[3] && first[4] <= second[5] && second[4] <= first[5];
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  struct LinkGeom {
+    int link;
+    dGeomID geom;
+    Pose X_LinkShape;
+  };
+  struct OtherGeom {
+    dGeomID geom;
+    CollisionContact::Other kind;
+    int index;
+  };
+
+  CollisionWorldOptions options;
+  std::vector<std::unique_ptr<TriMeshStore>> meshes;
+  std::vector<OtherGeom> world;  // object first, then obstacles
+  std::vector<LinkGeom> link_geoms;
+  std::vector<std::pair<int, int>> link_geom_range;  // per link: [first, last)
+  std::vector<std::pair<int, int>> self_pairs;
+  std::vector<dContactGeom> buffer;
+  std::size_t obstacles = 0;
+
+  dGeomID trimesh(const TriangleMesh& mesh) {
+    meshes.push_back(std::make_unique<TriMeshStore>(mesh));
+    return dCreateTriMesh(nullptr, meshes.back()->data, nullptr, nullptr, nullptr);
+  }
+
+  ~Impl() {
+    for (auto& geom : link_geoms) {
+      dGeomDestroy(geom.geom);
+    }
+    for (auto& geom : world) {
+      dGeomDestroy(geom.geom);
+    }
+  }
+
+  void place_links(std::span<const Pose> X_ObjectLink) {
+    for (auto& geom : link_geoms) {
+      place(geom.geom, X_ObjectLink[static_cast<std::size_t>(geom.link)] * geom.X_LinkShape);
+    }
+  }
+
+  // Collides every geom of link `link` with `other`; calls sink(contact geom)
+  // and stops early when sink returns false.
+  template <typename Sink>
+  bool collide_link(int link, dGeomID other, int flags, Sink&& sink) {
+    const auto [first, last] = link_geom_range[static_cast<std::size_t>(link)];
+    for (int g = first; g < last; ++g) {
+      const dGeomID geom = link_geoms[static_cast<std::size_t>(g)].geom;
+      if (!aabbs_overlap(geom, other)) {
+        continue;
+      }
+      const int count = dCollide(geom, other, flags, buffer.data(), sizeof(dContactGeom));
+      for (int c = 0; c < count; ++c) {
+        if (!sink(buffer[static_cast<std::size_t>(c)])) {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  template <typename Sink>
+  void run(std::span<const Pose> X_ObjectLink, LinkMask links, int flags, Sink&& sink) {
+    place_links(X_ObjectLink);
+    const std::size_t link_count = link_geom_range.size();
+    for (std::size_t link = 0; link < link_count; ++link) {
+      if ((links & (LinkMask{1} << link)) == 0) {
+        continue;
+      }
+      for (const auto& other : world) {
+        auto tagged = [&](const dContactGeom& c) {
+          return sink(static_cast<int>(link), other.kind, other.index, c);
+        };
+        if (!collide_link(static_cast<int>(link), other.geom, flags, tagged)) {
+          return;
+        }
+      }
+    }
+    if (!options.check_self_collision) {
+      return;
+    }
+    for (const auto& [a, b] : self_pairs) {
+      const bool a_in = (links & (LinkMask{1} << a)) != 0;
+      const bool b_in = (links & (LinkMask{1} << b)) != 0;
+      if (!a_in && !b_in) {
+        continue;
+      }
+      const int link = a_in ? a : b;
+      const int partner = a_in ? b : a;
+      const auto [first, last] = link_geom_range[static_cast<std::size_t>(partner)];
+      for (int g = first; g < last; ++g) {
+        auto tagged = [&](const dContactGeom& c) {
+          return sink(link, CollisionContact::Other::link, partner, c);
+        };
+        if (!collide_link(link, link_geoms[static_cast<std::size_t>(g)].geom, flags, tagged)) {
+          return;
+        }
+      }
+    }
+  }
+};
+
+CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
+                               CollisionWorldOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  if (hand.link_count() > 64) {
+    throw std::runtime_error("collision world: hand '" + hand.name() + "' has more than 64 links");
+  }
+  if (options.max_contacts_per_pair < 1) {
+    throw std::invalid_argument("collision world: max_contacts_per_pair must be >= 1");
+  }
+  Impl& impl = *impl_;
+  impl.options = options;
+  impl.buffer.resize(static_cast<std::size_t>(options.max_contacts_per_pair));
+  const dGeomID object_geom = impl.trimesh(object.mesh);
+  place(object_geom, Pose::Identity());
+  impl.world.push_back({object_geom, CollisionContact::Other::object, -1});
+  if (options.include_obstacles) {
+    for (std::size_t i = 0; i < object.obstacles.size(); ++i) {
+      const Obstacle& obstacle = object.obstacles[i];
+      dGeomID geom = nullptr;
+      if (obstacle.shape == Obstacle::Shape::box) {
+        geom = dCreateBox(nullptr, obstacle.box_size_m.x(), obstacle.box_size_m.y(),
+                          obstacle.box_size_m.z());
+      } else {
+        geom = impl.trimesh(make_cylinder(obstacle.radius_m, obstacle.height_m));
+      }
+      place(geom, obstacle.X_ObjectObstacle);
+      impl.world.push_back({geom, CollisionContact::Other::obstacle, static_cast<int>(i)});
+      ++impl.obstacles;
+    }
+  }
+  for (std::size_t link = 0; link < hand.link_count(); ++link) {
+    const int first = static_cast<int>(impl.link_geoms.size());
+    for (const CollisionShape& shape : hand.links()[link].shapes) {
+      dGeomID geom = nullptr;
+      switch (shape.type) {
+        case CollisionShape::Type::box:
+          geom =
+              dCreateBox(nullptr, shape.box_size_m.x(), shape.box_size_m.y(), shape.box_size_m.z());
+          break;
+        case CollisionShape::Type::sphere:
+          geom = dCreateSphere(nullptr, shape.radius_m);
+          break;
+        case CollisionShape::Type::cylinder:
+          geom = dCreateCylinder(nullptr, shape.radius_m, shape.length_m);
+          break;
+        case CollisionShape::Type::capsule:
+          geom = dCreateCapsule(nullptr, shape.radius_m, shape.length_m);
+          break;
+        case CollisionShape::Type::mesh:
+          geom = impl.trimesh(*shape.mesh);
+          break;
+      }
+      impl.link_geoms.push_back({static_cast<int>(link), geom, shape.X_LinkShape});
+    }
+    impl.link_geom_range.emplace_back(first, static_cast<int>(impl.link_geoms.size()));
+  }
+  impl.self_pairs = hand.self_collision_pairs();
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+std::size_t CollisionWorld::obstacle_count() const noexcept {
+  return impl_->obstacles;
+}
+
+bool CollisionWorld::hand_collides(std::span<const Pose> X_ObjectLink, LinkMask links) noexcept {
+  if (X_ObjectLink.size() != impl_->link_geom_range.size()) {
+    return false;
+  }
+  bool hit = false;
+  impl_->run(X_ObjectLink, links, 1 | CONTACTS_UNIMPORTANT,
+             [&](int, CollisionContact::Other, int, const dContactGeom&) {
+               hit = true;
+               return false;
+             });
+  return hit;
+}
+
+std::size_t CollisionWorld::contacts(std::span<const Pose> X_ObjectLink, LinkMask links,
+                                     std::span<CollisionContact> out, bool* truncated) noexcept {
+  if (truncated != nullptr) {
+    *truncated = false;
+  }
+  if (X_ObjectLink.size() != impl_->link_geom_range.size()) {
+    return 0;
+  }
+  std::size_t written = 0;
+  impl_->run(X_ObjectLink, links, impl_->options.max_contacts_per_pair,
+             [&](int link, CollisionContact::Other kind, int index, const dContactGeom& c) {
+               if (written == out.size()) {
+                 if (truncated != nullptr) {
+                   *truncated = true;
+                 }
+                 return false;
+               }
+               CollisionContact& contact = out[written++];
+               contact.position_m = Vector3(c.pos[0], c.pos[1], c.pos[2]);
+               contact.normal = Vector3(c.normal[0], c.normal[1], c.normal[2]);
+               contact.depth_m = c.depth;
+               contact.link = link;
+               contact.other = kind;
+               contact.other_index = index;
+               return true;
+             });
+  return written;
+}
+
+}  // namespace planner::models

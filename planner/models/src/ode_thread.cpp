@@ -1,0 +1,25 @@
+// ODE per-thread initialisation.
+#include "planner/models/ode_thread.hpp"
+
+#include <ode/ode.h>
+
+#include <stdexcept>
+
+namespace planner::models {
+
+OdeThreadScope::OdeThreadScope() {
+  if (dInitODE2(0) == 0) {
+    throw std::runtime_error("ODE: dInitODE2 failed");
+  }
+  if (dAllocateODEDataForThread(dAllocateMaskAll) == 0) {
+    dCloseODE();
+    throw std::runtime_error("ODE: dAllocateODEDataForThread failed");
+  }
+}
+
+OdeThreadScope::~OdeThreadScope() {
+  dCleanupODEAllDataForThread();
+  dCloseODE();
+}
+
+}  // namespace planner::models

@@ -1,0 +1,46 @@
+// package:// resolution.
+#include "planner/models/package_path.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace planner::models {
+
+PackagePath PackagePath::default_path() {
+  PackagePath path({std::string(HAND_MODELS_DIR) + "/hands"});
+  if (const char* extra = std::getenv("HAND_PACKAGE_PATH"); extra != nullptr) {
+    std::stringstream entries(extra);
+    std::string entry;
+    while (std::getline(entries, entry, ':')) {
+      if (!entry.empty()) {
+        path.add_root(entry);
+      }
+    }
+  }
+  return path;
+}
+
+std::optional<std::string> PackagePath::resolve(const std::string& uri,
+                                                const std::string& base_directory) const {
+  namespace fs = std::filesystem;
+  constexpr std::string_view package_scheme = "package://";
+  constexpr std::string_view file_scheme = "file://";
+  if (uri.starts_with(package_scheme)) {
+    const std::string rest = uri.substr(package_scheme.size());
+    for (const auto& root : roots_) {
+      const fs::path candidate = fs::path(root) / rest;
+      if (fs::exists(candidate)) {
+        return candidate.string();
+      }
+    }
+    return std::nullopt;
+  }
+  if (uri.starts_with(file_scheme)) {
+    return uri.substr(file_scheme.size());
+  }
+  const fs::path path(uri);
+  return path.is_absolute() ? path.string() : (fs::path(base_directory) / path).string();
+}
+
+}  // namespace planner::models

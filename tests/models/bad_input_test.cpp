@@ -1,0 +1,137 @@
+// Bad hand and mesh files: each gives an error naming the file and the
+// problem, at load time.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "planner/models/hand_loader.hpp"
+#include "planner/models/mesh_loader.hpp"
+#include "planner/models/object_model.hpp"
+
+namespace planner::models {
+namespace {
+
+namespace fs = std::filesystem;
+
+class BadInput : public ::testing::Test {
+ protected:
+  fs::path folder = fs::temp_directory_path() / "models_bad_input_test";
+  void SetUp() override {
+    fs::create_directories(folder);
+    fs::copy_file(std::string(HAND_DATA_DIR) + "/hands/barrett/barrett.urdf",
+                  folder / "barrett.urdf", fs::copy_options::overwrite_existing);
+  }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(folder / name) << text;
+    return (folder / name).string();
+  }
+  // Barrett description with one substitution applied.
+  std::string barrett_yaml(const std::string& from, const std::string& to) {
+    std::ifstream in(std::string(HAND_DATA_DIR) + "/hands/barrett/barrett.yaml");
+    std::stringstream contents;
+    contents << in.rdbuf();
+    std::string text = contents.str();
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) {
+      text.replace(at, from.size(), to);
+    }
+    return write("barrett_edited.yaml", text);
+  }
+  // Runs load, expects an error whose message contains each of `parts`.
+  template <typename Load>
+  void expect_error(Load&& load, const std::vector<std::string>& parts) {
+    try {
+      load();
+      ADD_FAILURE() << "expected an error";
+    } catch (const std::exception& error) {
+      for (const auto& part : parts) {
+        EXPECT_NE(std::string(error.what()).find(part), std::string::npos)
+            << "message: " << error.what() << "\nmissing: " << part;
+      }
+    }
+  }
+};
+
+TEST_F(BadInput, MissingHandFile) {
+  expect_error([&] { load_hand((folder / "none.yaml").string()); }, {"none.yaml", "not found"});
+}
+
+TEST_F(BadInput, MalformedYamlGivesTheLine) {
+  const std::string path = write("broken.yaml", "name: x\nurdf: barrett.urdf\ndofs: [\n  {a: 1\n");
+  expect_error([&] { load_hand(path); }, {"broken.yaml:", "malformed YAML"});
+}
+
+TEST_F(BadInput, MalformedUrdfGivesTheLine) {
+  write("broken.urdf",
+        "<?xml version=\"1.0\"?>\n<robot name=\"x\">\n  <link name=\"a\">\n</robot>\n");
+  expect_error([&] { load_hand((folder / "broken.urdf").string()); },
+               {"broken.urdf:", "malformed XML"});
+}
+
+TEST_F(BadInput, UrdfThatUrdfdomRejects) {
+  write("orphan.urdf",
+        "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\">"
+        "<parent link=\"a\"/><child link=\"missing\"/><limit lower=\"0\" upper=\"1\" "
+        "effort=\"1\" velocity=\"1\"/></joint></robot>");
+  expect_error([&] { load_hand((folder / "orphan.urdf").string()); },
+               {"orphan.urdf", "not a valid URDF"});
+}
+
+TEST_F(BadInput, EigengraspLengthDifferentFromDofCount) {
+  const std::string path = barrett_yaml("direction: [0, 1, 1, 1]", "direction: [0, 1, 1]");
+  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "3 values", "4 DOFs"});
+}
+
+TEST_F(BadInput, NanInAVirtualContact) {
+  const std::string path =
+      barrett_yaml("position: [0.02, 0.0104, 0.0835]", "position: [.nan, 0.0104, 0.0835]");
+  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "not a finite number"});
+}
+
+TEST_F(BadInput, UnknownJointInACoupling) {
+  const std::string path =
+      barrett_yaml("{joint: f2_spread, ratio: 1}", "{joint: f9_spread, ratio: 1}");
+  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "unknown joint 'f9_spread'"});
+}
+
+TEST_F(BadInput, MimicCycle) {
+  write("cycle.urdf",
+        "<robot name=\"cycle\"><link name=\"base\"/><link name=\"a\"/><link name=\"b\"/>"
+        "<joint name=\"ja\" type=\"revolute\"><parent link=\"base\"/><child link=\"a\"/>"
+        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"jb\"/></joint>"
+        "<joint name=\"jb\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>"
+        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"ja\"/></joint>"
+        "</robot>");
+  expect_error([&] { load_hand((folder / "cycle.urdf").string()); }, {"cycle.urdf", "mimic cycle"});
+}
+
+TEST_F(BadInput, MeshWithNoTriangles) {
+  const std::string path = write("empty.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  expect_error([&] { load_object(path); }, {"empty.obj"});
+}
+
+TEST_F(BadInput, MeshWithNan) {
+  TriangleMesh mesh;
+  mesh.vertices_m = {Vector3(0, 0, 0), Vector3(std::nan(""), 0, 0), Vector3(0, 1, 0)};
+  mesh.triangles = {{0, 1, 2}};
+  expect_error([&] { make_object("nan-mesh", mesh); }, {"nan-mesh", "vertex 1", "non-finite"});
+}
+
+TEST_F(BadInput, MissingMeshFile) {
+  expect_error([&] { load_object((folder / "nothing.stl").string()); },
+               {"nothing.stl", "not found"});
+}
+
+TEST_F(BadInput, UnresolvablePackageMesh) {
+  write("pkg.urdf",
+        "<robot name=\"p\"><link name=\"a\"><collision><geometry><mesh "
+        "filename=\"package://no_such_package/m.dae\"/></geometry></collision></link></robot>");
+  expect_error([&] { load_hand((folder / "pkg.urdf").string(), PackagePath({folder.string()})); },
+               {"pkg.urdf", "package://no_such_package/m.dae", "not found"});
+}
+
+}  // namespace
+}  // namespace planner::models
