@@ -8,3 +8,12 @@ hand_add_gtest(drivers_tests
           socketcan_bus_test.cpp
           termios_serial_port_test.cpp
   LIBRARIES drivers)
+
+# Runs the real handctl binary against pseudo-terminals.
+if(TARGET handctl)
+  hand_add_gtest(handctl_tools_tests
+    SOURCES handctl_tracker_echo_test.cpp
+    LABELS integration)
+  target_compile_definitions(handctl_tools_tests PRIVATE HANDCTL_PATH="$<TARGET_FILE:handctl>")
+  add_dependencies(handctl_tools_tests handctl)
+endif()

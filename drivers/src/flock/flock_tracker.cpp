@@ -147,6 +147,32 @@ hal::Status FlockTracker::poll(hal::WristSample& latest, TrackerPose* latest_pos
   return got_record ? hal::Status::ok : hal::Status::would_block;
 }
 
+hal::Status FlockTracker::poll_all(std::span<TimedPose> out, std::size_t& count) noexcept {
+  count = 0;
+  std::array<std::uint8_t, 25> chunk{};
+  const std::size_t chunk_size = parser_.record_size_bytes();
+  std::size_t taken = 0;
+  while (count < out.size() && taken < config_.max_bytes_per_poll) {
+    std::size_t bytes_read = 0;
+    const hal::Status status =
+        port_.read(std::span<std::uint8_t>(chunk.data(), chunk_size), bytes_read);
+    if (status == hal::Status::would_block || (status == hal::Status::ok && bytes_read == 0)) {
+      break;
+    }
+    if (status != hal::Status::ok) {
+      ++counters_.read_errors;
+      return count > 0 ? hal::Status::ok : status;
+    }
+    taken += bytes_read;
+    for (std::size_t i = 0; i < bytes_read; ++i) {
+      if (parser_.push(chunk[i])) {
+        out[count++] = TimedPose{to_pose(parser_.record(), config_.conversion), clock_.now_ns()};
+      }
+    }
+  }
+  return count > 0 ? hal::Status::ok : hal::Status::would_block;
+}
+
 hal::Status FlockTracker::stop() noexcept {
   return write_all(encode_single(kCommandPoint).view());
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "drivers/flock/pose_conversion.hpp"
@@ -28,6 +29,11 @@ struct TrackerConfig {
   double auto_configure_pause_s = 0.3;
   bool stream = true;  // '@'; false: point mode, one 'B' per request_point()
   std::size_t max_bytes_per_poll = 256;
+};
+
+struct TimedPose {
+  TrackerPose pose{};
+  hal::TimeNs time_ns = 0;  // when the record's last byte was read
 };
 
 struct TrackerCounters {
@@ -58,6 +64,12 @@ class FlockTracker {
   // when at least one record completed, would_block when none did.
   // \note real-time safe
   hal::Status poll(hal::WristSample& latest, TrackerPose* latest_pose = nullptr) noexcept;
+
+  // Every record completed since the last call, oldest first, up to
+  // out.size(); bytes of later records stay in the port for the next call
+  // (reads are at most one record long, so a read completes at most one).
+  // \note real-time safe
+  hal::Status poll_all(std::span<TimedPose> out, std::size_t& count) noexcept;
 
   // Stops streaming ('B' ends stream mode).
   hal::Status stop() noexcept;

@@ -1,0 +1,121 @@
+// handctl can-probe: wakes and enumerates the pucks and prints each node's
+// ID, role, firmware version and status; exit 1 if the hand is incomplete.
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "drivers/barrett/hand_setup.hpp"
+#include "drivers/linux/posix_clock.hpp"
+#include "tools/can_connection.hpp"
+#include "tools/command_line.hpp"
+#include "tools/tools.hpp"
+
+namespace tools {
+namespace {
+
+constexpr std::string_view kUsage =
+    "usage: handctl can-probe --can IFACE|cannelloni:REMOTE_PORT[:LOCAL_PORT] [--verbose]\n"
+    "Wakes the hand's pucks (STAT=2), lists every node that answers on IDs 1..31\n"
+    "and exits 1 unless F1, F2, F3 and the spread (nodes 11-14) are all present,\n"
+    "READY and report ROLE BHAND.\n";
+
+constexpr std::array<OptionSpec, 3> kOptions{
+    {{"--can", true}, {"--verbose", false}, {"--help", false}}};
+
+std::string_view node_name(std::uint8_t node) {
+  switch (node) {
+    case drivers::barrett::kNodeF1:
+      return "F1";
+    case drivers::barrett::kNodeF2:
+      return "F2";
+    case drivers::barrett::kNodeF3:
+      return "F3";
+    case drivers::barrett::kNodeSpread:
+      return "spread";
+    case 10:
+      return "safety";
+    case 8:
+      return "force-torque";
+    default:
+      return "other";
+  }
+}
+
+std::string_view stat_name(std::int32_t stat) {
+  switch (stat) {
+    case drivers::barrett::kStatReset:
+      return "RESET (Monitor)";
+    case drivers::barrett::kStatReady:
+      return "READY";
+    default:
+      return "?";
+  }
+}
+
+}  // namespace
+
+int can_probe(std::span<const std::string_view> arguments) {
+  std::string error;
+  const auto parsed = parse_arguments(arguments, kOptions, error);
+  if (!parsed || !parsed->positionals.empty() || !parsed->value("--can")) {
+    if (parsed && !parsed->positionals.empty()) {
+      error = "unexpected argument '" + parsed->positionals.front() + "'";
+    } else if (parsed && !parsed->has_flag("--help")) {
+      error = "option '--can' is required";
+    }
+    if (parsed && parsed->has_flag("--help")) {
+      std::fputs(std::string(kUsage).c_str(), stdout);
+      return kExitOk;
+    }
+    std::fprintf(stderr, "handctl can-probe: %s\n%s", error.c_str(), std::string(kUsage).c_str());
+    return kExitUsage;
+  }
+  drivers::PosixClock clock;
+  auto bus = open_can_bus(*parsed->value("--can"), clock, error);
+  if (!bus) {
+    std::fprintf(stderr, "handctl can-probe: %s\n", error.c_str());
+    return kExitFailure;
+  }
+  const bool verbose = parsed->has_flag("--verbose");
+  drivers::barrett::HandSetup setup(
+      *bus, clock, {}, [verbose](const drivers::barrett::SetupProgress& progress) {
+        if (verbose || progress.status != hal::Status::ok) {
+          const std::string_view step = drivers::barrett::to_string(progress.step);
+          const std::string_view status = hal::to_string(progress.status);
+          std::fprintf(stderr, "  %.*s node %u: %.*s (%.*s)\n", static_cast<int>(step.size()),
+                       step.data(), progress.node, static_cast<int>(progress.detail.size()),
+                       progress.detail.data(), static_cast<int>(status.size()), status.data());
+        }
+      });
+  std::vector<drivers::barrett::NodeInfo> found;
+  std::string problem;
+  const hal::Status status = setup.bring_up(found, problem);
+  std::printf("%-5s %-13s %-8s %-6s %-6s %-16s %s\n", "node", "name", "role", "vers", "cts", "stat",
+              "options");
+  for (const auto& node : found) {
+    const std::string_view name = node_name(node.node);
+    const std::string_view stat = stat_name(node.stat);
+    std::printf("%-5u %-13.*s 0x%04x   %-6d %-6d %d %-14.*s %s%s%s\n", node.node,
+                static_cast<int>(name.size()), name.data(),
+                static_cast<unsigned>(node.role < 0 ? 0 : node.role), node.vers, node.cts,
+                node.stat, static_cast<int>(stat.size()), stat.data(),
+                node.is_bhand() ? "BHAND" : "", node.has_strain_gauge() ? " strain-gauge" : "",
+                node.has_tactile() ? " tactile" : "");
+  }
+  const hal::CanCounters counters = bus->counters();
+  std::printf("# bus frames_tx %llu frames_rx %llu error_frames %llu bus_off_events %llu\n",
+              static_cast<unsigned long long>(counters.frames_tx),
+              static_cast<unsigned long long>(counters.frames_rx),
+              static_cast<unsigned long long>(counters.error_frames),
+              static_cast<unsigned long long>(counters.bus_off_events));
+  if (status != hal::Status::ok) {
+    std::printf("hand incomplete: %s\n", problem.c_str());
+    return kExitFailure;
+  }
+  std::printf("hand complete: F1, F2, F3 and spread answer (VERS %d)\n",
+              setup.hand_table().firmware_version());
+  return kExitOk;
+}
+
+}  // namespace tools
