@@ -22,6 +22,7 @@ hal::Status BarrettHandActuator::set_position_targets(
     return hal::Status::invalid_argument;
   }
   if (!in_pid_mode_) {
+    set_on_pucks(barrett::Property::tstop, 0, true);
     const hal::Status status = link_.send_group_mode(barrett::Mode::pid);
     if (status != hal::Status::ok) {
       return status;
@@ -36,8 +37,8 @@ hal::Status BarrettHandActuator::set_position_targets(
   return link_.send_joint_targets(targets);
 }
 
-hal::Status BarrettHandActuator::set_on_fingers(barrett::Property property,
-                                                std::int32_t value) noexcept {
+hal::Status BarrettHandActuator::set_on_pucks(barrett::Property property, std::int32_t value,
+                                              bool include_spread) noexcept {
   const auto property_id = table_.id(property);
   if (!property_id) {
     return hal::Status::not_supported;
@@ -45,7 +46,10 @@ hal::Status BarrettHandActuator::set_on_fingers(barrett::Property property,
   const barrett::ValueWidth width =
       barrett::is_32_bit(property) ? barrett::ValueWidth::bits32 : barrett::ValueWidth::bits16;
   hal::Status result = hal::Status::ok;
-  for (const barrett::Puck puck : {barrett::Puck::f1, barrett::Puck::f2, barrett::Puck::f3}) {
+  for (const barrett::Puck puck : barrett::kAllPucks) {
+    if (puck == barrett::Puck::spread && !include_spread) {
+      continue;
+    }
     const hal::CanFrame frame = barrett::encode_set(barrett::id_to_node(barrett::node_of(puck)),
                                                     *property_id, value, width);
     const hal::Status status = bus_.send(frame, 0);  // try once: never wait on the RT path
@@ -59,12 +63,17 @@ hal::Status BarrettHandActuator::set_on_fingers(barrett::Property property,
 hal::Status BarrettHandActuator::close_with_torque_stop(double torque_limit_nm) noexcept {
   const std::int32_t max_torque = barrett::puck_torque_from_joint_nm(
       std::max(0.0, torque_limit_nm), config_.conversion.finger_inner_ratio, config_.conversion);
-  const hal::Status torque_status = set_on_fingers(barrett::Property::mt, max_torque);
-  const hal::Status close_status =
-      set_on_fingers(barrett::Property::cmd, static_cast<std::int32_t>(barrett::Command::close));
+  const hal::Status torque_status = set_on_pucks(barrett::Property::mt, max_torque, false);
+  const hal::Status stall_status =
+      set_on_pucks(barrett::Property::tstop, config_.close_stall_time_ms, false);
+  const hal::Status close_status = set_on_pucks(
+      barrett::Property::cmd, static_cast<std::int32_t>(barrett::Command::close), false);
   in_pid_mode_ = false;  // the close runs in the pucks' own trapezoidal mode
   still_count_ = 0;
-  return close_status != hal::Status::ok ? close_status : torque_status;
+  if (close_status != hal::Status::ok) {
+    return close_status;
+  }
+  return torque_status != hal::Status::ok ? torque_status : stall_status;
 }
 
 hal::Status BarrettHandActuator::hold() noexcept {

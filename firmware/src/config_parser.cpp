@@ -12,6 +12,8 @@
 #include <sstream>
 #include <utility>
 
+#include "firmware/key_names.hpp"
+
 namespace firmware {
 
 std::string ConfigError::message() const {
@@ -310,6 +312,14 @@ ControllerConfig parse_document(const YAML::Node& root) {
   config.input.device = text(required(input, "input", "device"), "input.device");
   config.input.close_key = text_or(input, "input", "close_key", config.input.close_key);
   config.input.open_key = text_or(input, "input", "open_key", config.input.open_key);
+  for (const char* name : {"close_key", "open_key"}) {
+    const std::string& value =
+        std::string(name) == "close_key" ? config.input.close_key : config.input.open_key;
+    if (!key_code_from_name(value)) {
+      fail(std::string("input.") + name, input[name] ? input[name] : input,
+           "unknown key name '" + value + "' (use a linux input name such as KEY_C or BTN_0)");
+    }
+  }
   if (config.input.close_key == config.input.open_key) {
     fail("input.open_key", input, "must differ from input.close_key");
   }

@@ -100,6 +100,8 @@ TEST(BarrettHandActuator, LoopPreShapesTheEmulatedHandThenClosesAndHolds) {
     rig->cycle(-0.02);
   }
   ASSERT_EQ(rig->loop->interaction_state(), InteractionState::preshape);
+  const std::uint8_t tstop_id = *rig->table.id(barrett::Property::tstop);
+  EXPECT_EQ(rig->emulator.property(0, tstop_id), 0);  // streaming needs TSTOP 0
   EXPECT_NEAR(rig->emulator.spread_angle_rad(), 0.4, 2e-3);
   EXPECT_NEAR(rig->emulator.finger_angles(0).inner_rad, 0.9 * 1.0, 2e-3);
   EXPECT_NEAR(rig->emulator.finger_angles(2).inner_rad, 0.9 * 0.8, 2e-3);
@@ -112,6 +114,7 @@ TEST(BarrettHandActuator, LoopPreShapesTheEmulatedHandThenClosesAndHolds) {
       barrett::JointConversion{});
   rig->cycle(-0.02);
   EXPECT_EQ(rig->emulator.property(0, *rig->table.id(barrett::Property::mt)), expected_mt);
+  EXPECT_EQ(rig->emulator.property(1, tstop_id), 250);  // the close stops on a stall
   for (int cycle = 0; cycle < 3000 && rig->loop->interaction_state() == InteractionState::closing;
        ++cycle) {
     rig->cycle(-0.02);

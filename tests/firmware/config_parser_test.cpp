@@ -160,6 +160,14 @@ TEST(ConfigParser, UnsupportedBaudRateIsNamed) {
   EXPECT_EQ(error.key, "tracker.baud");
 }
 
+TEST(ConfigParser, UnknownKeyNameIsNamed) {
+  const auto error =
+      error_of(minimal().replace(minimal().find("input: {device: /dev/input/event3}"), 34,
+                                 "input: {device: /dev/input/event3, close_key: KEY_CLOSE}"));
+  EXPECT_EQ(error.key, "input.close_key");
+  EXPECT_NE(error.problem.find("KEY_CLOSE"), std::string::npos);
+}
+
 TEST(ConfigParser, UnknownThreadIsNamed) {
   EXPECT_EQ(error_of(minimal("threads:\n  gui: {priority: 3}\n")).key, "threads.gui");
 }

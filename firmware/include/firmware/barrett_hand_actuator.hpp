@@ -24,6 +24,9 @@ struct BarrettActuatorConfig {
   // (50 ms): slow enough to catch the start of a trapezoidal close.
   double moving_threshold_rad = 1e-4;
   std::uint32_t still_feedbacks = 25;
+  // TSTOP (ms of stall before a puck stops its move) for the close; streamed
+  // PID positions need TSTOP = 0, so it is written back when streaming resumes.
+  std::int32_t close_stall_time_ms = 250;
 };
 
 class BarrettHandActuator final : public HandActuator {
@@ -37,10 +40,11 @@ class BarrettHandActuator final : public HandActuator {
                       const BarrettActuatorConfig& config) noexcept;
 
   std::size_t dof_count() const noexcept override { return kDofCount; }
-  // Switches the pucks to PID once, then SET P to each (radians -> counts).
+  // Switches the pucks to PID once (TSTOP 0 first), then SET P to each.
   hal::Status set_position_targets(std::span<const double> targets_rad) noexcept override;
-  // MT = the finger torque limit, then CMD C (close to CT) to F1..F3: each
-  // puck closes until it stalls, the TorqueSwitch adapting the fingertip.
+  // MT = the finger torque limit, TSTOP = close_stall_time_ms, then CMD C
+  // (close to CT) to F1..F3: each puck closes until it stalls, the
+  // TorqueSwitch adapting the fingertip.
   hal::Status close_with_torque_stop(double torque_limit_nm) noexcept override;
   hal::Status hold() noexcept override;
   hal::Status stop() noexcept override;
@@ -49,7 +53,8 @@ class BarrettHandActuator final : public HandActuator {
   ActuatorHealth health() const noexcept override { return health_; }
 
  private:
-  hal::Status set_on_fingers(drivers::barrett::Property property, std::int32_t value) noexcept;
+  hal::Status set_on_pucks(drivers::barrett::Property property, std::int32_t value,
+                           bool include_spread) noexcept;
 
   drivers::barrett::HandLink& link_;
   hal::CanBus& bus_;

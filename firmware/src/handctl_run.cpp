@@ -1,0 +1,344 @@
+// The hardware composition root of `handctl run`: configuration, devices,
+// hand bring-up, RT thread, status line per second, JSON report on exit.
+#include "firmware/handctl_run.hpp"
+
+#include <sys/mman.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "drivers/barrett/hand_link.hpp"
+#include "drivers/barrett/hand_setup.hpp"
+#include "drivers/flock/flock_tracker.hpp"
+#include "drivers/linux/evdev_command_input.hpp"
+#include "drivers/linux/posix_clock.hpp"
+#include "drivers/linux/socketcan_bus.hpp"
+#include "drivers/linux/termios_serial_port.hpp"
+#include "firmware/barrett_hand_actuator.hpp"
+#include "firmware/config_parser.hpp"
+#include "firmware/control_loop.hpp"
+#include "firmware/flock_wrist_tracker.hpp"
+#include "firmware/key_names.hpp"
+#include "firmware/periodic_driver.hpp"
+#include "firmware/realtime_setup.hpp"
+
+namespace firmware {
+
+namespace {
+
+constexpr std::string_view kPlannerStatus = "planner not available in this build";
+
+std::atomic<bool> g_stop_requested{false};
+
+extern "C" void on_stop_signal(int /*signal*/) {
+  g_stop_requested.store(true);
+}
+
+struct RunOptions {
+  std::string config_path;
+  std::string report_path = "handctl-report.json";
+  bool best_effort = false;
+  double duration_s = 0.0;  // 0: until a signal or the shutdown command
+};
+
+void print_usage(std::FILE* stream) {
+  std::fputs(
+      "usage: handctl run --config FILE.yaml [--best-effort] [--report FILE.json]\n"
+      "                   [--duration-s SECONDS]\n"
+      "  --config FILE     the controller configuration (see /etc/handctl/handctl.yaml)\n"
+      "  --best-effort     arm even if real-time set-up fails (the report says so)\n"
+      "  --report FILE     where to write the JSON run report (default handctl-report.json)\n"
+      "  --duration-s S    stop after S seconds (default: run until SIGINT/SIGTERM)\n",
+      stream);
+}
+
+// nullopt: exit with the code in exit_code.
+std::optional<RunOptions> parse_options(std::span<const std::string_view> arguments,
+                                        int& exit_code) {
+  RunOptions options;
+  for (std::size_t index = 0; index < arguments.size(); ++index) {
+    const std::string_view option = arguments[index];
+    auto value = [&]() -> std::optional<std::string_view> {
+      if (index + 1 >= arguments.size()) {
+        std::fprintf(stderr, "handctl run: option '%.*s' needs a value\n",
+                     static_cast<int>(option.size()), option.data());
+        return std::nullopt;
+      }
+      return arguments[++index];
+    };
+    if (option == "--help" || option == "-h") {
+      print_usage(stdout);
+      exit_code = 0;
+      return std::nullopt;
+    }
+    if (option == "--best-effort") {
+      options.best_effort = true;
+    } else if (option == "--config" || option == "--report" || option == "--duration-s") {
+      const auto text = value();
+      if (!text) {
+        exit_code = 2;
+        return std::nullopt;
+      }
+      if (option == "--config") {
+        options.config_path = std::string(*text);
+      } else if (option == "--report") {
+        options.report_path = std::string(*text);
+      } else {
+        char* end = nullptr;
+        const std::string number(*text);
+        options.duration_s = std::strtod(number.c_str(), &end);
+        if (end == number.c_str() || *end != '\0' || !(options.duration_s >= 0.0)) {
+          std::fprintf(stderr,
+                       "handctl run: option '--duration-s' must be a number of seconds >= 0, "
+                       "got '%s'\n",
+                       number.c_str());
+          exit_code = 2;
+          return std::nullopt;
+        }
+      }
+    } else {
+      std::fprintf(stderr, "handctl run: unknown option '%.*s'\n\n",
+                   static_cast<int>(option.size()), option.data());
+      print_usage(stderr);
+      exit_code = 2;
+      return std::nullopt;
+    }
+  }
+  if (options.config_path.empty()) {
+    std::fputs("handctl run: option '--config' is required\n\n", stderr);
+    print_usage(stderr);
+    exit_code = 2;
+    return std::nullopt;
+  }
+  return options;
+}
+
+nlohmann::json summary_json(const DurationSummary& summary) {
+  return {{"count", summary.count}, {"min", summary.min_ns},    {"mean", summary.mean_ns},
+          {"p99", summary.p99_ns},  {"p99_9", summary.p999_ns}, {"max", summary.max_ns}};
+}
+
+// Drains the log ring into stderr lines (the control thread is the logger).
+void drain_log(LogRing& log) {
+  std::array<LogRecord, 64> records{};
+  std::array<char, 192> line{};
+  for (std::size_t count = log.drain(records); count > 0; count = log.drain(records)) {
+    for (std::size_t index = 0; index < count; ++index) {
+      format_log_record(records[index], line);
+      std::fprintf(stderr, "log %s\n", line.data());
+    }
+  }
+}
+
+void print_status(const ControlTelemetry& telemetry, double elapsed_s) {
+  std::printf(
+      "t=%.0fs state=%.*s interaction=%.*s tracker=%s solutions=%u best_distance=%s "
+      "overruns=%llu compute_max=%.1fus (%.*s)\n",
+      elapsed_s, static_cast<int>(to_string(telemetry.lifecycle).size()),
+      to_string(telemetry.lifecycle).data(),
+      static_cast<int>(to_string(telemetry.interaction).size()),
+      to_string(telemetry.interaction).data(), telemetry.tracker_ok ? "ok" : "silent",
+      telemetry.solution_count,
+      telemetry.has_selection ? std::to_string(telemetry.selected_distance).c_str() : "-",
+      static_cast<unsigned long long>(telemetry.overruns),
+      static_cast<double>(telemetry.max_compute_ns) * 1e-3, static_cast<int>(kPlannerStatus.size()),
+      kPlannerStatus.data());
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int handctl_run(std::span<const std::string_view> arguments) {
+  int exit_code = 0;
+  const std::optional<RunOptions> options = parse_options(arguments, exit_code);
+  if (!options) {
+    return exit_code;
+  }
+  const ConfigResult loaded = load_config_file(options->config_path);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "handctl run: %s\n", loaded.error.message().c_str());
+    return 2;
+  }
+  const ControllerConfig& config = *loaded.config;
+
+  drivers::PosixClock clock;
+  auto log = std::make_unique<LogRing>();
+  Lifecycle lifecycle(*log);
+  RtSetupReport rt_report;
+  lock_process_memory(rt_report);
+
+  drivers::SocketCanBus can(clock);
+  std::string error;
+  if (can.open(config.can_interface, error) != hal::Status::ok) {
+    std::fprintf(stderr, "handctl run: CAN interface '%s' (can.interface): %s\n",
+                 config.can_interface.c_str(), error.c_str());
+    return 1;
+  }
+  drivers::barrett::HandSetup setup(can, clock);
+  std::vector<drivers::barrett::NodeInfo> found;
+  std::string problem;
+  if (setup.bring_up(found, problem) != hal::Status::ok) {
+    std::fprintf(stderr, "handctl run: hand on %s did not come up: %s\n",
+                 config.can_interface.c_str(), problem.c_str());
+    return 1;
+  }
+  if (setup.initialise_hand() != hal::Status::ok || setup.configure_hand() != hal::Status::ok) {
+    std::fprintf(stderr, "handctl run: hand initialisation (HI) failed on %s\n",
+                 config.can_interface.c_str());
+    return 1;
+  }
+  drivers::barrett::HandLink link(can, clock, setup.hand_table(), {});
+
+  drivers::TermiosSerialPort serial;
+  if (serial.open(config.tracker.port, error) != hal::Status::ok) {
+    std::fprintf(stderr, "handctl run: tracker port '%s' (tracker.port): %s\n",
+                 config.tracker.port.c_str(), error.c_str());
+    return 1;
+  }
+  drivers::flock::TrackerConfig tracker_config;
+  tracker_config.serial.baud = config.tracker.baud;
+  tracker_config.format = config.tracker.format == "position-matrix"
+                              ? drivers::flock::RecordFormat::position_matrix
+                              : drivers::flock::RecordFormat::position_angles;
+  tracker_config.conversion.range_in = config.tracker.range_in;
+  drivers::flock::FlockTracker flock(serial, clock, tracker_config);
+  if (flock.start() != hal::Status::ok) {
+    std::fprintf(stderr, "handctl run: Flock of Birds on '%s' did not start streaming\n",
+                 config.tracker.port.c_str());
+    return 1;
+  }
+
+  drivers::KeyMap keys;
+  keys.add(*key_code_from_name(config.input.close_key), hal::UserCommand::close);
+  keys.add(*key_code_from_name(config.input.open_key), hal::UserCommand::open);
+  drivers::EvdevCommandInput input(clock, keys);
+  if (input.open(config.input.device, error) != hal::Status::ok) {
+    std::fprintf(stderr, "handctl run: input device '%s' (input.device): %s\n",
+                 config.input.device.c_str(), error.c_str());
+    return 1;
+  }
+
+  BarrettHandActuator actuator(link, can, setup.hand_table(), {});
+  FlockWristTracker tracker(flock);
+  auto wrist_box = std::make_unique<WristPoseBox>();
+  auto snapshot_box = std::make_unique<SnapshotBox>();  // no planner writes it in this build
+  auto telemetry_box = std::make_unique<TelemetryBox>();
+  auto loop = std::make_unique<ControlLoop>(
+      config, ControlLoopPorts{actuator, tracker, input, *wrist_box, *snapshot_box, *telemetry_box,
+                               lifecycle, *log});
+  auto driver = std::make_unique<PeriodicDriver>(clock, *loop, lifecycle, *log, config.rate_hz,
+                                                 config.watchdogs.max_overruns_per_s);
+  lifecycle.configure(clock.now_ns());
+
+  if (!rt_report.ok() && !options->best_effort) {
+    for (const std::string& failure : rt_report.failures) {
+      std::fprintf(stderr, "handctl run: %s\n", failure.c_str());
+    }
+    std::fputs(
+        "handctl run: refusing to arm without real-time set-up (--best-effort to override)\n",
+        stderr);
+    lifecycle.raise_fault(clock.now_ns(), TransitionReason::rt_setup_failed);
+    drain_log(*log);
+    return 1;
+  }
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  lifecycle.arm(clock.now_ns());
+  std::atomic<bool> stop{false};
+  SpecifiedThread rt_thread;
+  if (!rt_thread.start(
+          thread_spec(config.threads, ThreadRole::rt_loop), options->best_effort,
+          [&] { driver->run(stop); }, rt_report)) {
+    for (const std::string& failure : rt_report.failures) {
+      std::fprintf(stderr, "handctl run: %s\n", failure.c_str());
+    }
+    std::fputs("handctl run: refusing to arm: the RT thread could not start as specified\n",
+               stderr);
+    lifecycle.raise_fault(clock.now_ns(), TransitionReason::rt_setup_failed);
+    link.send_stop();
+    drain_log(*log);
+    return 1;
+  }
+  for (const std::string& failure : rt_report.failures) {
+    std::fprintf(stderr, "handctl run: best effort: %s\n", failure.c_str());
+  }
+  std::printf("handctl run: armed at %.0f Hz on %s; %.*s\n", config.rate_hz,
+              config.can_interface.c_str(), static_cast<int>(kPlannerStatus.size()),
+              kPlannerStatus.data());
+
+  const auto started = std::chrono::steady_clock::now();
+  auto next_status = started + std::chrono::seconds(1);
+  while (!g_stop_requested.load() && !loop->shutdown_requested() &&
+         lifecycle.state() != LifecycleState::shut_down) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    drain_log(*log);
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed_s = std::chrono::duration<double>(now - started).count();
+    if (now >= next_status) {
+      if (const ControlTelemetry* telemetry = telemetry_box->read(); telemetry != nullptr) {
+        print_status(*telemetry, elapsed_s);
+      }
+      next_status += std::chrono::seconds(1);
+    }
+    if (options->duration_s > 0.0 && elapsed_s >= options->duration_s) {
+      break;
+    }
+  }
+  stop = true;
+  rt_thread.join();
+  link.send_stop();  // the loop is gone: leave the motors idle
+  lifecycle.shut_down(clock.now_ns());
+  drain_log(*log);
+  munlockall();
+
+  const ControlTelemetry& telemetry = loop->telemetry();
+  const CycleStats& stats = driver->stats();
+  const nlohmann::json report = {
+      {"command", "handctl run"},
+      {"config", options->config_path},
+      {"planner", kPlannerStatus},
+      {"best_effort", options->best_effort},
+      {"rt_setup_failures", rt_report.failures},
+      {"rate_hz", config.rate_hz},
+      {"duration_s",
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
+      {"final_interaction_state", to_string(telemetry.interaction)},
+      {"ended_in_fault", telemetry.lifecycle == LifecycleState::fault},
+      {"fault_reason", telemetry.lifecycle == LifecycleState::fault
+                           ? std::string(to_string(lifecycle.fault_reason()))
+                           : std::string()},
+      {"cycles", stats.cycles},
+      {"overruns", stats.overruns},
+      {"missed_releases", stats.missed_releases},
+      {"wake_latency_ns", summary_json(stats.wake_latency.summary())},
+      {"compute_ns", summary_json(stats.compute.summary())},
+      {"close_commands", telemetry.close_commands},
+      {"last_close_latency_ns", telemetry.last_close_latency_ns},
+      {"tracker",
+       {{"samples", telemetry.tracker.samples},
+        {"rejected_bytes", telemetry.tracker.rejected_bytes},
+        {"out_of_range", telemetry.tracker.out_of_range}}},
+      {"rejected_targets", telemetry.rejected_targets},
+      {"log_records_dropped", log->dropped()},
+  };
+  std::ofstream file(options->report_path);
+  file << report.dump(2) << '\n';
+  if (!file) {
+    std::fprintf(stderr, "handctl run: cannot write the report to '%s'\n",
+                 options->report_path.c_str());
+    return 1;
+  }
+  std::printf("handctl run: report written to %s\n", options->report_path.c_str());
+  return 0;
+}
+
+}  // namespace firmware

@@ -1,0 +1,78 @@
+// `handctl run` up to the point where it needs real devices: command line and
+// configuration errors (exit 2, naming the option or key), and a clear error
+// (exit 1) for a CAN interface that does not exist.
+#include "firmware/handctl_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+#include <string_view>
+
+namespace {
+
+const std::string kShippedConfig = std::string(HAND_DATA_DIR) + "/../firmware/config/handctl.yaml";
+
+int run(std::initializer_list<std::string_view> arguments) {
+  return firmware::handctl_run({arguments.begin(), arguments.size()});
+}
+
+TEST(HandctlRun, MissingConfigOptionIsABadCommandLine) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--config' is required"),
+            std::string::npos);
+}
+
+TEST(HandctlRun, UnknownOptionIsNamed) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", kShippedConfig, "--fast"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("unknown option '--fast'"),
+            std::string::npos);
+}
+
+TEST(HandctlRun, OptionWithoutValueIsNamed) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--config' needs a value"),
+            std::string::npos);
+}
+
+TEST(HandctlRun, BadDurationIsNamed) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", kShippedConfig, "--duration-s", "soon"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--duration-s'"), std::string::npos);
+}
+
+TEST(HandctlRun, BadConfigurationNamesTheFileAndKey) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", "/nonexistent/handctl.yaml"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("/nonexistent/handctl.yaml"),
+            std::string::npos);
+}
+
+TEST(HandctlRun, MissingCanInterfaceIsADeviceErrorNamingTheKey) {
+  const std::string config_path = testing::TempDir() + "/handctl_no_can.yaml";
+  {
+    std::string text;
+    std::FILE* in = std::fopen(kShippedConfig.c_str(), "r");
+    ASSERT_NE(in, nullptr);
+    std::array<char, 4096> buffer{};
+    std::size_t read = 0;
+    while ((read = std::fread(buffer.data(), 1, buffer.size(), in)) > 0) {
+      text.append(buffer.data(), read);
+    }
+    std::fclose(in);
+    text.replace(text.find("interface: can0"), 15, "interface: nocan7");
+    std::FILE* out = std::fopen(config_path.c_str(), "w");
+    ASSERT_NE(out, nullptr);
+    std::fwrite(text.data(), 1, text.size(), out);
+    std::fclose(out);
+  }
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", config_path, "--best-effort"}), 1);
+  const std::string message = testing::internal::GetCapturedStderr();
+  EXPECT_NE(message.find("CAN interface 'nocan7' (can.interface)"), std::string::npos) << message;
+}
+
+}  // namespace
