@@ -4,6 +4,8 @@
 #include <span>
 #include <string_view>
 
+int run_quality_command(std::span<char*> arguments);  // quality_command.cpp
+
 namespace {
 
 struct Command {
@@ -14,7 +16,7 @@ struct Command {
 
 // Subcommands land here as their issues are done.
 constexpr Command kCommands[] = {
-    {"", "", nullptr},
+    {"quality", "epsilon, volume and closure of a contact set (JSON)", run_quality_command},
 };
 
 void print_usage(std::FILE* stream) {
@@ -32,7 +34,7 @@ void print_usage(std::FILE* stream) {
                    command.summary.data());
     }
   }
-  std::fputs("\nnot implemented yet: quality, plan, bench\n", stream);
+  std::fputs("\nnot implemented yet: plan, bench\n", stream);
 }
 
 }  // namespace

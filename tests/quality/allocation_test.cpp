@@ -18,7 +18,7 @@ TEST(QualityAllocation, FastEpsilonVolumeAndClosureAllocateNothing) {
   for (int i = 0; i < 50; ++i) {
     grasps.push_back(quality_test::random_grasp(random, 3 + i % 8, 0.1 + 0.02 * i));
   }
-  GraspEvaluator evaluator(10);
+  GraspEvaluator evaluator(10, 8, 8, 0, 128);
   const WrenchFrame frame{planner::Vector3(0.0, 0.01, 0.0), 0.08};
   int closed = 0;
   test_support::AllocationScope scope;

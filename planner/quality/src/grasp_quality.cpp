@@ -25,12 +25,17 @@ std::string_view to_string(QualityStatus status) noexcept {
 }
 
 GraspEvaluator::GraspEvaluator(std::size_t max_contacts, int friction_edges,
-                               std::size_t max_edges_per_contact, std::size_t max_facets)
+                               std::size_t max_edges_per_contact, std::size_t max_facets,
+                               std::size_t linf_max_vertices)
     : max_contacts_(max_contacts),
       friction_edges_(friction_edges),
       wrenches_(max_contacts * max_edges_per_contact),
       counts_(max_contacts),
-      polytope_(max_contacts * max_edges_per_contact, max_facets) {}
+      polytope_(max_contacts * max_edges_per_contact, max_facets) {
+  if (linf_max_vertices > 0) {
+    linf_polytope_.emplace(linf_max_vertices);
+  }
+}
 
 bool GraspEvaluator::build(std::span<const Contact> contacts, const WrenchFrame& frame,
                            bool frictionless) noexcept {
@@ -74,8 +79,14 @@ QualityResult GraspEvaluator::evaluate_linf(std::span<const Contact> contacts,
                                                     : QualityStatus::invalid_input;
     return result;
   }
-  return polytope_.epsilon_minkowski(std::span<const Wrench>(wrenches_.data(), wrench_total_),
-                                     std::span<const std::size_t>(counts_.data(), contacts.size()));
+  if (!linf_polytope_) {
+    QualityResult result;
+    result.status = QualityStatus::capacity_exceeded;
+    return result;
+  }
+  return linf_polytope_->epsilon_minkowski(
+      std::span<const Wrench>(wrenches_.data(), wrench_total_),
+      std::span<const std::size_t>(counts_.data(), contacts.size()));
 }
 
 bool GraspEvaluator::form_closure(std::span<const Contact> contacts, const WrenchFrame& frame,

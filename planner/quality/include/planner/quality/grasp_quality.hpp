@@ -23,9 +23,12 @@ class GraspEvaluator {
   // (8 for point contacts with 8 edges, 20 for soft_ellipsoid, 16 for
   // soft_torsional with 8 edges). max_facets as in ExpandingPolytope: 0 is
   // the proven bound, e.g. 10 contacts x 8 edges -> 76,000 facets, ~19 MB.
+  // linf_max_vertices: vertex capacity of the L-infinity search (its own
+  // pool, facets by the proven bound); 0 leaves evaluate_linf() unavailable
+  // (it then reports capacity_exceeded).
   GraspEvaluator(std::size_t max_contacts, int friction_edges = kDefaultFrictionEdges,
                  std::size_t max_edges_per_contact = kDefaultFrictionEdges,
-                 std::size_t max_facets = 0);
+                 std::size_t max_facets = 0, std::size_t linf_max_vertices = 0);
 
   // L1 GWS epsilon (and volume if with_volume; else volume is NaN).
   // Any invalid contact gives invalid_input, epsilon 0.
@@ -57,6 +60,7 @@ class GraspEvaluator {
   std::vector<std::size_t> counts_;
   std::size_t wrench_total_ = 0;
   ExpandingPolytope<6> polytope_;
+  std::optional<ExpandingPolytope<6>> linf_polytope_;
 };
 
 enum class QualityMethod { fast, qhull };
