@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "firmware/handctl_run.hpp"
 #include "tools/tools.hpp"
 
 namespace {
@@ -17,7 +18,7 @@ struct Subcommand {
 };
 
 constexpr std::array<Subcommand, 4> kSubcommands{{
-    {"run", "--config FILE.yaml [--best-effort]   the real controller", nullptr},
+    {"run", "--config FILE.yaml [--best-effort]   the real controller", firmware::handctl_run},
     {"tracker-echo", "--port DEVICE ...                   print Flock of Birds records",
      tools::tracker_echo},
     {"can-probe", "--can IFACE                         wake and list the pucks", tools::can_probe},
