@@ -1,0 +1,14 @@
+// The fuzz bodies, callable both from libFuzzer's LLVMFuzzerTestOneInput
+// (one binary per target, clang) and from a gcc unit test that runs them on
+// seeded random inputs. A broken invariant aborts: a crash either way.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace hand_fuzz {
+
+int flock_parser_one_input(const std::uint8_t* data, std::size_t size);
+int barrett_frame_one_input(const std::uint8_t* data, std::size_t size);
+
+}  // namespace hand_fuzz
