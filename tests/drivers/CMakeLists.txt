@@ -4,6 +4,7 @@ hand_add_gtest(drivers_tests
           barrett_hand_link_test.cpp
           barrett_hand_setup_test.cpp
           flock_parser_test.cpp
+          flock_tracker_test.cpp
           command_input_test.cpp
           socketcan_bus_test.cpp
           termios_serial_port_test.cpp
