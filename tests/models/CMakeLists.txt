@@ -6,6 +6,17 @@ hand_add_gtest(models_tests
     object_set_test.cpp
     signed_distance_field_test.cpp
     collision_world_test.cpp
+    third_party_urdf_test.cpp
     bad_input_test.cpp
   LIBRARIES planner_models)
 
+
+if(HAND_BUILD_BENCHMARKS)
+  add_executable(models_bench models_bench.cpp)
+  set_target_properties(models_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+  target_link_libraries(models_bench PRIVATE planner_models benchmark::benchmark hand_warnings)
+  # Quick smoke run (not a timing gate): the benchmarks execute and exit 0.
+  add_test(NAME models_bench_smoke
+           COMMAND models_bench --benchmark_min_time=0.01 --benchmark_filter=Barrett|SdfDist)
+  set_tests_properties(models_bench_smoke PROPERTIES LABELS bench TIMEOUT 120)
+endif()

@@ -11,11 +11,13 @@
      Joint zero = the manual's zero: fingers flat, pointing radially out.
      D3 (9.5 mm) is not in the chain: read as a lateral offset along the
      hinge axis it would move the tip off the finger's mid-plane; we take
-     it as the distal link's half thickness in the collision box instead.
+     it as the radius of the fingertip rounding (see the distal box below).
 
      Collision boxes: sized from the BH8-282 meshes in
      ../shared/models/barrett_hand_description (knuckle 77 x 24.6 mm,
-     proximal 85 x 27.5 x 21 mm, distal 60 x 18 x 20 mm); the palm is the
+     proximal 85 x 27.5 x 21 mm, distal 69 x 19.9 x 23 mm: the mesh reaches
+     58.9 mm along the link, i.e. A3 = 50 mm to the centre of the 9.5 mm
+     fingertip rounding, which is how we read D3 = 9.5 mm); the palm is the
      282's 89 mm square, made 83.5 mm high to meet the 280's Dw = 84 mm.
      Mimic tags give the pre-breakaway coupling to plain URDF tools; the
      hand description (barrett.yaml) drives the joints itself. -->
@@ -52,8 +54,8 @@
   </joint>
   <link name="f1_distal">
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.018 0.02"/></geometry>
+      <origin xyz="0.025 0.00045 0" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0199 0.023"/></geometry>
     </collision>
   </link>
   <joint name="f1_distal" type="revolute">
@@ -90,8 +92,8 @@
   </joint>
   <link name="f2_distal">
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.018 0.02"/></geometry>
+      <origin xyz="0.025 0.00045 0" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0199 0.023"/></geometry>
     </collision>
   </link>
   <joint name="f2_distal" type="revolute">
@@ -125,8 +127,8 @@
   </joint>
   <link name="f3_distal">
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 0 0"/>
-      <geometry><box size="0.06 0.018 0.02"/></geometry>
+      <origin xyz="0.025 0.00045 0" rpy="0 0 0"/>
+      <geometry><box size="0.069 0.0199 0.023"/></geometry>
     </collision>
   </link>
   <joint name="f3_distal" type="revolute">

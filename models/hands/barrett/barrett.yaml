@@ -61,7 +61,8 @@ eigengrasps:
 # their inner faces, 3 fingertips. Palm and phalanges: friction 0.2, soft
 # (GraspIt!'s 20-edge cones); fingertips: friction 1.0, hard (8 edges).
 # Positions on the phalanges are ours (link-frame inner faces of the
-# collision boxes). Normals point out of the link.
+# collision boxes; fingertips on the 9.5 mm rounding at 45 deg). Normals
+# point out of the link.
 virtual_contacts:
   - {link: palm, finger: -1, position: [0.02, 0.0104, 0.0835], normal: [0, 0, 1], friction: 0.2, soft: true}
   - {link: palm, finger: -1, position: [-0.02, 0.0104, 0.0835], normal: [0, 0, 1], friction: 0.2, soft: true}
@@ -69,19 +70,19 @@ virtual_contacts:
   - {link: palm, finger: -1, position: [-0.02, -0.0096, 0.0835], normal: [0, 0, 1], friction: 0.2, soft: true}
   - {link: f1_proximal, finger: 0, position: [0.025, 0.015, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
   - {link: f1_proximal, finger: 0, position: [0.05, 0.015, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f1_distal, finger: 0, position: [0.015, 0.009, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f1_distal, finger: 0, position: [0.032, 0.009, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
+  - {link: f1_distal, finger: 0, position: [0.015, 0.0104, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
+  - {link: f1_distal, finger: 0, position: [0.032, 0.0104, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
   - {link: f2_proximal, finger: 1, position: [0.025, 0.015, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
   - {link: f2_proximal, finger: 1, position: [0.05, 0.015, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f2_distal, finger: 1, position: [0.015, 0.009, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f2_distal, finger: 1, position: [0.032, 0.009, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
+  - {link: f2_distal, finger: 1, position: [0.015, 0.0104, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
+  - {link: f2_distal, finger: 1, position: [0.032, 0.0104, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
   - {link: f3_proximal, finger: 2, position: [0.025, 0.015, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
   - {link: f3_proximal, finger: 2, position: [0.05, 0.015, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f3_distal, finger: 2, position: [0.015, 0.009, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f3_distal, finger: 2, position: [0.032, 0.009, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
-  - {link: f1_distal, finger: 0, position: [0.048, 0.009, 0], normal: [0.7071068, 0.7071068, 0], friction: 1.0, soft: false}
-  - {link: f2_distal, finger: 1, position: [0.048, 0.009, 0], normal: [0.7071068, 0.7071068, 0], friction: 1.0, soft: false}
-  - {link: f3_distal, finger: 2, position: [0.048, 0.009, 0], normal: [0.7071068, 0.7071068, 0], friction: 1.0, soft: false}
+  - {link: f3_distal, finger: 2, position: [0.015, 0.0104, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
+  - {link: f3_distal, finger: 2, position: [0.032, 0.0104, 0], normal: [0, 1, 0], friction: 0.2, soft: true}
+  - {link: f1_distal, finger: 0, position: [0.0567, 0.0067, 0], normal: [0.7071068, 0.7071068, 0], friction: 1.0, soft: false}
+  - {link: f2_distal, finger: 1, position: [0.0567, 0.0067, 0], normal: [0.7071068, 0.7071068, 0], friction: 1.0, soft: false}
+  - {link: f3_distal, finger: 2, position: [0.0567, 0.0067, 0], normal: [0.7071068, 0.7071068, 0], friction: 1.0, soft: false}
 
 # Palm surface centre, z out of the palm: the approach direction.
 palm:
@@ -92,7 +93,7 @@ palm:
 # rubber-like (friction 1.0 in the fingertip virtual contacts).
 fingertip_material: rubber
 
-# DH fingertip point: A3 along the distal link.
+# DH fingertip point: A3 along the distal link (centre of the rounding).
 fingertips:
   - {link: f1_distal, point: [0.05, 0, 0]}
   - {link: f2_distal, point: [0.05, 0, 0]}
