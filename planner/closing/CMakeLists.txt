@@ -2,6 +2,7 @@
 # contact, finger closing with breakaway), contacts from ODE, exact quality,
 # and the physics lift test.
 add_library(planner_closing STATIC
+  src/clearance_field.cpp
   src/grasp_check.cpp
   src/grasp_contacts.cpp
   src/hand_closer.cpp

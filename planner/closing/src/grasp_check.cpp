@@ -6,13 +6,12 @@
 namespace planner::closing {
 
 GraspCheck::GraspCheck(const models::HandModel& hand, const models::ObjectModel& object,
-                       const models::SignedDistanceField& object_distance,
-                       const LinkSurfaceSamples& samples, const GraspCheckConfig& config,
-                       const MonotonicClock* clock)
+                       const ClearanceField& clearance, const LinkSurfaceSamples& samples,
+                       const GraspCheckConfig& config, const MonotonicClock* clock)
     : config_(config),
       object_(object),
       world_(hand, object),
-      closer_(hand, object, object_distance, samples, world_, config.closing, clock),
+      closer_(hand, object, clearance, samples, world_, config.closing, clock),
       contact_model_(hand, config.contacts),
       evaluator_(config.max_quality_contacts, quality::kDefaultFrictionEdges,
                  quality::kSoftEllipsoidEdges, config.max_facets),
@@ -40,7 +39,8 @@ const GraspCheckResult& GraspCheck::check(const Pose& X_ObjectHand,
       result_.max_penetration_m = std::max(result_.max_penetration_m, contact.depth_m);
     }
   }
-  result_.contact_count = contact_model_.convert(raw, quality_contacts_, records_);
+  result_.contact_count =
+      contact_model_.convert(raw, closer_.link_poses(), quality_contacts_, records_);
   const std::span<const quality::Contact> contacts(quality_contacts_.data(), result_.contact_count);
   result_.quality = evaluator_.evaluate(contacts, frame_, false);
   result_.force_closure = quality::is_closed(result_.quality);

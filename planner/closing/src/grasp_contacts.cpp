@@ -2,6 +2,7 @@
 #include "planner/closing/grasp_contacts.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -21,18 +22,13 @@ quality::Material material_or_throw(const std::string& name, const std::string& 
 
 GraspContactModel::GraspContactModel(const models::HandModel& hand,
                                      const ContactModelConfig& config)
-    : config_(config), link_friction_(hand.link_count(), 0.0), link_soft_(hand.link_count(), 0) {
+    : config_(config), hand_(hand), link_friction_(hand.link_count(), 0.0) {
   const auto& description = hand.description();
   const quality::Material palm = material_or_throw(description.palm_material, hand.name());
   const quality::Material tip = material_or_throw(description.fingertip_material, hand.name());
   std::vector<std::uint8_t> is_tip(hand.link_count(), 0);
   for (const models::Fingertip& fingertip : hand.fingertips()) {
     is_tip[static_cast<std::size_t>(fingertip.link)] = 1;
-  }
-  for (const models::VirtualContact& contact : hand.virtual_contacts()) {
-    if (contact.soft && is_tip[static_cast<std::size_t>(contact.link)] != 0) {
-      link_soft_[static_cast<std::size_t>(contact.link)] = 1;
-    }
   }
   for (std::size_t link = 0; link < hand.link_count(); ++link) {
     const quality::Material material = is_tip[link] != 0 ? tip : palm;
@@ -50,7 +46,24 @@ GraspContactModel::GraspContactModel(const models::HandModel& hand,
                                      config.soft_relative_radius_m, config.soft_relative_radius_m);
 }
 
+bool GraspContactModel::is_soft(std::size_t link, const Vector3& p_Link) const noexcept {
+  double nearest_m = std::numeric_limits<double>::infinity();
+  bool soft = false;
+  for (const models::VirtualContact& contact : hand_.virtual_contacts()) {
+    if (static_cast<std::size_t>(contact.link) != link) {
+      continue;
+    }
+    const double distance_m = (contact.position_m - p_Link).norm();
+    if (distance_m < nearest_m) {
+      nearest_m = distance_m;
+      soft = contact.soft;
+    }
+  }
+  return soft;
+}
+
 std::size_t GraspContactModel::convert(std::span<const models::CollisionContact> raw,
+                                       std::span<const Pose> X_ObjectLink,
                                        std::span<quality::Contact> out,
                                        std::span<ContactRecord> records) const noexcept {
   const std::size_t capacity = std::min(out.size(), records.size());
@@ -70,21 +83,21 @@ std::size_t GraspContactModel::convert(std::span<const models::CollisionContact>
       continue;
     }
     const auto link = static_cast<std::size_t>(contact.link);
+    const bool soft = is_soft(link, X_ObjectLink[link].inverse() * contact.position_m);
     quality::Contact& q = out[count];
     q = quality::Contact{};
     q.position_m = contact.position_m;
     q.normal = normal_into_object;
     q.friction = link_friction_[link];
-    q.type =
-        link_soft_[link] != 0 ? quality::ContactType::soft_ellipsoid : quality::ContactType::point;
-    q.torsion_radius_m = link_soft_[link] != 0 ? torsion_radius_m_ : 0.0;
+    q.type = soft ? quality::ContactType::soft_ellipsoid : quality::ContactType::point;
+    q.torsion_radius_m = soft ? torsion_radius_m_ : 0.0;
     ContactRecord& record = records[count];
     record.position_m = contact.position_m;
     record.normal = normal_into_object;
     record.link = contact.link;
     record.penetration_m = contact.depth_m;
     record.friction = q.friction;
-    record.soft = link_soft_[link] != 0;
+    record.soft = soft;
     ++count;
   }
   return count;

@@ -7,8 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "planner/closing/obstacle_distance.hpp"
-
 namespace planner::closing {
 
 namespace {
@@ -21,12 +19,12 @@ models::LinkMask bit(std::size_t link) {
 }  // namespace
 
 HandCloser::HandCloser(const models::HandModel& hand, const models::ObjectModel& object,
-                       const models::SignedDistanceField& object_distance,
-                       const LinkSurfaceSamples& samples, models::CollisionWorld& world,
-                       const ClosingConfig& config, const MonotonicClock* clock)
+                       const ClearanceField& clearance, const LinkSurfaceSamples& samples,
+                       models::CollisionWorld& world, const ClosingConfig& config,
+                       const MonotonicClock* clock)
     : hand_(hand),
       object_(object),
-      object_distance_(object_distance),
+      clearance_(clearance),
       samples_(samples),
       world_(world),
       config_(config),
@@ -67,6 +65,25 @@ HandCloser::HandCloser(const models::HandModel& hand, const models::ObjectModel&
       }
     }
   }
+  // The palm side: links no closing DOF moves (the palm, and the Barrett
+  // knuckles, which stand proud of the palm face and only move with the
+  // spread). Touching any of them counts as the palm touching.
+  link_is_palm_side_.assign(links, 1);
+  for (const models::Dof& dof : hand.dofs()) {
+    if (dof.closing_velocity_per_s == 0.0) {
+      continue;
+    }
+    for (std::size_t link = 0; link < links; ++link) {
+      for (const int j : link_chain_joints_[link]) {
+        for (const models::JointCoupling& coupling : dof.joints) {
+          const int source = hand.joints()[static_cast<std::size_t>(j)].mimic_of;
+          if (coupling.joint == j || (source >= 0 && coupling.joint == source)) {
+            link_is_palm_side_[link] = 0;
+          }
+        }
+      }
+    }
+  }
   joints_.resize(hand.joint_count());
   trial_dofs_.resize(hand.dof_count());
   base_dofs_.resize(hand.dof_count());
@@ -100,15 +117,20 @@ bool HandCloser::place(std::span<const double> dofs, std::span<Pose> X_ObjectLin
 }
 
 double HandCloser::clearance_m(std::size_t link, const Pose& X_ObjectLink) const noexcept {
-  double nearest = kInfinity;
-  for (const Vector3& p_Link : samples_.link(link).points_Link) {
-    const Vector3 p_Object = X_ObjectLink * p_Link;
-    nearest = std::min(nearest, object_distance_.distance(p_Object));
-    if (!object_.obstacles.empty()) {
-      nearest = std::min(nearest, obstacles_signed_distance(object_.obstacles, p_Object));
-    }
+  // Distances are 1-Lipschitz, so the bounding sphere gives a lower bound
+  // from one lookup; the samples are visited only when the link is close
+  // enough for the bound to limit the step.
+  const LinkSamples& samples = samples_.link(link);
+  const double sphere_bound =
+      clearance_.distance(X_ObjectLink * samples.center_Link) - samples.radius_m;
+  if (sphere_bound >= config_.max_step_motion_m / config_.advancement_fraction) {
+    return sphere_bound;
   }
-  return nearest - 0.5 * config_.sample_spacing_m;
+  double nearest = kInfinity;
+  for (const Vector3& p_Link : samples.points_Link) {
+    nearest = std::min(nearest, clearance_.distance(X_ObjectLink * p_Link));
+  }
+  return std::max(nearest - 0.5 * config_.sample_spacing_m, sphere_bound);
 }
 
 void HandCloser::update_joint_rates() noexcept {
@@ -276,7 +298,9 @@ void HandCloser::approach(std::span<double> dofs) noexcept {
     moved_m += hit_m;
     std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
     touching_links(X_ObjectLink_, all_links);
-    touched = link_touching_[static_cast<std::size_t>(hand_.palm_link())] != 0;
+    for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+      touched = touched || (link_touching_[link] != 0 && link_is_palm_side_[link] != 0);
+    }
     break;
   }
   if (touched) {

@@ -12,13 +12,13 @@
 #include <span>
 #include <vector>
 
+#include "planner/closing/clearance_field.hpp"
 #include "planner/closing/closing_config.hpp"
 #include "planner/closing/grasp_contacts.hpp"
 #include "planner/closing/hand_closer.hpp"
 #include "planner/closing/link_surface_samples.hpp"
 #include "planner/core/monotonic_clock.hpp"
 #include "planner/models/collision_world.hpp"
-#include "planner/models/signed_distance_field.hpp"
 #include "planner/quality/grasp_quality.hpp"
 
 namespace planner::closing {
@@ -51,7 +51,7 @@ struct GraspCheckResult {
 class GraspCheck {
  public:
   GraspCheck(const models::HandModel& hand, const models::ObjectModel& object,
-             const models::SignedDistanceField& object_distance, const LinkSurfaceSamples& samples,
+             const ClearanceField& clearance, const LinkSurfaceSamples& samples,
              const GraspCheckConfig& config, const MonotonicClock* clock);
 
   // \note allocation-free after construction; bounded (ClosingConfig caps).

@@ -1,6 +1,7 @@
 // From ODE contacts at the closed posture to the contacts the quality
 // metric takes: hand-object contacts only, near-duplicates merged, friction
-// from the material pair, soft-finger model on fingertips the hand marks soft.
+// from the material pair, and the soft-finger model where the hand says so
+// (the virtual contact nearest the contact on its link is marked soft).
 #pragma once
 
 #include <cstddef>
@@ -49,17 +50,18 @@ class GraspContactModel {
   // frame; the quality normal points into the object.
   // \note allocation-free.
   std::size_t convert(std::span<const models::CollisionContact> raw,
-                      std::span<quality::Contact> out,
+                      std::span<const Pose> X_ObjectLink, std::span<quality::Contact> out,
                       std::span<ContactRecord> records) const noexcept;
 
   double link_friction(std::size_t link) const noexcept { return link_friction_[link]; }
-  bool link_soft(std::size_t link) const noexcept { return link_soft_[link] != 0; }
+  // Whether a contact at p_Link on `link` uses the soft-finger model.
+  bool is_soft(std::size_t link, const Vector3& p_Link) const noexcept;
   double soft_torsion_radius_m() const noexcept { return torsion_radius_m_; }
 
  private:
   ContactModelConfig config_;
+  const models::HandModel& hand_;
   std::vector<double> link_friction_;
-  std::vector<std::uint8_t> link_soft_;
   double torsion_radius_m_ = 0.0;
 };
 

@@ -1,13 +1,13 @@
 // One closing check (paper §2.2, reference autoGrasp, graspit-planner.md §5):
 // from a pre-grasp, optionally approach along the approach direction until
-// something touches (kept only if the palm did), then close every DOF at its
+// something touches (kept only if the palm side did: the links no closing DOF
+// moves, e.g. the Barrett palm and knuckles), then close every DOF at its
 // closing velocity until each is stopped by contact (object, obstacle, other
 // finger) or its limit. Barrett breakaway as modelled: a touching proximal
 // link freezes and its distal link keeps closing; rigid DOFs stop whole.
 //
-// How contact is found: conservative advancement on the object's
-// signed-distance field (each link moves at most a fraction of its clearance
-// per step, speeds bounded from the joint rates and the links' bounding
+// How contact is found: conservative advancement on the clearance field (each link moves at most a
+// fraction of its clearance per step, speeds bounded from the joint rates and the links' bounding
 // spheres), an exact ODE collision check of the moving links after every
 // step, and bisection to contact_tolerance_m of link motion when the check
 // hits. The final posture is the touching side of the bisection, so ODE
@@ -23,6 +23,7 @@
 #include <span>
 #include <vector>
 
+#include "planner/closing/clearance_field.hpp"
 #include "planner/closing/closing_config.hpp"
 #include "planner/closing/link_surface_samples.hpp"
 #include "planner/core/monotonic_clock.hpp"
@@ -30,7 +31,6 @@
 #include "planner/models/collision_world.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
-#include "planner/models/signed_distance_field.hpp"
 
 namespace planner::closing {
 
@@ -70,7 +70,7 @@ class HandCloser {
   // All references must outlive the closer. `clock` may be null (then only
   // the step cap bounds the work, as in deterministic tests).
   HandCloser(const models::HandModel& hand, const models::ObjectModel& object,
-             const models::SignedDistanceField& object_distance, const LinkSurfaceSamples& samples,
+             const ClearanceField& clearance, const LinkSurfaceSamples& samples,
              models::CollisionWorld& world, const ClosingConfig& config,
              const MonotonicClock* clock);
 
@@ -97,7 +97,7 @@ class HandCloser {
 
   const models::HandModel& hand_;
   const models::ObjectModel& object_;
-  const models::SignedDistanceField& object_distance_;
+  const ClearanceField& clearance_;
   const LinkSurfaceSamples& samples_;
   models::CollisionWorld& world_;
   ClosingConfig config_;
@@ -107,6 +107,7 @@ class HandCloser {
   std::vector<std::vector<int>> link_chain_joints_;  // joints from the link up to the root
   std::vector<std::uint8_t> link_has_samples_;
   std::vector<int> mimic_order_;  // undriven mimic joints, sources first
+  std::vector<std::uint8_t> link_is_palm_side_;
 
   // Scratch, sized once.
   ClosingResult result_;

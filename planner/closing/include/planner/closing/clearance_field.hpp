@@ -1,0 +1,50 @@
+// The closing check's distance lookup: a float grid of the signed distance to
+// the object and its obstacles together, sampled once from the object's exact
+// distance field and the obstacles' analytic distances, then read by
+// trilinear interpolation (a few ns, against a few hundred for the exact
+// closest-triangle query). It only sizes conservative-advancement steps; the
+// ODE collision check decides contact, so interpolation error costs at most
+// a bisection step. Immutable after construction; share across threads.
+#pragma once
+
+#include <vector>
+
+#include "planner/core/pose.hpp"
+#include "planner/models/object_model.hpp"
+#include "planner/models/signed_distance_field.hpp"
+
+namespace planner::closing {
+
+struct ClearanceFieldOptions {
+  double cell_size_m = 0.003;
+  double margin_m = 0.06;  // grid extends this far past the object's bounds
+};
+
+class ClearanceField {
+ public:
+  ClearanceField(const models::ObjectModel& object, const models::SignedDistanceField& exact,
+                 ClearanceFieldOptions options = {});
+
+  // Signed distance (negative inside) to the object or an obstacle, whichever
+  // is nearer, of a point in the object frame. \note allocation-free.
+  double distance(const Vector3& p_Object) const noexcept;
+
+  std::size_t node_count() const noexcept { return values_.size(); }
+
+ private:
+  double node(int i, int j, int k) const noexcept {
+    return values_[(static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
+                    static_cast<std::size_t>(j)) *
+                       static_cast<std::size_t>(nx_) +
+                   static_cast<std::size_t>(i)];
+  }
+
+  const models::ObjectModel& object_;
+  Vector3 origin_ = Vector3::Zero();
+  Vector3 far_corner_ = Vector3::Zero();
+  double cell_size_m_ = 0.0;
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<float> values_;
+};
+
+}  // namespace planner::closing
