@@ -7,6 +7,7 @@ hand_add_gtest(models_tests
     signed_distance_field_test.cpp
     collision_world_test.cpp
     third_party_urdf_test.cpp
+    other_hands_test.cpp
     bad_input_test.cpp
   LIBRARIES planner_models)
 
