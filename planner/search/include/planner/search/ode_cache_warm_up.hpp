@@ -1,0 +1,25 @@
+// Pre-grows ODE's per-thread trimesh collider caches so that later
+// collisions allocate nothing.
+//
+// Why: ODE 0.16's box/sphere/capsule-vs-trimesh colliders (OPCODE) collect
+// the touched triangles into per-thread IceCore::Container buffers that grow
+// (operator new) whenever a query touches more triangles than any before, so
+// the first deep overlap after warm-up allocated (found with the allocation
+// counter: Opcode::OBBCollider::_Collide -> Container::Resize). Colliding one
+// geom of each kind that encloses the whole mesh once grows them to the
+// mesh's triangle count, the most any later query against it can touch.
+// Call on the planning thread (inside its OdeThreadScope), once per mesh the
+// thread collides with. Allocates (set-up time only).
+#pragma once
+
+#include "planner/models/object_model.hpp"
+#include "planner/models/triangle_mesh.hpp"
+
+namespace planner::search {
+
+void warm_up_ode_trimesh_caches(const models::TriangleMesh& mesh);
+
+// The object's mesh and its cylinder obstacles (ODE trimeshes too).
+void warm_up_ode_trimesh_caches(const models::ObjectModel& object);
+
+}  // namespace planner::search

@@ -1,0 +1,173 @@
+#include "planner/search/hand_legality.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+namespace planner::search {
+
+namespace {
+
+using models::CollisionShape;
+
+struct SphereBounds {
+  Vector3 center_Shape = Vector3::Zero();
+  double outer_radius_m = 0.0;
+  double inscribed_radius_m = 0.0;
+};
+
+SphereBounds bounds_of(const CollisionShape& shape) {
+  SphereBounds bounds;
+  switch (shape.type) {
+    case CollisionShape::Type::box:
+      bounds.outer_radius_m = 0.5 * shape.box_size_m.norm();
+      bounds.inscribed_radius_m = 0.5 * shape.box_size_m.minCoeff();
+      break;
+    case CollisionShape::Type::sphere:
+      bounds.outer_radius_m = shape.radius_m;
+      bounds.inscribed_radius_m = shape.radius_m;
+      break;
+    case CollisionShape::Type::cylinder:
+      bounds.outer_radius_m = std::hypot(shape.radius_m, 0.5 * shape.length_m);
+      bounds.inscribed_radius_m = std::min(shape.radius_m, 0.5 * shape.length_m);
+      break;
+    case CollisionShape::Type::capsule:
+      bounds.outer_radius_m = shape.radius_m + 0.5 * shape.length_m;
+      bounds.inscribed_radius_m = shape.radius_m;
+      break;
+    case CollisionShape::Type::mesh: {
+      // Centre of the vertex bounds; a mesh's centre may lie outside it, so
+      // no inscribed radius.
+      if (shape.mesh && !shape.mesh->vertices_m.empty()) {
+        Vector3 low = shape.mesh->vertices_m.front();
+        Vector3 high = low;
+        for (const Vector3& vertex : shape.mesh->vertices_m) {
+          low = low.cwiseMin(vertex);
+          high = high.cwiseMax(vertex);
+        }
+        bounds.center_Shape = 0.5 * (low + high);
+        for (const Vector3& vertex : shape.mesh->vertices_m) {
+          bounds.outer_radius_m =
+              std::max(bounds.outer_radius_m, (vertex - bounds.center_Shape).norm());
+        }
+      }
+      break;
+    }
+  }
+  return bounds;
+}
+
+double box_distance(const Vector3& p_Box, const Vector3& half_size_m) {
+  const Vector3 outside = (p_Box.cwiseAbs() - half_size_m).cwiseMax(0.0);
+  return outside.norm();
+}
+
+double cylinder_distance(const Vector3& p_Cylinder, double radius_m, double half_height_m) {
+  const double radial = std::max(std::hypot(p_Cylinder.x(), p_Cylinder.y()) - radius_m, 0.0);
+  const double axial = std::max(std::abs(p_Cylinder.z()) - half_height_m, 0.0);
+  return std::hypot(radial, axial);
+}
+
+}  // namespace
+
+HandLegality::HandLegality(PosedHand& posed_hand, models::CollisionWorld& world,
+                           const models::SignedDistanceField& distance_field,
+                           const models::ObjectModel& object, bool check_self_collision)
+    : posed_hand_(posed_hand),
+      world_(world),
+      distance_field_(distance_field),
+      distance_error_m_(std::sqrt(3.0) * distance_field.cell_size_m()),
+      check_self_collision_(check_self_collision),
+      self_pairs_(posed_hand.hand().self_collision_pairs()) {
+  const auto& links = posed_hand.hand().links();
+  for (std::size_t link = 0; link < links.size(); ++link) {
+    for (const CollisionShape& shape : links[link].shapes) {
+      const SphereBounds bounds = bounds_of(shape);
+      shapes_.push_back({static_cast<int>(link), shape.X_LinkShape * bounds.center_Shape,
+                         bounds.outer_radius_m, bounds.inscribed_radius_m});
+    }
+  }
+  shape_centers_Object_.resize(shapes_.size());
+  for (const models::Obstacle& obstacle : object.obstacles) {
+    const bool is_box = obstacle.shape == models::Obstacle::Shape::box;
+    obstacles_.push_back(
+        {obstacle.X_ObjectObstacle.inverse(), is_box,
+         is_box ? Vector3(0.5 * obstacle.box_size_m)
+                : Vector3(obstacle.radius_m, obstacle.radius_m, 0.5 * obstacle.height_m)});
+  }
+}
+
+double HandLegality::obstacle_distance(const Vector3& p_Object) const noexcept {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const ObstacleShape& obstacle : obstacles_) {
+    const Vector3 p_Obstacle = obstacle.X_ObstacleObject * p_Object;
+    nearest =
+        std::min(nearest, obstacle.is_box ? box_distance(p_Obstacle, obstacle.half_size_m)
+                                          : cylinder_distance(p_Obstacle, obstacle.half_size_m.x(),
+                                                              obstacle.half_size_m.z()));
+  }
+  return nearest;
+}
+
+bool HandLegality::is_legal(const HandPlacement& placement) noexcept {
+  ++statistics_.checks;
+  posed_hand_.place(placement);
+  const std::span<const Pose> X_ObjectLink = posed_hand_.X_ObjectLink();
+
+  models::LinkMask undecided = 0;
+  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    const ShapeSphere& shape = shapes_[i];
+    const Vector3 center_Object =
+        X_ObjectLink[static_cast<std::size_t>(shape.link)] * shape.center_Link;
+    shape_centers_Object_[i] = center_Object;
+    const double object_distance_m = distance_field_.distance(center_Object);
+    // A wrong sign would make this rule reject a clear state, so it also
+    // needs the interpolated node values to agree.
+    if (object_distance_m + distance_error_m_ < shape.inscribed_radius_m &&
+        distance_field_.coarse_distance(center_Object) + distance_error_m_ <
+            shape.inscribed_radius_m) {
+      ++statistics_.decided_penetrating;
+      return false;
+    }
+    // A tiny slack on the obstacle side covers rounding in the placement.
+    const bool near_object = object_distance_m - distance_error_m_ <= shape.outer_radius_m;
+    const bool near_obstacle = obstacle_distance(center_Object) <= shape.outer_radius_m + 1e-6;
+    if (near_object || near_obstacle) {
+      undecided |= models::LinkMask{1} << shape.link;
+    }
+  }
+
+  if (check_self_collision_) {
+    for (const auto& [a, b] : self_pairs_) {
+      const models::LinkMask pair_bits = (models::LinkMask{1} << a) | (models::LinkMask{1} << b);
+      if ((undecided & pair_bits) != 0) {
+        continue;  // ODE checks the pair with that link anyway
+      }
+      for (std::size_t i = 0; i < shapes_.size(); ++i) {
+        if (shapes_[i].link != a) {
+          continue;
+        }
+        for (std::size_t j = 0; j < shapes_.size(); ++j) {
+          if (shapes_[j].link == b &&
+              (shape_centers_Object_[i] - shape_centers_Object_[j]).norm() <=
+                  shapes_[i].outer_radius_m + shapes_[j].outer_radius_m) {
+            undecided |= models::LinkMask{1} << a;
+          }
+        }
+      }
+    }
+  }
+
+  if (undecided == 0) {
+    ++statistics_.decided_clear;
+    return true;
+  }
+  ++statistics_.ode_queries;
+  statistics_.ode_links += static_cast<std::uint64_t>(std::popcount(undecided));
+  const bool collides = world_.hand_collides(X_ObjectLink, undecided);
+  statistics_.ode_collisions += collides ? 1 : 0;
+  return !collides;
+}
+
+}  // namespace planner::search

@@ -1,0 +1,59 @@
+#include "planner/search/hand_object_search.hpp"
+
+#include <algorithm>
+
+#include "planner/search/ode_cache_warm_up.hpp"
+
+namespace planner::search {
+
+double approach_distance_m(const models::SignedDistanceField& distance_field,
+                           const Pose& X_ObjectHand, const Pose& X_HandApproach,
+                           double max_distance_m) {
+  const Pose X_ObjectApproach = X_ObjectHand * X_HandApproach;
+  const Vector3 origin = X_ObjectApproach.translation();
+  const Vector3 direction = X_ObjectApproach.linear().col(2);
+  constexpr double kHitDistance_m = 1e-3;
+  double travelled_m = 0.0;
+  for (int step = 0; step < 64 && travelled_m <= max_distance_m; ++step) {
+    const double distance_m = distance_field.distance(origin + travelled_m * direction);
+    if (distance_m < kHitDistance_m) {
+      return std::max(travelled_m, 0.0);
+    }
+    travelled_m += distance_m;
+  }
+  return max_distance_m;
+}
+
+Stage1Config HandObjectSearch::with_hand_space(const models::HandModel& hand, Stage1Config config) {
+  config.space = approach_space_for(hand, config.space);
+  return config;
+}
+
+HandObjectSearch::HandObjectSearch(const models::HandModel& hand, const models::ObjectModel& object,
+                                   const models::SignedDistanceField& distance_field,
+                                   const Pose& X_ObjectReference,
+                                   const HandObjectSearchConfig& config)
+    : distance_field_(distance_field),
+      config_(config),
+      posed_hand_(hand),
+      world_(std::make_unique<models::CollisionWorld>(
+          hand, object,
+          models::CollisionWorldOptions{.max_contacts_per_pair = 1,
+                                        .check_self_collision = config.check_self_collision,
+                                        .include_obstacles = true})),
+      legality_(posed_hand_, *world_, distance_field, object, config.check_self_collision),
+      energy_(posed_hand_, distance_field, object, config.energy),
+      planner_(with_hand_space(hand, config.stage1), legality_, energy_, X_ObjectReference) {
+  warm_up_ode_trimesh_caches(object);
+  retarget(X_ObjectReference);
+  planner_.reset(config.stage1.seed);
+}
+
+void HandObjectSearch::retarget(const Pose& X_ObjectReference, RetargetMode mode) {
+  const double distance_m =
+      approach_distance_m(distance_field_, X_ObjectReference, planner_.space().X_HandApproach(),
+                          config_.max_approach_distance_m);
+  planner_.retarget(X_ObjectReference, distance_m, mode);
+}
+
+}  // namespace planner::search

@@ -1,0 +1,62 @@
+#include "planner/search/ode_cache_warm_up.hpp"
+
+#include <ode/ode.h>
+
+#include <array>
+#include <vector>
+
+#include "planner/models/primitives.hpp"
+
+namespace planner::search {
+
+void warm_up_ode_trimesh_caches(const models::TriangleMesh& mesh) {
+  if (mesh.triangles.empty()) {
+    return;
+  }
+  std::vector<dReal> vertices;
+  vertices.reserve(mesh.vertices_m.size() * 3);
+  for (const Vector3& vertex : mesh.vertices_m) {
+    vertices.insert(vertices.end(), {vertex.x(), vertex.y(), vertex.z()});
+  }
+  std::vector<dTriIndex> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for (const auto& triangle : mesh.triangles) {
+    indices.insert(indices.end(), {triangle[0], triangle[1], triangle[2]});
+  }
+  dTriMeshDataID data = dGeomTriMeshDataCreate();
+  dGeomTriMeshDataBuildDouble(data, vertices.data(), 3 * sizeof(dReal),
+                              static_cast<int>(mesh.vertices_m.size()), indices.data(),
+                              static_cast<int>(indices.size()), 3 * sizeof(dTriIndex));
+  dGeomID trimesh = dCreateTriMesh(nullptr, data, nullptr, nullptr, nullptr);
+
+  const models::Aabb box = models::bounds(mesh);
+  const Vector3 centre = 0.5 * (box.min + box.max);
+  const Vector3 size = (box.max - box.min).cwiseMax(1e-3) * 1.1;
+  const double radius = 0.5 * size.norm();
+  const std::array<dGeomID, 3> enclosing = {dCreateBox(nullptr, size.x(), size.y(), size.z()),
+                                            dCreateSphere(nullptr, radius),
+                                            dCreateCapsule(nullptr, radius, 1e-3)};
+  std::array<dContactGeom, 64> contacts{};
+  for (const dGeomID geom : enclosing) {
+    dGeomSetPosition(geom, centre.x(), centre.y(), centre.z());
+    // As the legality check asks (one contact, unimportant) and as stage 2
+    // asks (many), so both paths have met the whole mesh.
+    dCollide(geom, trimesh, 1 | CONTACTS_UNIMPORTANT, contacts.data(), sizeof(dContactGeom));
+    dCollide(geom, trimesh, static_cast<int>(contacts.size()), contacts.data(),
+             sizeof(dContactGeom));
+    dGeomDestroy(geom);
+  }
+  dGeomDestroy(trimesh);
+  dGeomTriMeshDataDestroy(data);
+}
+
+void warm_up_ode_trimesh_caches(const models::ObjectModel& object) {
+  warm_up_ode_trimesh_caches(object.mesh);
+  for (const models::Obstacle& obstacle : object.obstacles) {
+    if (obstacle.shape == models::Obstacle::Shape::cylinder) {
+      warm_up_ode_trimesh_caches(models::make_cylinder(obstacle.radius_m, obstacle.height_m));
+    }
+  }
+}
+
+}  // namespace planner::search
