@@ -172,6 +172,37 @@ bool ExpandingPolytope<D>::make_facet_geometry(Facet& facet) noexcept {
   facet.normal = normal;
   facet.offset = offset;
   facet.area = area / factorial(D - 1);
+  facet.exact = true;
+  return true;
+}
+
+template <int D>
+bool ExpandingPolytope<D>::pencil_geometry(Facet& facet, const HorizonRidge& ridge) noexcept {
+  // The new facet's plane contains the ridge, as do the planes of the visible
+  // facet f and the outside facet g: it is in their pencil,
+  // n = dist_f n_g - dist_g n_f, the member through the apex. O(D) instead of
+  // Gram-Schmidt; used only when the combination is well conditioned.
+  // The nearest facet is recomputed exactly before it is trusted (search()).
+  if (!use_pencil_) {
+    return make_facet_geometry(facet);
+  }
+  const Facet& outside = facets_[static_cast<std::size_t>(ridge.outside_facet)];
+  const double a = ridge.visible_distance;
+  const double b = -outside.distance;
+  Point normal = a * outside.normal + b * ridge.visible_normal;
+  double offset = a * outside.offset + b * ridge.visible_offset;
+  const double length = normal.norm();
+  if (!(length > 0.25 * (std::abs(a) + std::abs(b)))) {
+    return make_facet_geometry(facet);
+  }
+  normal /= length;
+  offset /= length;
+  if (!(offset - normal.dot(interior_) > 0.0)) {
+    return make_facet_geometry(facet);
+  }
+  facet.normal = normal;
+  facet.offset = offset;
+  facet.exact = false;
   return true;
 }
 
@@ -277,6 +308,7 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
     Facet& first = facets_[static_cast<std::size_t>(first_visible)];
     first.visit_epoch = epoch_;
     first.visible = true;
+    first.distance = first.normal.dot(point) - first.offset;
     stack_[stack_size++] = first_visible;
   }
   // Each facet is classified once (visit_epoch), so the walk is bounded by
@@ -290,7 +322,8 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
       Facet& other = facets_[static_cast<std::size_t>(g)];
       if (other.visit_epoch != epoch_) {
         other.visit_epoch = epoch_;
-        other.visible = other.normal.dot(point) - other.offset > visible_tol;
+        other.distance = other.normal.dot(point) - other.offset;
+        other.visible = other.distance > visible_tol;
         if (other.visible) {
           stack_[stack_size++] = g;
           continue;
@@ -309,6 +342,9 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
       ridge.apex_slot = static_cast<int>(slot);
       ridge.outside_facet = g;
       ridge.outside_slot = -1;
+      ridge.visible_normal = facet.normal;
+      ridge.visible_offset = facet.offset;
+      ridge.visible_distance = facet.distance;
       for (std::size_t q = 0; q < D; ++q) {
         if (other.neighbour[q] == f) {
           ridge.outside_slot = static_cast<int>(q);
@@ -338,7 +374,7 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
     facet.live = true;
     facet.visible = false;
     facet.visit_epoch = epoch_;
-    if (!make_facet_geometry(facet)) {
+    if (!pencil_geometry(facet, ridge)) {
       return false;
     }
     // The new facets meet each other across ridges through the apex; such a
@@ -404,15 +440,29 @@ QualityResult ExpandingPolytope<D>::search(Support& support, double scale) noexc
   const double termination_tol = kTerminationTolerance * scale;
   const double visible_tol = kVisibleTolerance * scale;
   const double same_point_tol = kSamePointTolerance * scale;
-  // Bound: each pass adds one vertex, and there are max_vertices_ slots.
-  for (std::size_t iteration = 0; iteration <= max_vertices_; ++iteration) {
+  // Bound: a pass either adds a vertex (at most max_vertices_ times) or makes
+  // the nearest facet exact (once per facet, and facets are created only when
+  // vertices are added), so the passes are finite; the guard below is a
+  // generous cap that the argument says is never reached.
+  const std::size_t pass_limit = (max_vertices_ + 1) * (facets_.size() + 1);
+  for (std::size_t pass = 0; pass < pass_limit; ++pass) {
     const std::int32_t nearest = nearest_facet();
     if (nearest < 0) {
       result.status = QualityStatus::numerical_failure;
       return result;
     }
-    const Point normal = facets_[static_cast<std::size_t>(nearest)].normal;
-    const double offset = facets_[static_cast<std::size_t>(nearest)].offset;
+    Facet& nearest_facet_ref = facets_[static_cast<std::size_t>(nearest)];
+    if (!nearest_facet_ref.exact) {
+      // Trust only planes computed from the vertices; a pencil plane's
+      // rounding must not decide the answer.
+      if (!make_facet_geometry(nearest_facet_ref)) {
+        result.status = QualityStatus::numerical_failure;
+        return result;
+      }
+      continue;
+    }
+    const Point normal = nearest_facet_ref.normal;
+    const double offset = nearest_facet_ref.offset;
     Point candidate;
     const double support_value = support(normal, candidate);
     bool converged = support_value - offset <= termination_tol;
@@ -446,7 +496,18 @@ template <int D>
 bool ExpandingPolytope<D>::complete_hull(std::span<const Point> points,
                                          double visible_tol) noexcept {
   // Beneath-beyond over the remaining points: P only grows, so a point found
-  // inside once stays inside; one pass over the points suffices.
+  // inside once stays inside; one pass over the points suffices. The search
+  // left pencil planes behind: make every live facet exact first.
+  for (std::size_t i = 0; i < high_water_; ++i) {
+    if (facets_[i].live && !facets_[i].exact && !make_facet_geometry(facets_[i])) {
+      return false;
+    }
+  }
+  use_pencil_ = false;
+  struct RestorePencil {
+    bool& flag;
+    ~RestorePencil() { flag = true; }
+  } restore{use_pencil_};
   for (const Point& point : points) {
     std::int32_t beyond = -1;
     for (std::size_t i = 0; i < high_water_ && beyond < 0; ++i) {
@@ -466,11 +527,14 @@ bool ExpandingPolytope<D>::complete_hull(std::span<const Point> points,
 }
 
 template <int D>
-double ExpandingPolytope<D>::hull_volume() const noexcept {
+double ExpandingPolytope<D>::hull_volume() noexcept {
   // Sum of the cones from the interior point over the facets.
   double volume = 0.0;
   for (std::size_t i = 0; i < high_water_; ++i) {
-    const Facet& facet = facets_[i];
+    Facet& facet = facets_[i];
+    if (facet.live && !facet.exact && !make_facet_geometry(facet)) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
     if (facet.live) {
       volume += (facet.offset - facet.normal.dot(interior_)) * facet.area / D;
     }
@@ -584,6 +648,11 @@ QualityResult ExpandingPolytope<D>::epsilon_and_volume(std::span<const Point> po
     return result;
   }
   result.volume = hull_volume();
+  if (std::isnan(result.volume)) {
+    result.status = QualityStatus::numerical_failure;
+    result.epsilon = 0.0;
+    result.volume = 0.0;
+  }
   return result;
 }
 

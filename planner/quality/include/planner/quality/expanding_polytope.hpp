@@ -83,14 +83,19 @@ class ExpandingPolytope {
     std::array<std::uint16_t, D> vertex{};    // ids into vertices_
     std::array<std::int32_t, D> neighbour{};  // facet opposite vertex[j]
     std::uint32_t visit_epoch = 0;
+    double distance = 0.0;  // of the point being added, set when classified
     bool visible = false;
     bool live = false;
+    bool exact = false;  // plane and area from the vertices, not from the pencil
   };
   struct HorizonRidge {
     std::array<std::uint16_t, D> vertex;  // the new facet's vertices (apex at apex_slot)
     int apex_slot;
     std::int32_t outside_facet;
     int outside_slot;
+    Point visible_normal;  // plane of the visible facet this ridge bounded
+    double visible_offset;
+    double visible_distance;
   };
   struct LinkEntry {
     std::uint64_t key;
@@ -104,10 +109,11 @@ class ExpandingPolytope {
   bool build_simplex(Support& support, double scale) noexcept;
   bool add_vertex(const Point& point, std::int32_t first_visible, double visible_tol) noexcept;
   bool make_facet_geometry(Facet& facet) noexcept;
+  bool pencil_geometry(Facet& facet, const HorizonRidge& ridge) noexcept;
   std::int32_t allocate_facet() noexcept;
   std::int32_t nearest_facet() const noexcept;
   bool complete_hull(std::span<const Point> points, double visible_tol) noexcept;
-  double hull_volume() const noexcept;
+  double hull_volume() noexcept;
   void reset() noexcept;
 
   std::size_t max_vertices_;
@@ -121,6 +127,9 @@ class ExpandingPolytope {
   std::size_t high_water_ = 0;
   std::size_t peak_facets_ = 0;
   bool out_of_facets_ = false;
+  // Pencil planes in the epsilon search; exact planes while completing the
+  // hull for the volume, where every visibility decision shapes the result.
+  bool use_pencil_ = true;
   std::vector<std::int32_t> stack_;
   std::vector<std::int32_t> visible_list_;
   std::vector<HorizonRidge> horizon_;
