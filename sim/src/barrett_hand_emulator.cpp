@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sim {
 
@@ -25,7 +26,9 @@ double accel_counts_per_s2(std::int32_t accel_q8_8) noexcept {
 }
 
 std::int32_t as_int(double counts) noexcept {
-  return static_cast<std::int32_t>(std::lround(counts));
+  constexpr double kLowest = std::numeric_limits<std::int32_t>::lowest();
+  constexpr double kHighest = std::numeric_limits<std::int32_t>::max();
+  return static_cast<std::int32_t>(std::lround(std::clamp(counts, kLowest, kHighest)));
 }
 
 }  // namespace
@@ -152,7 +155,9 @@ void BarrettHandEmulator::advance_puck(Puck& puck, std::size_t index, double dt_
     puck.contact = contact_hook_->finger_contact(index, puck.joint.finger_angles());
   }
   const auto& p = puck.properties;
-  const double max_velocity = counts_per_s(p[prop::MV]);
+  // Host-written limits are taken as magnitudes: a negative MV or MT from a
+  // bad frame must not invert a clamp.
+  const double max_velocity = std::abs(counts_per_s(p[prop::MV]));
   const double accel = accel_counts_per_s2(p[prop::ACCEL]);
   if (puck.silent) {
     puck.joint.stop();
@@ -176,8 +181,8 @@ void BarrettHandEmulator::advance_puck(Puck& puck, std::size_t index, double dt_
   }
   switch (static_cast<Mode>(p[prop::MODE])) {
     case Mode::torque: {
-      const double torque = std::clamp(p[prop::T], -p[prop::MT], p[prop::MT]);
-      const double full_scale = std::max(1, p[prop::MT]);
+      const double full_scale = std::max(1.0, std::abs(static_cast<double>(p[prop::MT])));
+      const double torque = std::clamp(static_cast<double>(p[prop::T]), -full_scale, full_scale);
       puck.joint.drive_velocity(torque / full_scale * max_velocity, accel, dt_s, puck.contact);
       break;
     }
@@ -368,10 +373,10 @@ void BarrettHandEmulator::handle_command(Puck& puck, std::int32_t command, hal::
       start_move(puck, p[prop::OT]);
       return;
     case cmd::IC:
-      start_move(puck, position + p[prop::DS]);
+      start_move(puck, static_cast<double>(position) + p[prop::DS]);
       return;
     case cmd::IO:
-      start_move(puck, position - p[prop::DS]);
+      start_move(puck, static_cast<double>(position) - p[prop::DS]);
       return;
     case cmd::T:
       puck.homing = false;

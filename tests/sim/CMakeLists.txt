@@ -1,6 +1,7 @@
 hand_add_gtest(sim_tests
   SOURCES
     allocation_free_steps_test.cpp
+    bad_input_survival_test.cpp
     barrett_hand_emulator_test.cpp
     cannelloni_udp_can_bus_test.cpp
     flock_tracker_simulator_test.cpp
