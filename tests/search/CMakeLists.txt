@@ -11,3 +11,11 @@ if(TARGET planner_models AND TARGET planner_quality)
     SOURCES potential_quality_energy_test.cpp hand_legality_test.cpp hand_object_search_test.cpp
     LIBRARIES planner_search)
 endif()
+
+# Google Benchmark: stage-1 evaluations per second (primitive and mesh, 3-D
+# and 6-D energy) and annealing convergence over the object set.
+if(HAND_BUILD_BENCHMARKS AND TARGET planner_models AND TARGET planner_quality)
+  add_executable(stage1_bench stage1_bench.cpp)
+  set_target_properties(stage1_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+  target_link_libraries(stage1_bench PRIVATE planner_search benchmark::benchmark hand_warnings)
+endif()

@@ -84,8 +84,29 @@ HandLegality::HandLegality(PosedHand& posed_hand, models::CollisionWorld& world,
   for (std::size_t link = 0; link < links.size(); ++link) {
     for (const CollisionShape& shape : links[link].shapes) {
       const SphereBounds bounds = bounds_of(shape);
-      shapes_.push_back({static_cast<int>(link), shape.X_LinkShape * bounds.center_Shape,
-                         bounds.outer_radius_m, bounds.inscribed_radius_m});
+      ShapeSphere sphere{static_cast<int>(link), shape.X_LinkShape * bounds.center_Shape,
+                         bounds.outer_radius_m,  bounds.inscribed_radius_m,
+                         parts_.size(),          0};
+      if (shape.type == CollisionShape::Type::box) {
+        // Boxes are split into pieces of at most kPartEdge_m per side, each
+        // with its own (much tighter) bounding sphere.
+        constexpr double kPartEdge_m = 0.03;
+        const Eigen::Vector3i pieces =
+            (shape.box_size_m / kPartEdge_m).array().ceil().cast<int>().cwiseMax(1);
+        const Vector3 piece_size = shape.box_size_m.cwiseQuotient(pieces.cast<double>());
+        for (int x = 0; x < pieces.x(); ++x) {
+          for (int y = 0; y < pieces.y(); ++y) {
+            for (int z = 0; z < pieces.z(); ++z) {
+              const Vector3 corner = -0.5 * shape.box_size_m;
+              const Vector3 centre_Shape =
+                  corner + piece_size.cwiseProduct(Vector3(x + 0.5, y + 0.5, z + 0.5));
+              parts_.push_back({shape.X_LinkShape * centre_Shape, 0.5 * piece_size.norm()});
+            }
+          }
+        }
+        sphere.part_count = parts_.size() - sphere.first_part;
+      }
+      shapes_.push_back(sphere);
     }
   }
   shape_centers_Object_.resize(shapes_.size());
@@ -131,8 +152,28 @@ bool HandLegality::is_legal(const HandPlacement& placement) noexcept {
       return false;
     }
     // A tiny slack on the obstacle side covers rounding in the placement.
-    const bool near_object = object_distance_m - distance_error_m_ <= shape.outer_radius_m;
-    const bool near_obstacle = obstacle_distance(center_Object) <= shape.outer_radius_m + 1e-6;
+    bool near_object = object_distance_m - distance_error_m_ <= shape.outer_radius_m;
+    bool near_obstacle = obstacle_distance(center_Object) <= shape.outer_radius_m + 1e-6;
+    if ((near_object || near_obstacle) && shape.part_count > 0) {
+      // Near by the whole shape's sphere: ask its pieces' spheres.
+      const bool object_near_before = near_object;
+      const bool obstacle_near_before = near_obstacle;
+      near_object = false;
+      near_obstacle = false;
+      const Pose& X_ObjectShapeLink = X_ObjectLink[static_cast<std::size_t>(shape.link)];
+      for (std::size_t p = shape.first_part; p < shape.first_part + shape.part_count; ++p) {
+        const Vector3 part_Object = X_ObjectShapeLink * parts_[p].center_Link;
+        near_object = near_object || (object_near_before &&
+                                      distance_field_.distance(part_Object) - distance_error_m_ <=
+                                          parts_[p].outer_radius_m);
+        near_obstacle =
+            near_obstacle || (obstacle_near_before &&
+                              obstacle_distance(part_Object) <= parts_[p].outer_radius_m + 1e-6);
+        if (near_object && (near_obstacle || !obstacle_near_before)) {
+          break;
+        }
+      }
+    }
     if (near_object || near_obstacle) {
       undecided |= models::LinkMask{1} << shape.link;
     }

@@ -3,6 +3,8 @@
 // ODE is asked only what they cannot decide:
 // - every collision shape of every link has a bounding sphere (outer radius)
 //   and, for convex primitives, an inscribed radius about the same centre;
+//   boxes (all Barrett links) are also split into pieces of <= 30 mm with
+//   their own spheres, asked only when the whole-shape sphere is near;
 // - the object's signed-distance field, trusted to within its interpolation
 //   error sqrt(3) * cell size (the distance is 1-Lipschitz), then says
 //     d - error > outer radius        -> the shape cannot touch the object,
@@ -54,6 +56,12 @@ class HandLegality final : public LegalityCheck {
     Vector3 center_Link;
     double outer_radius_m;
     double inscribed_radius_m;  // 0 when the shape's centre may lie outside it
+    std::size_t first_part;     // box pieces in parts_ (none for other shapes)
+    std::size_t part_count;
+  };
+  struct PartSphere {
+    Vector3 center_Link;
+    double outer_radius_m;
   };
   struct ObstacleShape {
     Pose X_ObstacleObject;
@@ -69,6 +77,7 @@ class HandLegality final : public LegalityCheck {
   double distance_error_m_;
   bool check_self_collision_;
   std::vector<ShapeSphere> shapes_;
+  std::vector<PartSphere> parts_;
   std::vector<ObstacleShape> obstacles_;
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<Vector3> shape_centers_Object_;  // scratch, one per shape

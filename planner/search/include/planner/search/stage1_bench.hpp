@@ -1,0 +1,60 @@
+// Stage-1 throughput and convergence figures for `grasp-tool bench --json`
+// and tests/search/stage1_bench. Not real-time code: loads the Barrett hand
+// and the built-in objects, builds distance fields, and times with
+// std::chrono::steady_clock on the calling thread (one core).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "planner/search/potential_quality_energy.hpp"
+
+namespace planner::search {
+
+struct Stage1ThroughputOptions {
+  std::size_t steps = 20000;        // annealing steps timed per object
+  std::size_t warm_up_steps = 500;  // not timed
+  std::uint64_t seed = 1;
+  PotentialQualitySpace space = PotentialQualitySpace::force_3d;
+};
+
+struct Stage1Throughput {
+  // Evaluations = placed hands checked for legality (the energy runs on the
+  // legal ones), counted by the annealer over `steps` steps, per wall second.
+  double stage1_evals_per_s = 0.0;       // built-in "cylinder" (a primitive, 192 triangles)
+  double stage1_evals_per_s_mesh = 0.0;  // a 3,968-triangle mesh (sphere 64 x 32)
+  // The same per second of this thread's CPU time: what one core does when
+  // the machine is shared (wall-clock rates fall with the load).
+  double stage1_evals_per_cpu_s = 0.0;
+  double stage1_evals_per_cpu_s_mesh = 0.0;
+  std::size_t primitive_triangles = 0;
+  std::size_t mesh_triangles = 0;
+  double legal_fraction = 0.0;      // of the primitive run's evaluations
+  double ode_query_fraction = 0.0;  // evaluations that needed ODE (primitive run)
+};
+
+// The user's wrist 12 cm from the object along the approach, approaching the
+// object's centre from above at 45 degrees, azimuth `direction` x 45 deg.
+Pose bench_reference_pose(const models::ObjectModel& object, int direction);
+
+Stage1Throughput measure_stage1_throughput(const Stage1ThroughputOptions& options = {});
+
+struct Stage1ConvergenceOptions {
+  std::size_t max_steps = 4000;  // per run; a run that finds nothing counts as not converged
+  int directions = 8;
+  std::uint64_t seed = 1;
+};
+
+struct Stage1Convergence {
+  std::size_t runs = 0;
+  std::size_t converged = 0;  // runs with a negative-energy candidate within max_steps
+  double median_steps = 0.0;  // over converged runs
+  double median_time_s = 0.0;
+};
+
+// Steps and time until the first candidate with negative energy (potential
+// force closure), over every built-in object x `directions` approaches.
+Stage1Convergence measure_stage1_convergence(const Stage1ConvergenceOptions& options = {});
+
+}  // namespace planner::search

@@ -1,0 +1,155 @@
+#include "planner/search/stage1_bench.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "planner/models/hand_loader.hpp"
+#include "planner/models/object_set.hpp"
+#include "planner/models/ode_thread.hpp"
+#include "planner/models/primitives.hpp"
+#include "planner/search/hand_object_search.hpp"
+
+namespace planner::search {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+struct TimedRun {
+  double evals_per_s = 0.0;
+  double evals_per_cpu_s = 0.0;
+  double legal_fraction = 0.0;
+  double ode_query_fraction = 0.0;
+};
+
+TimedRun time_run(const models::HandModel& hand, const models::ObjectModel& object,
+                  const Stage1ThroughputOptions& options) {
+  const models::SignedDistanceField field(object.mesh);
+  HandObjectSearchConfig config;
+  config.stage1.seed = options.seed;
+  config.energy.space = options.space;
+  HandObjectSearch search(hand, object, field, bench_reference_pose(object, 0), config);
+  search.planner().step(options.warm_up_steps);
+  const Stage1Statistics before = search.planner().statistics();
+  const HandLegalityStatistics legality_before = search.legality().statistics();
+  const auto start = Clock::now();
+  const double cpu_start_s = thread_cpu_s();
+  search.planner().step(options.steps);
+  const double cpu_s = thread_cpu_s() - cpu_start_s;
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const Stage1Statistics& after = search.planner().statistics();
+  const auto evaluations = static_cast<double>(after.evaluations - before.evaluations);
+  TimedRun run;
+  run.evals_per_s = evaluations / elapsed_s;
+  run.evals_per_cpu_s = evaluations / cpu_s;
+  run.legal_fraction =
+      static_cast<double>(after.legal_evaluations - before.legal_evaluations) / evaluations;
+  run.ode_query_fraction = static_cast<double>(search.legality().statistics().ode_queries -
+                                               legality_before.ode_queries) /
+                           evaluations;
+  return run;
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  const std::size_t middle = values.size() / 2;
+  return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
+}
+
+}  // namespace
+
+Pose bench_reference_pose(const models::ObjectModel& object, int direction) {
+  const models::Aabb box = models::bounds(object.mesh);
+  const Vector3 centre = 0.5 * (box.min + box.max);
+  const double radius = 0.5 * (box.max - box.min).norm();
+  const double azimuth_rad = direction * std::numbers::pi / 4.0;
+  const double elevation_rad = std::numbers::pi / 4.0;
+  const Vector3 towards_hand(std::cos(elevation_rad) * std::cos(azimuth_rad),
+                             std::cos(elevation_rad) * std::sin(azimuth_rad),
+                             std::sin(elevation_rad));
+  // Hand +z (the approach) points at the centre; its x stays horizontal.
+  const Vector3 z = -towards_hand;
+  const Vector3 x = Vector3::UnitZ().cross(z).normalized();
+  Matrix3 rotation;
+  rotation.col(0) = x;
+  rotation.col(1) = z.cross(x);
+  rotation.col(2) = z;
+  Pose X_ObjectHand = Pose::Identity();
+  X_ObjectHand.linear() = rotation;
+  const Vector3 palm_point = centre + towards_hand * (radius + 0.12);
+  X_ObjectHand.translation() = palm_point - rotation * Vector3(0, 0, 0.0835);
+  return X_ObjectHand;
+}
+
+Stage1Throughput measure_stage1_throughput(const Stage1ThroughputOptions& options) {
+  const models::OdeThreadScope ode;
+  const models::HandModel hand = models::load_hand("barrett");
+  const models::ObjectModel primitive = models::make_builtin_object("cylinder");
+  models::ObjectModel mesh = models::make_object("sphere-mesh", models::make_sphere(0.05, 64, 32));
+  mesh.obstacles = primitive.obstacles;  // the same table below
+  const models::Aabb bounds = models::bounds(mesh.mesh);
+  models::transform_mesh(mesh.mesh, Pose(Eigen::Translation3d(0, 0, -bounds.min.z())));
+  mesh = models::make_object("sphere-mesh", mesh.mesh);
+  mesh.obstacles = primitive.obstacles;
+
+  Stage1Throughput result;
+  result.primitive_triangles = primitive.mesh.triangles.size();
+  result.mesh_triangles = mesh.mesh.triangles.size();
+  const TimedRun primitive_run = time_run(hand, primitive, options);
+  const TimedRun mesh_run = time_run(hand, mesh, options);
+  result.stage1_evals_per_s = primitive_run.evals_per_s;
+  result.stage1_evals_per_s_mesh = mesh_run.evals_per_s;
+  result.stage1_evals_per_cpu_s = primitive_run.evals_per_cpu_s;
+  result.stage1_evals_per_cpu_s_mesh = mesh_run.evals_per_cpu_s;
+  result.legal_fraction = primitive_run.legal_fraction;
+  result.ode_query_fraction = primitive_run.ode_query_fraction;
+  return result;
+}
+
+Stage1Convergence measure_stage1_convergence(const Stage1ConvergenceOptions& options) {
+  const models::OdeThreadScope ode;
+  const models::HandModel hand = models::load_hand("barrett");
+  Stage1Convergence result;
+  std::vector<double> steps;
+  std::vector<double> times_s;
+  for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
+    const models::ObjectModel object = models::make_builtin_object(info.name);
+    const models::SignedDistanceField field(object.mesh);
+    for (int direction = 0; direction < options.directions; ++direction) {
+      HandObjectSearchConfig config;
+      config.stage1.seed = options.seed + static_cast<std::uint64_t>(direction);
+      HandObjectSearch search(hand, object, field, bench_reference_pose(object, direction), config);
+      ++result.runs;
+      const auto start = Clock::now();
+      for (std::size_t step = 1; step <= options.max_steps; ++step) {
+        search.planner().step();
+        const CandidateBuffer& candidates = search.planner().candidates();
+        if (candidates.size() > 0 && candidates[0].energy < 0.0) {
+          times_s.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+          steps.push_back(static_cast<double>(step));
+          ++result.converged;
+          break;
+        }
+      }
+    }
+  }
+  result.median_steps = median(steps);
+  result.median_time_s = median(times_s);
+  return result;
+}
+
+}  // namespace planner::search
