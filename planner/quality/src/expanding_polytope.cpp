@@ -75,6 +75,9 @@ ExpandingPolytope<D>::ExpandingPolytope(std::size_t max_points, std::size_t max_
   visible_list_.resize(facet_capacity);
   horizon_.resize(facet_capacity);
   links_.resize(facet_capacity * static_cast<std::size_t>(D - 1));
+  link_table_key_.resize(kLinkTableSize);
+  link_table_entry_.resize(kLinkTableSize);
+  link_table_epoch_.resize(kLinkTableSize, 0u);
 }
 
 template <int D>
@@ -300,7 +303,14 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
                                       double visible_tol) noexcept {
   const auto apex = static_cast<std::uint16_t>(vertex_count_);
   vertices_[vertex_count_++] = point;
-  ++epoch_;
+  if (++epoch_ == 0) {
+    // Stamps wrapped (after 2^32 insertions): clear them all once.
+    for (Facet& facet : facets_) {
+      facet.visit_epoch = 0;
+    }
+    std::fill(link_table_epoch_.begin(), link_table_epoch_.end(), 0u);
+    epoch_ = 1;
+  }
   std::size_t stack_size = 0;
   std::size_t visible_count = 0;
   std::size_t horizon_count = 0;
@@ -379,45 +389,81 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
     }
     // The new facets meet each other across ridges through the apex; such a
     // ridge is named by the facet's other D-2 vertices, packed into a key.
+    // Sort the D-1 ridge vertices once, with their slots; each key leaves one out.
+    std::array<std::uint32_t, D> sorted{};
+    int count = 0;
     for (int slot = 0; slot < D; ++slot) {
-      if (slot == ridge.apex_slot) {
-        continue;
+      if (slot != ridge.apex_slot) {
+        sorted[static_cast<std::size_t>(count++)] =
+            (static_cast<std::uint32_t>(ridge.vertex[static_cast<std::size_t>(slot)]) << 8) |
+            static_cast<std::uint32_t>(slot);
       }
-      std::array<std::uint16_t, D> ids{};
-      int count = 0;
-      for (int s = 0; s < D; ++s) {
-        if (s != slot && s != ridge.apex_slot) {
-          ids[static_cast<std::size_t>(count++)] = ridge.vertex[static_cast<std::size_t>(s)];
-        }
+    }
+    for (int i = 1; i < count; ++i) {
+      for (int j = i;
+           j > 0 && sorted[static_cast<std::size_t>(j - 1)] > sorted[static_cast<std::size_t>(j)];
+           --j) {
+        std::swap(sorted[static_cast<std::size_t>(j - 1)], sorted[static_cast<std::size_t>(j)]);
       }
-      // Insertion sort of at most D-2 ids (std::sort trips GCC's array-bounds check here).
-      for (int i = 1; i < count; ++i) {
-        for (int j = i;
-             j > 0 && ids[static_cast<std::size_t>(j - 1)] > ids[static_cast<std::size_t>(j)];
-             --j) {
-          std::swap(ids[static_cast<std::size_t>(j - 1)], ids[static_cast<std::size_t>(j)]);
-        }
-      }
+    }
+    for (int skip = 0; skip < count; ++skip) {
       std::uint64_t key = 0;
-      for (int s = 0; s < count; ++s) {
-        key = (key << 16) | ids[static_cast<std::size_t>(s)];
+      for (int i = 0; i < count; ++i) {
+        if (i != skip) {
+          key = (key << 16) | (sorted[static_cast<std::size_t>(i)] >> 8);
+        }
       }
-      links_[link_count++] = LinkEntry{key, id, slot};
+      links_[link_count++] =
+          LinkEntry{key, id, static_cast<int>(sorted[static_cast<std::size_t>(skip)] & 0xffu)};
     }
   }
-  std::sort(links_.begin(), links_.begin() + static_cast<std::ptrdiff_t>(link_count),
-            [](const LinkEntry& a, const LinkEntry& b) { return a.key < b.key; });
   // A valid cone pairs every key exactly twice; anything else means the
   // visible region was not a disc (rounding): report instead of guessing.
+  // Small cones pair through a fixed hash table, large ones by sorting.
+  std::size_t pairs = 0;
+  const auto link = [this](const LinkEntry& x, const LinkEntry& y) {
+    facets_[static_cast<std::size_t>(x.facet)].neighbour[static_cast<std::size_t>(x.slot)] =
+        y.facet;
+    facets_[static_cast<std::size_t>(y.facet)].neighbour[static_cast<std::size_t>(y.slot)] =
+        x.facet;
+  };
+  if (link_count * 2 <= kLinkTableSize) {
+    for (std::size_t i = 0; i < link_count; ++i) {
+      const std::uint64_t key = links_[i].key;
+      // Linear probing in a table at most half full: ends within its size.
+      std::size_t h =
+          static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 52) & (kLinkTableSize - 1);
+      for (std::size_t probe = 0;; ++probe, h = (h + 1) & (kLinkTableSize - 1)) {
+        if (probe == kLinkTableSize) {
+          return false;
+        }
+        if (link_table_epoch_[h] != epoch_) {
+          link_table_epoch_[h] = epoch_;
+          link_table_key_[h] = key;
+          link_table_entry_[h] = static_cast<std::int32_t>(i);
+          break;
+        }
+        if (link_table_key_[h] == key) {
+          if (link_table_entry_[h] < 0) {
+            return false;  // a third facet on the same ridge
+          }
+          link(links_[static_cast<std::size_t>(link_table_entry_[h])], links_[i]);
+          link_table_entry_[h] = -1;
+          ++pairs;
+          break;
+        }
+      }
+    }
+    return 2 * pairs == link_count;
+  }
+  std::sort(links_.begin(), links_.begin() + static_cast<std::ptrdiff_t>(link_count),
+            [](const LinkEntry& x, const LinkEntry& y) { return x.key < y.key; });
   for (std::size_t i = 0; i < link_count; i += 2) {
     if (i + 1 >= link_count || links_[i].key != links_[i + 1].key ||
         (i + 2 < link_count && links_[i + 2].key == links_[i].key)) {
       return false;
     }
-    facets_[static_cast<std::size_t>(links_[i].facet)]
-        .neighbour[static_cast<std::size_t>(links_[i].slot)] = links_[i + 1].facet;
-    facets_[static_cast<std::size_t>(links_[i + 1].facet)]
-        .neighbour[static_cast<std::size_t>(links_[i + 1].slot)] = links_[i].facet;
+    link(links_[i], links_[i + 1]);
   }
   return true;
 }

@@ -134,6 +134,10 @@ class ExpandingPolytope {
   std::vector<std::int32_t> visible_list_;
   std::vector<HorizonRidge> horizon_;
   std::vector<LinkEntry> links_;
+  static constexpr std::size_t kLinkTableSize = 4096;  // power of two
+  std::vector<std::uint64_t> link_table_key_;
+  std::vector<std::int32_t> link_table_entry_;
+  std::vector<std::uint32_t> link_table_epoch_;
   std::uint32_t epoch_ = 0;
   Point interior_ = Point::Zero();
 };
