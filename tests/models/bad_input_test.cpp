@@ -120,6 +120,16 @@ TEST_F(BadInput, MeshWithNan) {
   expect_error([&] { make_object("nan-mesh", mesh); }, {"nan-mesh", "vertex 1", "non-finite"});
 }
 
+TEST_F(BadInput, MeshInMillimetresWarnsAboutUnits) {
+  const std::string path = write("tetra_mm.obj",
+                                 "v 0 0 0\nv 100 0 0\nv 0 100 0\nv 0 0 100\n"
+                                 "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const ObjectModel object = load_object(path);
+  ASSERT_EQ(object.warnings.size(), 1u);
+  EXPECT_NE(object.warnings[0].find("wrong units"), std::string::npos) << object.warnings[0];
+  EXPECT_TRUE(load_object(path, 0.001).warnings.empty());
+}
+
 TEST_F(BadInput, MissingMeshFile) {
   expect_error([&] { load_object((folder / "nothing.stl").string()); },
                {"nothing.stl", "not found"});

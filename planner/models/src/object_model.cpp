@@ -31,6 +31,15 @@ ObjectModel make_object(std::string name, TriangleMesh mesh) {
                               ": non-positive volume; centre of mass set to the vertex centroid");
   }
   object.max_radius_m = max_radius_m(object.mesh, object.mass.center_of_mass_m);
+  // Graspable objects are centimetres to a metre across; a mesh tens of
+  // metres across was almost certainly written in millimetres.
+  const Aabb box = bounds(object.mesh);
+  const double extent_m = (box.max - box.min).maxCoeff();
+  if (extent_m > 5.0 || extent_m < 0.002) {
+    object.warnings.push_back(object.name + ": mesh is " + std::to_string(extent_m) +
+                              " m across; coordinates are read as metres (wrong units? use the "
+                              "scale option, 0.001 for millimetres)");
+  }
   return object;
 }
 
