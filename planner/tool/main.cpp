@@ -5,6 +5,7 @@
 #include <string_view>
 
 int run_quality_command(std::span<char*> arguments);  // quality_command.cpp
+int run_plan_command(std::span<char*> arguments);     // plan_command.cpp
 
 namespace {
 
@@ -17,6 +18,7 @@ struct Command {
 // Subcommands land here as their issues are done.
 constexpr Command kCommands[] = {
     {"quality", "epsilon, volume and closure of a contact set (JSON)", run_quality_command},
+    {"plan", "run the on-line planner for a hand and an object (JSON)", run_plan_command},
 };
 
 void print_usage(std::FILE* stream) {

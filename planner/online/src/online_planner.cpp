@@ -205,6 +205,9 @@ void OnlinePlanner::publish(std::int64_t now_ns) noexcept {
 }
 
 void OnlinePlanner::run_stage1_loop() noexcept {
+  if (!search_.begin_thread()) {
+    return;
+  }
   while (!stop_requested_.load(std::memory_order_acquire)) {
     const std::int64_t slice_start_ns = clock_.now_ns();
     begin_slice(slice_start_ns);
@@ -223,6 +226,7 @@ void OnlinePlanner::run_stage1_loop() noexcept {
       }
     }
   }
+  search_.end_thread();
 }
 
 void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& candidate) noexcept {
@@ -248,12 +252,17 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
 
 void OnlinePlanner::run_tester_loop(std::size_t lane_index) noexcept {
   TesterLane& lane = *lanes_[lane_index];
+  GraspTester& tester = *testers_[lane_index];
+  if (!tester.begin_thread()) {
+    return;
+  }
   CandidatePreGrasp candidate;
   while (true) {
     // Read the wake-up count before looking at the lane, so a push between
     // the failed pop and the wait is never missed.
     const std::uint64_t wakeups = lane.wakeups.load(std::memory_order_acquire);
     if (stop_requested_.load(std::memory_order_acquire)) {
+      tester.end_thread();
       return;
     }
     if (lane.candidates.pop(candidate)) {
@@ -266,6 +275,12 @@ void OnlinePlanner::run_tester_loop(std::size_t lane_index) noexcept {
 
 void OnlinePlanner::run_deterministic_slice() noexcept {
   lanes_in_use_ = 1;  // everything goes through the first tester
+  if (!deterministic_thread_begun_) {
+    deterministic_thread_begun_ = true;
+    if (!search_.begin_thread() || !testers_[0]->begin_thread()) {
+      return;
+    }
+  }
   const std::int64_t now_ns = clock_.now_ns();
   if (!started_clock_) {
     counters_.started_ns.store(now_ns, kRelaxed);

@@ -20,11 +20,11 @@
 #include <vector>
 
 #include "planner/core/latest_value_box.hpp"
+#include "planner/core/monotonic_clock.hpp"
 #include "planner/core/pose.hpp"
 #include "planner/online/candidate.hpp"
 #include "planner/online/candidate_outbox.hpp"
 #include "planner/online/executor.hpp"
-#include "planner/core/monotonic_clock.hpp"
 #include "planner/online/planner_counters.hpp"
 #include "planner/online/solution_list.hpp"
 #include "planner/online/solution_snapshot.hpp"
@@ -83,7 +83,8 @@ class OnlinePlanner {
   // Deterministic mode (never together with start()): one slice on the
   // calling thread: read the wrist, run deterministic_stage1_steps search
   // steps, test up to deterministic_tests candidates with the first tester,
-  // re-rank and publish.
+  // re-rank and publish. The first call runs the stages' begin_thread();
+  // destroy the planner on the same thread (it runs their end_thread()).
   void run_deterministic_slice() noexcept;
 
   PlannerCountersSnapshot counters() const noexcept { return counters_.load(); }
@@ -133,6 +134,7 @@ class OnlinePlanner {
   std::uint64_t snapshot_sequence_ = 0;
   std::uint64_t dropped_reported_ = 0;
   bool started_clock_ = false;
+  bool deterministic_thread_begun_ = false;
 
   std::size_t lanes_in_use_;  // all testers, or 1 in deterministic mode
 

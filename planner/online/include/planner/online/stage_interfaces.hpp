@@ -17,6 +17,11 @@ namespace planner::online {
 class PreGraspSearch {
  public:
   virtual ~PreGraspSearch() = default;
+  // Called on the thread that will run search(), before the first call
+  // (per-thread set-up such as ODE data may allocate here). False: unusable.
+  virtual bool begin_thread() noexcept { return true; }
+  // Called on the same thread after the last call.
+  virtual void end_thread() noexcept {}
   // The user's hand moved: the search now pivots around X_ObjectHand.
   virtual void retarget(const Pose& X_ObjectHand) noexcept = 0;
   // Runs at most max_steps search steps and adds the candidates it finds to
@@ -28,6 +33,9 @@ class PreGraspSearch {
 class GraspTester {
  public:
   virtual ~GraspTester() = default;
+  // As PreGraspSearch::begin_thread / end_thread, on the tester's thread.
+  virtual bool begin_thread() noexcept { return true; }
+  virtual void end_thread() noexcept {}
   // Closes the hand from `candidate` and fills `result` (the closed posture,
   // contacts, quality, closing status). Returns result.accepted. Bounded work.
   virtual bool test(const CandidatePreGrasp& candidate, TestedGrasp& result) noexcept = 0;

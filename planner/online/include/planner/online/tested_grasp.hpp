@@ -36,6 +36,9 @@ struct TestedGrasp {
   GraspSolution solution{};  // what goes into the snapshot
   std::array<GraspContactRecord, kMaxGraspContacts> contacts{};
   std::uint32_t contact_count = 0;
+  // Per DOF, the value at which its proximal link broke away (NaN if never):
+  // with closed_dofs_rad it gives the closed joint values.
+  std::array<double, kMaxSolutionDofs> breakaway_at{};
   bool force_closure = false;
   bool accepted = false;  // force closure and epsilon above the threshold
   ClosingStatus closing_status = ClosingStatus::kConverged;

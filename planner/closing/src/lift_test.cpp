@@ -1,0 +1,284 @@
+// ODE lift test (see lift_test.hpp).
+#include "planner/closing/lift_test.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace planner::closing {
+
+namespace {
+
+constexpr int kMaxContactsPerPair = 8;
+
+// What a geom is, for the collision callback.
+struct GeomTag {
+  int link = -1;  // -1: the object
+};
+
+struct StepContext {
+  dWorldID world = nullptr;
+  dJointGroupID contacts = nullptr;
+  const GraspContactModel* contact_model = nullptr;
+  double max_depth_m = 0.0;
+  bool measure_only = false;
+};
+
+void set_rotation(dReal* ode_rotation, const Matrix3& R) {
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      ode_rotation[r * 4 + c] = R(r, c);
+    }
+    ode_rotation[r * 4 + 3] = 0.0;
+  }
+}
+
+void near_callback(void* data, dGeomID a, dGeomID b) {
+  auto& context = *static_cast<StepContext*>(data);
+  const auto* tag_a = static_cast<const GeomTag*>(dGeomGetData(a));
+  const auto* tag_b = static_cast<const GeomTag*>(dGeomGetData(b));
+  if (tag_a == nullptr || tag_b == nullptr) {
+    return;
+  }
+  // Only object-hand pairs: the hand is one rigid mechanism here.
+  if ((tag_a->link < 0) == (tag_b->link < 0)) {
+    return;
+  }
+  const int link = std::max(tag_a->link, tag_b->link);
+  dContactGeom geoms[kMaxContactsPerPair];
+  const int count = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
+  for (int i = 0; i < count; ++i) {
+    context.max_depth_m = std::max(context.max_depth_m, static_cast<double>(geoms[i].depth));
+    if (context.measure_only) {
+      continue;
+    }
+    dContact contact{};
+    contact.geom = geoms[i];
+    contact.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
+    contact.surface.mu = context.contact_model->link_friction(static_cast<std::size_t>(link));
+    contact.surface.soft_cfm = 1e-5;
+    contact.surface.soft_erp = 0.2;
+    const dJointID joint = dJointCreateContact(context.world, context.contacts, &contact);
+    dJointAttach(joint, dGeomGetBody(a), dGeomGetBody(b));
+  }
+}
+
+Eigen::Vector3d unit_direction(int index) {
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  direction[index / 2] = index % 2 == 0 ? 1.0 : -1.0;
+  return direction;
+}
+
+}  // namespace
+
+LiftTest::LiftTest(const models::HandModel& hand, const models::ObjectModel& object,
+                   const LiftTestConfig& config)
+    : hand_(hand), object_(object), config_(config), contact_model_(hand, config.contacts) {}
+
+LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> closed_dofs,
+                             std::span<const double> breakaway_at) const {
+  LiftTestResult result;
+  std::vector<double> joints(hand_.joint_count());
+  std::vector<Pose> X_ObjectLink(hand_.link_count());
+  if (!hand_.dofs_to_joints(closed_dofs, breakaway_at, joints) ||
+      !hand_.forward_kinematics_joints(joints, X_ObjectHand, X_ObjectLink)) {
+    return result;
+  }
+  // Per joint: closing direction of its torque (0: locked).
+  std::vector<double> torque_sign(hand_.joint_count(), 0.0);
+  for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
+    const models::Dof& dof = hand_.dofs()[d];
+    const bool broken = dof.type == models::Dof::Type::breakaway && d < breakaway_at.size() &&
+                        std::isfinite(breakaway_at[d]);
+    for (const models::JointCoupling& coupling : dof.joints) {
+      const bool frozen = broken && coupling.freezes_on_breakaway;
+      if (!frozen && dof.closing_velocity_per_s != 0.0) {
+        torque_sign[static_cast<std::size_t>(coupling.joint)] =
+            dof.closing_velocity_per_s * coupling.ratio > 0.0 ? 1.0 : -1.0;
+      }
+    }
+  }
+  // A link is dynamic when its joint or an ancestor's is driven.
+  std::vector<std::uint8_t> dynamic(hand_.link_count(), 0);
+  for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+    const models::Link& description = hand_.links()[link];
+    const bool own =
+        description.joint >= 0 && torque_sign[static_cast<std::size_t>(description.joint)] != 0.0;
+    const bool parent = description.parent_link >= 0 &&
+                        dynamic[static_cast<std::size_t>(description.parent_link)] != 0;
+    dynamic[link] = own || parent ? 1 : 0;
+  }
+
+  const Vector3 center_Object = object_.mass.center_of_mass_m;
+  std::vector<double> vertices;
+  vertices.reserve(object_.mesh.vertices_m.size() * 3);
+  for (const Vector3& vertex : object_.mesh.vertices_m) {
+    for (int i = 0; i < 3; ++i) {
+      vertices.push_back(vertex[i] - center_Object[i]);
+    }
+  }
+  std::vector<dTriIndex> indices;
+  indices.reserve(object_.mesh.triangles.size() * 3);
+  for (const auto& triangle : object_.mesh.triangles) {
+    for (const std::uint32_t index : triangle) {
+      indices.push_back(static_cast<dTriIndex>(index));
+    }
+  }
+  const double density = config_.object_mass_kg / std::max(object_.mass.volume_m3, 1e-9);
+  const Matrix3 inertia = object_.mass.inertia_per_density_m5 * density;
+  const GeomTag object_tag{-1};
+  std::vector<GeomTag> link_tags(hand_.link_count());
+  for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+    link_tags[link].link = static_cast<int>(link);
+  }
+
+  bool all_held = true;
+  for (int direction = 0; direction < 6; ++direction) {
+    const dWorldID world = dWorldCreate();
+    const dSpaceID space = dSimpleSpaceCreate(nullptr);
+    const dJointGroupID contact_group = dJointGroupCreate(0);
+    const Vector3 gravity = config_.gravity_m_per_s2 * unit_direction(direction);
+    dWorldSetGravity(world, gravity.x(), gravity.y(), gravity.z());
+    dWorldSetERP(world, 0.2);
+    dWorldSetCFM(world, 1e-6);
+
+    const dBodyID object_body = dBodyCreate(world);
+    dMass object_mass;
+    dMassSetParameters(&object_mass, config_.object_mass_kg, 0, 0, 0, inertia(0, 0), inertia(1, 1),
+                       inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2));
+    dBodySetMass(object_body, &object_mass);
+    dBodySetPosition(object_body, center_Object.x(), center_Object.y(), center_Object.z());
+    const dTriMeshDataID mesh_data = dGeomTriMeshDataCreate();
+    dGeomTriMeshDataBuildDouble(mesh_data, vertices.data(), 3 * sizeof(double),
+                                static_cast<int>(object_.mesh.vertices_m.size()), indices.data(),
+                                static_cast<int>(indices.size()), 3 * sizeof(dTriIndex));
+    const dGeomID object_geom = dCreateTriMesh(space, mesh_data, nullptr, nullptr, nullptr);
+    dGeomSetBody(object_geom, object_body);
+    dGeomSetData(object_geom, const_cast<GeomTag*>(&object_tag));
+
+    std::vector<dBodyID> link_bodies(hand_.link_count(), nullptr);
+    std::vector<std::pair<dJointID, double>> driven;  // hinge, torque sign
+    for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+      const models::Link& description = hand_.links()[link];
+      const Pose& X_ObjectThis = X_ObjectLink[link];
+      if (dynamic[link] != 0) {
+        link_bodies[link] = dBodyCreate(world);
+        dMass mass;
+        dMassSetSphereTotal(&mass, config_.finger_link_mass_kg, 0.01);
+        dBodySetMass(link_bodies[link], &mass);
+        dBodySetPosition(link_bodies[link], X_ObjectThis.translation().x(),
+                         X_ObjectThis.translation().y(), X_ObjectThis.translation().z());
+        dMatrix3 rotation;
+        set_rotation(rotation, X_ObjectThis.linear());
+        dBodySetRotation(link_bodies[link], rotation);
+        dBodySetGravityMode(link_bodies[link], 0);
+        const dJointID hinge = dJointCreateHinge(world, nullptr);
+        const dBodyID parent = description.parent_link >= 0
+                                   ? link_bodies[static_cast<std::size_t>(description.parent_link)]
+                                   : nullptr;
+        dJointAttach(hinge, link_bodies[link], parent);
+        const models::Joint& joint = hand_.joints()[static_cast<std::size_t>(description.joint)];
+        const Vector3 axis_Object = X_ObjectThis.linear() * joint.axis;
+        dJointSetHingeAnchor(hinge, X_ObjectThis.translation().x(), X_ObjectThis.translation().y(),
+                             X_ObjectThis.translation().z());
+        dJointSetHingeAxis(hinge, axis_Object.x(), axis_Object.y(), axis_Object.z());
+        const double sign = torque_sign[static_cast<std::size_t>(description.joint)];
+        const double q = joints[static_cast<std::size_t>(description.joint)];
+        if (sign == 0.0) {
+          dJointSetHingeParam(hinge, dParamLoStop, 0.0);
+          dJointSetHingeParam(hinge, dParamHiStop, 0.0);
+        } else {
+          // The hinge angle counts from the closed posture.
+          dJointSetHingeParam(hinge, dParamLoStop, joint.lower - q);
+          dJointSetHingeParam(hinge, dParamHiStop, joint.upper - q);
+          driven.emplace_back(hinge, sign);
+        }
+      }
+      for (const models::CollisionShape& shape : description.shapes) {
+        dGeomID geom = nullptr;
+        switch (shape.type) {
+          case models::CollisionShape::Type::box:
+            geom =
+                dCreateBox(space, shape.box_size_m.x(), shape.box_size_m.y(), shape.box_size_m.z());
+            break;
+          case models::CollisionShape::Type::sphere:
+            geom = dCreateSphere(space, shape.radius_m);
+            break;
+          case models::CollisionShape::Type::capsule:
+            geom = dCreateCapsule(space, shape.radius_m, shape.length_m);
+            break;
+          case models::CollisionShape::Type::cylinder:
+            geom = dCreateCylinder(space, shape.radius_m, shape.length_m);
+            break;
+          case models::CollisionShape::Type::mesh:
+            break;  // imported meshes: not in the lift model (no current hand uses them)
+        }
+        if (geom == nullptr) {
+          continue;
+        }
+        dGeomSetData(geom, &link_tags[link]);
+        dMatrix3 rotation;
+        if (link_bodies[link] != nullptr) {
+          dGeomSetBody(geom, link_bodies[link]);
+          set_rotation(rotation, shape.X_LinkShape.linear());
+          dGeomSetOffsetRotation(geom, rotation);
+          dGeomSetOffsetPosition(geom, shape.X_LinkShape.translation().x(),
+                                 shape.X_LinkShape.translation().y(),
+                                 shape.X_LinkShape.translation().z());
+        } else {
+          const Pose X_ObjectShape = X_ObjectThis * shape.X_LinkShape;
+          set_rotation(rotation, X_ObjectShape.linear());
+          dGeomSetRotation(geom, rotation);
+          dGeomSetPosition(geom, X_ObjectShape.translation().x(), X_ObjectShape.translation().y(),
+                           X_ObjectShape.translation().z());
+        }
+      }
+    }
+
+    StepContext context;
+    context.world = world;
+    context.contacts = contact_group;
+    context.contact_model = &contact_model_;
+    if (direction == 0) {
+      context.measure_only = true;
+      dSpaceCollide(space, &context, near_callback);
+      result.initial_penetration_m = context.max_depth_m;
+      context.measure_only = false;
+    }
+    const auto steps =
+        static_cast<int>(std::lround(config_.duration_per_direction_s / config_.time_step_s));
+    for (int step = 0; step < steps; ++step) {
+      for (const auto& [hinge, sign] : driven) {
+        dJointAddHingeTorque(hinge, sign * config_.joint_torque_nm);
+      }
+      dSpaceCollide(space, &context, near_callback);
+      dWorldQuickStep(world, config_.time_step_s);
+      dJointGroupEmpty(contact_group);
+    }
+    const dReal* position = dBodyGetPosition(object_body);
+    const dReal* quaternion = dBodyGetQuaternion(object_body);
+    const double displacement_m =
+        (Vector3(position[0], position[1], position[2]) - center_Object).norm();
+    const double rotation_rad =
+        2.0 * std::acos(std::clamp(std::abs(static_cast<double>(quaternion[0])), 0.0, 1.0));
+    const bool finite = std::isfinite(displacement_m) && std::isfinite(rotation_rad);
+    const bool held = finite && displacement_m < config_.max_displacement_m &&
+                      rotation_rad < config_.max_rotation_rad;
+    result.held_per_direction[static_cast<std::size_t>(direction)] = held;
+    result.max_displacement_m =
+        finite ? std::max(result.max_displacement_m, displacement_m) : INFINITY;
+    result.max_rotation_rad = finite ? std::max(result.max_rotation_rad, rotation_rad) : INFINITY;
+    all_held = all_held && held;
+
+    dJointGroupDestroy(contact_group);
+    dSpaceDestroy(space);  // destroys its geoms
+    dGeomTriMeshDataDestroy(mesh_data);
+    dWorldDestroy(world);  // destroys bodies and joints
+  }
+  result.held = all_held && result.initial_penetration_m <= config_.max_initial_penetration_m;
+  return result;
+}
+
+}  // namespace planner::closing

@@ -1,0 +1,74 @@
+// The on-line planner for one hand and one object, assembled: distance
+// fields, link samples, the annealing search (stage 1), one closing tester
+// per thread (stage 2) and the OnlinePlanner pipeline. The firmware, the
+// simulator and grasp-tool construct this; they hand it threads (Executor),
+// a clock, the wrist-pose input box and the snapshot output box.
+//
+// Construction allocates everything (and builds the object's distance
+// fields, about a second for a built-in object); after start() only the
+// per-thread set-up in each worker allocates.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "planner/closing/clearance_field.hpp"
+#include "planner/closing/grasp_check.hpp"
+#include "planner/closing/link_surface_samples.hpp"
+#include "planner/core/latest_value_box.hpp"
+#include "planner/core/monotonic_clock.hpp"
+#include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+#include "planner/models/signed_distance_field.hpp"
+#include "planner/online/annealing_search.hpp"
+#include "planner/online/closing_grasp_tester.hpp"
+#include "planner/online/online_planner.hpp"
+#include "planner/search/hand_object_search.hpp"
+
+namespace planner::online {
+
+struct OnlineGraspPlannerConfig {
+  // Stage-2 threads. Default: every core but the one stage 1 runs on (at
+  // least one); grasp-tool's --threads sets it.
+  std::size_t tester_count = 1;
+  std::uint64_t seed = 1;
+  OnlinePlannerConfig pipeline;
+  search::HandObjectSearchConfig search;
+  closing::GraspCheckConfig check;
+};
+
+// All spare cores as testers: hardware threads minus one, at least one.
+std::size_t default_tester_count() noexcept;
+
+class OnlineGraspPlanner {
+ public:
+  // hand and object must outlive the planner; so must clock and the boxes.
+  OnlineGraspPlanner(const models::HandModel& hand, const models::ObjectModel& object,
+                     const OnlineGraspPlannerConfig& config, const MonotonicClock& clock,
+                     LatestValueBox<WristPoseInput>& wrist_input,
+                     LatestValueBox<SolutionSnapshot>& snapshot_output,
+                     const Pose& initial_X_ObjectWrist);
+  ~OnlineGraspPlanner();
+
+  bool start(Executor& executor) { return pipeline_->start(executor); }
+  void stop() noexcept { pipeline_->stop(); }
+  void run_deterministic_slice() noexcept { pipeline_->run_deterministic_slice(); }
+
+  OnlinePlanner& pipeline() noexcept { return *pipeline_; }
+  const OnlinePlanner& pipeline() const noexcept { return *pipeline_; }
+  std::uint64_t stage1_evaluations() const noexcept { return search_->evaluations(); }
+  const closing::ClearanceField& clearance() const noexcept { return *clearance_; }
+  const closing::LinkSurfaceSamples& samples() const noexcept { return *samples_; }
+  const models::SignedDistanceField& distance_field() const noexcept { return *distance_field_; }
+
+ private:
+  std::unique_ptr<models::SignedDistanceField> distance_field_;
+  std::unique_ptr<closing::ClearanceField> clearance_;
+  std::unique_ptr<closing::LinkSurfaceSamples> samples_;
+  std::unique_ptr<AnnealingSearch> search_;
+  std::vector<std::unique_ptr<ClosingGraspTester>> testers_;
+  std::vector<GraspTester*> tester_pointers_;
+  std::unique_ptr<OnlinePlanner> pipeline_;
+};
+
+}  // namespace planner::online

@@ -1,0 +1,72 @@
+// PreGraspSearch over HandObjectSearch (see annealing_search.hpp).
+#include "planner/online/annealing_search.hpp"
+
+#include <algorithm>
+
+namespace planner::online {
+
+AnnealingSearch::AnnealingSearch(const models::HandModel& hand, const models::ObjectModel& object,
+                                 const models::SignedDistanceField& distance_field,
+                                 const search::HandObjectSearchConfig& config)
+    : hand_(hand),
+      object_(object),
+      distance_field_(distance_field),
+      config_(config),
+      dofs_(hand.dof_count()) {}
+
+AnnealingSearch::~AnnealingSearch() = default;
+
+bool AnnealingSearch::begin_thread() noexcept {
+  try {
+    ode_ = std::make_unique<models::OdeThreadScope>();
+    search_ = std::make_unique<search::HandObjectSearch>(hand_, object_, distance_field_,
+                                                         X_ObjectHandTarget_, config_);
+    return true;
+  } catch (...) {
+    search_.reset();
+    ode_.reset();
+    return false;
+  }
+}
+
+void AnnealingSearch::end_thread() noexcept {
+  search_.reset();
+  ode_.reset();
+}
+
+void AnnealingSearch::retarget(const Pose& X_ObjectHand) noexcept {
+  X_ObjectHandTarget_ = X_ObjectHand;
+  if (search_) {
+    search_->retarget(X_ObjectHand);
+  }
+}
+
+std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outbox) noexcept {
+  if (!search_) {
+    return 0;
+  }
+  search::Stage1Planner& planner = search_->planner();
+  const std::size_t steps = planner.step(max_steps);
+  evaluations_.store(planner.statistics().evaluations, std::memory_order_relaxed);
+  std::uint64_t newest = last_candidate_id_;
+  for (const search::Candidate& found : planner.candidates().candidates()) {
+    if (found.id <= last_candidate_id_) {
+      continue;
+    }
+    newest = std::max(newest, found.id);
+    if (!hand_.amplitudes_to_dofs(found.amplitudes(), dofs_)) {
+      continue;
+    }
+    CandidatePreGrasp candidate;
+    candidate.set_X_ObjectHand(found.X_ObjectHand);
+    candidate.dof_count = static_cast<std::uint32_t>(std::min(dofs_.size(), kMaxSolutionDofs));
+    std::copy_n(dofs_.begin(), candidate.dof_count, candidate.dofs_rad.begin());
+    candidate.energy = found.energy;
+    candidate.id = found.id;
+    outbox.push(candidate);
+  }
+  last_candidate_id_ = newest;
+  return steps;
+}
+
+}  // namespace planner::online

@@ -1,0 +1,46 @@
+// Assembly of the on-line planner for a hand and an object (see
+// online_grasp_planner.hpp).
+#include "planner/online/online_grasp_planner.hpp"
+
+#include <algorithm>
+#include <thread>
+
+namespace planner::online {
+
+std::size_t default_tester_count() noexcept {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores > 1 ? cores - 1 : 1;
+}
+
+OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
+                                       const models::ObjectModel& object,
+                                       const OnlineGraspPlannerConfig& config,
+                                       const MonotonicClock& clock,
+                                       LatestValueBox<WristPoseInput>& wrist_input,
+                                       LatestValueBox<SolutionSnapshot>& snapshot_output,
+                                       const Pose& initial_X_ObjectWrist) {
+  distance_field_ = std::make_unique<models::SignedDistanceField>(object.mesh);
+  clearance_ = std::make_unique<closing::ClearanceField>(object, *distance_field_);
+  samples_ =
+      std::make_unique<closing::LinkSurfaceSamples>(hand, config.check.closing.sample_spacing_m);
+  search::HandObjectSearchConfig search_config = config.search;
+  search_config.stage1.seed = config.seed;
+  search_ = std::make_unique<AnnealingSearch>(hand, object, *distance_field_, search_config);
+  const std::size_t tester_count = std::max<std::size_t>(1, config.tester_count);
+  for (std::size_t i = 0; i < tester_count; ++i) {
+    testers_.push_back(std::make_unique<ClosingGraspTester>(hand, object, *clearance_, *samples_,
+                                                            config.check, clock));
+    tester_pointers_.push_back(testers_.back().get());
+  }
+  OnlinePlannerConfig pipeline_config = config.pipeline;
+  pipeline_config.X_WristHand = config.pipeline.X_WristHand;
+  pipeline_config.ranking.approach_axis_Hand = hand.X_HandApproach().linear().col(2);
+  pipeline_ = std::make_unique<OnlinePlanner>(pipeline_config, *search_, tester_pointers_, clock,
+                                              wrist_input, snapshot_output, initial_X_ObjectWrist);
+}
+
+OnlineGraspPlanner::~OnlineGraspPlanner() {
+  pipeline_.reset();
+}
+
+}  // namespace planner::online
