@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "barrett_scene.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
@@ -45,6 +47,20 @@ TEST_F(BarrettStage1, FindsAPotentialForceClosurePreGraspNearTheApproach) {
     EXPECT_TRUE(search.planner().space().contains(candidate.state));
     EXPECT_TRUE(
         candidate.X_ObjectHand.isApprox(search.planner().X_ObjectHand(candidate.state), 1e-12));
+  }
+}
+
+TEST_F(BarrettStage1, CandidatePosturesMapToTheDofsTheSearchPlaced) {
+  HandObjectSearch search(hand, cylinder, field, X_ObjectReference);
+  search.planner().step(1000);
+  ASSERT_GT(search.planner().candidates().size(), 0u);
+  const Candidate& best = search.planner().candidates()[0];
+  std::vector<double> dofs(hand.dof_count());
+  ASSERT_TRUE(amplitudes_to_dofs(hand, best.amplitudes(), dofs));
+  const HandPlacement placement{1u << 30, best.state, best.amplitudes(), best.X_ObjectHand};
+  search.posed_hand().place(placement);
+  for (std::size_t i = 0; i < dofs.size(); ++i) {
+    EXPECT_DOUBLE_EQ(dofs[i], search.posed_hand().dof_values()[i]);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "planner/search/posed_hand.hpp"
 
 #include <algorithm>
+#include <array>
 
 namespace planner::search {
 
@@ -23,6 +24,17 @@ void PosedHand::place(const HandPlacement& placement) noexcept {
   hand_.virtual_contact_points(X_ObjectLink_, virtual_contacts_);
   placed_id_ = placement.placement_id;
   placed_ = true;
+}
+
+bool amplitudes_to_dofs(const models::HandModel& hand, std::span<const double> amplitudes,
+                        std::span<double> dof_values) noexcept {
+  const std::size_t count = hand.eigengrasp_count();
+  if (count > kMaxEigengrasps || amplitudes.size() > count) {
+    return false;
+  }
+  std::array<double, kMaxEigengrasps> padded{};
+  std::copy(amplitudes.begin(), amplitudes.end(), padded.begin());
+  return hand.amplitudes_to_dofs(std::span<const double>(padded.data(), count), dof_values);
 }
 
 ApproachSpaceConfig approach_space_for(const models::HandModel& hand, ApproachSpaceConfig config) {

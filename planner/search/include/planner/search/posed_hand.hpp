@@ -39,6 +39,13 @@ class PosedHand {
   bool placed_ = false;
 };
 
+// DOF values of a searched posture: the amplitudes padded with 0 for the
+// hand's eigengrasps that were not searched (HandModel::amplitudes_to_dofs
+// wants all of them). False on size mismatch or more than kMaxEigengrasps
+// eigengrasps. \note real-time safe.
+bool amplitudes_to_dofs(const models::HandModel& hand, std::span<const double> amplitudes,
+                        std::span<double> dof_values) noexcept;
+
 // The hand's eigengrasp amplitude limits and approach frame in a search
 // space configuration (jump = range / 4, default = the amplitude of the
 // eigengrasp origin, 0), as the reference's POSE_EIGEN does.
