@@ -143,6 +143,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     dWorldSetGravity(world, gravity.x(), gravity.y(), gravity.z());
     dWorldSetERP(world, 0.2);
     dWorldSetCFM(world, 1e-6);
+    dWorldSetQuickStepNumIterations(world, 30);
 
     const dBodyID object_body = dBodyCreate(world);
     dMass object_mass;
@@ -163,13 +164,26 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     for (std::size_t link = 0; link < hand_.link_count(); ++link) {
       const models::Link& description = hand_.links()[link];
       const Pose& X_ObjectThis = X_ObjectLink[link];
+      // ODE wants the centre of mass at the body origin: the body frame is
+      // the link frame moved to the first shape's centre (the hinge anchor is
+      // given in world coordinates, so it stays at the joint).
+      const Vector3 p_LinkBody =
+          description.shapes.empty()
+              ? Vector3::Zero()
+              : Vector3(description.shapes.front().X_LinkShape.translation());
       if (dynamic[link] != 0) {
         link_bodies[link] = dBodyCreate(world);
         dMass mass;
-        dMassSetSphereTotal(&mass, config_.finger_link_mass_kg, 0.01);
+        if (!description.shapes.empty() &&
+            description.shapes.front().type == models::CollisionShape::Type::box) {
+          const Vector3& size = description.shapes.front().box_size_m;
+          dMassSetBoxTotal(&mass, config_.finger_link_mass_kg, size.x(), size.y(), size.z());
+        } else {
+          dMassSetSphereTotal(&mass, config_.finger_link_mass_kg, 0.02);
+        }
         dBodySetMass(link_bodies[link], &mass);
-        dBodySetPosition(link_bodies[link], X_ObjectThis.translation().x(),
-                         X_ObjectThis.translation().y(), X_ObjectThis.translation().z());
+        const Vector3 p_ObjectBody = X_ObjectThis * p_LinkBody;
+        dBodySetPosition(link_bodies[link], p_ObjectBody.x(), p_ObjectBody.y(), p_ObjectBody.z());
         dMatrix3 rotation;
         set_rotation(rotation, X_ObjectThis.linear());
         dBodySetRotation(link_bodies[link], rotation);
@@ -224,9 +238,8 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
           dGeomSetBody(geom, link_bodies[link]);
           set_rotation(rotation, shape.X_LinkShape.linear());
           dGeomSetOffsetRotation(geom, rotation);
-          dGeomSetOffsetPosition(geom, shape.X_LinkShape.translation().x(),
-                                 shape.X_LinkShape.translation().y(),
-                                 shape.X_LinkShape.translation().z());
+          const Vector3 p_BodyShape = shape.X_LinkShape.translation() - p_LinkBody;
+          dGeomSetOffsetPosition(geom, p_BodyShape.x(), p_BodyShape.y(), p_BodyShape.z());
         } else {
           const Pose X_ObjectShape = X_ObjectThis * shape.X_LinkShape;
           set_rotation(rotation, X_ObjectShape.linear());

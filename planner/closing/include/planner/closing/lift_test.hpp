@@ -27,10 +27,10 @@ struct LiftTestConfig {
   double object_mass_kg = 0.100;
   double gravity_m_per_s2 = 9.81;
   double duration_per_direction_s = 1.0;
-  double time_step_s = 0.002;
+  double time_step_s = 0.001;
   // Constant closing torque on every driven finger joint. An assumption:
   // of the order of a Barrett finger's stall torque at the proximal joint.
-  double joint_torque_nm = 0.5;
+  double joint_torque_nm = 0.3;
   double finger_link_mass_kg = 0.05;
   double max_displacement_m = 0.02;
   double max_rotation_rad = 0.2617993877991494;  // 15 degrees
