@@ -1,11 +1,18 @@
 # Grasp quality: contact models, fast vs Qhull epsilon, closure, the JSON
 # reader and the grasp-tool quality command; benchmarks (not ctest tests).
 hand_add_gtest(quality_tests
-  SOURCES contact_wrenches_test.cpp analytic_epsilon_test.cpp fast_vs_qhull_test.cpp
+  SOURCES contact_wrenches_test.cpp analytic_epsilon_test.cpp
           quality_properties_test.cpp degenerate_input_test.cpp allocation_test.cpp
           contacts_json_test.cpp linf_gws_test.cpp
   LIBRARIES planner_quality
   LABELS unit)
+
+# Thousands of fast-vs-Qhull cross-checks: seconds on the host, minutes under
+# qemu, so they run on the host only (label integration, not unit).
+hand_add_gtest(quality_crosscheck_tests
+  SOURCES fast_vs_qhull_test.cpp
+  LIBRARIES planner_quality
+  LABELS integration)
 
 # The command itself: a good file prints the four fields, a bad one exits 2
 # naming the field.
