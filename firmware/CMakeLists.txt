@@ -5,6 +5,8 @@ add_library(firmware STATIC
   src/config_parser.cpp
   src/control_loop.cpp
   src/controller_config.cpp
+  src/controller_planner.cpp
+  src/controller_session.cpp
   src/duration_histogram.cpp
   src/handctl_run.cpp
   src/interaction.cpp
@@ -15,17 +17,19 @@ add_library(firmware STATIC
   src/realtime_setup.cpp
   src/safety_envelope.cpp
   src/solution_selection.cpp
+  src/thread_table_executor.cpp
+  src/tools/can_connection.cpp
+  src/tools/command_line.cpp
   src/wrist_frame.cpp)
-target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(firmware
-  PUBLIC hal drivers planner_core planner_online Boost::headers Threads::Threads
+  PUBLIC hal drivers planner_core planner_models planner_online Boost::headers Threads::Threads
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
 
 add_executable(handctl
   src/handctl_main.cpp
-  src/tools/can_connection.cpp
   src/tools/can_probe.cpp
-  src/tools/command_line.cpp
   src/tools/hand_command.cpp
   src/tools/tracker_echo.cpp)
 target_include_directories(handctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -4,7 +4,9 @@
 # Unknown keys are errors; optional keys show their defaults.
 
 hand:
-  model: barrett_bh8_282
+  # Planner hand model: barrett, human, dlr, robonaut or a .yaml/.urdf path.
+  # Its DOFs must match hand.dofs below in count and order.
+  model: barrett
   # Torque limit of the hand's own close-with-torque-stop, and its ceiling.
   close_torque_nm: 0.4
   max_close_torque_nm: 0.6
@@ -44,7 +46,7 @@ hand:
       max_step_rad: 0.02
 
 can:
-  interface: can0
+  interface: can0                  # or cannelloni:REMOTE_PORT[:LOCAL_PORT] (loopback UDP)
 
 tracker:
   port: /dev/ttyUSB0
@@ -60,7 +62,10 @@ input:
   open_key: KEY_O
 
 object:
+  # A built-in object (flask, mug, book, bottle, airplane, glass, sphere, box,
+  # cylinder; they bring their support obstacles) or a mesh file path.
   mesh: mug
+  scale: 1.0                       # mesh files only (e.g. 0.001 for millimetres)
   X_WorldObject: [1, 0, 0, 0.5,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
 
 # Tracker transmitter in the world frame.
@@ -85,6 +90,11 @@ interaction:
   close_settle_s: 0.1
   close_timeout_s: 3.0
   reopen_distance_m: 0.05   # after "open", move this far before pre-shaping again
+
+planner:
+  tester_threads: 1         # stage-2 closing testers (thread planner_stage2_tester)
+  seed: 1
+  slice_s: 0.2              # wrist pose re-read, solutions re-ranked at most this far apart
 
 threads:
   rt_loop: {policy: fifo, priority: 80, cpu: 0, stack_kib: 256}

@@ -297,7 +297,7 @@ void parse_threads(const YAML::Node& node, ControllerConfig& config) {
 ControllerConfig parse_document(const YAML::Node& root) {
   expect_map(root, "",
              {"hand", "can", "tracker", "input", "object", "X_WorldTracker", "rt", "watchdogs",
-              "interaction", "threads"});
+              "interaction", "threads", "planner"});
   ControllerConfig config;
   parse_hand(required(root, "", "hand"), config);
 
@@ -325,8 +325,10 @@ ControllerConfig parse_document(const YAML::Node& root) {
   }
 
   const YAML::Node object = required(root, "", "object");
-  expect_map(object, "object", {"mesh", "X_WorldObject"});
+  expect_map(object, "object", {"mesh", "scale", "X_WorldObject"});
   config.object_mesh = text(required(object, "object", "mesh"), "object.mesh");
+  config.planner.object_scale =
+      number_or(object, "object", "scale", config.planner.object_scale, 1e-4, 1e4);
   config.mounting.X_WorldObject =
       pose(required(object, "object", "X_WorldObject"), "object.X_WorldObject");
   config.mounting.X_WorldTracker = pose(required(root, "", "X_WorldTracker"), "X_WorldTracker");
@@ -368,6 +370,20 @@ ControllerConfig parse_document(const YAML::Node& root) {
     s.max_distance = number_or(interaction, key, "max_distance", s.max_distance, 0.0, 100);
     s.hysteresis = number_or(interaction, key, "hysteresis", s.hysteresis, 0.0, 10);
     s.tie_tolerance = number_or(interaction, key, "tie_tolerance", s.tie_tolerance, 0.0, 10);
+  }
+  if (const YAML::Node planner_node = root["planner"]) {
+    const std::string key = "planner";
+    expect_map(planner_node, key, {"tester_threads", "seed", "slice_s"});
+    PlannerSettings& p = config.planner;
+    if (const YAML::Node testers = planner_node["tester_threads"]) {
+      p.tester_threads =
+          static_cast<std::size_t>(integer(testers, "planner.tester_threads", 1, 64));
+    }
+    if (const YAML::Node seed = planner_node["seed"]) {
+      p.seed = static_cast<std::uint64_t>(
+          integer(seed, "planner.seed", 0, std::numeric_limits<std::int32_t>::max()));
+    }
+    p.slice_s = number_or(planner_node, key, "slice_s", p.slice_s, 1e-3, 10.0);
   }
   if (const YAML::Node threads = root["threads"]) {
     parse_threads(threads, config);

@@ -1,5 +1,6 @@
-// The hardware composition root of `handctl run`: configuration, devices,
-// hand bring-up, RT thread, status line per second, JSON report on exit.
+// The hardware composition root of `handctl run`: configuration, the on-line
+// planner, devices, hand bring-up, planner and RT threads (ControllerSession),
+// status line per second, JSON report on exit.
 #include "firmware/handctl_run.hpp"
 
 #include <sys/mman.h>
@@ -21,21 +22,21 @@
 #include "drivers/flock/flock_tracker.hpp"
 #include "drivers/linux/evdev_command_input.hpp"
 #include "drivers/linux/posix_clock.hpp"
-#include "drivers/linux/socketcan_bus.hpp"
 #include "drivers/linux/termios_serial_port.hpp"
 #include "firmware/barrett_hand_actuator.hpp"
 #include "firmware/config_parser.hpp"
 #include "firmware/control_loop.hpp"
+#include "firmware/controller_planner.hpp"
+#include "firmware/controller_session.hpp"
 #include "firmware/flock_wrist_tracker.hpp"
 #include "firmware/key_names.hpp"
 #include "firmware/periodic_driver.hpp"
 #include "firmware/realtime_setup.hpp"
+#include "tools/can_connection.hpp"
 
 namespace firmware {
 
 namespace {
-
-constexpr std::string_view kPlannerStatus = "planner not available in this build";
 
 std::atomic<bool> g_stop_requested{false};
 
@@ -127,22 +128,40 @@ nlohmann::json summary_json(const DurationSummary& summary) {
           {"p99", summary.p99_ns},  {"p99_9", summary.p999_ns}, {"max", summary.max_ns}};
 }
 
+// Lifecycle and interaction transitions, for the run report; bounded so a
+// long run that flickers cannot grow the report without limit.
+struct TransitionLog {
+  static constexpr std::size_t kMaxEntries = 1000;
+  nlohmann::json entries = nlohmann::json::array();
+  std::uint64_t not_kept = 0;
+};
+
 // Drains the log ring into stderr lines (the control thread is the logger).
-void drain_log(LogRing& log) {
+void drain_log(LogRing& log, TransitionLog& transitions) {
   std::array<LogRecord, 64> records{};
   std::array<char, 192> line{};
   for (std::size_t count = log.drain(records); count > 0; count = log.drain(records)) {
     for (std::size_t index = 0; index < count; ++index) {
       format_log_record(records[index], line);
       std::fprintf(stderr, "log %s\n", line.data());
+      const LogEvent event = records[index].event;
+      if (event == LogEvent::lifecycle_transition || event == LogEvent::interaction_transition) {
+        if (transitions.entries.size() < TransitionLog::kMaxEntries) {
+          transitions.entries.push_back(
+              {{"time_ns", records[index].time_ns}, {"log", std::string(line.data())}});
+        } else {
+          ++transitions.not_kept;
+        }
+      }
     }
   }
 }
 
-void print_status(const ControlTelemetry& telemetry, double elapsed_s) {
+void print_status(const ControlTelemetry& telemetry, const PlannerCounters& planner,
+                  double elapsed_s) {
   std::printf(
       "t=%.0fs state=%.*s interaction=%.*s tracker=%s solutions=%u best_distance=%s "
-      "overruns=%llu compute_max=%.1fus (%.*s)\n",
+      "overruns=%llu compute_max=%.1fus planner: evals=%llu closings=%llu accepted=%llu\n",
       elapsed_s, static_cast<int>(to_string(telemetry.lifecycle).size()),
       to_string(telemetry.lifecycle).data(),
       static_cast<int>(to_string(telemetry.interaction).size()),
@@ -150,8 +169,10 @@ void print_status(const ControlTelemetry& telemetry, double elapsed_s) {
       telemetry.solution_count,
       telemetry.has_selection ? std::to_string(telemetry.selected_distance).c_str() : "-",
       static_cast<unsigned long long>(telemetry.overruns),
-      static_cast<double>(telemetry.max_compute_ns) * 1e-3, static_cast<int>(kPlannerStatus.size()),
-      kPlannerStatus.data());
+      static_cast<double>(telemetry.max_compute_ns) * 1e-3,
+      static_cast<unsigned long long>(planner.stage1_evaluations),
+      static_cast<unsigned long long>(planner.pipeline.stage2_closings),
+      static_cast<unsigned long long>(planner.pipeline.stage2_accepted));
   std::fflush(stdout);
 }
 
@@ -172,18 +193,37 @@ int handctl_run(std::span<const std::string_view> arguments) {
 
   drivers::PosixClock clock;
   auto log = std::make_unique<LogRing>();
+  TransitionLog transitions;
   Lifecycle lifecycle(*log);
   RtSetupReport rt_report;
+
+  // Models and planner memory first: a bad model is a configuration error
+  // (exit 2) found before any device is touched.
+  const auto planner_started = std::chrono::steady_clock::now();
+  std::string error;
+  std::unique_ptr<ControllerPlanner> planner = ControllerPlanner::build(config, clock, error);
+  if (!planner) {
+    std::fprintf(stderr, "handctl run: %s: %s\n", options->config_path.c_str(), error.c_str());
+    return 2;
+  }
+  for (const std::string& warning : planner->object().warnings) {
+    std::fprintf(stderr, "handctl run: object '%s': %s\n", config.object_mesh.c_str(),
+                 warning.c_str());
+  }
+  std::printf(
+      "handctl run: planner ready in %.1f s (hand %s, object %s, %zu tester%s)\n",
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - planner_started).count(),
+      config.hand_model.c_str(), config.object_mesh.c_str(), planner->tester_count(),
+      planner->tester_count() == 1 ? "" : "s");
   lock_process_memory(rt_report);
 
-  drivers::SocketCanBus can(clock);
-  std::string error;
-  if (can.open(config.can_interface, error) != hal::Status::ok) {
+  std::unique_ptr<hal::CanBus> can = tools::open_can_bus(config.can_interface, clock, error);
+  if (!can) {
     std::fprintf(stderr, "handctl run: CAN interface '%s' (can.interface): %s\n",
                  config.can_interface.c_str(), error.c_str());
     return 1;
   }
-  drivers::barrett::HandSetup setup(can, clock);
+  drivers::barrett::HandSetup setup(*can, clock);
   std::vector<drivers::barrett::NodeInfo> found;
   std::string problem;
   if (setup.bring_up(found, problem) != hal::Status::ok) {
@@ -196,7 +236,7 @@ int handctl_run(std::span<const std::string_view> arguments) {
                  config.can_interface.c_str());
     return 1;
   }
-  drivers::barrett::HandLink link(can, clock, setup.hand_table(), {});
+  drivers::barrett::HandLink link(*can, clock, setup.hand_table(), {});
 
   drivers::TermiosSerialPort serial;
   if (serial.open(config.tracker.port, error) != hal::Status::ok) {
@@ -227,17 +267,10 @@ int handctl_run(std::span<const std::string_view> arguments) {
     return 1;
   }
 
-  BarrettHandActuator actuator(link, can, setup.hand_table(), {});
+  BarrettHandActuator actuator(link, *can, setup.hand_table(), {});
   FlockWristTracker tracker(flock);
-  auto wrist_box = std::make_unique<WristPoseBox>();
-  auto snapshot_box = std::make_unique<SnapshotBox>();  // no planner writes it in this build
-  auto telemetry_box = std::make_unique<TelemetryBox>();
-  auto loop = std::make_unique<ControlLoop>(
-      config, ControlLoopPorts{actuator, tracker, input, *wrist_box, *snapshot_box, *telemetry_box,
-                               lifecycle, *log});
-  auto driver = std::make_unique<PeriodicDriver>(clock, *loop, lifecycle, *log, config.rate_hz,
-                                                 config.watchdogs.max_overruns_per_s);
-  lifecycle.configure(clock.now_ns());
+  auto session = std::make_unique<ControllerSession>(
+      config, ControllerDevices{actuator, tracker, input}, *planner, clock, lifecycle, *log);
 
   if (!rt_report.ok() && !options->best_effort) {
     for (const std::string& failure : rt_report.failures) {
@@ -247,45 +280,42 @@ int handctl_run(std::span<const std::string_view> arguments) {
         "handctl run: refusing to arm without real-time set-up (--best-effort to override)\n",
         stderr);
     lifecycle.raise_fault(clock.now_ns(), TransitionReason::rt_setup_failed);
-    drain_log(*log);
+    drain_log(*log, transitions);
     return 1;
   }
+  g_stop_requested.store(false);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  lifecycle.arm(clock.now_ns());
-  std::atomic<bool> stop{false};
-  SpecifiedThread rt_thread;
-  if (!rt_thread.start(
-          thread_spec(config.threads, ThreadRole::rt_loop), options->best_effort,
-          [&] { driver->run(stop); }, rt_report)) {
+  if (!session->arm(options->best_effort, rt_report)) {
     for (const std::string& failure : rt_report.failures) {
       std::fprintf(stderr, "handctl run: %s\n", failure.c_str());
     }
-    std::fputs("handctl run: refusing to arm: the RT thread could not start as specified\n",
-               stderr);
-    lifecycle.raise_fault(clock.now_ns(), TransitionReason::rt_setup_failed);
+    std::fputs(
+        "handctl run: refusing to arm: the RT or planner threads could not start as specified\n",
+        stderr);
+    session->stop();
     link.send_stop();
-    drain_log(*log);
+    drain_log(*log, transitions);
     return 1;
   }
   for (const std::string& failure : rt_report.failures) {
     std::fprintf(stderr, "handctl run: best effort: %s\n", failure.c_str());
   }
-  std::printf("handctl run: armed at %.0f Hz on %s; %.*s\n", config.rate_hz,
-              config.can_interface.c_str(), static_cast<int>(kPlannerStatus.size()),
-              kPlannerStatus.data());
+  std::printf("handctl run: armed at %.0f Hz on %s; planner running\n", config.rate_hz,
+              config.can_interface.c_str());
 
   const auto started = std::chrono::steady_clock::now();
   auto next_status = started + std::chrono::seconds(1);
-  while (!g_stop_requested.load() && !loop->shutdown_requested() &&
+  while (!g_stop_requested.load() && !session->loop().shutdown_requested() &&
          lifecycle.state() != LifecycleState::shut_down) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    drain_log(*log);
+    drain_log(*log, transitions);
     const auto now = std::chrono::steady_clock::now();
     const double elapsed_s = std::chrono::duration<double>(now - started).count();
     if (now >= next_status) {
-      if (const ControlTelemetry* telemetry = telemetry_box->read(); telemetry != nullptr) {
-        print_status(*telemetry, elapsed_s);
+      if (const ControlTelemetry* telemetry = session->telemetry_box().read();
+          telemetry != nullptr) {
+        print_status(*telemetry, planner->counters(), elapsed_s);
       }
       next_status += std::chrono::seconds(1);
     }
@@ -293,29 +323,36 @@ int handctl_run(std::span<const std::string_view> arguments) {
       break;
     }
   }
-  stop = true;
-  rt_thread.join();
+  const double armed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  session->stop();   // RT thread first, then the planner threads
   link.send_stop();  // the loop is gone: leave the motors idle
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const bool ended_in_fault = lifecycle.state() == LifecycleState::fault;
   lifecycle.shut_down(clock.now_ns());
-  drain_log(*log);
+  drain_log(*log, transitions);
   munlockall();
 
-  const ControlTelemetry& telemetry = loop->telemetry();
-  const CycleStats& stats = driver->stats();
+  const ControlTelemetry& telemetry = session->loop().telemetry();
+  const CycleStats& stats = session->cycle_stats();
+  const PlannerCounters planner_counters = planner->counters();
+  const planner::online::PlannerCountersSnapshot& pipeline = planner_counters.pipeline;
+  const hal::CanCounters can_counters = can->counters();
+  const drivers::barrett::HandLinkCounters& link_counters = link.counters();
   const nlohmann::json report = {
       {"command", "handctl run"},
       {"config", options->config_path},
-      {"planner", kPlannerStatus},
       {"best_effort", options->best_effort},
       {"rt_setup_failures", rt_report.failures},
       {"rate_hz", config.rate_hz},
-      {"duration_s",
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
+      {"duration_s", armed_s},
+      {"transitions", transitions.entries},
+      {"transitions_not_kept", transitions.not_kept},
       {"final_interaction_state", to_string(telemetry.interaction)},
-      {"ended_in_fault", telemetry.lifecycle == LifecycleState::fault},
-      {"fault_reason", telemetry.lifecycle == LifecycleState::fault
-                           ? std::string(to_string(lifecycle.fault_reason()))
-                           : std::string()},
+      {"ended_in_fault", ended_in_fault},
+      {"fault_reason",
+       ended_in_fault ? std::string(to_string(lifecycle.fault_reason())) : std::string()},
       {"cycles", stats.cycles},
       {"overruns", stats.overruns},
       {"missed_releases", stats.missed_releases},
@@ -323,6 +360,38 @@ int handctl_run(std::span<const std::string_view> arguments) {
       {"compute_ns", summary_json(stats.compute.summary())},
       {"close_commands", telemetry.close_commands},
       {"last_close_latency_ns", telemetry.last_close_latency_ns},
+      {"planner",
+       {{"hand", config.hand_model},
+        {"object", config.object_mesh},
+        {"tester_threads", planner->tester_count()},
+        {"stage1_evals", planner_counters.stage1_evaluations},
+        {"stage1_steps", pipeline.stage1_steps},
+        {"retargets", pipeline.retargets},
+        {"candidates_queued", pipeline.candidates_queued},
+        {"candidates_dropped", pipeline.candidates_dropped},
+        {"stage2_closings", pipeline.stage2_closings},
+        {"stage2_capped", pipeline.stage2_capped},
+        {"solutions", pipeline.stage2_accepted},
+        {"snapshots_published", pipeline.snapshots_published},
+        {"time_to_first_solution_s",
+         pipeline.first_solution_ns >= 0
+             ? nlohmann::json(1e-9 *
+                              static_cast<double>(pipeline.first_solution_ns - pipeline.started_ns))
+             : nlohmann::json(nullptr)},
+        {"solutions_seen_by_loop", telemetry.solution_count},
+        {"stalled_at_end", telemetry.planner_stalled}}},
+      {"can",
+       {{"frames_tx", can_counters.frames_tx},
+        {"frames_rx", can_counters.frames_rx},
+        {"tx_dropped", can_counters.tx_dropped},
+        {"rx_overflows", can_counters.rx_overflows},
+        {"error_frames", can_counters.error_frames},
+        {"bus_off_events", can_counters.bus_off_events},
+        {"error_passive_events", can_counters.error_passive_events},
+        {"hand_replies", link_counters.position_replies},
+        {"hand_unexpected_frames", link_counters.unexpected_frames},
+        {"hand_send_failures", link_counters.send_failures},
+        {"hand_reply_timeouts", link_counters.reply_timeouts}}},
       {"tracker",
        {{"samples", telemetry.tracker.samples},
         {"rejected_bytes", telemetry.tracker.rejected_bytes},

@@ -37,3 +37,13 @@ hand_add_gtest(firmware_realtime_run
   SOURCES realtime_run_test.cpp
   LIBRARIES firmware drivers
   LABELS bench)
+
+hand_add_gtest(firmware_session_threads_tests
+  SOURCES controller_session_threads_test.cpp
+  LIBRARIES firmware drivers
+  LABELS threads)
+
+hand_add_gtest(firmware_planner_tests
+  SOURCES controller_planner_test.cpp
+  LIBRARIES firmware drivers
+  LABELS integration)

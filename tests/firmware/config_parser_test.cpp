@@ -48,7 +48,9 @@ TEST(ConfigParser, ShippedConfigurationParses) {
   const firmware::ConfigResult result = firmware::load_config_file(kShippedConfig);
   ASSERT_TRUE(result.ok()) << result.error.message();
   const firmware::ControllerConfig& config = *result.config;
-  EXPECT_EQ(config.hand_model, "barrett_bh8_282");
+  EXPECT_EQ(config.hand_model, "barrett");
+  EXPECT_EQ(config.planner.tester_threads, 1U);
+  EXPECT_DOUBLE_EQ(config.planner.slice_s, 0.2);
   ASSERT_EQ(config.dofs.size(), 4U);
   EXPECT_EQ(config.dofs[0].name, "spread");
   EXPECT_FALSE(config.dofs[0].opens_with_distance);

@@ -2,6 +2,7 @@
 // and in SI units (config_parser.hpp builds it; README "Configuration").
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -39,6 +40,14 @@ struct WatchdogConfig {
   std::uint32_t max_overruns_per_s = 5;
 };
 
+// The on-line planner's share of the configuration (planner.* and object.scale).
+struct PlannerSettings {
+  std::size_t tester_threads = 1;  // stage-2 closing testers (threads.planner_stage2_tester)
+  std::uint64_t seed = 1;
+  double slice_s = 0.2;       // wrist pose re-read and solutions re-ranked at most this far apart
+  double object_scale = 1.0;  // applied to a mesh file (not to a built-in object)
+};
+
 struct ControllerConfig {
   std::string hand_model;
   std::vector<DofConfig> dofs;
@@ -47,7 +56,8 @@ struct ControllerConfig {
   std::string can_interface;
   TrackerConfig tracker;
   InputConfig input;
-  std::string object_mesh;
+  std::string object_mesh;  // a built-in object name or a mesh file path
+  PlannerSettings planner;
   MountingTransforms mounting;
   double rate_hz = 500.0;
   WatchdogConfig watchdogs;

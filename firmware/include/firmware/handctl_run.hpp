@@ -1,7 +1,8 @@
 // `handctl run --config FILE.yaml [--best-effort] [--report FILE.json]
 // [--duration-s S]`: the real controller, wired to the Linux drivers (the
-// hardware composition root). The planner is not in this build yet: the loop
-// runs without solutions (approach posture) and says so.
+// hardware composition root): the on-line planner built from the
+// configuration, SocketCAN (or cannelloni:REMOTE[:LOCAL] over loopback UDP),
+// the Flock of Birds on termios, the evdev button, and a ControllerSession.
 #pragma once
 
 #include <span>

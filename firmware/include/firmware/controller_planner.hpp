@@ -1,0 +1,79 @@
+// The on-line planner as the controller builds it from its configuration:
+// the hand model (hand.model: a built-in name or a hand description path),
+// the object (object.mesh: a built-in name, whose support obstacles come with
+// it, or a mesh file scaled by object.scale) and planner/online's
+// OnlineGraspPlanner, wired to the two latest-value boxes the RT loop uses.
+// The planner starts no threads: start() hands it an executor (the firmware's
+// thread table). Configuration time only, except the counters.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "firmware/control_loop.hpp"
+#include "firmware/controller_config.hpp"
+#include "firmware/planner_service.hpp"
+#include "hal/clock.hpp"
+#include "planner/core/monotonic_clock.hpp"
+#include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+#include "planner/online/executor.hpp"
+#include "planner/online/online_grasp_planner.hpp"
+#include "planner/online/planner_counters.hpp"
+
+namespace firmware {
+
+// The planner reads time from the controller's hal::Clock, so its snapshot
+// heartbeats are on the RT loop's time line (the planner-stall watchdog).
+class HalMonotonicClock final : public planner::MonotonicClock {
+ public:
+  explicit HalMonotonicClock(const hal::Clock& clock) noexcept : clock_(clock) {}
+  std::int64_t now_ns() const noexcept override { return clock_.now_ns(); }
+
+ private:
+  const hal::Clock& clock_;
+};
+
+struct PlannerCounters {
+  std::uint64_t stage1_evaluations = 0;  // hand placements checked by the annealing
+  planner::online::PlannerCountersSnapshot pipeline;
+};
+
+class ControllerPlanner final : public PlannerService {
+ public:
+  // Loads the models and allocates the planner (about a second: distance
+  // fields). nullptr with `error` naming the key and the problem.
+  static std::unique_ptr<ControllerPlanner> build(const ControllerConfig& config,
+                                                  const hal::Clock& clock, std::string& error);
+  ~ControllerPlanner() override;
+  ControllerPlanner(const ControllerPlanner&) = delete;
+  ControllerPlanner& operator=(const ControllerPlanner&) = delete;
+
+  WristPoseBox& wrist_box() noexcept override { return *wrist_box_; }
+  SnapshotBox& snapshot_box() noexcept override { return *snapshot_box_; }
+  // Stage 1 and the testers on `executor`; stop() returns within one stage-1
+  // batch plus one closing check.
+  bool start(planner::online::Executor& executor) override;
+  void stop() noexcept override;
+  bool running() const noexcept;
+
+  // Any thread.
+  PlannerCounters counters() const noexcept;
+  std::size_t tester_count() const noexcept { return tester_count_; }
+  const planner::models::HandModel& hand() const noexcept { return *hand_; }
+  const planner::models::ObjectModel& object() const noexcept { return *object_; }
+
+ private:
+  explicit ControllerPlanner(const hal::Clock& clock);
+
+  HalMonotonicClock clock_;
+  std::unique_ptr<WristPoseBox> wrist_box_;
+  std::unique_ptr<SnapshotBox> snapshot_box_;
+  std::unique_ptr<planner::models::HandModel> hand_;
+  std::unique_ptr<planner::models::ObjectModel> object_;
+  std::unique_ptr<planner::online::OnlineGraspPlanner> planner_;
+  std::size_t tester_count_ = 0;
+};
+
+}  // namespace firmware

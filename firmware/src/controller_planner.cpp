@@ -1,0 +1,118 @@
+// Builds the on-line planner from the controller configuration.
+#include "firmware/controller_planner.hpp"
+
+#include <cmath>
+#include <exception>
+#include <utility>
+
+#include "planner/models/hand_loader.hpp"
+#include "planner/models/object_set.hpp"
+
+namespace firmware {
+
+namespace {
+
+// Until the first tracker sample arrives the planner searches from a wrist
+// 15 cm from the object's centre along the object's +x axis, approach axis
+// pointing at the centre (grasp-tool plan's default placement).
+constexpr double kStandoffDistance_m = 0.15;
+
+planner::Pose standoff_X_ObjectWrist(const planner::models::HandModel& hand,
+                                     const planner::models::ObjectModel& object,
+                                     const planner::Pose& X_WristHand) {
+  const planner::Vector3 from_Object = planner::Vector3::UnitX();
+  const planner::Vector3 approach_Object = -from_Object;
+  planner::Matrix3 R_ObjectApproach;
+  R_ObjectApproach.col(2) = approach_Object;
+  R_ObjectApproach.col(0) = planner::Vector3::UnitZ();
+  R_ObjectApproach.col(1) = R_ObjectApproach.col(2).cross(R_ObjectApproach.col(0));
+  planner::Pose X_ObjectHand = planner::Pose::Identity();
+  X_ObjectHand.linear() = R_ObjectApproach * hand.X_HandApproach().linear().transpose();
+  X_ObjectHand.translation() = object.mass.center_of_mass_m + kStandoffDistance_m * from_Object;
+  return X_ObjectHand * X_WristHand.inverse();
+}
+
+}  // namespace
+
+ControllerPlanner::ControllerPlanner(const hal::Clock& clock)
+    : clock_(clock),
+      wrist_box_(std::make_unique<WristPoseBox>()),
+      snapshot_box_(std::make_unique<SnapshotBox>()) {}
+
+ControllerPlanner::~ControllerPlanner() {
+  stop();
+}
+
+std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConfig& config,
+                                                            const hal::Clock& clock,
+                                                            std::string& error) {
+  std::unique_ptr<ControllerPlanner> built(new ControllerPlanner(clock));
+  try {
+    built->hand_ =
+        std::make_unique<planner::models::HandModel>(planner::models::load_hand(config.hand_model));
+  } catch (const std::exception& problem) {
+    error = "key 'hand.model': " + std::string(problem.what());
+    return nullptr;
+  }
+  if (built->hand_->dof_count() != config.dofs.size()) {
+    error = "key 'hand.dofs': the hand model '" + config.hand_model + "' has " +
+            std::to_string(built->hand_->dof_count()) + " DOFs, the configuration lists " +
+            std::to_string(config.dofs.size()) + " (same count and order needed)";
+    return nullptr;
+  }
+  if (built->hand_->dof_count() > planner::online::kMaxSolutionDofs) {
+    error = "key 'hand.model': more DOFs than a planner solution holds";
+    return nullptr;
+  }
+  try {
+    built->object_ =
+        std::make_unique<planner::models::ObjectModel>(planner::models::load_object_by_name_or_path(
+            config.object_mesh, config.planner.object_scale));
+  } catch (const std::exception& problem) {
+    error = "key 'object.mesh': " + std::string(problem.what());
+    return nullptr;
+  }
+
+  planner::online::OnlineGraspPlannerConfig planner_config;
+  planner_config.tester_count = config.planner.tester_threads;
+  planner_config.seed = config.planner.seed;
+  planner_config.pipeline.slice_period_ns =
+      static_cast<std::int64_t>(std::llround(config.planner.slice_s * 1e9));
+  planner_config.pipeline.X_WristHand = config.mounting.X_WristHand;
+  try {
+    built->planner_ = std::make_unique<planner::online::OnlineGraspPlanner>(
+        *built->hand_, *built->object_, planner_config, built->clock_, *built->wrist_box_,
+        *built->snapshot_box_,
+        standoff_X_ObjectWrist(*built->hand_, *built->object_, config.mounting.X_WristHand));
+  } catch (const std::exception& problem) {
+    error = "planner for hand '" + config.hand_model + "' and object '" + config.object_mesh +
+            "': " + problem.what();
+    return nullptr;
+  }
+  built->tester_count_ = planner_config.tester_count;
+  return built;
+}
+
+bool ControllerPlanner::start(planner::online::Executor& executor) {
+  if (planner_->start(executor)) {
+    return true;
+  }
+  planner_->stop();
+  return false;
+}
+
+void ControllerPlanner::stop() noexcept {
+  if (planner_) {
+    planner_->stop();
+  }
+}
+
+bool ControllerPlanner::running() const noexcept {
+  return planner_ && planner_->pipeline().running();
+}
+
+PlannerCounters ControllerPlanner::counters() const noexcept {
+  return {planner_->stage1_evaluations(), planner_->pipeline().counters()};
+}
+
+}  // namespace firmware
