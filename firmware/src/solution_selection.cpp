@@ -9,17 +9,9 @@ namespace firmware {
 ApproachDistance approach_distance(const planner::Pose& X_ObjectHandNow,
                                    const planner::Pose& X_ObjectHandSolution,
                                    const SelectionParams& params) noexcept {
-  const planner::Pose X_NowSolution = X_ObjectHandNow.inverse() * X_ObjectHandSolution;
-  const planner::Vector3 offset_m = X_NowSolution.translation();
-  const Eigen::AngleAxisd rotation(X_NowSolution.rotation());
-  ApproachDistance result;
-  result.angle_rad = std::abs(rotation.angle());
-  result.lateral_m = std::hypot(offset_m.x(), offset_m.y());
-  result.translation_m = offset_m.norm();
-  result.ahead = offset_m.z() >= 0.0;
-  result.value = std::max(result.angle_rad / params.angle_scale_rad,
-                          result.lateral_m / params.lateral_scale_m);
-  return result;
+  return planner::online::distance_outside_approach(
+      X_ObjectHandNow, X_ObjectHandSolution, planner::Vector3::UnitZ(),
+      {params.angle_scale_rad, params.lateral_scale_m});
 }
 
 bool solution_is_usable(const planner::online::GraspSolution& solution,

@@ -6,31 +6,26 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <numbers>
 #include <optional>
 
 #include "planner/core/pose.hpp"
+#include "planner/online/approach_distance.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
 
 struct SelectionParams {
-  double angle_scale_rad = std::numbers::pi / 4.0;  // an angle of pi/4 counts as distance 1
-  double lateral_scale_m = 0.050;                   // 50 mm sideways counts as distance 1
+  // An angle of pi/4 or 50 mm sideways counts as distance 1 (the reference's).
+  double angle_scale_rad = planner::online::kApproachAngleScale_rad;
+  double lateral_scale_m = planner::online::kApproachLateralScale_m;
   double max_distance = 1.0;    // farther solutions are dropped (the reference's cut-off)
   double hysteresis = 0.1;      // a new choice must be nearer by this much
   double tie_tolerance = 0.02;  // distances closer than this are ties: higher epsilon wins
 };
 
-// The reference's measure: the solution's hand pose relative to the current
-// hand pose, ignoring motion along the approach axis (+z of the hand frame).
-struct ApproachDistance {
-  double value = 0.0;  // max(|angle| / angle_scale, lateral / lateral_scale), >= 0
-  bool ahead = true;   // the solution lies ahead of the wrist along the approach
-  double angle_rad = 0.0;
-  double lateral_m = 0.0;
-  double translation_m = 0.0;  // full wrist-to-solution distance (drives the opening)
-};
+// The reference's measure (planner/online's distance_outside_approach, the
+// one implementation) with the hand's approach axis +z and the scales above.
+using ApproachDistance = planner::online::ApproachDistance;
 
 // \note real-time safe
 ApproachDistance approach_distance(const planner::Pose& X_ObjectHandNow,
