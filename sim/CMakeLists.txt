@@ -1,5 +1,6 @@
-# sim/: simulated devices behind the hal/ interfaces, the scenario runner and
-# the simulation composition root handsim.
+# sim/: simulated devices behind the hal/ interfaces, the hand/object physics,
+# the scripted user, the scenario runner and the simulation composition root
+# handsim.
 add_library(sim STATIC
   src/barrett_hand_emulator.cpp
   src/barrett_puck_protocol.cpp
@@ -13,9 +14,27 @@ add_library(sim STATIC
   src/simulated_clock.cpp
   src/virtual_can_bus.cpp)
 target_include_directories(sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# planner and firmware join when the scenario runner lands; the devices need hal only.
+# The devices need hal only.
 target_link_libraries(sim PUBLIC hal Boost::headers PRIVATE hand_warnings)
 
-add_executable(handsim src/handsim_main.cpp)
-target_link_libraries(handsim PRIVATE sim hand_warnings)
+# The scenario runner: the real firmware and planner wired to the devices.
+add_library(sim_runner STATIC
+  src/hand_object_physics.cpp
+  src/replay_writer.cpp
+  src/scenario_loader.cpp
+  src/scene_export.cpp
+  src/scripted_user.cpp
+  src/session_report.cpp
+  src/session_runner.cpp
+  src/sim_controller_config.cpp)
+target_include_directories(sim_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sim_runner
+  PUBLIC sim firmware drivers planner_online planner_closing planner_models
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
+
+add_executable(handsim src/handsim_main.cpp src/handsim_allocation_counter.cpp)
+target_link_libraries(handsim PRIVATE sim_runner hand_warnings)
+if(HAND_SANITIZERS)
+  target_compile_definitions(handsim PRIVATE HAND_SANITIZER_ALLOCATOR=1)
+endif()
 install(TARGETS handsim RUNTIME DESTINATION bin COMPONENT tools)

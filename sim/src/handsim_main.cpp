@@ -1,21 +1,177 @@
-// handsim: runs the real firmware against simulated devices (composition root
-// for simulation).
+// handsim: runs the real firmware and planner against simulated devices
+// (the simulation composition root; the wiring is in session_runner.cpp).
+#include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <string_view>
+
+#include "handsim_allocation_counter.hpp"
+#include "sim/scenario_loader.hpp"
+#include "sim/session_report.hpp"
+#include "sim/session_runner.hpp"
 
 namespace {
 
+constexpr int kExitFailed = 1;  // ran, but the scenario's expectations did not hold
+constexpr int kExitUsage = 2;   // bad command line or scenario file
+
 void print_usage(std::FILE* stream) {
   std::fputs(
-      "usage: handsim <command> [options]\n"
+      "usage: handsim run [SCENARIO.yaml] [--object PATH_OR_BUILTIN] [--approach-from x,y,z]\n"
+      "                   [--seed N] [--report FILE.json] [--replay FILE.jsonl]\n"
+      "                   [--export-scene FILE.obj] [--realtime] [--quiet]\n"
       "\n"
-      "Simulated interactive grasping sessions.\n"
-      "\n"
-      "commands (not implemented yet):\n"
-      "  run [SCENARIO.yaml] [--object PATH] [--approach-from x,y,z] [--report FILE.json] "
-      "[--realtime]\n",
+      "Runs a simulated interactive grasping session: the real firmware (RT loop,\n"
+      "interaction state machine, safety envelope, Barrett and Flock drivers) and the\n"
+      "real on-line planner against the simulated hand, tracker and user, in lockstep\n"
+      "on simulated time (deterministic for a seed). No scenario: the default one\n"
+      "(Barrett hand, built-in mug). --object / --approach-from replace the scenario's\n"
+      "object and first approach direction (object frame, from the object toward the\n"
+      "hand). Exit 0 when the scenario's expectations hold, 1 when not, 2 on bad input.\n",
       stream);
+}
+
+struct RunArguments {
+  std::string scenario_path;
+  std::string object;
+  std::optional<std::array<double, 3>> approach_from;
+  std::optional<std::uint64_t> seed;
+  std::string report_path;
+  std::string replay_path;
+  std::string export_scene_path;
+  bool realtime = false;
+  bool quiet = false;
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::array<double, 3> parse_direction(const char* text) {
+  std::array<double, 3> direction{};
+  char tail = 0;
+  if (std::sscanf(text, "%lf,%lf,%lf%c", &direction[0], &direction[1], &direction[2], &tail) != 3 ||
+      !std::isfinite(direction[0]) || !std::isfinite(direction[1]) ||
+      !std::isfinite(direction[2]) || std::hypot(direction[0], direction[1], direction[2]) < 1e-9) {
+    throw UsageError(std::string("--approach-from: expected x,y,z (not all zero), got '") + text +
+                     "'");
+  }
+  return direction;
+}
+
+RunArguments parse_run(std::span<char*> arguments) {
+  RunArguments run;
+  for (std::size_t i = 0; i < arguments.size(); ++i) {
+    const std::string_view flag = arguments[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= arguments.size()) {
+        throw UsageError(std::string(flag) + ": missing value");
+      }
+      return arguments[++i];
+    };
+    if (flag == "--object") {
+      run.object = value();
+    } else if (flag == "--approach-from") {
+      run.approach_from = parse_direction(value());
+    } else if (flag == "--seed") {
+      const char* text = value();
+      char* end = nullptr;
+      const unsigned long long seed = std::strtoull(text, &end, 10);
+      if (end == text || *end != '\0' || text[0] == '-') {
+        throw UsageError(std::string("--seed: expected a non-negative integer, got '") + text +
+                         "'");
+      }
+      run.seed = seed;
+    } else if (flag == "--report") {
+      run.report_path = value();
+    } else if (flag == "--replay") {
+      run.replay_path = value();
+    } else if (flag == "--export-scene") {
+      run.export_scene_path = value();
+    } else if (flag == "--realtime") {
+      run.realtime = true;
+    } else if (flag == "--quiet") {
+      run.quiet = true;
+    } else if (!flag.empty() && flag[0] == '-') {
+      throw UsageError("unknown option '" + std::string(flag) + "'");
+    } else if (run.scenario_path.empty()) {
+      run.scenario_path = flag;
+    } else {
+      throw UsageError("more than one scenario file ('" + run.scenario_path + "', '" +
+                       std::string(flag) + "')");
+    }
+  }
+  return run;
+}
+
+int run_command(std::span<char*> arguments) {
+  RunArguments run;
+  sim::Scenario scenario;
+  try {
+    run = parse_run(arguments);
+    scenario = run.scenario_path.empty() ? sim::default_scenario()
+                                         : sim::load_scenario_file(run.scenario_path);
+  } catch (const UsageError& error) {
+    std::fprintf(stderr, "handsim run: %s\n\n", error.what());
+    print_usage(stderr);
+    return kExitUsage;
+  } catch (const sim::ScenarioError& error) {
+    std::fprintf(stderr, "handsim run: %s\n", error.what());
+    return kExitUsage;
+  }
+  if (!run.object.empty()) {
+    scenario.object = run.object;
+  }
+  if (run.approach_from) {
+    scenario.approaches_from.front() = *run.approach_from;
+  }
+  if (run.seed) {
+    scenario.seed = *run.seed;
+  }
+  if (run.realtime) {
+    std::fputs(
+        "handsim run: --realtime is not implemented in this build (lockstep only); run "
+        "without it\n",
+        stderr);
+    return kExitUsage;
+  }
+
+  sim::SessionOptions options;
+  options.scenario = scenario;
+  options.thread_allocations = &handsim_thread_allocations;
+  options.replay_path = run.replay_path;
+  options.export_scene_path = run.export_scene_path;
+  if (!run.quiet) {
+    options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
+  }
+  sim::SessionResult result;
+  try {
+    result = sim::run_lockstep_session(options);
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "handsim run: %s\n", error.what());  // unknown object, bad mesh
+    return kExitUsage;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "handsim run: %s\n", error.what());
+    return kExitUsage;
+  }
+  const bool met = sim::check_expectations(scenario.expect, result);
+  std::fputs(sim::summary_text(result).c_str(), stdout);
+  if (!run.report_path.empty()) {
+    std::ofstream report(run.report_path);
+    report << sim::report_json(result);
+    if (!report) {
+      std::fprintf(stderr, "handsim run: %s: cannot write the report\n", run.report_path.c_str());
+      return kExitUsage;
+    }
+  }
+  return met ? 0 : kExitFailed;
 }
 
 }  // namespace
@@ -28,9 +184,12 @@ int main(int argc, char** argv) {
       print_usage(stdout);
       return 0;
     }
-    std::fprintf(stderr, "handsim: command '%.*s' is not available in this build\n\n",
-                 static_cast<int>(name.size()), name.data());
+    if (name == "run") {
+      return run_command(arguments.subspan(2));
+    }
+    std::fprintf(stderr, "handsim: unknown command '%.*s'\n\n", static_cast<int>(name.size()),
+                 name.data());
   }
   print_usage(stderr);
-  return 2;
+  return kExitUsage;
 }

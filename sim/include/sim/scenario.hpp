@@ -1,0 +1,85 @@
+// A handsim scenario: which hand grasps which object, how the scripted user
+// approaches it, what faults are injected, and what the run must achieve.
+// Loaded from YAML (scenario_loader.hpp) or built in code (default_scenario).
+// Units are SI; directions are in the object frame, pointing from the object
+// toward the hand (as grasp-tool's --approach-from).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+struct UserBehaviour {
+  double speed_m_per_s = 0.05;      // along the approach and toward the grasp
+  double turn_rad_per_s = 0.5;      // wrist rotation toward the planned grasp
+  double start_distance_m = 0.30;   // from the object's centre of mass
+  double min_distance_m = 0.06;     // never closer than this along a bare approach
+  double approach_timeout_s = 8.0;  // no pre-shape by then: next approach direction
+  double grasp_tolerance_m = 0.005;
+  double grasp_tolerance_rad = 0.05;
+  double reach_timeout_s = 8.0;  // pre-shape shown but grasp not reached: give up this one
+  bool lift = true;
+  double lift_height_m = 0.10;
+  double hold_before_lift_s = 0.3;
+  // Soak: repeated approach / close / (lift) / open cycles.
+  std::uint32_t cycles = 1;
+  double open_wait_s = 0.5;  // after "open", before retreating
+};
+
+struct PlannerWork {
+  // Lockstep: one deterministic planner slice every slice_s of simulated time.
+  double slice_s = 0.2;
+  std::uint32_t stage1_steps_per_slice = 2000;
+  std::uint32_t tests_per_slice = 6;
+};
+
+struct TrackerFaults {
+  double position_noise_m = 0.0;
+  double angle_noise_rad = 0.0;
+  double byte_drop_probability = 0.0;
+  std::vector<std::array<double, 2>> silences_s;  // [start, end) in simulated seconds
+};
+
+struct CanFaults {
+  std::optional<double> puck_silent_at_s;
+  std::uint32_t silent_puck = 1;  // 0..3 = F1, F2, F3, spread
+  std::optional<double> bus_off_at_s;
+};
+
+struct Expectations {
+  std::optional<bool> grasp_held;
+  std::optional<double> max_time_to_first_preshape_s;
+  std::optional<double> max_time_to_close_s;
+  std::optional<std::string> lifecycle;     // armed, fault, ...
+  std::optional<std::string> fault_reason;  // actuator_not_answering, ...
+  std::optional<std::uint64_t> min_close_refused;
+  std::optional<std::uint64_t> max_allocations_after_arm;
+  std::optional<std::uint64_t> max_overruns;
+  std::optional<std::uint32_t> min_grasps_held;  // soak: cycles whose lift held
+};
+
+struct Scenario {
+  std::string name = "default";
+  std::string source = "(built in)";  // file it came from, for messages
+  std::string hand = "barrett";
+  std::string object = "mug";
+  std::vector<std::array<double, 3>> approaches_from{{0.0, 0.0, 1.0}};
+  std::uint64_t seed = 1;
+  double duration_s = 40.0;  // simulated time limit
+  double rate_hz = 500.0;
+  UserBehaviour user;
+  PlannerWork planner;
+  TrackerFaults tracker;
+  CanFaults can;
+  Expectations expect;
+};
+
+// Barrett hand on the built-in cylinder from above (then the sides);
+// expected to grasp and hold.
+Scenario default_scenario();
+
+}  // namespace sim

@@ -1,0 +1,82 @@
+// What one handsim session measured: the figures of the report (issue 9's
+// JSON keys) plus the details the summary and the expectations need.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+struct LiftOutcome {
+  bool held = false;
+  double max_displacement_m = 0.0;
+  double max_rotation_rad = 0.0;
+  double initial_penetration_m = 0.0;
+  std::array<bool, 6> held_per_direction{};  // gravity along +x, -x, +y, -y, +z, -z
+};
+
+struct SessionResult {
+  std::string scenario;
+  std::string hand;
+  std::string object;
+  std::string mode;  // "lockstep" or "realtime"
+  std::uint64_t seed = 0;
+
+  bool grasp_held = false;
+  std::optional<double> time_to_first_preshape_s;  // from arming
+  std::optional<double> time_to_close_s;           // from arming to the "close" press
+  std::optional<double> epsilon;                   // planned epsilon of the grasp executed
+  std::optional<LiftOutcome> lift_test;            // of the first executed grasp
+  // The first executed grasp: what the planner planned and what the hand did.
+  std::vector<double> planned_closed_dofs_rad;
+  std::vector<double> executed_dofs_rad;
+  std::optional<LiftOutcome> planned_lift_test;  // the same test at the planned grasp
+  double grasp_position_error_m = 0.0;           // true wrist vs planned, at "close"
+  std::uint32_t approaches_tried = 0;
+  std::uint32_t grasps_executed = 0;
+  std::uint32_t grasps_held = 0;
+
+  // RT loop
+  std::uint64_t cycles = 0;
+  std::uint64_t overruns = 0;                 // on the loop's clock
+  std::uint64_t wall_cycles_over_period = 0;  // lockstep: wall compute > period (host load)
+  double compute_us_p999 = 0.0;               // wall-clock compute time of run_cycle
+  double compute_us_max = 0.0;
+  double latency_us_p99 = 0.0;                         // wake-up latency on the loop's clock
+  std::optional<std::uint64_t> allocations_after_arm;  // nullopt: not measured
+
+  // CAN (host side); absent for hands without a CAN model.
+  bool has_can = false;
+  std::uint64_t can_frames_tx = 0;
+  std::uint64_t can_frames_rx = 0;
+  double can_bus_load = 0.0;  // fraction of 1 Mbit/s, nominal bits
+
+  std::uint64_t tracker_records = 0;
+  std::uint64_t tracker_resyncs = 0;
+  std::uint64_t tracker_rejected_bytes = 0;
+
+  // Controller state at the end.
+  std::string lifecycle;
+  std::string fault_reason;  // empty unless lifecycle is fault
+  std::string interaction;
+  std::uint64_t close_refused = 0;
+  std::uint64_t close_commands = 0;
+
+  // Planner
+  std::uint64_t planner_slices = 0;
+  std::uint64_t stage1_steps = 0;
+  std::uint64_t stage2_closings = 0;
+  std::uint64_t stage2_accepted = 0;
+
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  bool user_gave_up = false;
+
+  // Expectations of the scenario that failed, one line each; empty: all held.
+  std::vector<std::string> failed_expectations;
+};
+
+}  // namespace sim

@@ -1,0 +1,223 @@
+// The scripted user's phases and wrist motion; see the header.
+#include "sim/scripted_user.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+namespace {
+
+constexpr double kNsPerS = 1e9;
+
+double seconds(hal::TimeNs duration_ns) {
+  return static_cast<double>(duration_ns) / kNsPerS;
+}
+
+double rotation_angle(const planner::Matrix3& a, const planner::Matrix3& b) {
+  return Eigen::AngleAxisd(a.transpose() * b).angle();
+}
+
+}  // namespace
+
+ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
+                           std::vector<planner::Vector3> approaches_from, const UserWorld& world,
+                           ScriptedCommandInput& commands)
+    : behaviour_(behaviour),
+      approaches_from_(std::move(approaches_from)),
+      world_(world),
+      X_TrackerObject_(world.X_WorldTracker.inverse() * world.X_WorldObject),
+      X_HandSensor_((world.X_SensorWrist * world.X_WristHand).inverse()),
+      commands_(commands),
+      X_ObjectHand_(planner::Pose::Identity()) {
+  for (planner::Vector3& direction : approaches_from_) {
+    direction.normalize();
+  }
+  X_ObjectHand_ = approach_start_X_ObjectHand(0);
+  target_ = X_ObjectHand_;
+}
+
+// As grasp-tool plan's wrist_pose: approach axis at the centre, the hand's x
+// axis as close to object +z as the approach allows.
+planner::Pose ScriptedUser::approach_start_X_ObjectHand(std::size_t index) const {
+  const planner::Vector3& from = approaches_from_[index % approaches_from_.size()];
+  const planner::Vector3 approach_Object = -from;
+  planner::Vector3 up = planner::Vector3::UnitZ();
+  if (std::abs(up.dot(approach_Object)) > 0.95) {
+    up = planner::Vector3::UnitX();
+  }
+  planner::Matrix3 R_ObjectApproach;
+  R_ObjectApproach.col(2) = approach_Object;
+  R_ObjectApproach.col(0) = (up - up.dot(approach_Object) * approach_Object).normalized();
+  R_ObjectApproach.col(1) = R_ObjectApproach.col(2).cross(R_ObjectApproach.col(0));
+  planner::Pose X_ObjectHand = planner::Pose::Identity();
+  X_ObjectHand.linear() = R_ObjectApproach * world_.R_HandApproach.transpose();
+  X_ObjectHand.translation() = world_.center_Object + behaviour_.start_distance_m * from;
+  return X_ObjectHand;
+}
+
+TrackerPose ScriptedUser::sensor_pose_at(hal::TimeNs /*time_ns*/) const noexcept {
+  // The wrist moves a few micrometres per control cycle, so the pose of the
+  // latest update stands for any time within it.
+  const planner::Pose X_TrackerSensor = X_TrackerObject_ * X_ObjectHand_ * X_HandSensor_;
+  TrackerPose pose;
+  for (std::size_t row = 0; row < 3; ++row) {
+    pose.position_m[row] = X_TrackerSensor.translation()[static_cast<Eigen::Index>(row)];
+    for (std::size_t column = 0; column < 3; ++column) {
+      pose.rotation[row * 3 + column] = X_TrackerSensor.linear()(static_cast<Eigen::Index>(row),
+                                                                 static_cast<Eigen::Index>(column));
+    }
+  }
+  return pose;
+}
+
+bool ScriptedUser::move_toward(const planner::Pose& target, double dt_s) noexcept {
+  const planner::Vector3 delta = target.translation() - X_ObjectHand_.translation();
+  const double distance = delta.norm();
+  const double step = std::min(distance, behaviour_.speed_m_per_s * dt_s);
+  if (distance > 0.0) {
+    X_ObjectHand_.translation() += delta * (step / distance);
+  }
+  const double angle = rotation_angle(X_ObjectHand_.linear(), target.linear());
+  if (angle > 0.0) {
+    const double fraction = std::min(1.0, behaviour_.turn_rad_per_s * dt_s / angle);
+    const Eigen::Quaterniond from(X_ObjectHand_.linear());
+    const Eigen::Quaterniond to(target.linear());
+    X_ObjectHand_.linear() = from.slerp(fraction, to).normalized().toRotationMatrix();
+  }
+  return distance - step < 1e-9 && rotation_angle(X_ObjectHand_.linear(), target.linear()) < 1e-6;
+}
+
+void ScriptedUser::set_phase(UserPhase phase, hal::TimeNs now_ns) noexcept {
+  phase_ = phase;
+  phase_since_ns_ = now_ns;
+}
+
+void ScriptedUser::start_approach(std::size_t index, hal::TimeNs now_ns) noexcept {
+  approach_index_ = index % approaches_from_.size();
+  const planner::Vector3& from = approaches_from_[approach_index_];
+  target_ = approach_start_X_ObjectHand(approach_index_);
+  target_.translation() = world_.center_Object + behaviour_.min_distance_m * from;
+  set_phase(UserPhase::approaching, now_ns);
+}
+
+void ScriptedUser::next_approach(hal::TimeNs now_ns) noexcept {
+  if (approaches_tried_ >= approaches_from_.size() && cycles_done_ == 0) {
+    gave_up_ = true;
+    set_phase(UserPhase::done, now_ns);
+    return;
+  }
+  ++approaches_tried_;
+  reposition_to_ = (approach_index_ + 1) % approaches_from_.size();
+  reposition_outward_done_ = false;
+  set_phase(UserPhase::repositioning, now_ns);
+}
+
+UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexcept {
+  UserEvents events;
+  if (last_update_ns_ < 0) {
+    last_update_ns_ = now_ns;
+    start_approach(0, now_ns);
+    return events;
+  }
+  const double dt_s = seconds(now_ns - last_update_ns_);
+  last_update_ns_ = now_ns;
+  const double in_phase_s = seconds(now_ns - phase_since_ns_);
+  const bool preshaping =
+      view.selected != nullptr && view.state == firmware::InteractionState::preshape;
+
+  switch (phase_) {
+    case UserPhase::approaching:
+      if (preshaping) {
+        set_phase(UserPhase::reaching, now_ns);
+        break;
+      }
+      move_toward(target_, dt_s);
+      if (in_phase_s > behaviour_.approach_timeout_s) {
+        next_approach(now_ns);
+      }
+      break;
+    case UserPhase::reaching: {
+      if (!preshaping) {
+        // The grasp was dropped: keep going along the approach.
+        start_approach(approach_index_, now_ns);
+        break;
+      }
+      const planner::Pose grasp = planner::from_row_major(view.selected->X_ObjectHand);
+      move_toward(grasp, dt_s);
+      const double position_error = (grasp.translation() - X_ObjectHand_.translation()).norm();
+      const double angle_error = rotation_angle(grasp.linear(), X_ObjectHand_.linear());
+      if (position_error <= behaviour_.grasp_tolerance_m &&
+          angle_error <= behaviour_.grasp_tolerance_rad) {
+        commands_.schedule(hal::UserCommand::close, now_ns);
+        grasp_X_ObjectHand_ = X_ObjectHand_;
+        events.close_pressed = true;
+        set_phase(UserPhase::closing, now_ns);
+      } else if (in_phase_s > behaviour_.reach_timeout_s) {
+        next_approach(now_ns);
+      }
+      break;
+    }
+    case UserPhase::closing:
+      if (view.state == firmware::InteractionState::holding) {
+        set_phase(UserPhase::holding, now_ns);
+      } else if (in_phase_s > 10.0) {
+        gave_up_ = true;  // the hand never held (a fault, or close refused)
+        set_phase(UserPhase::done, now_ns);
+      }
+      break;
+    case UserPhase::holding:
+      if (in_phase_s >= behaviour_.hold_before_lift_s) {
+        target_ = X_ObjectHand_;
+        // Straight up in the world.
+        target_.translation() +=
+            world_.X_WorldObject.linear().transpose() *
+            planner::Vector3(0.0, 0.0, behaviour_.lift ? behaviour_.lift_height_m : 0.0);
+        set_phase(UserPhase::lifting, now_ns);
+      }
+      break;
+    case UserPhase::lifting:
+      if (move_toward(target_, dt_s)) {
+        events.lift_done = true;
+        ++cycles_done_;
+        if (cycles_done_ < behaviour_.cycles) {
+          commands_.schedule(hal::UserCommand::open, now_ns);
+          set_phase(UserPhase::opening, now_ns);
+        } else {
+          set_phase(UserPhase::done, now_ns);
+        }
+      }
+      break;
+    case UserPhase::opening:
+      if (in_phase_s >= behaviour_.open_wait_s) {
+        ++approaches_tried_;
+        reposition_to_ = (approach_index_ + 1) % approaches_from_.size();
+        reposition_outward_done_ = false;
+        set_phase(UserPhase::repositioning, now_ns);
+      }
+      break;
+    case UserPhase::repositioning: {
+      if (!reposition_outward_done_) {
+        planner::Pose out = X_ObjectHand_;
+        planner::Vector3 radial = X_ObjectHand_.translation() - world_.center_Object;
+        if (radial.norm() < 1e-6) {
+          radial = planner::Vector3::UnitZ();
+        }
+        out.translation() =
+            world_.center_Object + behaviour_.start_distance_m * radial.normalized();
+        if (move_toward(out, dt_s)) {
+          reposition_outward_done_ = true;
+        }
+      } else if (move_toward(approach_start_X_ObjectHand(reposition_to_), dt_s)) {
+        start_approach(reposition_to_, now_ns);
+      }
+      break;
+    }
+    case UserPhase::done:
+      break;
+  }
+  return events;
+}
+
+}  // namespace sim

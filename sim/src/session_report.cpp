@@ -1,0 +1,212 @@
+// Report, summary and expectations of a session; see the header.
+#include "sim/session_report.hpp"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace sim {
+
+namespace {
+
+template <typename T>
+nlohmann::json optional_json(const std::optional<T>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+std::string format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, pattern, value);
+  return text;
+}
+
+std::string seconds_or_never(const std::optional<double>& value) {
+  return value ? format("%.2f s", *value) : std::string("never");
+}
+
+}  // namespace
+
+bool check_expectations(const Expectations& expect, SessionResult& result) {
+  auto& failed = result.failed_expectations;
+  failed.clear();
+  if (expect.grasp_held && *expect.grasp_held != result.grasp_held) {
+    failed.push_back(std::string("grasp_held: expected ") +
+                     (*expect.grasp_held ? "true" : "false") + ", got " +
+                     (result.grasp_held ? "true" : "false"));
+  }
+  if (expect.max_time_to_first_preshape_s &&
+      (!result.time_to_first_preshape_s ||
+       *result.time_to_first_preshape_s > *expect.max_time_to_first_preshape_s)) {
+    failed.push_back("time_to_first_preshape_s: expected <= " +
+                     format("%.2f", *expect.max_time_to_first_preshape_s) + ", got " +
+                     seconds_or_never(result.time_to_first_preshape_s));
+  }
+  if (expect.max_time_to_close_s &&
+      (!result.time_to_close_s || *result.time_to_close_s > *expect.max_time_to_close_s)) {
+    failed.push_back("time_to_close_s: expected <= " + format("%.2f", *expect.max_time_to_close_s) +
+                     ", got " + seconds_or_never(result.time_to_close_s));
+  }
+  if (expect.lifecycle && *expect.lifecycle != result.lifecycle) {
+    failed.push_back("lifecycle: expected " + *expect.lifecycle + ", got " + result.lifecycle);
+  }
+  if (expect.fault_reason && *expect.fault_reason != result.fault_reason) {
+    failed.push_back("fault_reason: expected " + *expect.fault_reason + ", got '" +
+                     result.fault_reason + "'");
+  }
+  if (expect.min_close_refused && result.close_refused < *expect.min_close_refused) {
+    failed.push_back("close_refused: expected >= " + std::to_string(*expect.min_close_refused) +
+                     ", got " + std::to_string(result.close_refused));
+  }
+  if (expect.max_allocations_after_arm) {
+    if (!result.allocations_after_arm) {
+      failed.push_back("allocations_after_arm: not measured in this build");
+    } else if (*result.allocations_after_arm > *expect.max_allocations_after_arm) {
+      failed.push_back("allocations_after_arm: expected <= " +
+                       std::to_string(*expect.max_allocations_after_arm) + ", got " +
+                       std::to_string(*result.allocations_after_arm));
+    }
+  }
+  if (expect.max_overruns && result.overruns > *expect.max_overruns) {
+    failed.push_back("overruns: expected <= " + std::to_string(*expect.max_overruns) + ", got " +
+                     std::to_string(result.overruns));
+  }
+  if (expect.min_grasps_held && result.grasps_held < *expect.min_grasps_held) {
+    failed.push_back("grasps_held: expected >= " + std::to_string(*expect.min_grasps_held) +
+                     ", got " + std::to_string(result.grasps_held));
+  }
+  return failed.empty();
+}
+
+std::string report_json(const SessionResult& r) {
+  nlohmann::json report;
+  report["grasp_held"] = r.grasp_held;
+  report["time_to_first_preshape_s"] = optional_json(r.time_to_first_preshape_s);
+  report["time_to_close_s"] = optional_json(r.time_to_close_s);
+  report["epsilon"] = optional_json(r.epsilon);
+  if (r.lift_test) {
+    const LiftOutcome& lift = *r.lift_test;
+    report["lift_test"] = {
+        {"held", lift.held},
+        {"max_displacement_m", lift.max_displacement_m},
+        {"max_rotation_rad", lift.max_rotation_rad},
+        {"initial_penetration_m", lift.initial_penetration_m},
+        {"held_per_direction", lift.held_per_direction},
+        {"method",
+         "planner/closing LiftTest (ODE, 100 g object, gravity along +-x,+-y,+-z for 1 s each) "
+         "at the executed grasp: true wrist pose at 'close', emulated joint angles after the "
+         "close"}};
+  } else {
+    report["lift_test"] = nullptr;
+  }
+  report["approaches_tried"] = r.approaches_tried;
+  report["executed_grasp"] = {
+      {"planned_closed_dofs_rad", r.planned_closed_dofs_rad},
+      {"executed_dofs_rad", r.executed_dofs_rad},
+      {"wrist_position_error_m", r.grasp_position_error_m},
+      {"planned_lift_held",
+       r.planned_lift_test ? nlohmann::json(r.planned_lift_test->held) : nlohmann::json(nullptr)}};
+  report["rt"] = {
+      {"cycles", r.cycles},
+      {"overruns", r.overruns},
+      {"compute_us_p999", r.compute_us_p999},
+      {"latency_us_p99", r.latency_us_p99},
+      {"compute_us_max", r.compute_us_max},
+      {"clock", r.mode == "lockstep" ? "simulated (compute times are wall-clock; latency is on the "
+                                       "simulated clock, 0 by construction)"
+                                     : "real"}};
+  report["allocations_after_arm"] = optional_json(r.allocations_after_arm);
+  if (r.has_can) {
+    report["can"] = {{"frames_tx", r.can_frames_tx},
+                     {"frames_rx", r.can_frames_rx},
+                     {"bus_load", r.can_bus_load}};
+  } else {
+    report["can"] = nullptr;
+  }
+  report["tracker"] = {{"records", r.tracker_records},
+                       {"resyncs", r.tracker_resyncs},
+                       {"rejected_bytes", r.tracker_rejected_bytes}};
+  report["scenario"] = r.scenario;
+  report["hand"] = r.hand;
+  report["object"] = r.object;
+  report["mode"] = r.mode;
+  report["seed"] = r.seed;
+  report["grasps_executed"] = r.grasps_executed;
+  report["grasps_held"] = r.grasps_held;
+  report["controller"] = {{"lifecycle", r.lifecycle},
+                          {"fault_reason", r.fault_reason.empty() ? nlohmann::json(nullptr)
+                                                                  : nlohmann::json(r.fault_reason)},
+                          {"interaction", r.interaction},
+                          {"close_commands", r.close_commands},
+                          {"close_refused", r.close_refused}};
+  report["planner"] = {{"slices", r.planner_slices},
+                       {"stage1_steps", r.stage1_steps},
+                       {"stage2_closings", r.stage2_closings},
+                       {"stage2_accepted", r.stage2_accepted}};
+  report["simulated_s"] = r.simulated_s;
+  report["wall_s"] = r.wall_s;
+  report["expectations_failed"] = r.failed_expectations;
+  return report.dump(2) + "\n";
+}
+
+std::string summary_text(const SessionResult& r) {
+  std::string text;
+  char line[256];
+  std::snprintf(line, sizeof line, "scenario %s: %s hand, object %s, %s, seed %llu\n",
+                r.scenario.c_str(), r.hand.c_str(), r.object.c_str(), r.mode.c_str(),
+                static_cast<unsigned long long>(r.seed));
+  text += line;
+  std::snprintf(line, sizeof line,
+                "grasp held: %s   first pre-shape: %s   close pressed: %s   epsilon: %s\n",
+                r.grasp_held ? "yes" : "no", seconds_or_never(r.time_to_first_preshape_s).c_str(),
+                seconds_or_never(r.time_to_close_s).c_str(),
+                r.epsilon ? format("%.4f", *r.epsilon).c_str() : "-");
+  text += line;
+  if (r.lift_test) {
+    std::snprintf(line, sizeof line,
+                  "lift test: %s (max displacement %.1f mm, rotation %.1f deg)   approaches "
+                  "tried: %u\n",
+                  r.lift_test->held ? "held" : "dropped", r.lift_test->max_displacement_m * 1e3,
+                  r.lift_test->max_rotation_rad * 180.0 / 3.14159265358979, r.approaches_tried);
+  } else {
+    std::snprintf(line, sizeof line, "lift test: not run   approaches tried: %u\n",
+                  r.approaches_tried);
+  }
+  text += line;
+  std::snprintf(
+      line, sizeof line,
+      "rt: %llu cycles, %llu overruns, compute p99.9 %.1f us (max %.1f us), "
+      "allocations after arming: %s\n",
+      static_cast<unsigned long long>(r.cycles), static_cast<unsigned long long>(r.overruns),
+      r.compute_us_p999, r.compute_us_max,
+      r.allocations_after_arm ? std::to_string(*r.allocations_after_arm).c_str() : "not measured");
+  text += line;
+  if (r.has_can) {
+    std::snprintf(line, sizeof line, "can: %llu frames sent, %llu received, bus load %.1f %%\n",
+                  static_cast<unsigned long long>(r.can_frames_tx),
+                  static_cast<unsigned long long>(r.can_frames_rx), 100.0 * r.can_bus_load);
+    text += line;
+  }
+  std::snprintf(line, sizeof line, "tracker: %llu records, %llu resyncs   controller: %s, %s%s%s\n",
+                static_cast<unsigned long long>(r.tracker_records),
+                static_cast<unsigned long long>(r.tracker_resyncs), r.lifecycle.c_str(),
+                r.interaction.c_str(), r.fault_reason.empty() ? "" : ", fault ",
+                r.fault_reason.c_str());
+  text += line;
+  std::snprintf(line, sizeof line,
+                "planner: %llu slices, %llu stage-1 steps, %llu closings, %llu accepted   "
+                "%.1f s simulated in %.1f s\n",
+                static_cast<unsigned long long>(r.planner_slices),
+                static_cast<unsigned long long>(r.stage1_steps),
+                static_cast<unsigned long long>(r.stage2_closings),
+                static_cast<unsigned long long>(r.stage2_accepted), r.simulated_s, r.wall_s);
+  text += line;
+  if (r.failed_expectations.empty()) {
+    text += "expectations: all met\n";
+  } else {
+    for (const std::string& failure : r.failed_expectations) {
+      text += "expectation FAILED: " + failure + "\n";
+    }
+  }
+  return text;
+}
+
+}  // namespace sim

@@ -1,0 +1,86 @@
+// The scenario reader: every field read, and bad files rejected with the
+// file, the key and the problem.
+#include "sim/scenario_loader.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+TEST(ScenarioLoader, ReadsEveryGroup) {
+  const sim::Scenario scenario = sim::parse_scenario(R"(
+name: flask-side
+hand: barrett
+object: flask
+approaches_from: [[1, 0, 0], [0, 1, 0.5]]
+seed: 7
+duration_s: 20
+user: {speed_m_per_s: 0.04, lift: false, cycles: 3}
+planner: {slice_s: 0.1, stage1_steps_per_slice: 500, tests_per_slice: 2}
+tracker: {position_noise_m: 0.001, silences_s: [[1.0, 2.5]]}
+can: {puck_silent_at_s: 3, silent_puck: 2}
+expect: {grasp_held: true, max_time_to_first_preshape_s: 4, lifecycle: fault,
+         fault_reason: actuator_not_answering}
+)",
+                                                     "test.yaml");
+  EXPECT_EQ(scenario.name, "flask-side");
+  EXPECT_EQ(scenario.object, "flask");
+  ASSERT_EQ(scenario.approaches_from.size(), 2U);
+  EXPECT_DOUBLE_EQ(scenario.approaches_from[1][2], 0.5);
+  EXPECT_EQ(scenario.seed, 7U);
+  EXPECT_DOUBLE_EQ(scenario.user.speed_m_per_s, 0.04);
+  EXPECT_FALSE(scenario.user.lift);
+  EXPECT_EQ(scenario.user.cycles, 3U);
+  EXPECT_EQ(scenario.planner.stage1_steps_per_slice, 500U);
+  ASSERT_EQ(scenario.tracker.silences_s.size(), 1U);
+  EXPECT_DOUBLE_EQ(scenario.tracker.silences_s[0][1], 2.5);
+  EXPECT_EQ(scenario.can.silent_puck, 2U);
+  ASSERT_TRUE(scenario.can.puck_silent_at_s.has_value());
+  EXPECT_EQ(*scenario.expect.fault_reason, "actuator_not_answering");
+  EXPECT_TRUE(*scenario.expect.grasp_held);
+}
+
+TEST(ScenarioLoader, UnknownKeyNamesTheFileAndTheKey) {
+  try {
+    sim::parse_scenario("user: {sped_m_per_s: 0.05}\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.file(), "bad.yaml");
+    EXPECT_EQ(error.key(), "user.sped_m_per_s");
+    EXPECT_NE(error.problem().find("unknown key"), std::string::npos);
+  }
+}
+
+TEST(ScenarioLoader, OutOfRangeNumberNamesTheRange) {
+  try {
+    sim::parse_scenario("user: {speed_m_per_s: -1}\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.key(), "user.speed_m_per_s");
+    EXPECT_NE(error.problem().find("[0.001, 1]"), std::string::npos) << error.problem();
+  }
+}
+
+TEST(ScenarioLoader, ZeroApproachDirectionIsRejected) {
+  EXPECT_THROW(sim::parse_scenario("approaches_from: [[0, 0, 0]]\n", "bad.yaml"),
+               sim::ScenarioError);
+}
+
+TEST(ScenarioLoader, MissingFileIsAnError) {
+  try {
+    sim::load_scenario_file("/nonexistent/scenario.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.file(), "/nonexistent/scenario.yaml");
+  }
+}
+
+TEST(ScenarioLoader, InvalidYamlGivesTheLine) {
+  try {
+    sim::parse_scenario("name: a\nuser: {speed_m_per_s: [\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_NE(error.problem().find("line"), std::string::npos) << error.problem();
+  }
+}
+
+}  // namespace
