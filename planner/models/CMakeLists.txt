@@ -16,7 +16,8 @@ add_library(planner_models STATIC
   src/signed_distance_field.cpp
   src/mesh_distance.cpp
   src/ode_thread.cpp
-  src/collision_world.cpp)
+  src/collision_world.cpp
+  src/ode_cache_warm_up.cpp)
 target_include_directories(planner_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(planner_models

@@ -15,7 +15,6 @@ if(TARGET planner_models AND TARGET planner_quality)
     src/hand_legality.cpp
     src/potential_quality_energy.cpp
     src/hand_object_search.cpp
-    src/ode_cache_warm_up.cpp
     src/stage1_bench.cpp)
   target_link_libraries(planner_search PUBLIC planner_models planner_quality)
 endif()

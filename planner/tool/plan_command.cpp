@@ -254,6 +254,9 @@ int run(const PlanOptions& options) {
   report["stage2_closings"] = counters.stage2_closings;
   report["stage2_capped"] = counters.stage2_capped;
   report["stage2_accepted"] = counters.stage2_accepted;
+  report["stage2_invalid_start"] = counters.stage2_invalid_start;
+  report["stage2_no_force_closure"] = counters.stage2_no_force_closure;
+  report["stage2_below_threshold"] = counters.stage2_below_threshold;
   report["candidates_dropped"] = counters.candidates_dropped;
   report["tester_threads"] = options.threads;
   report["X_ObjectWrist"] = planner::to_row_major(X_ObjectWrist);

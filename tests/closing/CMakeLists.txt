@@ -2,3 +2,11 @@ hand_add_gtest(closing_tests
   SOURCES hand_closer_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
+
+# Google Benchmark: closing checks per second (Barrett vs the object set),
+# force closure per material, time to first solution of the threaded planner.
+if(HAND_BUILD_BENCHMARKS)
+  add_executable(closing_bench closing_bench.cpp)
+  set_target_properties(closing_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+  target_link_libraries(closing_bench PRIVATE planner_online benchmark::benchmark Threads::Threads hand_warnings)
+endif()

@@ -72,6 +72,18 @@ INSTANTIATE_TEST_SUITE_P(BuiltinObjects, SdfAccuracy,
                          ::testing::Values("box", "sphere", "cylinder", "torus", "mug", "glass",
                                            "bottle"));
 
+// Reported by stage 1: the built-in box once gave -0.0432 here, a point
+// 4.3 cm outside, beside and above its top edge (y = -0.04, z = 0.12).
+TEST(SignedDistanceField, PointBesideTheBoxTopEdgeIsOutside) {
+  const ObjectModel object = make_builtin_object("box");
+  const SignedDistanceField field(object.mesh);
+  const Vector3 p(-1e-17, -0.0815, 0.1319);
+  const double exact = exact_signed_distance(object.mesh, p).signed_distance_m;
+  EXPECT_GT(exact, 0.04);
+  EXPECT_NEAR(field.distance(p), exact, kAccuracy_m);
+  EXPECT_GT(field.coarse_distance(p), 0.0);
+}
+
 TEST(SignedDistanceField, NormalPointsAwayFromTheSurface) {
   const SignedDistanceField field(make_sphere(0.05, 64, 32));
   const Vector3 p(0.03, 0.04, 0.05);  // |p| = 0.0707

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "planner/models/ode_cache_warm_up.hpp"
 #include "planner/models/primitives.hpp"
 
 namespace planner::models {
@@ -168,6 +169,16 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
   }
   if (options.max_contacts_per_pair < 1) {
     throw std::invalid_argument("collision world: max_contacts_per_pair must be >= 1");
+  }
+  // Grow this thread's OPCODE buffers now, so contacts() and collides()
+  // allocate nothing later, whichever thread (stage 1 or a tester) owns it.
+  warm_up_ode_trimesh_caches(object.mesh);
+  if (options.include_obstacles) {
+    for (const Obstacle& obstacle : object.obstacles) {
+      if (obstacle.shape == Obstacle::Shape::cylinder) {
+        warm_up_ode_trimesh_caches(make_cylinder(obstacle.radius_m, obstacle.height_m));
+      }
+    }
   }
   Impl& impl = *impl_;
   impl.options = options;

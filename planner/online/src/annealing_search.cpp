@@ -3,15 +3,19 @@
 
 #include <algorithm>
 
+#include "planner/search/posed_hand.hpp"
+
 namespace planner::online {
 
 AnnealingSearch::AnnealingSearch(const models::HandModel& hand, const models::ObjectModel& object,
                                  const models::SignedDistanceField& distance_field,
-                                 const search::HandObjectSearchConfig& config)
+                                 const search::HandObjectSearchConfig& config,
+                                 AnnealingSearchOptions options)
     : hand_(hand),
       object_(object),
       distance_field_(distance_field),
       config_(config),
+      options_(options),
       dofs_(hand.dof_count()) {}
 
 AnnealingSearch::~AnnealingSearch() = default;
@@ -54,7 +58,9 @@ std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outb
       continue;
     }
     newest = std::max(newest, found.id);
-    if (!hand_.amplitudes_to_dofs(found.amplitudes(), dofs_)) {
+    // The search varies only the first eigengrasps; the rest are padded with
+    // zero (the human hand has 6, two are searched).
+    if (!search::amplitudes_to_dofs(hand_, found.amplitudes(), dofs_)) {
       continue;
     }
     CandidatePreGrasp candidate;
@@ -66,6 +72,13 @@ std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outb
     outbox.push(candidate);
   }
   last_candidate_id_ = newest;
+  if (options_.stream_candidates) {
+    // Forwarded candidates live on in the outbox (energy-sorted, worst
+    // dropped). Emptying the stage-1 buffer keeps it admitting: a full
+    // buffer only takes states better than its worst, which starved stage 2
+    // (5-15 candidates/s on level approaches).
+    planner.clear_candidates();
+  }
   return steps;
 }
 

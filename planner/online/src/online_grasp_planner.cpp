@@ -7,6 +7,12 @@
 
 namespace planner::online {
 
+search::HandObjectSearchConfig online_search_config() {
+  search::HandObjectSearchConfig config;
+  config.stage1.candidate_energy_threshold = kOnlineCandidateEnergy;
+  return config;
+}
+
 std::size_t default_tester_count() noexcept {
   const unsigned cores = std::thread::hardware_concurrency();
   return cores > 1 ? cores - 1 : 1;
@@ -25,7 +31,8 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
       std::make_unique<closing::LinkSurfaceSamples>(hand, config.check.closing.sample_spacing_m);
   search::HandObjectSearchConfig search_config = config.search;
   search_config.stage1.seed = config.seed;
-  search_ = std::make_unique<AnnealingSearch>(hand, object, *distance_field_, search_config);
+  search_ = std::make_unique<AnnealingSearch>(hand, object, *distance_field_, search_config,
+                                              config.search_flow);
   const std::size_t tester_count = std::max<std::size_t>(1, config.tester_count);
   for (std::size_t i = 0; i < tester_count; ++i) {
     testers_.push_back(std::make_unique<ClosingGraspTester>(hand, object, *clearance_, *samples_,

@@ -242,6 +242,13 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
       scratch.closing_status == ClosingStatus::kTimeBudgetReached) {
     counters_.stage2_capped.fetch_add(1, kRelaxed);
   }
+  if (scratch.closing_status == ClosingStatus::kInvalidStart) {
+    counters_.stage2_invalid_start.fetch_add(1, kRelaxed);
+  } else if (!accepted && !scratch.force_closure) {
+    counters_.stage2_no_force_closure.fetch_add(1, kRelaxed);
+  } else if (!accepted) {
+    counters_.stage2_below_threshold.fetch_add(1, kRelaxed);
+  }
   if (accepted) {
     counters_.stage2_accepted.fetch_add(1, kRelaxed);
     if (!lanes_[lane_index]->results.push(scratch)) {

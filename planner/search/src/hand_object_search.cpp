@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "planner/search/ode_cache_warm_up.hpp"
-
 namespace planner::search {
 
 double approach_distance_m(const models::SignedDistanceField& distance_field,
@@ -44,7 +42,6 @@ HandObjectSearch::HandObjectSearch(const models::HandModel& hand, const models::
       legality_(posed_hand_, *world_, distance_field, object, config.check_self_collision),
       energy_(posed_hand_, distance_field, object, config.energy),
       planner_(with_hand_space(hand, config.stage1), legality_, energy_, X_ObjectReference) {
-  warm_up_ode_trimesh_caches(object);
   retarget(X_ObjectReference);
   planner_.reset(config.stage1.seed);
 }

@@ -20,13 +20,20 @@
 
 namespace planner::online {
 
+struct AnnealingSearchOptions {
+  // Empty the stage-1 candidate buffer once its new entries are forwarded,
+  // so stage 1 keeps streaming candidates instead of only ever-better ones.
+  bool stream_candidates = true;
+};
+
 class AnnealingSearch final : public PreGraspSearch {
  public:
   // References must outlive this object. Nothing ODE-related is built until
   // begin_thread() runs on the planning thread.
   AnnealingSearch(const models::HandModel& hand, const models::ObjectModel& object,
                   const models::SignedDistanceField& distance_field,
-                  const search::HandObjectSearchConfig& config);
+                  const search::HandObjectSearchConfig& config,
+                  AnnealingSearchOptions options = {});
   ~AnnealingSearch() override;
 
   bool begin_thread() noexcept override;
@@ -44,6 +51,7 @@ class AnnealingSearch final : public PreGraspSearch {
   const models::ObjectModel& object_;
   const models::SignedDistanceField& distance_field_;
   search::HandObjectSearchConfig config_;
+  AnnealingSearchOptions options_;
   Pose X_ObjectHandTarget_ = Pose::Identity();
   std::unique_ptr<models::OdeThreadScope> ode_;
   std::unique_ptr<search::HandObjectSearch> search_;

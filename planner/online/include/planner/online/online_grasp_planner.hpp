@@ -27,13 +27,25 @@
 
 namespace planner::online {
 
+// Stage 1 as the on-line planner runs it: candidates stream to stage 2 when
+// their energy is below kOnlineCandidateEnergy, not only below 0 (the
+// reference's rule). Why: the potential quality misjudges the open hand a
+// few cm from the object (a level approach of the cylinder scores +50..+100,
+// the contact-distance fallback, yet 12 of 12 such legal pre-grasps closed
+// to force closure with epsilon ~0.2), so stage 2, the exact test, decides.
+// Energy units: mean virtual-contact distance in mm (+50 per unit of normal
+// misalignment) where positive.
+inline constexpr double kOnlineCandidateEnergy = 60.0;
+search::HandObjectSearchConfig online_search_config();
+
 struct OnlineGraspPlannerConfig {
   // Stage-2 threads. Default: every core but the one stage 1 runs on (at
   // least one); grasp-tool's --threads sets it.
   std::size_t tester_count = 1;
   std::uint64_t seed = 1;
   OnlinePlannerConfig pipeline;
-  search::HandObjectSearchConfig search;
+  search::HandObjectSearchConfig search = online_search_config();
+  AnnealingSearchOptions search_flow;
   closing::GraspCheckConfig check;
 };
 

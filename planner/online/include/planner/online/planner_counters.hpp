@@ -16,7 +16,11 @@ struct PlannerCountersSnapshot {
   std::uint64_t stage2_closings = 0;     // closing checks finished
   std::uint64_t stage2_capped = 0;       // of which hit the step cap or time budget
   std::uint64_t stage2_accepted = 0;     // of which were solutions
-  std::uint64_t results_dropped = 0;     // solutions lost because the result queue was full
+  // Why the others were rejected (each closing counts in at most one):
+  std::uint64_t stage2_invalid_start = 0;     // pre-grasp in collision at the start
+  std::uint64_t stage2_no_force_closure = 0;  // closed, but the contacts have no force closure
+  std::uint64_t stage2_below_threshold = 0;   // force closure, epsilon under the threshold
+  std::uint64_t results_dropped = 0;          // solutions lost because the result queue was full
   std::uint64_t snapshots_published = 0;
   // Planner clock when the first solution was published; -1 before.
   std::int64_t first_solution_ns = -1;
@@ -32,6 +36,9 @@ struct PlannerCounters {
   std::atomic<std::uint64_t> stage2_closings{0};
   std::atomic<std::uint64_t> stage2_capped{0};
   std::atomic<std::uint64_t> stage2_accepted{0};
+  std::atomic<std::uint64_t> stage2_invalid_start{0};
+  std::atomic<std::uint64_t> stage2_no_force_closure{0};
+  std::atomic<std::uint64_t> stage2_below_threshold{0};
   std::atomic<std::uint64_t> results_dropped{0};
   std::atomic<std::uint64_t> snapshots_published{0};
   std::atomic<std::int64_t> first_solution_ns{-1};
@@ -48,6 +55,9 @@ struct PlannerCounters {
     copy.stage2_closings = stage2_closings.load(relaxed);
     copy.stage2_capped = stage2_capped.load(relaxed);
     copy.stage2_accepted = stage2_accepted.load(relaxed);
+    copy.stage2_invalid_start = stage2_invalid_start.load(relaxed);
+    copy.stage2_no_force_closure = stage2_no_force_closure.load(relaxed);
+    copy.stage2_below_threshold = stage2_below_threshold.load(relaxed);
     copy.results_dropped = results_dropped.load(relaxed);
     copy.snapshots_published = snapshots_published.load(relaxed);
     copy.first_solution_ns = first_solution_ns.load(relaxed);

@@ -1,4 +1,5 @@
-#include "planner/search/ode_cache_warm_up.hpp"
+// Pre-grows ODE's per-thread trimesh caches (see ode_cache_warm_up.hpp).
+#include "planner/models/ode_cache_warm_up.hpp"
 
 #include <ode/ode.h>
 
@@ -7,9 +8,9 @@
 
 #include "planner/models/primitives.hpp"
 
-namespace planner::search {
+namespace planner::models {
 
-void warm_up_ode_trimesh_caches(const models::TriangleMesh& mesh) {
+void warm_up_ode_trimesh_caches(const TriangleMesh& mesh) {
   if (mesh.triangles.empty()) {
     return;
   }
@@ -29,7 +30,7 @@ void warm_up_ode_trimesh_caches(const models::TriangleMesh& mesh) {
                               static_cast<int>(indices.size()), 3 * sizeof(dTriIndex));
   dGeomID trimesh = dCreateTriMesh(nullptr, data, nullptr, nullptr, nullptr);
 
-  const models::Aabb box = models::bounds(mesh);
+  const Aabb box = bounds(mesh);
   const Vector3 centre = 0.5 * (box.min + box.max);
   const Vector3 size = (box.max - box.min).cwiseMax(1e-3) * 1.1;
   const double radius = 0.5 * size.norm();
@@ -50,13 +51,13 @@ void warm_up_ode_trimesh_caches(const models::TriangleMesh& mesh) {
   dGeomTriMeshDataDestroy(data);
 }
 
-void warm_up_ode_trimesh_caches(const models::ObjectModel& object) {
+void warm_up_ode_trimesh_caches(const ObjectModel& object) {
   warm_up_ode_trimesh_caches(object.mesh);
-  for (const models::Obstacle& obstacle : object.obstacles) {
-    if (obstacle.shape == models::Obstacle::Shape::cylinder) {
-      warm_up_ode_trimesh_caches(models::make_cylinder(obstacle.radius_m, obstacle.height_m));
+  for (const Obstacle& obstacle : object.obstacles) {
+    if (obstacle.shape == Obstacle::Shape::cylinder) {
+      warm_up_ode_trimesh_caches(make_cylinder(obstacle.radius_m, obstacle.height_m));
     }
   }
 }
 
-}  // namespace planner::search
+}  // namespace planner::models

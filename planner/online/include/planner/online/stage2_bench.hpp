@@ -1,0 +1,100 @@
+// Stage-2 and whole-system figures for `grasp-tool bench --json` and
+// tests/closing/closing_bench: closing checks per second on one core, time
+// to the first force-closure solution of the real threaded planner from a
+// new approach direction, lift-test success of the accepted solutions and
+// force-closure rates per object material. Not real-time code: loads the
+// Barrett hand and the built-in objects and times with steady_clock.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/core/pose.hpp"
+#include "planner/models/hand_model.hpp"
+#include "planner/online/executor.hpp"
+
+namespace planner::online {
+
+// The wrist as `grasp-tool plan` places it: 15 cm from `center_Object` along
+// the unit direction `from` (object towards hand), approach axis pointing at
+// the centre, hand x as close to object +z as possible.
+Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Object,
+                        const Vector3& from, double distance_m = 0.15);
+
+// The benchmark's 8 approach directions (object frame, towards the hand):
+// 4 level (azimuth 0, 90, 180, 270 deg), 3 at 45 deg elevation (azimuth 45,
+// 165, 285 deg) and straight from above. None from below the support.
+std::vector<Vector3> bench_approach_directions();
+
+struct Stage2BenchOptions {
+  // Empty: every built-in object (models::builtin_objects()).
+  std::vector<std::string> objects;
+  // Time to first solution: planner threads as `grasp-tool plan` (0 = the
+  // default, every core but one), per-run limit; a run without a solution
+  // counts as the limit (censored, so the median and p95 are lower bounds
+  // of the true ones when runs fail, never flattered).
+  std::size_t tester_threads = 0;
+  double time_limit_s = 1.0;
+  std::uint64_t seed = 1;
+  // Closing throughput and material rates: stage-1 candidates collected per
+  // object (over the 8 directions), each closed once per material.
+  std::size_t candidates_per_object = 24;
+  std::size_t stage1_steps_per_direction = 1500;
+  // Lift test on up to this many accepted solutions per timed run.
+  std::size_t lift_tests_per_run = 2;
+  bool run_lift_tests = true;
+};
+
+struct MaterialForceClosureRate {
+  std::string material;
+  double fingertip_friction = 0.0;  // rubber fingertip on this material
+  double palm_friction = 0.0;       // the hand's palm material on this one
+  std::size_t closings = 0;         // converged closings
+  std::size_t force_closure = 0;    // of which had force closure
+  std::size_t accepted = 0;         // of which also passed the epsilon threshold
+  double force_closure_rate = 0.0;  // force_closure / closings
+};
+
+struct Stage2Bench {
+  // One thread, GraspCheck::check (approach + close + contacts + exact
+  // epsilon) on stage-1 candidates, default material, per CPU second of that
+  // thread (the machine is shared; wall-clock rates fall with the load).
+  double stage2_closings_per_s = 0.0;
+  double stage2_closings_per_wall_s = 0.0;
+  std::size_t stage2_closings_timed = 0;
+  // Whole system, threaded.
+  double time_to_first_solution_s_median = 0.0;
+  double time_to_first_solution_s_p95 = 0.0;
+  std::size_t runs = 0;
+  std::size_t runs_solved = 0;
+  // Rejection reasons summed over the timed runs.
+  std::uint64_t stage2_closings = 0;
+  std::uint64_t stage2_accepted = 0;
+  std::uint64_t stage2_invalid_start = 0;
+  std::uint64_t stage2_no_force_closure = 0;
+  std::uint64_t stage2_below_threshold = 0;
+  std::uint64_t stage2_capped = 0;
+  // Lift test of accepted solutions (NaN-free: 0 when none were tested).
+  double lift_success_rate = 0.0;
+  std::size_t lift_tests = 0;
+  std::size_t lift_held = 0;
+  std::vector<MaterialForceClosureRate> force_closure_by_material;
+  // Per object: runs solved of runs (same order as the objects run).
+  std::vector<std::string> object_names;
+  std::vector<std::size_t> object_runs_solved;
+};
+
+// Closing throughput and the per-material rates only (no threads).
+Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options = {});
+
+// Time to first solution and lift success with the threaded planner on
+// `executor`; fills the fields measure_stage2_closings does not.
+void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions& options,
+                                    Stage2Bench& result);
+
+// Both of the above.
+Stage2Bench measure_stage2(Executor& executor, const Stage2BenchOptions& options = {});
+
+}  // namespace planner::online

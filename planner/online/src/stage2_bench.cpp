@@ -1,0 +1,304 @@
+// Stage-2 and whole-system measurements (see stage2_bench.hpp).
+#include "planner/online/stage2_bench.hpp"
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <span>
+#include <thread>
+
+#include "planner/closing/clearance_field.hpp"
+#include "planner/closing/grasp_check.hpp"
+#include "planner/closing/lift_test.hpp"
+#include "planner/closing/link_surface_samples.hpp"
+#include "planner/models/hand_loader.hpp"
+#include "planner/models/object_set.hpp"
+#include "planner/models/ode_thread.hpp"
+#include "planner/models/signed_distance_field.hpp"
+#include "planner/online/online_grasp_planner.hpp"
+#include "planner/quality/friction_table.hpp"
+#include "planner/search/hand_object_search.hpp"
+#include "planner/search/posed_hand.hpp"
+
+namespace planner::online {
+
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+class SteadyMonotonicClock final : public MonotonicClock {
+ public:
+  std::int64_t now_ns() const noexcept override {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               SteadyClock::now().time_since_epoch())
+        .count();
+  }
+};
+
+double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Nearest-rank quantile of a sorted copy; 0 for no values.
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+std::vector<std::string> object_names(const Stage2BenchOptions& options) {
+  if (!options.objects.empty()) {
+    return options.objects;
+  }
+  std::vector<std::string> names;
+  for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
+    names.push_back(info.name);
+  }
+  return names;
+}
+
+struct PreGrasp {
+  Pose X_ObjectHand = Pose::Identity();
+  std::vector<double> dofs_rad;
+};
+
+// Stage-1 candidates from every bench direction, best first per direction,
+// interleaved so a short list still covers the directions.
+std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
+                                        const models::ObjectModel& object,
+                                        const models::SignedDistanceField& field,
+                                        const Stage2BenchOptions& options) {
+  const std::vector<Vector3> directions = bench_approach_directions();
+  std::vector<std::vector<PreGrasp>> per_direction(directions.size());
+  for (std::size_t d = 0; d < directions.size(); ++d) {
+    search::HandObjectSearchConfig config;
+    config.stage1.seed = options.seed + d;
+    search::HandObjectSearch search(
+        hand, object, field, wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]),
+        config);
+    search.planner().step(options.stage1_steps_per_direction);
+    for (const search::Candidate& found : search.planner().candidates().candidates()) {
+      PreGrasp pregrasp;
+      pregrasp.X_ObjectHand = found.X_ObjectHand;
+      pregrasp.dofs_rad.assign(hand.dof_count(), 0.0);
+      if (search::amplitudes_to_dofs(hand, found.amplitudes(), pregrasp.dofs_rad)) {
+        per_direction[d].push_back(std::move(pregrasp));
+      }
+    }
+  }
+  std::vector<PreGrasp> pregrasps;
+  for (std::size_t rank = 0; pregrasps.size() < options.candidates_per_object; ++rank) {
+    bool any = false;
+    for (const std::vector<PreGrasp>& list : per_direction) {
+      if (rank < list.size() && pregrasps.size() < options.candidates_per_object) {
+        pregrasps.push_back(list[rank]);
+        any = true;
+      }
+    }
+    if (!any) {
+      break;
+    }
+  }
+  return pregrasps;
+}
+
+constexpr quality::Material kMaterials[] = {quality::Material::glass,   quality::Material::metal,
+                                            quality::Material::plastic, quality::Material::wood,
+                                            quality::Material::rubber,  quality::Material::stone};
+
+}  // namespace
+
+Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Object,
+                        const Vector3& from, double distance_m) {
+  const Matrix3 R_HandApproach = hand.X_HandApproach().linear();
+  const Vector3 approach_Object = -from.normalized();
+  Vector3 up = Vector3::UnitZ();
+  if (std::abs(up.dot(approach_Object)) > 0.95) {
+    up = Vector3::UnitX();
+  }
+  Matrix3 R_ObjectApproach;
+  R_ObjectApproach.col(2) = approach_Object;
+  R_ObjectApproach.col(0) = (up - up.dot(approach_Object) * approach_Object).normalized();
+  R_ObjectApproach.col(1) = R_ObjectApproach.col(2).cross(R_ObjectApproach.col(0));
+  Pose X_ObjectHand = Pose::Identity();
+  X_ObjectHand.linear() = R_ObjectApproach * R_HandApproach.transpose();
+  X_ObjectHand.translation() = center_Object + distance_m * from.normalized();
+  return X_ObjectHand;
+}
+
+std::vector<Vector3> bench_approach_directions() {
+  std::vector<Vector3> directions;
+  const double degree = std::numbers::pi / 180.0;
+  for (double azimuth_deg : {0.0, 90.0, 180.0, 270.0}) {
+    directions.emplace_back(std::cos(azimuth_deg * degree), std::sin(azimuth_deg * degree), 0.0);
+  }
+  const double elevation = 45.0 * degree;
+  for (double azimuth_deg : {45.0, 165.0, 285.0}) {
+    directions.emplace_back(std::cos(elevation) * std::cos(azimuth_deg * degree),
+                            std::cos(elevation) * std::sin(azimuth_deg * degree),
+                            std::sin(elevation));
+  }
+  directions.emplace_back(0.0, 0.0, 1.0);
+  return directions;
+}
+
+Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options) {
+  const models::OdeThreadScope ode;
+  const models::HandModel hand = models::load_hand("barrett");
+  const auto palm_material = quality::parse_material(hand.description().palm_material)
+                                 .value_or(quality::Material::plastic);
+  const auto tip_material = quality::parse_material(hand.description().fingertip_material)
+                                .value_or(quality::Material::rubber);
+  Stage2Bench result;
+  for (quality::Material material : kMaterials) {
+    MaterialForceClosureRate rate;
+    rate.material = std::string(quality::to_string(material));
+    rate.fingertip_friction = quality::friction_coefficient(tip_material, material).value_or(0.0);
+    rate.palm_friction = quality::friction_coefficient(palm_material, material).value_or(0.0);
+    result.force_closure_by_material.push_back(rate);
+  }
+  double timed_cpu_s = 0.0;
+  double timed_wall_s = 0.0;
+  const closing::GraspCheckConfig default_check;
+  for (const std::string& name : object_names(options)) {
+    const models::ObjectModel object = models::make_builtin_object(name);
+    const models::SignedDistanceField field(object.mesh);
+    const closing::ClearanceField clearance(object, field);
+    const closing::LinkSurfaceSamples samples(hand, default_check.closing.sample_spacing_m);
+    const std::vector<PreGrasp> pregrasps = collect_pregrasps(hand, object, field, options);
+    for (std::size_t m = 0; m < std::size(kMaterials); ++m) {
+      closing::GraspCheckConfig check_config = default_check;
+      check_config.contacts.object_material = kMaterials[m];
+      // A pair the friction table has no value for cannot be modelled: skip.
+      std::unique_ptr<closing::GraspCheck> check;
+      try {
+        check = std::make_unique<closing::GraspCheck>(hand, object, clearance, samples,
+                                                      check_config, nullptr);
+      } catch (const std::invalid_argument&) {
+        continue;
+      }
+      const bool timed = kMaterials[m] == default_check.contacts.object_material;
+      const double cpu_start_s = thread_cpu_s();
+      const auto wall_start = SteadyClock::now();
+      MaterialForceClosureRate& rate = result.force_closure_by_material[m];
+      for (const PreGrasp& pregrasp : pregrasps) {
+        const closing::GraspCheckResult& checked =
+            check->check(pregrasp.X_ObjectHand, pregrasp.dofs_rad);
+        if (check->closing().status == closing::ClosingStatus::converged) {
+          ++rate.closings;
+          rate.force_closure += checked.force_closure ? 1 : 0;
+          rate.accepted += checked.accepted ? 1 : 0;
+        }
+      }
+      if (timed) {
+        timed_cpu_s += thread_cpu_s() - cpu_start_s;
+        timed_wall_s += std::chrono::duration<double>(SteadyClock::now() - wall_start).count();
+        result.stage2_closings_timed += pregrasps.size();
+      }
+    }
+  }
+  for (MaterialForceClosureRate& rate : result.force_closure_by_material) {
+    rate.force_closure_rate = rate.closings > 0 ? static_cast<double>(rate.force_closure) /
+                                                      static_cast<double>(rate.closings)
+                                                : 0.0;
+  }
+  const auto timed = static_cast<double>(result.stage2_closings_timed);
+  result.stage2_closings_per_s = timed_cpu_s > 0.0 ? timed / timed_cpu_s : 0.0;
+  result.stage2_closings_per_wall_s = timed_wall_s > 0.0 ? timed / timed_wall_s : 0.0;
+  return result;
+}
+
+void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions& options,
+                                    Stage2Bench& result) {
+  const models::HandModel hand = models::load_hand("barrett");
+  const SteadyMonotonicClock clock;
+  std::unique_ptr<models::OdeThreadScope> ode;
+  if (options.run_lift_tests) {
+    ode = std::make_unique<models::OdeThreadScope>();
+  }
+  std::vector<double> times_s;
+  for (const std::string& name : object_names(options)) {
+    const models::ObjectModel object = models::make_builtin_object(name);
+    std::unique_ptr<closing::LiftTest> lift_test;
+    if (options.run_lift_tests) {
+      lift_test = std::make_unique<closing::LiftTest>(hand, object, closing::LiftTestConfig{});
+    }
+    std::size_t solved = 0;
+    const std::vector<Vector3> directions = bench_approach_directions();
+    for (std::size_t d = 0; d < directions.size(); ++d) {
+      LatestValueBox<WristPoseInput> wrist_box;
+      LatestValueBox<SolutionSnapshot> snapshot_box;
+      OnlineGraspPlannerConfig config;
+      config.tester_count =
+          options.tester_threads > 0 ? options.tester_threads : default_tester_count();
+      config.seed = options.seed + d;
+      OnlineGraspPlanner planner(
+          hand, object, config, clock, wrist_box, snapshot_box,
+          wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]));
+      if (!planner.start(executor)) {
+        planner.stop();
+        executor.join_all();
+        continue;
+      }
+      // Polled every 2 ms; the planner stamps the first solution itself.
+      const auto deadline =
+          SteadyClock::now() + std::chrono::duration<double>(options.time_limit_s);
+      while (SteadyClock::now() < deadline && planner.pipeline().counters().first_solution_ns < 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
+      planner.stop();  // joins the threads
+      const PlannerCountersSnapshot counters = planner.pipeline().counters();
+      ++result.runs;
+      result.stage2_closings += counters.stage2_closings;
+      result.stage2_accepted += counters.stage2_accepted;
+      result.stage2_invalid_start += counters.stage2_invalid_start;
+      result.stage2_no_force_closure += counters.stage2_no_force_closure;
+      result.stage2_below_threshold += counters.stage2_below_threshold;
+      result.stage2_capped += counters.stage2_capped;
+      if (counters.first_solution_ns < 0) {
+        times_s.push_back(options.time_limit_s);
+        continue;
+      }
+      ++solved;
+      times_s.push_back(1e-9 *
+                        static_cast<double>(counters.first_solution_ns - counters.started_ns));
+      const std::size_t lifts =
+          lift_test ? std::min(options.lift_tests_per_run, planner.pipeline().solution_count()) : 0;
+      for (std::size_t rank = 0; rank < lifts; ++rank) {
+        const TestedGrasp& grasp = planner.pipeline().solution(rank);
+        const std::size_t dofs = grasp.solution.dof_count;
+        const closing::LiftTestResult lift =
+            lift_test->run(from_row_major(grasp.solution.X_ObjectHand),
+                           std::span<const double>(grasp.solution.closed_dofs_rad.data(), dofs),
+                           std::span<const double>(grasp.breakaway_at.data(), dofs));
+        ++result.lift_tests;
+        result.lift_held += lift.held ? 1 : 0;
+      }
+    }
+    result.runs_solved += solved;
+    result.object_names.push_back(name);
+    result.object_runs_solved.push_back(solved);
+  }
+  result.time_to_first_solution_s_median = quantile(times_s, 0.5);
+  result.time_to_first_solution_s_p95 = quantile(times_s, 0.95);
+  result.lift_success_rate = result.lift_tests > 0 ? static_cast<double>(result.lift_held) /
+                                                         static_cast<double>(result.lift_tests)
+                                                   : 0.0;
+}
+
+Stage2Bench measure_stage2(Executor& executor, const Stage2BenchOptions& options) {
+  Stage2Bench result = measure_stage2_closings(options);
+  measure_time_to_first_solution(executor, options, result);
+  return result;
+}
+
+}  // namespace planner::online
