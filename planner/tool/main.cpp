@@ -6,6 +6,7 @@
 
 int run_quality_command(std::span<char*> arguments);  // quality_command.cpp
 int run_plan_command(std::span<char*> arguments);     // plan_command.cpp
+int run_bench_command(std::span<char*> arguments);    // bench_command.cpp
 
 namespace {
 
@@ -19,6 +20,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"quality", "epsilon, volume and closure of a contact set (JSON)", run_quality_command},
     {"plan", "run the on-line planner for a hand and an object (JSON)", run_plan_command},
+    {"bench", "measure the planner on this machine (JSON with --json)", run_bench_command},
 };
 
 void print_usage(std::FILE* stream) {
@@ -36,7 +38,6 @@ void print_usage(std::FILE* stream) {
                    command.summary.data());
     }
   }
-  std::fputs("\nnot implemented yet: plan, bench\n", stream);
 }
 
 }  // namespace

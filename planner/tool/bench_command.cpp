@@ -1,0 +1,239 @@
+// grasp-tool bench [--json] [--quick]: runs the measurement functions the
+// planner modules expose (epsilon speed, stage-1 throughput, stage-2 closing
+// rate, time to first solution, lift success) and prints one JSON object
+// with the figures, the machine, and a "missing" list: a figure that could
+// not be measured (not in this build, or no solution to time) is null and
+// named there, never estimated.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "planner/quality/quality_bench.hpp"
+#include "planner/search/stage1_bench.hpp"
+// Stage 2's measurements arrive with the stage-2 work (issue 6); until its
+// header is in the tree the figures are reported missing.
+#if __has_include("planner/online/stage2_bench.hpp")
+#include "planner/online/stage2_bench.hpp"
+#include "std_thread_executor.hpp"
+#define GRASP_TOOL_HAS_STAGE2_BENCH 1
+#else
+#define GRASP_TOOL_HAS_STAGE2_BENCH 0
+#endif
+
+namespace {
+
+struct BenchOptions {
+  bool json = false;
+  bool quick = false;  // small counts: a smoke run of every measurement
+};
+
+void print_bench_usage(std::FILE* stream) {
+  std::fputs(
+      "usage: grasp-tool bench [--json] [--quick]\n"
+      "\n"
+      "Measures the planner on this machine: epsilon (fast vs Qhull), stage-1\n"
+      "evaluations/s, stage-2 closings/s, time to the first solution over the\n"
+      "object set x 8 approaches, lift-test success. Several minutes in full;\n"
+      "--quick uses small counts (seconds; figures are rough).\n",
+      stream);
+}
+
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line)) {
+    for (const std::string_view key : {"model name", "Model", "Hardware"}) {
+      if (line.starts_with(key)) {
+        const auto colon = line.find(':');
+        if (colon != std::string::npos) {
+          const auto start = line.find_first_not_of(" \t", colon + 1);
+          return start == std::string::npos ? std::string() : line.substr(start);
+        }
+      }
+    }
+  }
+  return {};
+}
+
+nlohmann::json number_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// Sets report[key] to value, or to null with key added to "missing" and
+// the reason to "notes".
+void put(nlohmann::json& report, const char* key, std::optional<double> value,
+         const std::string& why_missing = {}) {
+  if (value && std::isfinite(*value)) {
+    report[key] = *value;
+    return;
+  }
+  report[key] = nullptr;
+  report["missing"].push_back(key);
+  if (!why_missing.empty()) {
+    report["notes"][key] = why_missing;
+  }
+}
+
+nlohmann::json run_bench(const BenchOptions& options) {
+  nlohmann::json report;
+  report["missing"] = nlohmann::json::array();
+  report["notes"] = nlohmann::json::object();
+  report["quick"] = options.quick;
+  const std::string model = cpu_model();
+  report["machine"] = {
+      {"nproc", std::thread::hardware_concurrency()},
+      {"cpu_model", model.empty() ? nlohmann::json(nullptr) : nlohmann::json(model)}};
+  report["medians"] = nlohmann::json::object();
+  nlohmann::json& medians = report["medians"];
+
+  // Epsilon: medians over rounds of 16 four-contact grasps.
+  const int epsilon_rounds = options.quick ? 3 : 31;
+  const planner::quality::EpsilonSpeed epsilon =
+      planner::quality::measure_epsilon_speed(epsilon_rounds);
+  put(report, "epsilon_fast_us_4c", epsilon.epsilon_fast_us_4c);
+  put(report, "epsilon_qhull_us_4c", epsilon.epsilon_qhull_us_4c);
+  put(report, "epsilon_speedup_vs_qhull", epsilon.epsilon_speedup_vs_qhull);
+  medians["epsilon"] = {{"rounds", epsilon_rounds}, {"over", "rounds of 16 grasps"}};
+
+  // Stage 1 on one core.
+  planner::search::Stage1ThroughputOptions stage1_options;
+  if (options.quick) {
+    stage1_options.steps = 1000;
+    stage1_options.warm_up_steps = 100;
+  }
+  const planner::search::Stage1Throughput stage1 =
+      planner::search::measure_stage1_throughput(stage1_options);
+  put(report, "stage1_evals_per_s", stage1.stage1_evals_per_s);
+  put(report, "stage1_evals_per_s_mesh", stage1.stage1_evals_per_s_mesh);
+  report["stage1_details"] = {{"steps", stage1_options.steps},
+                              {"evals_per_cpu_s", stage1.stage1_evals_per_cpu_s},
+                              {"evals_per_cpu_s_mesh", stage1.stage1_evals_per_cpu_s_mesh},
+                              {"primitive_triangles", stage1.primitive_triangles},
+                              {"mesh_triangles", stage1.mesh_triangles},
+                              {"legal_fraction", stage1.legal_fraction},
+                              {"ode_query_fraction", stage1.ode_query_fraction}};
+
+#if GRASP_TOOL_HAS_STAGE2_BENCH
+  planner::online::Stage2BenchOptions stage2_options;
+  if (options.quick) {
+    stage2_options.objects = {"cylinder"};
+    stage2_options.time_limit_s = 0.5;
+    stage2_options.candidates_per_object = 4;
+    stage2_options.stage1_steps_per_direction = 300;
+    stage2_options.lift_tests_per_run = 1;
+  }
+  grasp_tool::StdThreadExecutor executor;
+  const planner::online::Stage2Bench stage2 =
+      planner::online::measure_stage2(executor, stage2_options);
+  put(report, "stage2_closings_per_s",
+      stage2.stage2_closings_timed > 0 ? std::optional<double>(stage2.stage2_closings_per_s)
+                                       : std::nullopt,
+      "no closing was timed");
+  // Runs without a solution count as the time limit (censored), so a
+  // quantile is known only when at least that share of runs was solved.
+  const auto solved_share =
+      stage2.runs > 0 ? static_cast<double>(stage2.runs_solved) / static_cast<double>(stage2.runs)
+                      : 0.0;
+  const std::string censored = std::to_string(stage2.runs_solved) + " of " +
+                               std::to_string(stage2.runs) + " runs found a solution within " +
+                               std::to_string(stage2_options.time_limit_s) + " s";
+  put(report, "time_to_first_solution_s_median",
+      solved_share >= 0.5 ? std::optional<double>(stage2.time_to_first_solution_s_median)
+                          : std::nullopt,
+      censored);
+  put(report, "time_to_first_solution_s_p95",
+      solved_share >= 0.95 ? std::optional<double>(stage2.time_to_first_solution_s_p95)
+                           : std::nullopt,
+      censored);
+  put(report, "lift_success_rate",
+      stage2.lift_tests > 0 ? std::optional<double>(stage2.lift_success_rate) : std::nullopt,
+      "no accepted solution was lift-tested");
+  nlohmann::json materials = nlohmann::json::array();
+  for (const auto& rate : stage2.force_closure_by_material) {
+    materials.push_back({{"material", rate.material},
+                         {"fingertip_friction", rate.fingertip_friction},
+                         {"closings", rate.closings},
+                         {"force_closure", rate.force_closure},
+                         {"accepted", rate.accepted},
+                         {"force_closure_rate", number_or_null(rate.force_closure_rate)}});
+  }
+  report["stage2_details"] = {{"closings_timed", stage2.stage2_closings_timed},
+                              {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
+                              {"runs", stage2.runs},
+                              {"runs_solved", stage2.runs_solved},
+                              {"time_limit_s", stage2_options.time_limit_s},
+                              {"closings", stage2.stage2_closings},
+                              {"accepted", stage2.stage2_accepted},
+                              {"invalid_start", stage2.stage2_invalid_start},
+                              {"no_force_closure", stage2.stage2_no_force_closure},
+                              {"below_threshold", stage2.stage2_below_threshold},
+                              {"capped", stage2.stage2_capped},
+                              {"lift_tests", stage2.lift_tests},
+                              {"lift_held", stage2.lift_held},
+                              {"objects", stage2.object_names},
+                              {"object_runs_solved", stage2.object_runs_solved},
+                              {"force_closure_by_material", materials}};
+  medians["time_to_first_solution"] = {{"runs", stage2.runs},
+                                       {"over", "objects x 8 approach directions"}};
+#else
+  for (const char* key : {"stage2_closings_per_s", "time_to_first_solution_s_median",
+                          "time_to_first_solution_s_p95", "lift_success_rate"}) {
+    put(report, key, std::nullopt, "stage-2 measurements are not in this build");
+  }
+#endif
+  return report;
+}
+
+}  // namespace
+
+int run_bench_command(std::span<char*> arguments) {
+  BenchOptions options;
+  for (const char* argument : arguments) {
+    const std::string_view flag = argument;
+    if (flag == "--help" || flag == "-h") {
+      print_bench_usage(stdout);
+      return 0;
+    }
+    if (flag == "--json") {
+      options.json = true;
+    } else if (flag == "--quick") {
+      options.quick = true;
+    } else {
+      std::fprintf(stderr, "grasp-tool bench: unknown option '%s'\n\n", argument);
+      print_bench_usage(stderr);
+      return 2;
+    }
+  }
+  const auto started = std::chrono::steady_clock::now();
+  nlohmann::json report;
+  try {
+    report = run_bench(options);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "grasp-tool bench: %s\n", error.what());
+    return 1;
+  }
+  report["bench_wall_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (options.json) {
+    std::printf("%s\n", report.dump(2).c_str());
+    return 0;
+  }
+  for (const auto& [key, value] : report.items()) {
+    if (value.is_number() || value.is_null()) {
+      std::printf("%-34s %s\n", key.c_str(), value.dump().c_str());
+    }
+  }
+  if (!report["missing"].empty()) {
+    std::printf("missing: %s\n", report["missing"].dump().c_str());
+  }
+  return 0;
+}
