@@ -11,6 +11,7 @@ host_packages=(
   nlohmann-json3-dev
   clang libclang-rt-14-dev clang-format clang-tidy
   qemu-user qemu-system-x86 busybox-static can-utils iproute2 cpio kmod rt-tests
+  python3 xz-utils util-linux
   g++-aarch64-linux-gnu g++-arm-linux-gnueabihf dpkg-dev
 )
 

@@ -1,0 +1,247 @@
+// handsim-pucks: the Barrett puck emulator on a real SocketCAN interface (and
+// optionally the Flock tracker simulator on a pseudo-terminal), stepped on the
+// real monotonic clock, as a separate process for the hardware-in-the-loop
+// test (tests/hil): the real handctl talks to it over a kernel vcan0.
+// A fault option makes one puck stop answering after a given time.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "drivers/linux/posix_clock.hpp"
+#include "drivers/linux/socketcan_bus.hpp"
+#include "sim/barrett_hand_emulator.hpp"
+#include "sim/flock_tracker_simulator.hpp"
+#include "sim/pty_serial_port.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+// SIGUSR1 silences the puck now: the test triggers the fault once the
+// firmware is armed, however long its bring-up took on a slow guest.
+std::atomic<bool> g_silence_requested{false};
+
+extern "C" void on_stop_signal(int /*signal*/) {
+  g_stop_requested.store(true);
+}
+
+extern "C" void on_silence_signal(int /*signal*/) {
+  g_silence_requested.store(true);
+}
+
+struct Options {
+  std::string can_interface;
+  bool tracker = false;
+  std::string tracker_link;  // a fixed path for the configuration to name
+  std::optional<double> silent_after_s;
+  std::size_t silent_puck = 0;  // 0..3 = F1, F2, F3, spread
+  double duration_s = 0.0;      // 0: until SIGINT/SIGTERM
+};
+
+void print_usage(std::FILE* stream) {
+  std::fputs(
+      "usage: handsim-pucks --can IFACE [--tracker-pty] [--tracker-link PATH]\n"
+      "                     [--silent-after S] [--silent-puck 0..3] [--duration-s S]\n"
+      "  --can IFACE        SocketCAN interface the emulated BH8-282 pucks 11..14 sit on\n"
+      "  --tracker-pty      also run the Flock of Birds simulator on a pseudo-terminal\n"
+      "  --tracker-link P   make P a symbolic link to that pseudo-terminal\n"
+      "  --silent-after S   the chosen puck stops answering S seconds after start\n"
+      "  --silent-puck N    which puck: 0 F1 (default), 1 F2, 2 F3, 3 spread\n"
+      "  --duration-s S     stop after S seconds (default: until SIGINT/SIGTERM)\n"
+      "SIGUSR1 makes the chosen puck stop answering at once.\n",
+      stream);
+}
+
+std::optional<double> parse_seconds(std::string_view option, std::string_view text) {
+  const std::string number(text);
+  char* end = nullptr;
+  const double value = std::strtod(number.c_str(), &end);
+  if (end == number.c_str() || *end != '\0' || !(value >= 0.0)) {
+    std::fprintf(stderr, "handsim-pucks: option '%.*s' needs seconds >= 0, got '%s'\n",
+                 static_cast<int>(option.size()), option.data(), number.c_str());
+    return std::nullopt;
+  }
+  return value;
+}
+
+// nullopt: exit with exit_code.
+std::optional<Options> parse_options(std::span<char*> arguments, int& exit_code) {
+  Options options;
+  exit_code = 2;
+  for (std::size_t index = 1; index < arguments.size(); ++index) {
+    const std::string_view option = arguments[index];
+    if (option == "--help" || option == "-h") {
+      print_usage(stdout);
+      exit_code = 0;
+      return std::nullopt;
+    }
+    if (option == "--tracker-pty") {
+      options.tracker = true;
+      continue;
+    }
+    if (index + 1 >= arguments.size()) {
+      std::fprintf(stderr, "handsim-pucks: option '%.*s' needs a value\n",
+                   static_cast<int>(option.size()), option.data());
+      return std::nullopt;
+    }
+    const std::string_view value = arguments[++index];
+    if (option == "--can") {
+      options.can_interface = std::string(value);
+    } else if (option == "--tracker-link") {
+      options.tracker_link = std::string(value);
+    } else if (option == "--silent-after" || option == "--duration-s") {
+      const std::optional<double> seconds = parse_seconds(option, value);
+      if (!seconds) {
+        return std::nullopt;
+      }
+      (option == "--duration-s" ? options.duration_s : options.silent_after_s.emplace()) = *seconds;
+    } else if (option == "--silent-puck") {
+      if (value.size() != 1 || value[0] < '0' || value[0] > '3') {
+        std::fputs("handsim-pucks: option '--silent-puck' takes 0, 1, 2 or 3\n", stderr);
+        return std::nullopt;
+      }
+      options.silent_puck = static_cast<std::size_t>(value[0] - '0');
+    } else {
+      std::fprintf(stderr, "handsim-pucks: unknown option '%.*s'\n\n",
+                   static_cast<int>(option.size()), option.data());
+      print_usage(stderr);
+      return std::nullopt;
+    }
+  }
+  if (options.can_interface.empty()) {
+    std::fputs("handsim-pucks: option '--can' is required\n\n", stderr);
+    print_usage(stderr);
+    return std::nullopt;
+  }
+  return options;
+}
+
+// The wrist held still 0.3 m in front of the transmitter: the HIL test checks
+// the device paths, not the interaction.
+class StillWrist final : public sim::WristTrajectory {
+ public:
+  sim::TrackerPose sensor_pose_at(hal::TimeNs /*time_ns*/) const noexcept override {
+    sim::TrackerPose pose;
+    pose.position_m = {0.3, 0.0, 0.0};
+    return pose;
+  }
+};
+
+// Wall-clock time, the time base candump -L stamps frames with, so the test
+// can place the fault in the CAN log.
+double unix_time_s() {
+  timespec now{};
+  ::clock_gettime(CLOCK_REALTIME, &now);
+  return static_cast<double>(now.tv_sec) + static_cast<double>(now.tv_nsec) * 1e-9;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code = 0;
+  const std::optional<Options> options =
+      parse_options(std::span<char*>(argv, static_cast<std::size_t>(argc)), exit_code);
+  if (!options) {
+    return exit_code;
+  }
+
+  drivers::PosixClock clock;
+  drivers::SocketCanBus bus(clock);
+  std::string error;
+  if (bus.open(options->can_interface, error) != hal::Status::ok) {
+    std::fprintf(stderr, "handsim-pucks: CAN interface '%s': %s\n", options->can_interface.c_str(),
+                 error.c_str());
+    return 1;
+  }
+  const hal::TimeNs start_ns = clock.now_ns();
+  sim::BarrettHandEmulator hand(bus, sim::BarrettEmulatorConfig{}, start_ns);
+
+  StillWrist wrist;
+  sim::PtySerialPort pty;
+  std::optional<sim::FlockTrackerSimulator> tracker;
+  if (options->tracker) {
+    if (pty.open() != hal::Status::ok) {
+      std::fprintf(stderr, "handsim-pucks: pseudo-terminal: %s\n", pty.error_message().c_str());
+      return 1;
+    }
+    if (!options->tracker_link.empty()) {
+      ::unlink(options->tracker_link.c_str());
+      if (::symlink(pty.slave_path().c_str(), options->tracker_link.c_str()) != 0) {
+        std::perror(("handsim-pucks: symlink " + options->tracker_link).c_str());
+        return 1;
+      }
+    }
+    tracker.emplace(pty, wrist, sim::FlockTrackerConfig{});
+    std::printf("handsim-pucks: tracker on %s%s%s\n", pty.slave_path().c_str(),
+                options->tracker_link.empty() ? "" : " as ", options->tracker_link.c_str());
+  }
+  std::printf("handsim-pucks: BH8-282 pucks 11..14 on %s\n", options->can_interface.c_str());
+  std::fflush(stdout);
+
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGUSR1, on_silence_signal);
+  // 0.25 ms steps: HandSetup's enumeration waits only 1 ms for each GET STAT
+  // reply (a real puck answers in about 0.1 ms), HandLink 10 ms for positions.
+  constexpr hal::TimeNs kStepNs = 250'000;
+  const auto seconds_to_ns = [](double seconds) { return static_cast<hal::TimeNs>(seconds * 1e9); };
+  const hal::TimeNs silent_at_ns =
+      options->silent_after_s ? start_ns + seconds_to_ns(*options->silent_after_s) : -1;
+  const hal::TimeNs end_ns =
+      options->duration_s > 0.0 ? start_ns + seconds_to_ns(options->duration_s) : -1;
+  bool silenced = false;
+  hal::TimeNs next_ns = start_ns;
+  while (!g_stop_requested.load()) {
+    const hal::TimeNs now_ns = clock.now_ns();
+    if (end_ns >= 0 && now_ns >= end_ns) {
+      break;
+    }
+    if (!silenced &&
+        (g_silence_requested.load() || (silent_at_ns >= 0 && now_ns >= silent_at_ns))) {
+      hand.set_puck_silent(options->silent_puck, true);
+      silenced = true;
+      std::printf(
+          "handsim-pucks: puck %zu (node %zu) silent from t=%.3fs monotonic=%.6f unix=%.6f\n",
+          options->silent_puck, options->silent_puck + 11,
+          static_cast<double>(now_ns - start_ns) * 1e-9, static_cast<double>(now_ns) * 1e-9,
+          unix_time_s());
+      std::fflush(stdout);
+    }
+    hand.step(now_ns);
+    if (tracker) {
+      tracker->step(now_ns);
+    }
+    // Absolute deadlines; after a long preemption, resume from now rather
+    // than replaying the missed steps in a burst.
+    next_ns = std::max(next_ns + kStepNs, now_ns);
+    clock.sleep_until_ns(next_ns);
+  }
+
+  const sim::BarrettEmulatorCounters& counters = hand.counters();
+  std::printf(
+      "handsim-pucks: frames_received=%llu replies_sent=%llu malformed=%llu ignored=%llu "
+      "send_failures=%llu",
+      static_cast<unsigned long long>(counters.frames_received),
+      static_cast<unsigned long long>(counters.replies_sent),
+      static_cast<unsigned long long>(counters.frames_malformed),
+      static_cast<unsigned long long>(counters.frames_ignored),
+      static_cast<unsigned long long>(counters.send_failures));
+  if (tracker) {
+    std::printf(" tracker_records=%llu tracker_commands=%llu",
+                static_cast<unsigned long long>(tracker->counters().records_sent),
+                static_cast<unsigned long long>(tracker->counters().commands));
+  }
+  std::printf("\n");
+  if (!options->tracker_link.empty()) {
+    ::unlink(options->tracker_link.c_str());
+  }
+  return 0;
+}

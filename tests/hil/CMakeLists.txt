@@ -1,0 +1,27 @@
+# tests/hil: hardware-in-the-loop on a real kernel virtual CAN. run-hil.sh
+# boots Debian 12's stock kernel in qemu-system-x86_64 (TCG, no network) on an
+# initramfs made from the binaries below, runs the firmware against the puck
+# emulator process over vcan0 and checks the CAN logs (label hil).
+
+# Host builds only: the guest is x86-64, and sanitizer runtimes would not fit
+# the time budget under emulation.
+if(CMAKE_CROSSCOMPILING OR HAND_SANITIZERS OR HAND_BUILD_FUZZERS)
+  return()
+endif()
+
+# The puck emulator (and tracker simulator) as its own process on a SocketCAN
+# interface. Defined here, not in sim/CMakeLists.txt, because only this test
+# uses it; it is not installed.
+add_executable(handsim-pucks ${PROJECT_SOURCE_DIR}/sim/src/handsim_pucks_main.cpp)
+set_target_properties(handsim-pucks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_link_libraries(handsim-pucks PRIVATE sim drivers hand_warnings)
+
+add_test(NAME hil.firmware_on_vcan_in_qemu
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-hil.sh
+                 $<TARGET_FILE:handctl> $<TARGET_FILE:handsim-pucks> $<TARGET_FILE:drivers_tests>
+                 ${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml ${HAND_DATA_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/work ${CMAKE_BINARY_DIR}/hil-kernel)
+# RUN_SERIAL: the emulated guest's two vCPUs take both cores; running it
+# beside other tests would slow them and the guest's 10 ms reply deadline.
+set_tests_properties(hil.firmware_on_vcan_in_qemu PROPERTIES
+  LABELS hil TIMEOUT 240 RUN_SERIAL TRUE PROCESSORS 2)

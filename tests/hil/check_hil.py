@@ -1,0 +1,257 @@
+#!/usr/bin/env python3
+"""Host-side checks of the HIL guest's results (tests/hil/run-hil.sh).
+
+Reads the console log (sections between @@HIL-BEGIN/@@HIL-END markers) and
+the guest's /log folder (candump -L logs, handctl reports, emulator output),
+prints one line per check and exits 1 if any fails. Every check is about
+behaviour seen on the kernel's vcan0 or in the firmware's own output.
+"""
+import json
+import re
+import sys
+from pathlib import Path
+
+# Barrett IDs (devices.md §A): host->puck uses the node number, host->group
+# 0x400|g, puck replies 0x400|(node<<5)|group.
+HAND_NODES = (11, 12, 13, 14)
+NODE_NAMES = {11: "F1", 12: "F2", 13: "F3", 14: "spread"}
+GROUP_FLAG = 0x400
+HAND_GROUP = 0x405
+POSITION_REPLY_GROUP = 3
+PROPERTY_REPLY_GROUP = 6
+PROP_STAT, PROP_MODE, PROP_CMD, PROP_P = 5, 8, 29, 48
+CMD_HI = 13
+MODE_IDLE = 0
+# Motor-count ranges: fingers 0..140 deg of the inner link, spread 0..180 deg.
+COUNT_RANGE = {11: (0, 199111), 12: (0, 199111), 13: (0, 199111), 14: (0, 35840)}
+RT_RATE_HZ = 500.0  # firmware/config/handctl.yaml rt.rate_hz
+# HandLink's reply deadline (10 ms) plus two RT cycles (the first unanswered
+# request, the cycle that sees it overdue: 4 ms), plus 6 ms for guest
+# scheduling (guest time is instruction-counted, so host load cannot add to it).
+WATCHDOG_BOUND_S = 0.020
+
+failures = []
+
+
+def check(ok, what):
+    print(("  ok   " if ok else "  FAIL ") + what)
+    if not ok:
+        failures.append(what)
+    return ok
+
+
+def sections(console_text):
+    """name -> (text, rc); also prints each section's guest time."""
+    found = {}
+    pattern = re.compile(
+        r"@@HIL-BEGIN (\S+) at=([\d.]+)\r?\n(.*?)@@HIL-END \1 rc=(\d+) at=([\d.]+)", re.S
+    )
+    for match in pattern.finditer(console_text):
+        found[match.group(1)] = (match.group(3), int(match.group(4)))
+        began, ended = float(match.group(2)), float(match.group(5))
+        print(f"  {match.group(1)}: guest t={began:.1f}..{ended:.1f} s, rc={match.group(4)}")
+    return found
+
+
+class Frame:
+    def __init__(self, time_s, can_id, data):
+        self.time_s, self.can_id, self.data = time_s, can_id, data
+
+    def set_of(self):
+        """(property, value) if this is a SET (4 or 6 bytes, bit 7 of byte 0)."""
+        if len(self.data) not in (4, 6) or not self.data[0] & 0x80 or self.data[1] != 0:
+            return None
+        value = int.from_bytes(bytes(self.data[2:]), "little", signed=True)
+        return self.data[0] & 0x7F, value
+
+    def from_node(self):
+        return (self.can_id >> 5) & 0x1F if self.can_id & GROUP_FLAG else 0
+
+
+def read_can_log(path):
+    frames = []
+    line_pattern = re.compile(r"^\((\d+\.\d+)\) vcan0 ([0-9A-F]{3})#([0-9A-F]*)$")
+    for line in path.read_text().splitlines():
+        match = line_pattern.match(line.strip())
+        if not match:
+            check(False, f"{path.name}: unreadable candump line {line!r}")
+            continue
+        data = bytes.fromhex(match.group(3))
+        frames.append(Frame(float(match.group(1)), int(match.group(2), 16), list(data)))
+    return frames
+
+
+def expected_id(can_id):
+    """Host frames go to nodes 1..31 (enumeration), the bus or the hand group;
+    puck frames come from a hand puck to the position or property group."""
+    if not can_id & GROUP_FLAG:
+        return 1 <= can_id <= 31
+    node, group = (can_id >> 5) & 0x1F, can_id & 0x1F
+    if node == 0:
+        return group in (0, 5)
+    return node in HAND_NODES and group in (POSITION_REPLY_GROUP, PROPERTY_REPLY_GROUP)
+
+
+def position_commands(frames):
+    """SET P frames from the host to one hand puck: (frame, node, counts)."""
+    found = []
+    for frame in frames:
+        written = frame.set_of()
+        if written and written[0] == PROP_P and frame.can_id in HAND_NODES:
+            found.append((frame, frame.can_id, written[1]))
+    return found
+
+
+def is_hand_stop(frame):
+    return frame.can_id == HAND_GROUP and frame.set_of() == (PROP_MODE, MODE_IDLE)
+
+
+def check_bring_up(name, frames):
+    unexpected = sorted({f"0x{f.can_id:03X}" for f in frames if not expected_id(f.can_id)})
+    check(not unexpected, f"{name}: {len(frames)} frames, none from unexpected IDs {unexpected}")
+    for node in HAND_NODES:
+        woke = any(
+            f.set_of() == (PROP_STAT, 2) and f.can_id in (node, GROUP_FLAG) for f in frames
+        )
+        check(woke, f"{name}: wake-up STAT=2 written to {NODE_NAMES[node]} (node {node})")
+        answered = any(f.from_node() == node for f in frames)
+        check(answered, f"{name}: {NODE_NAMES[node]} (node {node}) answered")
+
+
+def check_hi(name, frames):
+    hi_times = {}
+    for frame in frames:
+        if frame.set_of() == (PROP_CMD, CMD_HI) and frame.can_id in HAND_NODES:
+            hi_times.setdefault(frame.can_id, frame.time_s)
+    check(
+        sorted(hi_times) == list(HAND_NODES),
+        f"{name}: HI (CMD=13) sent to nodes {sorted(hi_times)}",
+    )
+    if len(hi_times) == 4:
+        check(
+            max(hi_times[n] for n in (11, 12, 13)) < hi_times[14],
+            f"{name}: HI to the fingers before the spread",
+        )
+
+
+def check_position_stream(name, frames, start_s, end_s):
+    commands = [c for c in position_commands(frames) if start_s <= c[0].time_s <= end_s]
+    nodes = sorted({node for _, node, _ in commands})
+    check(nodes == list(HAND_NODES), f"{name}: position commands (SET P) to nodes {nodes}")
+    out_of_range = [
+        (node, counts)
+        for _, node, counts in commands
+        if not COUNT_RANGE[node][0] <= counts <= COUNT_RANGE[node][1]
+    ]
+    check(
+        not out_of_range,
+        f"{name}: all {len(commands)} position commands within the joint ranges"
+        + (f" (first outside: {out_of_range[0]})" if out_of_range else ""),
+    )
+    return commands
+
+
+def check_run(found, log_dir):
+    print("handctl run --best-effort (5 s; F1 stops answering 3 s after arming):")
+    text, rc = found.get("run", ("", -1))
+    check(rc == 0, f"handctl run exited {rc}")
+    check("armed at 500 Hz on vcan0" in text, "handctl armed at 500 Hz on vcan0")
+    emulator = (log_dir / "run.emulator").read_text()
+    silent = re.search(r"silent from t=\S+ monotonic=(\d+\.\d+) unix=(\d+\.\d+)", emulator)
+    if not check(bool(silent), "the emulator silenced puck F1"):
+        return
+    silent_monotonic_s, silent_s = float(silent.group(1)), float(silent.group(2))
+    report = json.loads((log_dir / "run.json").read_text())
+    samples = report["tracker"]["samples"]
+    check(samples >= 100, f"tracker samples from the pty: {samples}")
+    cycles, duration = report["cycles"], report["duration_s"]
+    check(
+        cycles >= 0.9 * RT_RATE_HZ * duration,
+        f"RT cycles {cycles} in {duration:.2f} s (>= 90% of 500 Hz), "
+        f"overruns {report['overruns']}",
+    )
+    # handctl's log lines are stamped with CLOCK_MONOTONIC, as is the emulator's.
+    faults = re.findall(r"^log (\d+\.\d+) lifecycle_transition armed -> fault reason=(\S+)", text, re.M)
+    check(len(faults) == 1, f"one fault transition: {faults}")
+    if faults:
+        fault_s, reason = float(faults[0][0]), faults[0][1]
+        check(
+            fault_s >= silent_monotonic_s and reason == "actuator_not_answering",
+            f"no fault before the silence; then {reason} "
+            f"{1e3 * (fault_s - silent_monotonic_s):.1f} ms after it",
+        )
+    check(
+        report["ended_in_fault"] and report["fault_reason"] == "actuator_not_answering",
+        f"fault latched to the end: ended_in_fault={report['ended_in_fault']} "
+        f"reason={report['fault_reason']!r}",
+    )
+
+    frames = read_can_log(log_dir / "run.can")
+    check_bring_up("CAN log", frames)
+    check_hi("CAN log", frames)
+    commands = check_position_stream("CAN log", frames, 0.0, float("inf"))
+    before = [c for c in commands if silent_s - 1.0 <= c[0].time_s < silent_s]
+    check(
+        len(before) >= 0.9 * 4 * RT_RATE_HZ,
+        f"{len(before)} position commands in the second before the silence "
+        f"(>= 90% of 4 pucks x 500 Hz)",
+    )
+    last_f1 = max((f.time_s for f in frames if f.from_node() == 11), default=0.0)
+    check(last_f1 <= silent_s, f"F1's last frame {1e3 * (last_f1 - silent_s):+.1f} ms from the silence")
+    after = [c for c in commands if c[0].time_s >= silent_s]
+    last_motion_s = max((c[0].time_s for c in after), default=silent_s)
+    check(
+        last_motion_s - silent_s <= WATCHDOG_BOUND_S,
+        f"last position command {1e3 * (last_motion_s - silent_s):.1f} ms after the silence "
+        f"(bound {1e3 * WATCHDOG_BOUND_S:.0f} ms)",
+    )
+    stops = [f for f in frames if is_hand_stop(f) and f.time_s >= silent_s]
+    if check(bool(stops), "MODE=IDLE to the hand (0x405) after the silence"):
+        stop_s = stops[0].time_s
+        check(
+            stop_s - silent_s <= WATCHDOG_BOUND_S,
+            f"stop {1e3 * (stop_s - silent_s):.1f} ms after the silence "
+            f"(bound {1e3 * WATCHDOG_BOUND_S:.0f} ms)",
+        )
+        check(
+            not [c for c in commands if c[0].time_s > stop_s],
+            "no position command after the stop",
+        )
+
+
+def main():
+    console_path, log_dir = Path(sys.argv[1]), Path(sys.argv[2])
+    found = sections(console_path.read_text(errors="replace"))
+    print("guest:")
+    for name in ("modules", "socketcan-unit-tests", "can-probe", "run", "archive"):
+        check(name in found, f"section {name} reported (rc={found.get(name, ('', None))[1]})")
+    text, rc = found.get("modules", ("", -1))
+    check(rc == 0 and "vcan0" in text, "CAN modules loaded, vcan0 up")
+
+    print("SocketCAN unit tests (skipped on the host):")
+    text, rc = found.get("socketcan-unit-tests", ("", -1))
+    check(rc == 0, f"drivers_tests --gtest_filter=SocketCan* exited {rc}")
+    check("[       OK ] SocketCanBus.LoopsAFrameBackOnVcan0" in text, "LoopsAFrameBackOnVcan0 ran and passed")
+    check("SKIPPED" not in text, "no test skipped")
+
+    print("handctl can-probe --can vcan0:")
+    text, rc = found.get("can-probe", ("", -1))
+    check(rc == 0, f"can-probe exited {rc}")
+    check("hand complete: F1, F2, F3 and spread answer" in text, "hand complete")
+    ready = re.findall(r"^(1[1-4]) .* 2 READY +BHAND", text, re.M)
+    check(sorted(ready) == ["11", "12", "13", "14"], f"nodes READY with ROLE BHAND: {ready}")
+    check_bring_up("probe CAN log", read_can_log(log_dir / "probe.can"))
+
+    try:
+        check_run(found, log_dir)
+    except (OSError, ValueError, KeyError) as problem:
+        check(False, f"run: guest output missing or unreadable: {problem}")
+    if failures:
+        print(f"HIL FAILED: {len(failures)} check(s)")
+        return 1
+    print("HIL PASSED")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
