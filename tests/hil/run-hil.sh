@@ -79,7 +79,7 @@ echo "hil: initramfs $(du -h "$work/initrd.gz" | cut -f1) in $(($(date +%s) - st
 # time, so a loaded host slows the test down but cannot make the firmware miss
 # its deadlines; idle guest time is skipped (sleep=off). One vCPU: with two,
 # -icount hangs at boot (qemu 7.2 round-robin TCG). KVM is not used: it
-# needs /dev/kvm, and on this project's CI machine a KVM guest hangs after
+# needs /dev/kvm, and on the machine this was developed on a KVM guest hangs after
 # "Booting from ROM" although /dev/kvm opens. HAND_HIL_ACCEL=kvm opts in where
 # it works (real time, host load matters again).
 if [ "${HAND_HIL_ACCEL:-tcg}" = kvm ]; then
