@@ -11,7 +11,7 @@ OdeThreadScope::OdeThreadScope() {
   if (dInitODE2(0) == 0) {
     throw std::runtime_error("ODE: dInitODE2 failed");
   }
-  if (dAllocateODEDataForThread(dAllocateMaskAll) == 0) {
+  if (dAllocateODEDataForThread(static_cast<unsigned>(dAllocateMaskAll)) == 0) {
     dCloseODE();
     throw std::runtime_error("ODE: dAllocateODEDataForThread failed");
   }
