@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <vector>
+
+#include "planner/models/ode_thread.hpp"
 
 namespace planner::closing {
 
@@ -48,7 +51,11 @@ void near_callback(void* data, dGeomID a, dGeomID b) {
   }
   const int link = std::max(tag_a->link, tag_b->link);
   dContactGeom geoms[kMaxContactsPerPair];
-  const int count = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
+  int count = 0;
+  {
+    const std::lock_guard<std::mutex> lock(models::ode_global_mutex());
+    count = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
+  }
   for (int i = 0; i < count; ++i) {
     context.max_depth_m = std::max(context.max_depth_m, static_cast<double>(geoms[i].depth));
     if (context.measure_only) {

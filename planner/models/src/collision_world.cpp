@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "planner/models/ode_cache_warm_up.hpp"
+#include "planner/models/ode_thread.hpp"
 #include "planner/models/primitives.hpp"
 
 namespace planner::models {
@@ -110,7 +111,11 @@ struct CollisionWorld::Impl {
       if (!aabbs_overlap(geom, other)) {
         continue;
       }
-      const int count = dCollide(geom, other, flags, buffer.data(), sizeof(dContactGeom));
+      int count = 0;
+      {
+        const std::lock_guard<std::mutex> lock(ode_global_mutex());
+        count = dCollide(geom, other, flags, buffer.data(), sizeof(dContactGeom));
+      }
       for (int c = 0; c < count; ++c) {
         if (!sink(buffer[static_cast<std::size_t>(c)])) {
           return false;

@@ -7,7 +7,13 @@
 
 namespace planner::models {
 
+std::mutex& ode_global_mutex() noexcept {
+  static std::mutex mutex;
+  return mutex;
+}
+
 OdeThreadScope::OdeThreadScope() {
+  const std::lock_guard<std::mutex> lock(ode_global_mutex());
   if (dInitODE2(0) == 0) {
     throw std::runtime_error("ODE: dInitODE2 failed");
   }
@@ -18,6 +24,7 @@ OdeThreadScope::OdeThreadScope() {
 }
 
 OdeThreadScope::~OdeThreadScope() {
+  const std::lock_guard<std::mutex> lock(ode_global_mutex());
   dCleanupODEAllDataForThread();
   dCloseODE();
 }

@@ -4,7 +4,19 @@
 // that thread collides.
 #pragma once
 
+#include <mutex>
+
 namespace planner::models {
+
+// One process-wide lock for ODE's shared state. Why: Debian's ODE 0.16 is
+// built without ODE_EXT_mt_collisions (dGetConfiguration() lacks it), so
+// OPCODE's trimesh collider caches are a single global instance and
+// dAllocateODEDataForThread gives no thread its own. Trimesh collisions on
+// two planner threads at once (stage 1 and a tester) corrupted them: the
+// threaded planner segfaulted in OBBCollider within a few runs. Every
+// dCollide in the planner, and ODE's reference-counted init/close, hold it.
+// Uncontended it costs tens of ns against the ~5-20 us of a dCollide.
+std::mutex& ode_global_mutex() noexcept;
 
 class OdeThreadScope {
  public:
