@@ -10,6 +10,8 @@ namespace sim {
 namespace {
 
 constexpr double kNsPerS = 1e9;
+constexpr hal::TimeNs kRepressNs = 500'000'000;
+constexpr double kStillBeforeCloseS = 0.5;
 
 double seconds(hal::TimeNs duration_ns) {
   return static_cast<double>(duration_ns) / kNsPerS;
@@ -20,6 +22,28 @@ double rotation_angle(const planner::Matrix3& a, const planner::Matrix3& b) {
 }
 
 }  // namespace
+
+const char* to_string(UserPhase phase) noexcept {
+  switch (phase) {
+    case UserPhase::approaching:
+      return "approaching";
+    case UserPhase::reaching:
+      return "reaching";
+    case UserPhase::closing:
+      return "closing";
+    case UserPhase::holding:
+      return "holding";
+    case UserPhase::lifting:
+      return "lifting";
+    case UserPhase::opening:
+      return "opening";
+    case UserPhase::repositioning:
+      return "repositioning";
+    case UserPhase::done:
+      return "done";
+  }
+  return "?";
+}
 
 ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
                            std::vector<planner::Vector3> approaches_from, const UserWorld& world,
@@ -36,6 +60,7 @@ ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
   }
   X_ObjectHand_ = approach_start_X_ObjectHand(0);
   target_ = X_ObjectHand_;
+  last_hand_dofs_.reserve(64);
 }
 
 // As grasp-tool plan's wrist_pose: approach axis at the centre, the hand's x
@@ -124,8 +149,14 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
   const double dt_s = seconds(now_ns - last_update_ns_);
   last_update_ns_ = now_ns;
   const double in_phase_s = seconds(now_ns - phase_since_ns_);
-  const bool preshaping =
-      view.selected != nullptr && view.state == firmware::InteractionState::preshape;
+  if (view.state != firmware::InteractionState::preshape) {
+    have_last_selected_ = false;
+  } else if (view.selected != nullptr) {
+    last_selected_ = *view.selected;
+    have_last_selected_ = true;
+  }
+  const bool preshaping = have_last_selected_;
+  const planner::online::GraspSolution& selected = last_selected_;
 
   switch (phase_) {
     case UserPhase::approaching:
@@ -144,14 +175,29 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
         start_approach(approach_index_, now_ns);
         break;
       }
-      const planner::Pose grasp = planner::from_row_major(view.selected->X_ObjectHand);
+      const planner::Pose grasp = planner::from_row_major(selected.X_ObjectHand);
       move_toward(grasp, dt_s);
       const double position_error = (grasp.translation() - X_ObjectHand_.translation()).norm();
       const double angle_error = rotation_angle(grasp.linear(), X_ObjectHand_.linear());
+      bool preshaped = view.hand_dofs_rad.size() >= selected.dof_count;
+      for (std::uint32_t dof = 0; preshaped && dof < selected.dof_count; ++dof) {
+        preshaped = std::abs(view.hand_dofs_rad[dof] - selected.pregrasp_dofs_rad[dof]) <=
+                    behaviour_.preshape_tolerance_rad;
+      }
+      // Fingers that stopped short of the pre-shape (a link already touching)
+      // do not keep the user waiting: once they have been still a while, close.
+      bool still = view.hand_dofs_rad.size() == last_hand_dofs_.size();
+      for (std::size_t dof = 0; still && dof < last_hand_dofs_.size(); ++dof) {
+        still = std::abs(view.hand_dofs_rad[dof] - last_hand_dofs_[dof]) < 1e-5;
+      }
+      hand_still_s_ = still ? hand_still_s_ + dt_s : 0.0;
+      last_hand_dofs_.assign(view.hand_dofs_rad.begin(), view.hand_dofs_rad.end());
       if (position_error <= behaviour_.grasp_tolerance_m &&
-          angle_error <= behaviour_.grasp_tolerance_rad) {
+          angle_error <= behaviour_.grasp_tolerance_rad &&
+          (preshaped || hand_still_s_ >= kStillBeforeCloseS)) {
         commands_.schedule(hal::UserCommand::close, now_ns);
         grasp_X_ObjectHand_ = X_ObjectHand_;
+        last_close_press_ns_ = now_ns;
         events.close_pressed = true;
         set_phase(UserPhase::closing, now_ns);
       } else if (in_phase_s > behaviour_.reach_timeout_s) {
@@ -162,7 +208,14 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
     case UserPhase::closing:
       if (view.state == firmware::InteractionState::holding) {
         set_phase(UserPhase::holding, now_ns);
-      } else if (in_phase_s > 10.0) {
+      } else if (view.state != firmware::InteractionState::closing &&
+                 now_ns - last_close_press_ns_ >= kRepressNs) {
+        // The hand did not start closing (the controller refused: tracker
+        // silent): press again, as a person would.
+        commands_.schedule(hal::UserCommand::close, now_ns);
+        last_close_press_ns_ = now_ns;
+      }
+      if (phase_ == UserPhase::closing && in_phase_s > 10.0) {
         gave_up_ = true;  // the hand never held (a fault, or close refused)
         set_phase(UserPhase::done, now_ns);
       }

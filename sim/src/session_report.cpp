@@ -73,6 +73,11 @@ bool check_expectations(const Expectations& expect, SessionResult& result) {
     failed.push_back("grasps_held: expected >= " + std::to_string(*expect.min_grasps_held) +
                      ", got " + std::to_string(result.grasps_held));
   }
+  if (expect.motors_stopped && *expect.motors_stopped != result.motors_stopped) {
+    failed.push_back(std::string("motors_stopped: expected ") +
+                     (*expect.motors_stopped ? "true" : "false") + ", got " +
+                     (result.motors_stopped ? "true" : "false"));
+  }
   return failed.empty();
 }
 
@@ -110,9 +115,11 @@ std::string report_json(const SessionResult& r) {
       {"compute_us_p999", r.compute_us_p999},
       {"latency_us_p99", r.latency_us_p99},
       {"compute_us_max", r.compute_us_max},
-      {"clock", r.mode == "lockstep" ? "simulated (compute times are wall-clock; latency is on the "
-                                       "simulated clock, 0 by construction)"
-                                     : "real"}};
+      {"wall_cycles_over_period", r.wall_cycles_over_period},
+      {"clock", r.mode == "lockstep"
+                    ? "simulated: overruns and latency are on the simulated clock (0 by "
+                      "construction in lockstep); compute times are wall-clock"
+                    : "real"}};
   report["allocations_after_arm"] = optional_json(r.allocations_after_arm);
   if (r.has_can) {
     report["can"] = {{"frames_tx", r.can_frames_tx},
@@ -136,7 +143,8 @@ std::string report_json(const SessionResult& r) {
                                                                   : nlohmann::json(r.fault_reason)},
                           {"interaction", r.interaction},
                           {"close_commands", r.close_commands},
-                          {"close_refused", r.close_refused}};
+                          {"close_refused", r.close_refused},
+                          {"motors_stopped", r.motors_stopped}};
   report["planner"] = {{"slices", r.planner_slices},
                        {"stage1_steps", r.stage1_steps},
                        {"stage2_closings", r.stage2_closings},

@@ -1,6 +1,7 @@
 // Lockstep composition and main loop of a handsim session; see the header.
 #include "sim/session_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -206,6 +207,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   const hal::TimeNs end_ns = kArmTimeNs + to_ns(scenario.duration_s);
   hal::TimeNs next_release_ns = kArmTimeNs + period_ns;
   hal::TimeNs next_slice_ns = kArmTimeNs;
+  hal::TimeNs planner_results_visible_ns = kArmTimeNs;
   hal::TimeNs next_progress_ns = kArmTimeNs + kNsPerS;
   firmware::DurationHistogram compute_wall(100);  // 0.1 us bins
   firmware::DurationHistogram wake_latency(1'000);
@@ -242,7 +244,12 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
 
     // Relay the newest planner snapshot to the loop, keeping a copy for the
     // user's "screen".
-    if (const planner::online::SolutionSnapshot* fresh = planner_box.read()) {
+    // A slice's results become visible one slice after it started: the
+    // planner needs that much time for the work, so lockstep does not show
+    // solutions earlier than a real planner would.
+    const planner::online::SolutionSnapshot* fresh =
+        now_ns >= planner_results_visible_ns ? planner_box.read() : nullptr;
+    if (fresh != nullptr) {
       if (fresh->sequence != snapshot_seen.sequence) {
         snapshot_seen = *fresh;
         firmware_box.write(snapshot_seen);
@@ -286,13 +293,15 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
     view.selected = telemetry.has_selection
                         ? find_solution(snapshot_seen, telemetry.selected_solution_id)
                         : nullptr;
+    const BarrettPosture hand_now = barrett_posture(emulator);
+    view.hand_dofs_rad = hand_now.dofs_rad;
     const UserEvents events = user.update(now_ns, view);
     if (events.close_pressed) {
       ++result.grasps_executed;
       if (!result.time_to_close_s) {
         result.time_to_close_s = to_s(now_ns - kArmTimeNs);
-        if (view.selected != nullptr) {
-          executed = *view.selected;
+        if (const planner::online::GraspSolution* shown = user.shown_grasp()) {
+          executed = *shown;
           result.epsilon = executed.epsilon;
           result.planned_closed_dofs_rad.assign(
               executed.closed_dofs_rad.begin(),
@@ -334,6 +343,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
     // The planner's fixed work for this slice of simulated time.
     if (now_ns >= next_slice_ns) {
       planner.run_deterministic_slice();
+      planner_results_visible_ns = now_ns + slice_ns;
       next_slice_ns += slice_ns;
     }
     log->drain(drained);
@@ -345,12 +355,21 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
     }
     if (options.progress && now_ns >= next_progress_ns) {
       next_progress_ns += kNsPerS;
-      char line[200];
-      std::snprintf(line, sizeof line, "t=%5.1f s  %-9s solutions=%u  distance=%.3f m  user=%d",
-                    to_s(now_ns - kArmTimeNs),
-                    std::string(firmware::to_string(telemetry.interaction)).c_str(),
-                    telemetry.solution_count, telemetry.selected_translation_m,
-                    static_cast<int>(user.phase()));
+      // How far the fingers are from the pre-shape the user is going for.
+      double preshape_error_rad = 0.0;
+      if (const planner::online::GraspSolution* shown = user.shown_grasp()) {
+        for (std::uint32_t dof = 0; dof < shown->dof_count && dof < 4; ++dof) {
+          preshape_error_rad = std::max(
+              preshape_error_rad, std::abs(hand_now.dofs_rad[dof] - shown->pregrasp_dofs_rad[dof]));
+        }
+      }
+      char line[240];
+      std::snprintf(
+          line, sizeof line,
+          "t=%5.1f s  hand %-9s solutions %2u  to grasp %.3f m  pre-shape error %.3f rad  user %s",
+          to_s(now_ns - kArmTimeNs),
+          std::string(firmware::to_string(telemetry.interaction)).c_str(), telemetry.solution_count,
+          telemetry.selected_translation_m, preshape_error_rad, to_string(user.phase()));
       options.progress(line);
     }
     if (user.phase() == UserPhase::done) {
@@ -388,6 +407,14 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   }
   result.interaction = std::string(firmware::to_string(loop.interaction_state()));
   result.close_refused = telemetry.close_refused;
+  result.motors_stopped = true;
+  for (std::size_t puck = 0; puck < barrett::kPuckCount; ++puck) {
+    const bool silent = puck_silenced && puck == scenario.can.silent_puck;
+    if (!silent && emulator.property(puck, barrett::prop::MODE) !=
+                       static_cast<std::int32_t>(barrett::Mode::idle)) {
+      result.motors_stopped = false;
+    }
+  }
   result.close_commands = telemetry.close_commands;
   const auto counters = planner.pipeline().counters();
   result.planner_slices = counters.slices;

@@ -1,10 +1,17 @@
-# handsim scenarios in lockstep (label scenario) and the scenario file reader (unit).
+# handsim scenarios in lockstep (label scenario), the soak run (label soak:
+# minutes of wall time) and the scenario file reader (unit).
 hand_add_gtest(scenario_loader_tests
   SOURCES scenario_loader_test.cpp
   LIBRARIES sim_runner)
 
 hand_add_gtest(scenario_tests
-  SOURCES default_scenario_test.cpp
+  SOURCES default_scenario_test.cpp scenario_files_test.cpp
   LIBRARIES sim_runner
   LABELS scenario
   TIMEOUT 300)
+
+hand_add_gtest(scenario_soak_tests
+  SOURCES soak_test.cpp
+  LIBRARIES sim_runner
+  LABELS soak
+  TIMEOUT 1800)

@@ -19,7 +19,12 @@ struct UserBehaviour {
   double start_distance_m = 0.30;   // from the object's centre of mass
   double min_distance_m = 0.06;     // never closer than this along a bare approach
   double approach_timeout_s = 8.0;  // no pre-shape by then: next approach direction
-  double grasp_tolerance_m = 0.005;
+  // Tight on purpose: the simulation does not push the object when the palm
+  // meets it, and the lift test rejects more than 1 mm of initial penetration.
+  double grasp_tolerance_m = 0.0005;
+  // "close" only once the fingers show the pre-shape: every DOF within this
+  // of the selected grasp's pre-grasp posture.
+  double preshape_tolerance_rad = 0.05;
   double grasp_tolerance_rad = 0.05;
   double reach_timeout_s = 8.0;  // pre-shape shown but grasp not reached: give up this one
   bool lift = true;
@@ -60,6 +65,7 @@ struct Expectations {
   std::optional<std::uint64_t> max_allocations_after_arm;
   std::optional<std::uint64_t> max_overruns;
   std::optional<std::uint32_t> min_grasps_held;  // soak: cycles whose lift held
+  std::optional<bool> motors_stopped;            // every answering puck idle at the end
 };
 
 struct Scenario {

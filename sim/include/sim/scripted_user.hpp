@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "firmware/interaction.hpp"
@@ -37,6 +38,7 @@ struct UserWorld {
 struct UserView {
   firmware::InteractionState state = firmware::InteractionState::approach;
   const planner::online::GraspSolution* selected = nullptr;  // the grasp being pre-shaped
+  std::span<const double> hand_dofs_rad;                     // the hand's posture now (model DOFs)
 };
 
 enum class UserPhase : std::uint8_t {
@@ -49,6 +51,8 @@ enum class UserPhase : std::uint8_t {
   repositioning,  // back out and over to the next approach's start
   done,
 };
+
+const char* to_string(UserPhase phase) noexcept;
 
 struct UserEvents {
   bool close_pressed = false;  // this update
@@ -73,6 +77,10 @@ class ScriptedUser final : public WristTrajectory {
   const planner::Pose& grasp_X_ObjectHand() const noexcept { return grasp_X_ObjectHand_; }
   TrackerPose sensor_pose_at(hal::TimeNs time_ns) const noexcept override;
 
+  // The grasp the user is going for (the last one the controller showed), or null.
+  const planner::online::GraspSolution* shown_grasp() const noexcept {
+    return have_last_selected_ ? &last_selected_ : nullptr;
+  }
   UserPhase phase() const noexcept { return phase_; }
   std::uint32_t approaches_tried() const noexcept { return approaches_tried_; }
   std::uint32_t cycles_done() const noexcept { return cycles_done_; }
@@ -95,9 +103,16 @@ class ScriptedUser final : public WristTrajectory {
   planner::Pose X_ObjectHand_;
   planner::Pose target_ = planner::Pose::Identity();
   planner::Pose grasp_X_ObjectHand_ = planner::Pose::Identity();
+  // The grasp last shown: while the controller holds the pre-shape without a
+  // selection (tracker silent) the user keeps going for it.
+  planner::online::GraspSolution last_selected_{};
+  bool have_last_selected_ = false;
+  std::vector<double> last_hand_dofs_;  // capacity reserved at construction
+  double hand_still_s_ = 0.0;
   UserPhase phase_ = UserPhase::approaching;
   hal::TimeNs phase_since_ns_ = 0;
   hal::TimeNs last_update_ns_ = -1;
+  hal::TimeNs last_close_press_ns_ = 0;
   std::size_t approach_index_ = 0;
   std::uint32_t approaches_tried_ = 1;
   std::uint32_t cycles_done_ = 0;

@@ -63,6 +63,8 @@ struct SessionResult {
   std::string fault_reason;  // empty unless lifecycle is fault
   std::string interaction;
   std::uint64_t close_refused = 0;
+  // Every puck still answering is idle (motors stopped) at the end.
+  bool motors_stopped = false;
   std::uint64_t close_commands = 0;
 
   // Planner

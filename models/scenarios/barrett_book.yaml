@@ -1,0 +1,9 @@
+# Paper §4: the Barrett hand on a book lying on the table.
+name: barrett-book
+hand: barrett
+object: book
+approaches_from: [[0, 0, 1], [1, 0, 1], [0, 1, 1]]
+seed: 1
+duration_s: 40
+expect:
+  max_allocations_after_arm: 0
