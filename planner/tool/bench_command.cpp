@@ -159,12 +159,14 @@ nlohmann::json run_bench(const BenchOptions& options) {
       "no accepted solution was lift-tested");
   nlohmann::json materials = nlohmann::json::array();
   for (const auto& rate : stage2.force_closure_by_material) {
-    materials.push_back({{"material", rate.material},
-                         {"fingertip_friction", rate.fingertip_friction},
-                         {"closings", rate.closings},
-                         {"force_closure", rate.force_closure},
-                         {"accepted", rate.accepted},
-                         {"force_closure_rate", number_or_null(rate.force_closure_rate)}});
+    materials.push_back(
+        {{"material", rate.material},
+         {"fingertip_friction", rate.fingertip_friction},
+         {"closings", rate.closings},
+         {"force_closure", rate.force_closure},
+         {"accepted", rate.accepted},
+         {"force_closure_rate",
+          rate.closings > 0 ? number_or_null(rate.force_closure_rate) : nlohmann::json(nullptr)}});
   }
   report["stage2_details"] = {{"closings_timed", stage2.stage2_closings_timed},
                               {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
