@@ -9,7 +9,6 @@ GraspCheck::GraspCheck(const models::HandModel& hand, const models::ObjectModel&
                        const ClearanceField& clearance, const LinkSurfaceSamples& samples,
                        const GraspCheckConfig& config, const MonotonicClock* clock)
     : config_(config),
-      object_(object),
       world_(hand, object),
       closer_(hand, object, clearance, samples, world_, config.closing, clock),
       contact_model_(hand, config.contacts),

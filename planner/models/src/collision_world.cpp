@@ -246,7 +246,7 @@ bool CollisionWorld::hand_collides(std::span<const Pose> X_ObjectLink, LinkMask 
     return false;
   }
   bool hit = false;
-  impl_->run(X_ObjectLink, links, 1 | CONTACTS_UNIMPORTANT,
+  impl_->run(X_ObjectLink, links, static_cast<int>(1u | CONTACTS_UNIMPORTANT),
              [&](int, CollisionContact::Other, int, const dContactGeom&) {
                hit = true;
                return false;

@@ -44,7 +44,8 @@ void warm_up_ode_trimesh_caches(const TriangleMesh& mesh) {
     dGeomSetPosition(geom, centre.x(), centre.y(), centre.z());
     // As the legality check asks (one contact, unimportant) and as stage 2
     // asks (many), so both paths have met the whole mesh.
-    dCollide(geom, trimesh, 1 | CONTACTS_UNIMPORTANT, contacts.data(), sizeof(dContactGeom));
+    dCollide(geom, trimesh, static_cast<int>(1u | CONTACTS_UNIMPORTANT), contacts.data(),
+             sizeof(dContactGeom));
     dCollide(geom, trimesh, static_cast<int>(contacts.size()), contacts.data(),
              sizeof(dContactGeom));
     dGeomDestroy(geom);

@@ -69,7 +69,6 @@ class GraspCheck {
 
  private:
   GraspCheckConfig config_;
-  const models::ObjectModel& object_;
   models::CollisionWorld world_;
   HandCloser closer_;
   GraspContactModel contact_model_;
