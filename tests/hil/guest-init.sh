@@ -13,7 +13,8 @@ mount -t sysfs sysfs /sys
 mount -t devtmpfs devtmpfs /dev
 mkdir -p /dev/pts /tmp /run /log
 mount -t devpts devpts /dev/pts
-mount -t tmpfs tmpfs /tmp
+# No tmpfs on /tmp: the initramfs root is already in RAM, and the build tree
+# (with the models the binaries load by absolute path) may live under /tmp.
 mount -t tmpfs tmpfs /run
 # The kernel's chatter would interleave with the results on the console.
 echo 1 > /proc/sys/kernel/printk
