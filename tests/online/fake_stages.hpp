@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
-#include "planner/online/executor.hpp"
 #include "planner/core/monotonic_clock.hpp"
+#include "planner/online/executor.hpp"
 #include "planner/online/stage_interfaces.hpp"
 
 namespace online_test {
