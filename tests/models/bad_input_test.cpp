@@ -9,6 +9,7 @@
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/mesh_loader.hpp"
 #include "planner/models/object_model.hpp"
+#include "test_support/scratch_folder.hpp"
 
 namespace planner::models {
 namespace {
@@ -17,9 +18,8 @@ namespace fs = std::filesystem;
 
 class BadInput : public ::testing::Test {
  protected:
-  fs::path folder = fs::temp_directory_path() / "models_bad_input_test";
+  test_support::ScratchFolder folder{"models_bad_input_test"};
   void SetUp() override {
-    fs::create_directories(folder);
     fs::copy_file(std::string(HAND_DATA_DIR) + "/hands/barrett/barrett.urdf",
                   folder / "barrett.urdf", fs::copy_options::overwrite_existing);
   }
@@ -139,8 +139,9 @@ TEST_F(BadInput, UnresolvablePackageMesh) {
   write("pkg.urdf",
         "<robot name=\"p\"><link name=\"a\"><collision><geometry><mesh "
         "filename=\"package://no_such_package/m.dae\"/></geometry></collision></link></robot>");
-  expect_error([&] { load_hand((folder / "pkg.urdf").string(), PackagePath({folder.string()})); },
-               {"pkg.urdf", "package://no_such_package/m.dae", "not found"});
+  expect_error(
+      [&] { load_hand((folder / "pkg.urdf").string(), PackagePath({folder.path().string()})); },
+      {"pkg.urdf", "package://no_such_package/m.dae", "not found"});
 }
 
 }  // namespace

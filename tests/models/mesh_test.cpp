@@ -10,6 +10,7 @@
 #include "planner/models/mesh_loader.hpp"
 #include "planner/models/object_model.hpp"
 #include "planner/models/primitives.hpp"
+#include "test_support/scratch_folder.hpp"
 
 namespace planner::models {
 namespace {
@@ -18,8 +19,7 @@ namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi;
 
 fs::path temp_file(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / "models_mesh_test";
-  fs::create_directories(folder);
+  static const test_support::ScratchFolder folder{"models_mesh_test"};
   return folder / name;
 }
 
