@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Checks the controller's Debian package before it goes to the prosthesis
-# computer: the files it must hold, its architecture, and that its Depends line
+# computer: the files it must hold (the configured hand model among them), its
+# architecture, and that its Depends line
 # names real Debian packages of that architecture which provide every shared
 # library the binaries need.
 #
@@ -43,6 +44,33 @@ unit=$(dpkg-deb --fsys-tarfile "$deb" | tar -xO ./lib/systemd/system/handctl.ser
 for grant in LimitRTPRIO= LimitMEMLOCK= CPUAffinity=; do
   grep -q "^$grant" <<<"$unit" || fail "handctl.service does not set $grant"
 done
+
+# The packaged configuration's hand model must be in the package where the
+# installed handctl looks for it (hand.models_dir, else
+# <bin>/../share/handctl/models), with the URDF its description names.
+config=$(dpkg-deb --fsys-tarfile "$deb" | tar -xO ./etc/handctl/handctl.yaml 2>/dev/null || true)
+hand_model=$(sed -n 's/^  model: *\([^ #]*\).*/\1/p' <<<"$config" | head -1)
+models_dir=$(sed -n 's/^  models_dir: *\([^ #]*\).*/\1/p' <<<"$config" | head -1)
+models_dir=${models_dir:-/usr/share/handctl/models}
+case "$hand_model" in
+  "") fail "etc/handctl/handctl.yaml has no hand.model" ;;
+  *.yaml | *.yml | *.urdf) hand_file="" ;;  # a file of the user's; not ours to check
+  *) hand_file=$models_dir/hands/$hand_model/$hand_model.yaml ;;
+esac
+if [ -n "${hand_file:-}" ]; then
+  if ! awk '{print $6}' <<<"$contents" | grep -qxF ".$hand_file"; then
+    fail "hand.model '$hand_model' needs $hand_file, which the package does not hold"
+  else
+    urdf=$(dpkg-deb --fsys-tarfile "$deb" | tar -xO ".$hand_file" | sed -n 's/^urdf: *\([^ #]*\).*/\1/p')
+    case "$urdf" in
+      package://* | file://* | /*) ;;  # resolved elsewhere at run time
+      *)
+        awk '{print $6}' <<<"$contents" | grep -qxF ".$(dirname "$hand_file")/$urdf" ||
+          fail "$hand_file names urdf '$urdf', which the package does not hold"
+        ;;
+    esac
+  fi
+fi
 
 # Depends: each name must be a real package of the target architecture.
 depends=$(dpkg-deb -f "$deb" Depends | tr ',' '\n' | sed -E 's/\(.*\)//; s/^ +//; s/ +$//' | grep -v '^$')

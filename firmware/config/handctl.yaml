@@ -7,6 +7,10 @@ hand:
   # Planner hand model: barrett, human, dlr, robonaut or a .yaml/.urdf path.
   # Its DOFs must match hand.dofs below in count and order.
   model: barrett
+  # Folder holding hands/ for the built-in models. Default: $HANDCTL_MODELS_DIR,
+  # else /usr/share/handctl/models next to the installed binary, else the
+  # build tree's models/.
+  # models_dir: /usr/share/handctl/models
   # Torque limit of the hand's own close-with-torque-stop, and its ceiling.
   close_torque_nm: 0.4
   max_close_torque_nm: 0.6

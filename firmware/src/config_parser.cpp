@@ -208,8 +208,11 @@ DofConfig parse_dof(const YAML::Node& node, const std::string& key) {
 
 void parse_hand(const YAML::Node& node, ControllerConfig& config) {
   const std::string key = "hand";
-  expect_map(node, key, {"model", "close_torque_nm", "max_close_torque_nm", "X_WristHand", "dofs"});
+  expect_map(
+      node, key,
+      {"model", "models_dir", "close_torque_nm", "max_close_torque_nm", "X_WristHand", "dofs"});
   config.hand_model = text(required(node, key, "model"), "hand.model");
+  config.models_dir = text_or(node, key, "models_dir", config.models_dir);
   config.mounting.X_WristHand = pose_or_identity(node, key, "X_WristHand");
   const YAML::Node dofs = required(node, key, "dofs");
   if (!dofs.IsSequence() || dofs.size() == 0 || dofs.size() > kMaxHandDofs) {

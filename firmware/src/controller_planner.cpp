@@ -48,10 +48,13 @@ std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConf
                                                             std::string& error) {
   std::unique_ptr<ControllerPlanner> built(new ControllerPlanner(clock));
   try {
-    built->hand_ =
-        std::make_unique<planner::models::HandModel>(planner::models::load_hand(config.hand_model));
+    built->hand_ = std::make_unique<planner::models::HandModel>(planner::models::load_hand(
+        config.hand_model, planner::models::PackagePath::default_path(config.models_dir)));
   } catch (const std::exception& problem) {
-    error = "key 'hand.model': " + std::string(problem.what());
+    // A models_dir without hands/ is that key's fault, not the model name's.
+    error = std::string(config.models_dir.empty() ? "key 'hand.model': "
+                                                  : "key 'hand.models_dir' or 'hand.model': ") +
+            problem.what();
     return nullptr;
   }
   if (built->hand_->dof_count() != config.dofs.size()) {

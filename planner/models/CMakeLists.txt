@@ -13,6 +13,7 @@ add_library(planner_models STATIC
   src/hand_model.cpp
   src/hand_loader.cpp
   src/package_path.cpp
+  src/models_directory.cpp
   src/signed_distance_field.cpp
   src/mesh_distance.cpp
   src/ode_thread.cpp
@@ -23,4 +24,6 @@ target_include_directories(planner_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(planner_models
   PUBLIC planner_core Eigen3::Eigen PkgConfig::ODE
   PRIVATE ${urdfdom_LIBRARIES} yaml-cpp assimp::assimp tinyxml2::tinyxml2 PkgConfig::CCD hand_warnings)
+# The build tree's models/: only the last fallback of the run-time lookup
+# (models_directory.hpp), so an installed handctl does not depend on it.
 target_compile_definitions(planner_models PRIVATE HAND_MODELS_DIR="${HAND_DATA_DIR}")

@@ -75,6 +75,16 @@ TEST(ConfigParser, MinimalFileGetsTheDefaults) {
   EXPECT_DOUBLE_EQ(result.config->rate_hz, 500.0);
   EXPECT_DOUBLE_EQ(result.config->watchdogs.tracker_silent_s, 0.1);
   EXPECT_EQ(result.config->tracker.format, "position-angles");
+  EXPECT_EQ(result.config->models_dir, "");  // looked up at run time
+}
+
+TEST(ConfigParser, ModelsDirIsTakenAsGiven) {
+  std::string text = minimal();
+  text.replace(text.find("  model: barrett\n"), 17,
+               "  model: barrett\n  models_dir: /opt/hand/models\n");
+  const firmware::ConfigResult result = firmware::parse_config(text, "test.yaml");
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  EXPECT_EQ(result.config->models_dir, "/opt/hand/models");
 }
 
 TEST(ConfigParser, ThreadOverridesChangeOnlyTheGivenFields) {

@@ -35,6 +35,16 @@ TEST(ControllerPlanner, UnknownHandNamesTheKey) {
   EXPECT_NE(error.find("octopus"), std::string::npos) << error;
 }
 
+TEST(ControllerPlanner, ModelsDirWithoutHandsNamesTheKeyAndTheFolder) {
+  drivers::PosixClock clock;
+  std::string error;
+  firmware::ControllerConfig config = planner_config("barrett", "sphere");
+  config.models_dir = "/nonexistent/handctl/models";
+  EXPECT_EQ(firmware::ControllerPlanner::build(config, clock, error), nullptr);
+  EXPECT_NE(error.find("key 'hand.models_dir'"), std::string::npos) << error;
+  EXPECT_NE(error.find("/nonexistent/handctl/models"), std::string::npos) << error;
+}
+
 TEST(ControllerPlanner, DofCountMismatchNamesTheKey) {
   drivers::PosixClock clock;
   std::string error;

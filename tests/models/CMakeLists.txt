@@ -9,6 +9,7 @@ hand_add_gtest(models_tests
     third_party_urdf_test.cpp
     other_hands_test.cpp
     bad_input_test.cpp
+    models_directory_test.cpp
   LIBRARIES planner_models)
 
 

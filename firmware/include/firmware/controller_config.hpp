@@ -50,6 +50,9 @@ struct PlannerSettings {
 
 struct ControllerConfig {
   std::string hand_model;
+  // Where built-in hands are found; empty: looked up at run time
+  // (planner/models/models_directory.hpp).
+  std::string models_dir;
   std::vector<DofConfig> dofs;
   double close_torque_nm = 0.0;
   double max_close_torque_nm = 0.0;

@@ -553,8 +553,20 @@ HandModel load_hand_urdf(const std::string& urdf_path, const PackagePath& packag
 HandModel load_hand(const std::string& name_or_path, const PackagePath& packages) {
   for (const auto& name : builtin_hand_names()) {
     if (name_or_path == name) {
-      return load_hand_description(
-          std::string(HAND_MODELS_DIR) + "/hands/" + name + "/" + name + ".yaml", packages);
+      const std::string relative = name + "/" + name + ".yaml";
+      std::string roots;
+      for (const auto& root : packages.roots()) {
+        const fs::path candidate = fs::path(root) / relative;
+        if (fs::exists(candidate)) {
+          return load_hand_description(candidate.string(), packages);
+        }
+        roots += " " + root;
+      }
+      throw std::runtime_error(
+          "built-in hand '" + name + "': " +
+          (packages.models_problem().empty()
+               ? relative + " not found in the package path:" + (roots.empty() ? " (empty)" : roots)
+               : packages.models_problem()));
     }
   }
   if (name_or_path.ends_with(".urdf")) {

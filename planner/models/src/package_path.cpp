@@ -5,10 +5,18 @@
 #include <filesystem>
 #include <sstream>
 
+#include "planner/models/models_directory.hpp"
+
 namespace planner::models {
 
-PackagePath PackagePath::default_path() {
-  PackagePath path({std::string(HAND_MODELS_DIR) + "/hands"});
+PackagePath PackagePath::default_path(std::string_view explicit_models_dir) {
+  PackagePath path;
+  const ModelsDirectorySearch models = find_models_directory(explicit_models_dir);
+  if (models.found) {
+    path.add_root(*models.found + "/hands");
+  } else {
+    path.models_problem_ = models.error_message();
+  }
   if (const char* extra = std::getenv("HAND_PACKAGE_PATH"); extra != nullptr) {
     std::stringstream entries(extra);
     std::string entry;

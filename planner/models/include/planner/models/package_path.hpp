@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace planner::models {
@@ -13,12 +14,17 @@ class PackagePath {
   PackagePath() = default;
   explicit PackagePath(std::vector<std::string> roots) : roots_(std::move(roots)) {}
 
-  // The project's models folder, then each entry of $HAND_PACKAGE_PATH
-  // (colon separated).
-  static PackagePath default_path();
+  // hands/ of the models folder found at run time (models_directory.hpp:
+  // explicit_models_dir, $HANDCTL_MODELS_DIR, installed, build tree), then
+  // each entry of $HAND_PACKAGE_PATH (colon separated).
+  static PackagePath default_path(std::string_view explicit_models_dir = {});
 
   void add_root(std::string root) { roots_.push_back(std::move(root)); }
   const std::vector<std::string>& roots() const noexcept { return roots_; }
+
+  // Empty unless default_path found no models folder: then why, naming every
+  // place tried (for the error of a built-in hand that cannot be found).
+  const std::string& models_problem() const noexcept { return models_problem_; }
 
   // package:// URIs searched in the roots; file:// stripped; other paths
   // taken relative to base_directory. Empty when a package file is not found.
@@ -27,6 +33,7 @@ class PackagePath {
 
  private:
   std::vector<std::string> roots_;
+  std::string models_problem_;
 };
 
 }  // namespace planner::models
