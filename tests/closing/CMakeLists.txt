@@ -10,3 +10,8 @@ if(HAND_BUILD_BENCHMARKS)
   set_target_properties(closing_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
   target_link_libraries(closing_bench PRIVATE planner_online benchmark::benchmark Threads::Threads hand_warnings)
 endif()
+
+# Not a test: per-grasp lift-test breakdown for diagnosing acceptance (issue 6).
+add_executable(lift_diagnostic lift_diagnostic.cpp)
+set_target_properties(lift_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(lift_diagnostic PRIVATE planner_online hand_warnings)

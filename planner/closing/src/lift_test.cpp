@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <vector>
 
@@ -25,8 +26,10 @@ struct StepContext {
   dWorldID world = nullptr;
   dJointGroupID contacts = nullptr;
   const GraspContactModel* contact_model = nullptr;
+  const LiftTestConfig* config = nullptr;
   double max_depth_m = 0.0;
   bool measure_only = false;
+  std::vector<std::uint8_t>* touching = nullptr;  // per link, filled when measuring
 };
 
 void set_rotation(dReal* ode_rotation, const Matrix3& R) {
@@ -59,17 +62,29 @@ void near_callback(void* data, dGeomID a, dGeomID b) {
   for (int i = 0; i < count; ++i) {
     context.max_depth_m = std::max(context.max_depth_m, static_cast<double>(geoms[i].depth));
     if (context.measure_only) {
+      (*context.touching)[static_cast<std::size_t>(link)] = 1;
       continue;
     }
     dContact contact{};
     contact.geom = geoms[i];
     contact.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
     contact.surface.mu = context.contact_model->link_friction(static_cast<std::size_t>(link));
-    contact.surface.soft_cfm = 1e-5;
-    contact.surface.soft_erp = 0.2;
+    contact.surface.soft_cfm = context.config->contact_cfm;
+    contact.surface.soft_erp = context.config->contact_erp;
     const dJointID joint = dJointCreateContact(context.world, context.contacts, &contact);
     dJointAttach(joint, dGeomGetBody(a), dGeomGetBody(b));
   }
+}
+
+// The finger a link belongs to: its ancestor just below the palm; -1 for the
+// palm side (the palm and the links above it).
+int finger_of(const models::HandModel& hand, int link) {
+  int finger = -1;
+  for (int at = link; at >= 0 && at != hand.palm_link();
+       at = hand.links()[static_cast<std::size_t>(at)].parent_link) {
+    finger = at;
+  }
+  return finger;
 }
 
 Eigen::Vector3d unit_direction(int index) {
@@ -148,9 +163,9 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     const dJointGroupID contact_group = dJointGroupCreate(0);
     const Vector3 gravity = config_.gravity_m_per_s2 * unit_direction(direction);
     dWorldSetGravity(world, gravity.x(), gravity.y(), gravity.z());
-    dWorldSetERP(world, 0.2);
-    dWorldSetCFM(world, 1e-6);
-    dWorldSetQuickStepNumIterations(world, 30);
+    dWorldSetERP(world, config_.joint_erp);
+    dWorldSetCFM(world, config_.joint_cfm);
+    dWorldSetQuickStepNumIterations(world, config_.solver_iterations);
 
     const dBodyID object_body = dBodyCreate(world);
     dMass object_mass;
@@ -261,41 +276,111 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     context.world = world;
     context.contacts = contact_group;
     context.contact_model = &contact_model_;
+    context.config = &config_;
     if (direction == 0) {
+      std::vector<std::uint8_t> touching(hand_.link_count(), 0);
       context.measure_only = true;
+      context.touching = &touching;
       dSpaceCollide(space, &context, near_callback);
       result.initial_penetration_m = context.max_depth_m;
       context.measure_only = false;
+      std::vector<int> fingers;
+      for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+        if (touching[link] == 0) {
+          continue;
+        }
+        ++result.initial_contact_links;
+        const int finger = finger_of(hand_, static_cast<int>(link));
+        if (finger >= 0 && std::find(fingers.begin(), fingers.end(), finger) == fingers.end()) {
+          fingers.push_back(finger);
+        }
+      }
+      result.initial_contact_fingers = fingers.size();
     }
     const auto steps =
         static_cast<int>(std::lround(config_.duration_per_direction_s / config_.time_step_s));
-    for (int step = 0; step < steps; ++step) {
+    const auto rest_steps_needed =
+        static_cast<int>(std::lround(config_.rest_time_s / config_.time_step_s));
+    const bool decided_before = config_.stop_when_decided &&
+                                result.initial_penetration_m > config_.max_initial_penetration_m;
+    double displacement_m = 0.0;  // worst over the direction's run
+    double rotation_rad = 0.0;
+    bool finite = true;
+    int rest_steps = 0;
+    for (int step = 0; step < steps && !decided_before; ++step) {
       for (const auto& [hinge, sign] : driven) {
         dJointAddHingeTorque(hinge, sign * config_.joint_torque_nm);
+        if (config_.self_locking_fingers) {
+          // Worm drive: the finger may close further but not be pushed back
+          // open, so the stop on the opening side follows the joint.
+          // (Kept inside the other stop: ODE needs lo <= hi.)
+          const double angle = dJointGetHingeAngle(hinge);
+          const double lo = dJointGetHingeParam(hinge, dParamLoStop);
+          const double hi = dJointGetHingeParam(hinge, dParamHiStop);
+          if (sign > 0.0) {
+            dJointSetHingeParam(hinge, dParamLoStop, std::clamp(angle, lo, hi));
+          } else {
+            dJointSetHingeParam(hinge, dParamHiStop, std::clamp(angle, lo, hi));
+          }
+        }
       }
       dSpaceCollide(space, &context, near_callback);
       dWorldQuickStep(world, config_.time_step_s);
       dJointGroupEmpty(contact_group);
+      result.simulated_s += config_.time_step_s;
+
+      const dReal* position = dBodyGetPosition(object_body);
+      const dReal* quaternion = dBodyGetQuaternion(object_body);
+      const double now_displacement_m =
+          (Vector3(position[0], position[1], position[2]) - center_Object).norm();
+      const double now_rotation_rad =
+          2.0 * std::acos(std::clamp(std::abs(static_cast<double>(quaternion[0])), 0.0, 1.0));
+      finite = std::isfinite(now_displacement_m) && std::isfinite(now_rotation_rad);
+      displacement_m = std::max(displacement_m, now_displacement_m);
+      rotation_rad = std::max(rotation_rad, now_rotation_rad);
+      if (!config_.stop_when_decided) {
+        continue;
+      }
+      if (!finite || displacement_m >= config_.max_displacement_m ||
+          rotation_rad >= config_.max_rotation_rad) {
+        break;  // this direction, and so the grasp, has failed
+      }
+      // At rest: with constant loads nothing changes any more, so the rest
+      // of the second would only add (at most) speed x time, under 1 mm and
+      // 0.6 degrees at the default thresholds.
+      const dReal* velocity = dBodyGetLinearVel(object_body);
+      const dReal* angular = dBodyGetAngularVel(object_body);
+      bool resting =
+          Vector3(velocity[0], velocity[1], velocity[2]).norm() < config_.rest_speed_m_per_s &&
+          Vector3(angular[0], angular[1], angular[2]).norm() < config_.rest_angular_speed_rad_per_s;
+      for (const auto& [hinge, sign] : driven) {
+        resting = resting && std::abs(static_cast<double>(dJointGetHingeAngleRate(hinge))) <
+                                 config_.rest_angular_speed_rad_per_s;
+      }
+      rest_steps = resting ? rest_steps + 1 : 0;
+      if (rest_steps >= rest_steps_needed) {
+        break;
+      }
     }
-    const dReal* position = dBodyGetPosition(object_body);
-    const dReal* quaternion = dBodyGetQuaternion(object_body);
-    const double displacement_m =
-        (Vector3(position[0], position[1], position[2]) - center_Object).norm();
-    const double rotation_rad =
-        2.0 * std::acos(std::clamp(std::abs(static_cast<double>(quaternion[0])), 0.0, 1.0));
-    const bool finite = std::isfinite(displacement_m) && std::isfinite(rotation_rad);
-    const bool held = finite && displacement_m < config_.max_displacement_m &&
+    const bool held = !decided_before && finite && displacement_m < config_.max_displacement_m &&
                       rotation_rad < config_.max_rotation_rad;
     result.held_per_direction[static_cast<std::size_t>(direction)] = held;
+    result.displacement_per_direction_m[static_cast<std::size_t>(direction)] = displacement_m;
+    result.rotation_per_direction_rad[static_cast<std::size_t>(direction)] = rotation_rad;
     result.max_displacement_m =
         finite ? std::max(result.max_displacement_m, displacement_m) : INFINITY;
     result.max_rotation_rad = finite ? std::max(result.max_rotation_rad, rotation_rad) : INFINITY;
     all_held = all_held && held;
+    ++result.directions_run;
+    const bool decided = config_.stop_when_decided && !held;
 
     dJointGroupDestroy(contact_group);
     dSpaceDestroy(space);  // destroys its geoms
     dGeomTriMeshDataDestroy(mesh_data);
     dWorldDestroy(world);  // destroys bodies and joints
+    if (decided) {
+      break;  // one failed direction fails the grasp
+    }
   }
   result.held = all_held && result.initial_penetration_m <= config_.max_initial_penetration_m;
   return result;

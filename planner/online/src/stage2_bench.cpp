@@ -66,51 +66,6 @@ std::vector<std::string> object_names(const Stage2BenchOptions& options) {
   return names;
 }
 
-struct PreGrasp {
-  Pose X_ObjectHand = Pose::Identity();
-  std::vector<double> dofs_rad;
-};
-
-// Stage-1 candidates from every bench direction, best first per direction,
-// interleaved so a short list still covers the directions.
-std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
-                                        const models::ObjectModel& object,
-                                        const models::SignedDistanceField& field,
-                                        const Stage2BenchOptions& options) {
-  const std::vector<Vector3> directions = bench_approach_directions();
-  std::vector<std::vector<PreGrasp>> per_direction(directions.size());
-  for (std::size_t d = 0; d < directions.size(); ++d) {
-    search::HandObjectSearchConfig config;
-    config.stage1.seed = options.seed + d;
-    search::HandObjectSearch search(
-        hand, object, field, wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]),
-        config);
-    search.planner().step(options.stage1_steps_per_direction);
-    for (const search::Candidate& found : search.planner().candidates().candidates()) {
-      PreGrasp pregrasp;
-      pregrasp.X_ObjectHand = found.X_ObjectHand;
-      pregrasp.dofs_rad.assign(hand.dof_count(), 0.0);
-      if (search::amplitudes_to_dofs(hand, found.amplitudes(), pregrasp.dofs_rad)) {
-        per_direction[d].push_back(std::move(pregrasp));
-      }
-    }
-  }
-  std::vector<PreGrasp> pregrasps;
-  for (std::size_t rank = 0; pregrasps.size() < options.candidates_per_object; ++rank) {
-    bool any = false;
-    for (const std::vector<PreGrasp>& list : per_direction) {
-      if (rank < list.size() && pregrasps.size() < options.candidates_per_object) {
-        pregrasps.push_back(list[rank]);
-        any = true;
-      }
-    }
-    if (!any) {
-      break;
-    }
-  }
-  return pregrasps;
-}
-
 constexpr quality::Material kMaterials[] = {quality::Material::glass,   quality::Material::metal,
                                             quality::Material::plastic, quality::Material::wood,
                                             quality::Material::rubber,  quality::Material::stone};
@@ -149,6 +104,44 @@ std::vector<Vector3> bench_approach_directions() {
   }
   directions.emplace_back(0.0, 0.0, 1.0);
   return directions;
+}
+
+std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
+                                        const models::ObjectModel& object,
+                                        const models::SignedDistanceField& field,
+                                        const Stage2BenchOptions& options) {
+  const std::vector<Vector3> directions = bench_approach_directions();
+  std::vector<std::vector<PreGrasp>> per_direction(directions.size());
+  for (std::size_t d = 0; d < directions.size(); ++d) {
+    search::HandObjectSearchConfig config;
+    config.stage1.seed = options.seed + d;
+    search::HandObjectSearch search(
+        hand, object, field, wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]),
+        config);
+    search.planner().step(options.stage1_steps_per_direction);
+    for (const search::Candidate& found : search.planner().candidates().candidates()) {
+      PreGrasp pregrasp;
+      pregrasp.X_ObjectHand = found.X_ObjectHand;
+      pregrasp.dofs_rad.assign(hand.dof_count(), 0.0);
+      if (search::amplitudes_to_dofs(hand, found.amplitudes(), pregrasp.dofs_rad)) {
+        per_direction[d].push_back(std::move(pregrasp));
+      }
+    }
+  }
+  std::vector<PreGrasp> pregrasps;
+  for (std::size_t rank = 0; pregrasps.size() < options.candidates_per_object; ++rank) {
+    bool any = false;
+    for (const std::vector<PreGrasp>& list : per_direction) {
+      if (rank < list.size() && pregrasps.size() < options.candidates_per_object) {
+        pregrasps.push_back(list[rank]);
+        any = true;
+      }
+    }
+    if (!any) {
+      break;
+    }
+  }
+  return pregrasps;
 }
 
 Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options) {

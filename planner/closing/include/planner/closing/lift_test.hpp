@@ -7,8 +7,9 @@
 //
 // Model: palm-side links are static geoms; every other link is a rigid body
 // hinged to its parent with its joint's axis, pushed closed by a constant
-// torque (a joint frozen by breakaway is locked instead); finger bodies feel
-// no gravity (the hand holds itself). Friction per contact from the material
+// torque and, by default, unable to open (self-locking worm drive); a joint
+// frozen by breakaway is locked instead; finger bodies feel no gravity (the
+// hand holds itself). Friction per contact from the material
 // pair, as in the closing check. Deterministic: fixed steps, fresh world per
 // direction. Call on a thread inside a models::OdeThreadScope.
 #pragma once
@@ -28,22 +29,58 @@ struct LiftTestConfig {
   double gravity_m_per_s2 = 9.81;
   double duration_per_direction_s = 1.0;
   double time_step_s = 0.001;
-  // Constant closing torque on every driven finger joint. An assumption:
-  // of the order of a Barrett finger's stall torque at the proximal joint.
-  double joint_torque_nm = 0.3;
+  // Constant closing torque on every driven finger joint, from the Barrett
+  // facts (devices.md): a proximal link cannot press harder than the
+  // TorqueSwitch breakaway torque (0.5; above it the proximal gear
+  // free-wheels and only the fingertip keeps closing), and 0.5 N m at the
+  // fingertip joint is inside the strain gauge's +-1 N m range and below the
+  // 1.14 N m at which the firmware relieves the load, so the real finger
+  // sustains it. (The earlier 0.3 was a guess.)
+  double joint_torque_nm = 0.5;
   double finger_link_mass_kg = 0.05;
+  // The finger joints are driven through worm gears (devices.md §B) and the
+  // finger pucks run with HOLD = 0, yet a closed Barrett holds its object:
+  // the worm drive is self-locking, so a finger can close further under its
+  // torque but the object cannot push it back open. false: free hinges
+  // (backdrivable), the model before issue 6.
+  bool self_locking_fingers = true;
+  // Contact and joint softness (ODE ERP/CFM) and solver iterations.
+  double contact_erp = 0.2;
+  double contact_cfm = 1e-5;
+  double joint_erp = 0.2;
+  double joint_cfm = 1e-6;
+  int solver_iterations = 30;
   double max_displacement_m = 0.02;
   double max_rotation_rad = 0.2617993877991494;  // 15 degrees
   double max_initial_penetration_m = 0.001;
+  // Stop as soon as the verdict is known: a direction fails the moment the
+  // object has moved beyond a limit (motion is the worst over the run, not
+  // only at its end), the grasp when one direction failed (later ones are
+  // not run), and a direction holds once object and fingers have been at
+  // rest (below these speeds) for rest_time_s. false: always simulate every
+  // direction for the whole duration (diagnostics).
+  bool stop_when_decided = true;
+  double rest_speed_m_per_s = 1e-3;
+  double rest_angular_speed_rad_per_s = 1e-2;
+  double rest_time_s = 0.1;
   ContactModelConfig contacts;
 };
 
 struct LiftTestResult {
   bool held = false;
-  double max_displacement_m = 0.0;  // worst over the six directions
+  double max_displacement_m = 0.0;  // worst over the directions run
   double max_rotation_rad = 0.0;
   double initial_penetration_m = 0.0;
   std::array<bool, 6> held_per_direction{};  // +x, -x, +y, -y, +z, -z
+  std::size_t directions_run = 0;            // fewer than 6 after an early failure
+  double simulated_s = 0.0;                  // simulated time over all directions
+  // What each direction did, for diagnosing failures (same order).
+  std::array<double, 6> displacement_per_direction_m{};
+  std::array<double, 6> rotation_per_direction_rad{};
+  // Hand links touching the object at the start (ODE contacts of the closed
+  // posture) and how many distinct fingers they belong to.
+  std::size_t initial_contact_links = 0;
+  std::size_t initial_contact_fingers = 0;
 };
 
 class LiftTest {

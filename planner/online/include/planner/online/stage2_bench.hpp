@@ -13,6 +13,8 @@
 
 #include "planner/core/pose.hpp"
 #include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+#include "planner/models/signed_distance_field.hpp"
 #include "planner/online/executor.hpp"
 
 namespace planner::online {
@@ -46,6 +48,20 @@ struct Stage2BenchOptions {
   std::size_t lift_tests_per_run = 2;
   bool run_lift_tests = true;
 };
+
+struct PreGrasp {
+  Pose X_ObjectHand = Pose::Identity();
+  std::vector<double> dofs_rad;
+};
+
+// Stage-1 candidates from every bench direction (options.seed + direction,
+// options.stage1_steps_per_direction each), best first per direction,
+// interleaved so a short list still covers the directions; at most
+// options.candidates_per_object.
+std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
+                                        const models::ObjectModel& object,
+                                        const models::SignedDistanceField& field,
+                                        const Stage2BenchOptions& options);
 
 struct MaterialForceClosureRate {
   std::string material;

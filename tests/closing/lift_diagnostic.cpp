@@ -1,0 +1,198 @@
+// Why accepted grasps fail the lift test: closes the bench's stage-1
+// candidates (every built-in object, 8 approaches) with GraspCheck, runs the
+// lift test on every force-closure grasp and prints one line per grasp
+// (epsilon, fingers in contact, initial penetration, per-direction motion)
+// and a summary per epsilon threshold, so a change to the lift model or to
+// acceptance is judged on data. Not a test: a tool for the issue-6 work.
+//
+// usage: lift_diagnostic [candidates_per_object] [joint_torque_nm]
+//   [time_step_s] [gravity_m_per_s2] [self_locking 0|1]
+//   [stop_when_decided 0|1] [--quiet]
+#include <time.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "planner/closing/clearance_field.hpp"
+#include "planner/closing/grasp_check.hpp"
+#include "planner/closing/lift_test.hpp"
+#include "planner/closing/link_surface_samples.hpp"
+#include "planner/models/hand_loader.hpp"
+#include "planner/models/object_set.hpp"
+#include "planner/models/ode_thread.hpp"
+#include "planner/models/signed_distance_field.hpp"
+#include "planner/online/stage2_bench.hpp"
+
+namespace {
+
+double thread_cpu_s() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+struct Row {
+  std::string object;
+  double epsilon = 0.0;
+  bool accepted = false;
+  std::size_t check_fingers = 0;  // distinct fingers among the quality contacts
+  planner::closing::LiftTestResult lift;
+};
+
+// Distinct fingers (ancestor just below the palm) among contact links.
+std::size_t fingers_touching(const planner::models::HandModel& hand,
+                             std::span<const planner::closing::ContactRecord> records) {
+  std::vector<int> fingers;
+  for (const planner::closing::ContactRecord& record : records) {
+    int finger = -1;
+    for (int at = record.link; at >= 0 && at != hand.palm_link();
+         at = hand.links()[static_cast<std::size_t>(at)].parent_link) {
+      finger = at;
+    }
+    if (finger >= 0 && std::find(fingers.begin(), fingers.end(), finger) == fingers.end()) {
+      fingers.push_back(finger);
+    }
+  }
+  return fingers.size();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  planner::online::Stage2BenchOptions options;
+  planner::closing::LiftTestConfig lift_config;
+  bool quiet = false;
+  int positional = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--quiet") == 0) {
+      quiet = true;
+      continue;
+    }
+    const double value = std::atof(argv[i]);
+    switch (positional++) {
+      case 0:
+        options.candidates_per_object = static_cast<std::size_t>(value);
+        break;
+      case 1:
+        lift_config.joint_torque_nm = value;
+        break;
+      case 2:
+        lift_config.time_step_s = value;
+        break;
+      case 3:
+        lift_config.gravity_m_per_s2 = value;
+        break;
+      case 4:
+        lift_config.self_locking_fingers = value != 0.0;
+        break;
+      case 5:
+        lift_config.stop_when_decided = value != 0.0;
+        break;
+      default:
+        break;
+    }
+  }
+  const planner::models::OdeThreadScope ode;
+  const planner::models::HandModel hand = planner::models::load_hand("barrett");
+  const planner::closing::GraspCheckConfig check_config;
+  std::vector<Row> rows;
+  double lift_cpu_s = 0.0;
+  for (const planner::models::BuiltinObjectInfo& info : planner::models::builtin_objects()) {
+    const planner::models::ObjectModel object = planner::models::make_builtin_object(info.name);
+    const planner::models::SignedDistanceField field(object.mesh);
+    const planner::closing::ClearanceField clearance(object, field);
+    const planner::closing::LinkSurfaceSamples samples(hand, check_config.closing.sample_spacing_m);
+    planner::closing::GraspCheck check(hand, object, clearance, samples, check_config, nullptr);
+    const planner::closing::LiftTest lift(hand, object, lift_config);
+    for (const planner::online::PreGrasp& pregrasp :
+         planner::online::collect_pregrasps(hand, object, field, options)) {
+      const planner::closing::GraspCheckResult& checked =
+          check.check(pregrasp.X_ObjectHand, pregrasp.dofs_rad);
+      if (!checked.force_closure) {
+        continue;
+      }
+      Row row;
+      row.object = info.name;
+      row.epsilon = checked.quality.epsilon;
+      row.accepted = checked.accepted;
+      row.check_fingers = fingers_touching(hand, check.contacts());
+      const planner::closing::ClosingResult& closed = check.closing();
+      const double start_s = thread_cpu_s();
+      row.lift = lift.run(closed.X_ObjectHand, std::span(closed.dofs.data(), closed.dof_count),
+                          std::span(closed.breakaway_at.data(), closed.dof_count));
+      lift_cpu_s += thread_cpu_s() - start_s;
+      rows.push_back(row);
+    }
+  }
+  if (!quiet) {
+    std::printf(
+        "object eps acc fingers(check,lift) links pen_mm held | disp_mm rot_deg +x -x +y -y "
+        "+z -z\n");
+    for (const Row& row : rows) {
+      std::printf("%-9s %.3f %d %zu,%zu %zu %.2f %d |", row.object.c_str(), row.epsilon,
+                  row.accepted ? 1 : 0, row.check_fingers, row.lift.initial_contact_fingers,
+                  row.lift.initial_contact_links, 1e3 * row.lift.initial_penetration_m,
+                  row.lift.held ? 1 : 0);
+      for (std::size_t d = 0; d < 6; ++d) {
+        std::printf(" %5.1f/%4.1f", 1e3 * row.lift.displacement_per_direction_m[d],
+                    row.lift.rotation_per_direction_rad[d] * 57.29577951308232);
+      }
+      std::printf("\n");
+    }
+  }
+  double simulated_s = 0.0;
+  for (const Row& row : rows) {
+    simulated_s += row.lift.simulated_s;
+  }
+  const double tests = std::max<double>(1.0, static_cast<double>(rows.size()));
+  std::printf(
+      "lift tests %zu, lift CPU %.2f ms and %.3f s simulated per grasp (torque %.3f N m, step "
+      "%.4f s, self-locking %d, stop when decided %d)\n",
+      rows.size(), 1e3 * lift_cpu_s / tests, simulated_s / tests, lift_config.joint_torque_nm,
+      lift_config.time_step_s, lift_config.self_locking_fingers ? 1 : 0,
+      lift_config.stop_when_decided ? 1 : 0);
+  // Acceptance sweep: force closure and epsilon above the threshold.
+  for (const double threshold : {0.0, 0.02, 0.05, 0.08, 0.1, 0.15, 0.2}) {
+    std::size_t accepted = 0;
+    std::size_t held = 0;
+    std::size_t penetration = 0;
+    std::size_t fewer_than_two_fingers = 0;
+    std::array<std::size_t, 6> failed_direction{};
+    for (const Row& row : rows) {
+      if (row.epsilon <= threshold) {
+        continue;
+      }
+      ++accepted;
+      held += row.lift.held ? 1 : 0;
+      penetration += row.lift.initial_penetration_m > lift_config.max_initial_penetration_m ? 1 : 0;
+      fewer_than_two_fingers += row.check_fingers < 2 ? 1 : 0;
+      for (std::size_t d = 0; d < 6; ++d) {
+        failed_direction[d] += row.lift.held_per_direction[d] ? 0 : 1;
+      }
+    }
+    std::printf(
+        "eps > %.2f: accepted %3zu of %zu FC, held %3zu (%.2f), penetration>1mm %zu, <2 fingers "
+        "%zu, failed +x %zu -x %zu +y %zu -y %zu +z %zu -z %zu\n",
+        threshold, accepted, rows.size(), held,
+        accepted > 0 ? static_cast<double>(held) / static_cast<double>(accepted) : 0.0, penetration,
+        fewer_than_two_fingers, failed_direction[0], failed_direction[1], failed_direction[2],
+        failed_direction[3], failed_direction[4], failed_direction[5]);
+  }
+  // Per object at the configured threshold.
+  for (const planner::models::BuiltinObjectInfo& info : planner::models::builtin_objects()) {
+    std::size_t accepted = 0;
+    std::size_t held = 0;
+    for (const Row& row : rows) {
+      if (row.object == info.name && row.accepted) {
+        ++accepted;
+        held += row.lift.held ? 1 : 0;
+      }
+    }
+    std::printf("%-10s accepted %3zu held %3zu\n", info.name.c_str(), accepted, held);
+  }
+  return 0;
+}
