@@ -2,6 +2,10 @@ hand_add_gtest(closing_tests
   SOURCES hand_closer_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
+hand_add_gtest(lift_tests
+  SOURCES lift_test_test.cpp
+  LIBRARIES planner_closing
+  TIMEOUT 300)
 
 # Google Benchmark: closing checks per second (Barrett vs the object set),
 # force closure per material, time to first solution of the threaded planner.

@@ -7,7 +7,7 @@
 //
 // usage: lift_diagnostic [candidates_per_object] [joint_torque_nm]
 //   [time_step_s] [gravity_m_per_s2] [self_locking 0|1]
-//   [stop_when_decided 0|1] [--quiet]
+//   [stop_when_decided 0|1] [velocity_motor 0|1] [--quiet]
 #include <time.h>
 
 #include <algorithm>
@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
       case 5:
         lift_config.stop_when_decided = value != 0.0;
         break;
+      case 6:
+        lift_config.velocity_motor = value != 0.0;
+        break;
       default:
         break;
     }
@@ -141,7 +144,7 @@ int main(int argc, char** argv) {
         std::printf(" %5.1f/%4.1f", 1e3 * row.lift.displacement_per_direction_m[d],
                     row.lift.rotation_per_direction_rad[d] * 57.29577951308232);
       }
-      std::printf("\n");
+      std::printf(" | %.3f s\n", row.lift.simulated_s);
     }
   }
   double simulated_s = 0.0;
@@ -151,10 +154,10 @@ int main(int argc, char** argv) {
   const double tests = std::max<double>(1.0, static_cast<double>(rows.size()));
   std::printf(
       "lift tests %zu, lift CPU %.2f ms and %.3f s simulated per grasp (torque %.3f N m, step "
-      "%.4f s, self-locking %d, stop when decided %d)\n",
+      "%.4f s, self-locking %d, stop when decided %d, velocity motor %d)\n",
       rows.size(), 1e3 * lift_cpu_s / tests, simulated_s / tests, lift_config.joint_torque_nm,
       lift_config.time_step_s, lift_config.self_locking_fingers ? 1 : 0,
-      lift_config.stop_when_decided ? 1 : 0);
+      lift_config.stop_when_decided ? 1 : 0, lift_config.velocity_motor ? 1 : 0);
   // Acceptance sweep: force closure and epsilon above the threshold.
   for (const double threshold : {0.0, 0.02, 0.05, 0.08, 0.1, 0.15, 0.2}) {
     std::size_t accepted = 0;

@@ -108,8 +108,9 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       !hand_.forward_kinematics_joints(joints, X_ObjectHand, X_ObjectLink)) {
     return result;
   }
-  // Per joint: closing direction of its torque (0: locked).
+  // Per joint: closing direction of its torque (0: locked) and closing speed.
   std::vector<double> torque_sign(hand_.joint_count(), 0.0);
+  std::vector<double> closing_speed(hand_.joint_count(), 0.0);
   for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
     const models::Dof& dof = hand_.dofs()[d];
     const bool broken = dof.type == models::Dof::Type::breakaway && d < breakaway_at.size() &&
@@ -117,8 +118,10 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     for (const models::JointCoupling& coupling : dof.joints) {
       const bool frozen = broken && coupling.freezes_on_breakaway;
       if (!frozen && dof.closing_velocity_per_s != 0.0) {
-        torque_sign[static_cast<std::size_t>(coupling.joint)] =
-            dof.closing_velocity_per_s * coupling.ratio > 0.0 ? 1.0 : -1.0;
+        const double rate =
+            dof.closing_velocity_per_s * (broken ? coupling.ratio_after_breakaway : coupling.ratio);
+        torque_sign[static_cast<std::size_t>(coupling.joint)] = rate > 0.0 ? 1.0 : -1.0;
+        closing_speed[static_cast<std::size_t>(coupling.joint)] = std::abs(rate);
       }
     }
   }
@@ -158,6 +161,12 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
 
   bool all_held = true;
   for (int direction = 0; direction < 6; ++direction) {
+    // dWorldQuickStep reorders constraints with ODE's one global random
+    // generator, which otherwise carries over from earlier runs: reseed so a
+    // direction's result depends only on its input. (Lift tests running on
+    // several threads at once would share that generator; the bench and
+    // grasp-tool run them on one.)
+    dRandSetSeed(0);
     const dWorldID world = dWorldCreate();
     const dSpaceID space = dSimpleSpaceCreate(nullptr);
     const dJointGroupID contact_group = dJointGroupCreate(0);
@@ -229,6 +238,14 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
           // The hinge angle counts from the closed posture.
           dJointSetHingeParam(hinge, dParamLoStop, joint.lower - q);
           dJointSetHingeParam(hinge, dParamHiStop, joint.upper - q);
+          if (config_.velocity_motor) {
+            // ODE's motor is a constraint (solved implicitly, like a
+            // contact): no step-to-step chatter of a light link under a
+            // large explicit torque.
+            dJointSetHingeParam(hinge, dParamVel,
+                                sign * closing_speed[static_cast<std::size_t>(description.joint)]);
+            dJointSetHingeParam(hinge, dParamFMax, config_.joint_torque_nm);
+          }
           driven.emplace_back(hinge, sign);
         }
       }
@@ -309,7 +326,9 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     int rest_steps = 0;
     for (int step = 0; step < steps && !decided_before; ++step) {
       for (const auto& [hinge, sign] : driven) {
-        dJointAddHingeTorque(hinge, sign * config_.joint_torque_nm);
+        if (!config_.velocity_motor) {
+          dJointAddHingeTorque(hinge, sign * config_.joint_torque_nm);
+        }
         if (config_.self_locking_fingers) {
           // Worm drive: the finger may close further but not be pushed back
           // open, so the stop on the opening side follows the joint.

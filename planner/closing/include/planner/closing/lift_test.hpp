@@ -10,8 +10,9 @@
 // torque and, by default, unable to open (self-locking worm drive); a joint
 // frozen by breakaway is locked instead; finger bodies feel no gravity (the
 // hand holds itself). Friction per contact from the material
-// pair, as in the closing check. Deterministic: fixed steps, fresh world per
-// direction. Call on a thread inside a models::OdeThreadScope.
+// pair, as in the closing check. Deterministic: fixed steps, fresh world and
+// reseeded ODE random generator per direction (so one lift test at a time
+// per process). Call on a thread inside a models::OdeThreadScope.
 #pragma once
 
 #include <array>
@@ -37,6 +38,13 @@ struct LiftTestConfig {
   // 1.14 N m at which the firmware relieves the load, so the real finger
   // sustains it. (The earlier 0.3 was a guess.)
   double joint_torque_nm = 0.5;
+  // How the torque is applied. true: as the Barrett closes, a velocity
+  // motor (the DOF's closing speed from the hand model) whose torque is
+  // capped at joint_torque_nm, so a blocked finger presses with exactly that
+  // torque; ODE solves it implicitly. false: an explicit constant torque,
+  // which makes the 50 g links chatter at 1 ms steps (hinge rates of
+  // 1-2 rad/s after 1 s, the object never at rest; see lift_diagnostic).
+  bool velocity_motor = true;
   double finger_link_mass_kg = 0.05;
   // The finger joints are driven through worm gears (devices.md §B) and the
   // finger pucks run with HOLD = 0, yet a closed Barrett holds its object:

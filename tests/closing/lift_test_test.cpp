@@ -1,0 +1,123 @@
+// Physics lift test with the Barrett: an enveloping cylinder grasp holds in
+// all six gravity directions; one finger alone does not hold; a
+// grasp starting in penetration fails before any simulation; the result is
+// deterministic.
+#include "planner/closing/lift_test.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "closing_fixture.hpp"
+
+namespace {
+
+using namespace closing_test;
+using planner::closing::LiftTest;
+using planner::closing::LiftTestConfig;
+using planner::closing::LiftTestResult;
+using planner::models::make_cylinder;
+using planner::models::make_object;
+
+constexpr double kOpen[4] = {0.0, 0.0, 0.0, 0.0};
+constexpr double kRadius_m = 0.035;
+
+// The enveloping grasp of hand_closer_test: palm 25 mm from a 35 mm
+// cylinder, approach to contact, every finger closed onto the surface.
+struct EnvelopingGrasp {
+  EnvelopingGrasp() : rig(make_object("cylinder", make_cylinder(kRadius_m, 0.15))) {
+    rig.check->check(
+        barrett_facing_minus_x(Vector3(kRadius_m + 0.025 + kBarrettPalmOffset_m, 0, 0)), kOpen);
+    const auto& closing = rig.check->closing();
+    X_ObjectHand = closing.X_ObjectHand;
+    dofs.assign(closing.dofs.begin(), closing.dofs.begin() + closing.dof_count);
+    breakaway_at.assign(closing.breakaway_at.begin(),
+                        closing.breakaway_at.begin() + closing.dof_count);
+  }
+  LiftTestResult lift(const LiftTestConfig& config = {}) const {
+    const LiftTest test(rig.hand, rig.object, config);
+    return test.run(X_ObjectHand, dofs, breakaway_at);
+  }
+
+  ClosingRig rig;
+  Pose X_ObjectHand = Pose::Identity();
+  std::vector<double> dofs;
+  std::vector<double> breakaway_at;
+};
+
+TEST(LiftTest, EnvelopingCylinderGraspHoldsInAllSixDirections) {
+  const EnvelopingGrasp grasp;
+  ASSERT_TRUE(grasp.rig.check->result().accepted);
+  const LiftTestConfig config;
+  const LiftTestResult result = grasp.lift(config);
+  EXPECT_TRUE(result.held);
+  EXPECT_EQ(result.directions_run, 6u);
+  for (std::size_t d = 0; d < 6; ++d) {
+    EXPECT_TRUE(result.held_per_direction[d]) << d;
+  }
+  EXPECT_LT(result.max_displacement_m, config.max_displacement_m);
+  EXPECT_LT(result.max_rotation_rad, config.max_rotation_rad);
+  EXPECT_LT(result.initial_penetration_m, config.max_initial_penetration_m);
+  EXPECT_EQ(result.initial_contact_fingers, 3u);
+  // The criteria are the issue's: 100 g, 2 cm, 15 degrees, 1 mm.
+  EXPECT_DOUBLE_EQ(config.object_mass_kg, 0.100);
+  EXPECT_DOUBLE_EQ(config.max_displacement_m, 0.02);
+  EXPECT_NEAR(config.max_rotation_rad * 180.0 / std::numbers::pi, 15.0, 1e-12);
+  EXPECT_DOUBLE_EQ(config.max_initial_penetration_m, 0.001);
+}
+
+// One fingertip alone, nothing opposing it, must not hold: a 20 mm thick
+// disk sits between fingers 1 and 2 (25 mm either side of it) so only
+// finger 3 reaches it, and 60 mm out from the palm (no approach to contact)
+// so only its distal link does. (Nearer, finger 3 hooks the disk between
+// its two links and, with rubber's friction of 1, holds it alone.)
+TEST(LiftTest, OneFingerAloneDoesNotHold) {
+  planner::closing::GraspCheckConfig check_config;
+  check_config.closing.approach_to_contact = false;
+  ClosingRig rig(make_object("disk", make_cylinder(kRadius_m, 0.02)), check_config);
+  rig.check->check(barrett_facing_minus_x(Vector3(kRadius_m + 0.060 + kBarrettPalmOffset_m, 0, 0)),
+                   kOpen);
+  const auto& closing = rig.check->closing();
+  ASSERT_EQ(closing.status, planner::closing::ClosingStatus::converged);
+  EXPECT_FALSE(rig.check->result().force_closure);
+  LiftTestConfig config;
+  config.stop_when_decided = false;  // every direction, to see which fail
+  const LiftTest test(rig.hand, rig.object, config);
+  const LiftTestResult result =
+      test.run(closing.X_ObjectHand, std::span(closing.dofs.data(), closing.dof_count),
+               std::span(closing.breakaway_at.data(), closing.dof_count));
+  EXPECT_FALSE(result.held);
+  EXPECT_EQ(result.initial_contact_links, 1u);
+  EXPECT_EQ(result.initial_contact_fingers, 1u);
+  EXPECT_LT(result.initial_penetration_m, config.max_initial_penetration_m);
+  std::size_t failed = 0;
+  for (bool held : result.held_per_direction) {
+    failed += held ? 0 : 1;
+  }
+  EXPECT_GE(failed, 3u);
+}
+
+TEST(LiftTest, InitialPenetrationFailsWithoutSimulating) {
+  EnvelopingGrasp grasp;
+  // 3 mm further along the approach (hand z = object -x): the palm is inside.
+  grasp.X_ObjectHand.translation() += Vector3(-0.003, 0.0, 0.0);
+  const LiftTestResult result = grasp.lift();
+  EXPECT_FALSE(result.held);
+  EXPECT_GT(result.initial_penetration_m, 0.001);
+  EXPECT_EQ(result.simulated_s, 0.0);
+}
+
+TEST(LiftTest, SameGraspGivesTheSameResult) {
+  const EnvelopingGrasp grasp;
+  const LiftTestResult first = grasp.lift();
+  const LiftTestResult second = grasp.lift();
+  EXPECT_EQ(first.held, second.held);
+  EXPECT_EQ(first.displacement_per_direction_m, second.displacement_per_direction_m);
+  EXPECT_EQ(first.rotation_per_direction_rad, second.rotation_per_direction_rad);
+  EXPECT_EQ(first.simulated_s, second.simulated_s);
+}
+
+}  // namespace
