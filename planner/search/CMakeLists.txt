@@ -12,6 +12,7 @@ target_link_libraries(planner_search PUBLIC planner_core Eigen3::Eigen PRIVATE h
 if(TARGET planner_models AND TARGET planner_quality)
   target_sources(planner_search PRIVATE
     src/posed_hand.cpp
+    src/finger_sweep.cpp
     src/hand_legality.cpp
     src/potential_quality_energy.cpp
     src/hand_object_search.cpp

@@ -9,6 +9,7 @@ hand_add_gtest(search_tests
 if(TARGET planner_models AND TARGET planner_quality)
   hand_add_gtest(search_hand_tests
     SOURCES potential_quality_energy_test.cpp hand_legality_test.cpp hand_object_search_test.cpp
+      finger_sweep_test.cpp
     LIBRARIES planner_search)
 endif()
 

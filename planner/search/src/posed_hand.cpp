@@ -20,6 +20,7 @@ void PosedHand::place(const HandPlacement& placement) noexcept {
   const std::size_t count = std::min(placement.amplitudes.size(), amplitudes_.size());
   std::copy_n(placement.amplitudes.begin(), count, amplitudes_.begin());
   hand_.amplitudes_to_dofs(amplitudes_, dof_values_);
+  X_ObjectHand_ = placement.X_ObjectHand;
   hand_.forward_kinematics(dof_values_, placement.X_ObjectHand, X_ObjectLink_);
   hand_.virtual_contact_points(X_ObjectLink_, virtual_contacts_);
   placed_id_ = placement.placement_id;

@@ -23,6 +23,7 @@ PotentialQualityEnergy::PotentialQualityEnergy(PosedHand& posed_hand,
     : posed_hand_(posed_hand),
       distance_field_(distance_field),
       config_(config),
+      sweep_(posed_hand.hand(), distance_field, object, config.sweep),
       wrench_frame_{object.mass.center_of_mass_m,
                     object.max_radius_m > 0 ? object.max_radius_m : 1.0},
       forces_(posed_hand.hand().virtual_contacts().size() *
@@ -60,6 +61,12 @@ PotentialQualityBreakdown PotentialQualityEnergy::evaluate_placed() noexcept {
   PotentialQualityBreakdown result;
   const auto contacts = posed_hand_.virtual_contacts();
   const bool six_d = config_.space == PotentialQualitySpace::wrench_6d;
+  const std::span<const models::VirtualContact> model_contacts =
+      posed_hand_.hand().virtual_contacts();
+  const bool sweep_needed =
+      config_.obstacle_aware && (sweep_.has_obstacles() || config_.drop_missing_fingers);
+  std::span<const SweepStop> stops;
+  bool swept = false;
   double contact_sum = 0.0;
   std::size_t points = 0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
@@ -73,6 +80,22 @@ PotentialQualityBreakdown PotentialQualityEnergy::evaluate_placed() noexcept {
     const double factor = distance_factor(distance_m, normal_cosine);
     if (factor <= 0.0) {
       continue;
+    }
+    if (sweep_needed) {
+      // Only states with a contact in range pay for the forecast.
+      if (!swept) {
+        stops = sweep_.sweep(posed_hand_.dof_values(), posed_hand_.X_ObjectHand());
+        swept = true;
+      }
+      const int dof =
+          sweep_.closing_dof_of_link(static_cast<std::size_t>(std::max(model_contacts[i].link, 0)));
+      const SweepStop stop = dof >= 0 ? stops[static_cast<std::size_t>(dof)] : SweepStop::object;
+      const bool missing = stop == SweepStop::finger || stop == SweepStop::limit;
+      if (stop == SweepStop::obstacle || (config_.drop_missing_fingers && missing)) {
+        ++result.blocked_contacts;
+        contact_sum += config_.blocked_contact_penalty;
+        continue;
+      }
     }
     if (factor > config_.active_factor) {
       ++result.active_contacts;

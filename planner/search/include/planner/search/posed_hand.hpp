@@ -26,6 +26,7 @@ class PosedHand {
   const models::HandModel& hand() const { return hand_; }
   std::span<const double> dof_values() const { return dof_values_; }
   std::span<const Pose> X_ObjectLink() const { return X_ObjectLink_; }
+  const Pose& X_ObjectHand() const { return X_ObjectHand_; }
   // One per hand.virtual_contacts(): position and outward normal, object frame.
   std::span<const models::SurfacePoint> virtual_contacts() const { return virtual_contacts_; }
 
@@ -34,6 +35,7 @@ class PosedHand {
   std::vector<double> amplitudes_;
   std::vector<double> dof_values_;
   std::vector<Pose> X_ObjectLink_;
+  Pose X_ObjectHand_ = Pose::Identity();
   std::vector<models::SurfacePoint> virtual_contacts_;
   std::uint64_t placed_id_ = 0;
   bool placed_ = false;

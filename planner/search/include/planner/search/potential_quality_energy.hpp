@@ -26,6 +26,14 @@
 //   guided energy (default): E = E_pq when there is potential closure, else
 //   E_c. Negative means "potentially force closure"; positive values guide
 //   the search toward the object.
+//
+//   obstacles (this project's addition, on by default): when the object has
+//   obstacles and some contact has f_i > 0, a FingerSweep forecasts the
+//   closing; the contacts on a finger it sees reaching into an obstacle
+//   before the object count as f_i = 0, and each adds
+//   blocked_contact_penalty to the sum behind E_c, as if it were that far
+//   off in mm. Such fingers stop on the table in stage 2, so their contacts
+//   never form.
 #pragma once
 
 #include <cstddef>
@@ -36,6 +44,7 @@
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/quality/contact.hpp"
 #include "planner/quality/expanding_polytope.hpp"
+#include "planner/search/finger_sweep.hpp"
 #include "planner/search/posed_hand.hpp"
 #include "planner/search/state_evaluation.hpp"
 
@@ -58,6 +67,11 @@ struct PotentialQualityConfig {
   // Facet pool of the 6-D solver (~250 bytes each); a state needing more
   // reports no potential closure (counted in statistics). Unused in 3-D.
   std::size_t max_facets_6d = 50000;
+  // See "obstacles" above; false: the reference's obstacle-blind energy.
+  bool obstacle_aware = true;
+  double blocked_contact_penalty = 50.0;
+  bool drop_missing_fingers = true;
+  FingerSweepConfig sweep;
 };
 
 // Everything one evaluation computed, for tests and diagnostics.
@@ -68,6 +82,7 @@ struct PotentialQualityBreakdown {
   bool potential_closure = false;
   std::size_t active_contacts = 0;
   std::size_t scaled_points = 0;
+  std::size_t blocked_contacts = 0;  // dropped: their finger reaches an obstacle first
 };
 
 class PotentialQualityEnergy final : public SearchEnergy {
@@ -92,6 +107,7 @@ class PotentialQualityEnergy final : public SearchEnergy {
   PosedHand& posed_hand_;
   const models::SignedDistanceField& distance_field_;
   PotentialQualityConfig config_;
+  FingerSweep sweep_;
   quality::WrenchFrame wrench_frame_;
   std::vector<double> friction_;  // per virtual contact
   std::vector<quality::Force> forces_;
