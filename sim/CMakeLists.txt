@@ -5,6 +5,7 @@ add_library(sim STATIC
   src/barrett_hand_emulator.cpp
   src/barrett_puck_protocol.cpp
   src/device_stepping_clock.cpp
+  src/wall_stepping_clock.cpp
   src/flock_record_encoder.cpp
   src/flock_tracker_simulator.cpp
   src/pty_serial_port.cpp
@@ -19,7 +20,15 @@ target_link_libraries(sim PUBLIC hal Boost::headers PRIVATE hand_warnings)
 
 # The scenario runner: the real firmware and planner wired to the devices.
 add_library(sim_runner STATIC
+  src/barrett_hand_rig.cpp
+  src/dof_contact_physics.cpp
+  src/motor_hand_rig.cpp
+  src/session_parts.cpp
+  src/simulated_hand_rig.cpp
+  src/simulated_motor_actuator.cpp
+  src/simulated_motor_hand.cpp
   src/hand_object_physics.cpp
+  src/realtime_session_runner.cpp
   src/replay_writer.cpp
   src/scenario_loader.cpp
   src/scene_export.cpp

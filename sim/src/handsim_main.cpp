@@ -30,8 +30,10 @@ void print_usage(std::FILE* stream) {
       "Runs a simulated interactive grasping session: the real firmware (RT loop,\n"
       "interaction state machine, safety envelope, Barrett and Flock drivers) and the\n"
       "real on-line planner against the simulated hand, tracker and user, in lockstep\n"
-      "on simulated time (deterministic for a seed). No scenario: the default one\n"
-      "(Barrett hand, built-in mug). --object / --approach-from replace the scenario's\n"
+      "on simulated time (deterministic for a seed), or with --realtime on the real\n"
+      "monotonic clock (RT loop and planner on their own threads, best effort; results\n"
+      "vary with thread timing). No scenario: the default one\n"
+      "(Barrett hand, built-in cylinder). --object / --approach-from replace the scenario's\n"
       "object and first approach direction (object frame, from the object toward the\n"
       "hand). Exit 0 when the scenario's expectations hold, 1 when not, 2 on bad input.\n",
       stream);
@@ -135,13 +137,6 @@ int run_command(std::span<char*> arguments) {
   if (run.seed) {
     scenario.seed = *run.seed;
   }
-  if (run.realtime) {
-    std::fputs(
-        "handsim run: --realtime is not implemented in this build (lockstep only); run "
-        "without it\n",
-        stderr);
-    return kExitUsage;
-  }
 
   sim::SessionOptions options;
   options.scenario = scenario;
@@ -153,7 +148,7 @@ int run_command(std::span<char*> arguments) {
   }
   sim::SessionResult result;
   try {
-    result = sim::run_lockstep_session(options);
+    result = run.realtime ? sim::run_realtime_session(options) : sim::run_lockstep_session(options);
   } catch (const std::invalid_argument& error) {
     std::fprintf(stderr, "handsim run: %s\n", error.what());  // unknown object, bad mesh
     return kExitUsage;

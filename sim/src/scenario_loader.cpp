@@ -226,7 +226,7 @@ void read_expect(const Reader& r, const YAML::Node& node, Expectations& expect) 
   r.only_keys(node, "expect",
               {"grasp_held", "max_time_to_first_preshape_s", "max_time_to_close_s", "lifecycle",
                "fault_reason", "min_close_refused", "max_allocations_after_arm", "max_overruns",
-               "min_grasps_held", "motors_stopped"});
+               "min_grasps_held", "motors_stopped", "min_dofs_stopped_on_object"});
   if (node["motors_stopped"]) {
     expect.motors_stopped = r.boolean(node["motors_stopped"], "expect.motors_stopped");
   }
@@ -269,6 +269,10 @@ void read_expect(const Reader& r, const YAML::Node& node, Expectations& expect) 
   count("min_close_refused", expect.min_close_refused);
   count("max_allocations_after_arm", expect.max_allocations_after_arm);
   count("max_overruns", expect.max_overruns);
+  if (node["min_dofs_stopped_on_object"]) {
+    expect.min_dofs_stopped_on_object = static_cast<std::uint32_t>(
+        r.number(node["min_dofs_stopped_on_object"], "expect.min_dofs_stopped_on_object", 0, 64));
+  }
   if (node["min_grasps_held"]) {
     expect.min_grasps_held = static_cast<std::uint32_t>(
         r.number(node["min_grasps_held"], "expect.min_grasps_held", 0, 1e6));

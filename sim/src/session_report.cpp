@@ -73,6 +73,17 @@ bool check_expectations(const Expectations& expect, SessionResult& result) {
     failed.push_back("grasps_held: expected >= " + std::to_string(*expect.min_grasps_held) +
                      ", got " + std::to_string(result.grasps_held));
   }
+  if (expect.min_dofs_stopped_on_object) {
+    if (!result.dofs_stopped_on_object) {
+      failed.push_back(
+          "dofs_stopped_on_object: not measured (no lift after a close, or a hand "
+          "without simulated motors)");
+    } else if (*result.dofs_stopped_on_object < *expect.min_dofs_stopped_on_object) {
+      failed.push_back("dofs_stopped_on_object: expected >= " +
+                       std::to_string(*expect.min_dofs_stopped_on_object) + ", got " +
+                       std::to_string(*result.dofs_stopped_on_object));
+    }
+  }
   if (expect.motors_stopped && *expect.motors_stopped != result.motors_stopped) {
     failed.push_back(std::string("motors_stopped: expected ") +
                      (*expect.motors_stopped ? "true" : "false") + ", got " +
@@ -102,24 +113,39 @@ std::string report_json(const SessionResult& r) {
   } else {
     report["lift_test"] = nullptr;
   }
+  if (!r.lift_test_skipped.empty()) {
+    report["lift_test_skipped"] = r.lift_test_skipped;
+  }
   report["approaches_tried"] = r.approaches_tried;
   report["executed_grasp"] = {
       {"planned_closed_dofs_rad", r.planned_closed_dofs_rad},
       {"executed_dofs_rad", r.executed_dofs_rad},
       {"wrist_position_error_m", r.grasp_position_error_m},
+      {"dofs_stopped_on_object", optional_json(r.dofs_stopped_on_object)},
       {"planned_lift_held",
        r.planned_lift_test ? nlohmann::json(r.planned_lift_test->held) : nlohmann::json(nullptr)}};
+  const bool lockstep = r.mode == "lockstep";
   report["rt"] = {
       {"cycles", r.cycles},
+      {"rate_hz", r.rate_hz},
+      {"measured_rate_hz", r.measured_rate_hz},
       {"overruns", r.overruns},
+      {"missed_releases", r.missed_releases},
       {"compute_us_p999", r.compute_us_p999},
       {"latency_us_p99", r.latency_us_p99},
+      {"latency_us_max", r.latency_us_max},
       {"compute_us_max", r.compute_us_max},
-      {"wall_cycles_over_period", r.wall_cycles_over_period},
-      {"clock", r.mode == "lockstep"
-                    ? "simulated: overruns and latency are on the simulated clock (0 by "
-                      "construction in lockstep); compute times are wall-clock"
-                    : "real"}};
+      {"wall_cycles_over_period",
+       lockstep ? nlohmann::json(r.wall_cycles_over_period) : nlohmann::json(nullptr)},
+      {"setup_failures", r.rt_setup_failures},
+      {"device_step_late_us_p99",
+       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_late_us_p99)},
+      {"device_step_late_us_max",
+       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_late_us_max)},
+      {"clock", lockstep ? "simulated: overruns and latency are on the simulated clock (0 by "
+                           "construction in lockstep); compute times are wall-clock"
+                         : "real: CLOCK_MONOTONIC (PosixClock), PeriodicDriver on its own "
+                           "thread, best effort"}};
   report["allocations_after_arm"] = optional_json(r.allocations_after_arm);
   if (r.has_can) {
     report["can"] = {{"frames_tx", r.can_frames_tx},
@@ -175,7 +201,8 @@ std::string summary_text(const SessionResult& r) {
                   r.lift_test->held ? "held" : "dropped", r.lift_test->max_displacement_m * 1e3,
                   r.lift_test->max_rotation_rad * 180.0 / 3.14159265358979, r.approaches_tried);
   } else {
-    std::snprintf(line, sizeof line, "lift test: not run   approaches tried: %u\n",
+    std::snprintf(line, sizeof line, "lift test: not run%s%s   approaches tried: %u\n",
+                  r.lift_test_skipped.empty() ? "" : ": ", r.lift_test_skipped.c_str(),
                   r.approaches_tried);
   }
   text += line;
@@ -187,10 +214,26 @@ std::string summary_text(const SessionResult& r) {
       r.compute_us_p999, r.compute_us_max,
       r.allocations_after_arm ? std::to_string(*r.allocations_after_arm).c_str() : "not measured");
   text += line;
+  if (r.mode != "lockstep") {
+    std::snprintf(line, sizeof line,
+                  "rt (real clock): %.1f Hz measured for %.0f Hz, wake-up latency p99 %.1f us "
+                  "(max %.1f us), %llu releases missed%s\n",
+                  r.measured_rate_hz, r.rate_hz, r.latency_us_p99, r.latency_us_max,
+                  static_cast<unsigned long long>(r.missed_releases),
+                  r.rt_setup_failures.empty() ? "" : ", best effort (SCHED_FIFO/affinity refused)");
+    text += line;
+  }
   if (r.has_can) {
     std::snprintf(line, sizeof line, "can: %llu frames sent, %llu received, bus load %.1f %%\n",
                   static_cast<unsigned long long>(r.can_frames_tx),
                   static_cast<unsigned long long>(r.can_frames_rx), 100.0 * r.can_bus_load);
+    text += line;
+  } else {
+    std::snprintf(
+        line, sizeof line,
+        "motors: simulated (no CAN model), %s DOFs stopped on the "
+        "object at the lift\n",
+        r.dofs_stopped_on_object ? std::to_string(*r.dofs_stopped_on_object).c_str() : "-");
     text += line;
   }
   std::snprintf(line, sizeof line, "tracker: %llu records, %llu resyncs   controller: %s, %s%s%s\n",

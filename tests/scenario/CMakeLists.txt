@@ -15,3 +15,10 @@ hand_add_gtest(scenario_soak_tests
   LIBRARIES sim_runner
   LABELS soak
   TIMEOUT 1800)
+
+# A few seconds of the default session on the real clock (threads, wall time).
+hand_add_gtest(scenario_realtime_tests
+  SOURCES realtime_session_test.cpp
+  LIBRARIES sim_runner
+  LABELS integration
+  TIMEOUT 120)

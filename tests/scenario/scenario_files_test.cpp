@@ -62,6 +62,33 @@ TEST(SideApproach, UserTriesTheNextDirectionAndCloses) {
   EXPECT_EQ(result.lifecycle, "armed");
 }
 
+// Hands without a CAN model run on simulated motors: the controller closes
+// them and every DOF stops where its links touch the object. (Measured
+// planned-vs-executed differences: DLR 0.005 rad, human 0.15 rad, Robonaut
+// 0.6 rad, so no as-planned check here.) No hold is claimed: the lift test
+// is not run for these hands and the report says why.
+class HandWithoutCan : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HandWithoutCan, ClosesOnTheObjectAndStopsThereWithoutAllocating) {
+  const sim::SessionResult result = run_file(GetParam());
+  ASSERT_TRUE(result.time_to_close_s.has_value()) << sim::summary_text(result);
+  EXPECT_FALSE(result.has_can);
+  ASSERT_TRUE(result.dofs_stopped_on_object.has_value());
+  EXPECT_GE(*result.dofs_stopped_on_object, 1U);
+  EXPECT_EQ(result.executed_dofs_rad.size(), result.planned_closed_dofs_rad.size());
+  EXPECT_FALSE(result.lift_test.has_value());
+  EXPECT_FALSE(result.lift_test_skipped.empty());
+  EXPECT_FALSE(result.grasp_held);
+  EXPECT_EQ(result.interaction, "holding");
+  EXPECT_EQ(result.lifecycle, "armed");
+  ASSERT_TRUE(result.allocations_after_arm.has_value());
+  EXPECT_EQ(*result.allocations_after_arm, 0U);
+}
+
+INSTANTIATE_TEST_SUITE_P(SimulatedMotors, HandWithoutCan,
+                         ::testing::Values("human_mug.yaml", "dlr_cylinder.yaml",
+                                           "robonaut_flask.yaml"));
+
 TEST(FaultScenario, TrackerSilenceRefusesCloseThenGraspsWhenTheStreamIsBack) {
   const sim::SessionResult result = run_file("fault_tracker_silence.yaml");
   EXPECT_GE(result.close_refused, 1U);

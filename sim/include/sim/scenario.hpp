@@ -66,6 +66,9 @@ struct Expectations {
   std::optional<std::uint64_t> max_overruns;
   std::optional<std::uint32_t> min_grasps_held;  // soak: cycles whose lift held
   std::optional<bool> motors_stopped;            // every answering puck idle at the end
+  // Simulated motors: at least this many DOFs closed onto the object and
+  // stopped there (the fingers closed on it, whether or not the grasp held).
+  std::optional<std::uint32_t> min_dofs_stopped_on_object;
 };
 
 struct Scenario {

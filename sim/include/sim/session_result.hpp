@@ -30,22 +30,37 @@ struct SessionResult {
   std::optional<double> time_to_close_s;           // from arming to the "close" press
   std::optional<double> epsilon;                   // planned epsilon of the grasp executed
   std::optional<LiftOutcome> lift_test;            // of the first executed grasp
+  std::string lift_test_skipped;                   // why lift_test is absent after a lift
   // The first executed grasp: what the planner planned and what the hand did.
   std::vector<double> planned_closed_dofs_rad;
   std::vector<double> executed_dofs_rad;
-  std::optional<LiftOutcome> planned_lift_test;  // the same test at the planned grasp
-  double grasp_position_error_m = 0.0;           // true wrist vs planned, at "close"
+  std::optional<LiftOutcome> planned_lift_test;
+  // DOFs the simulated motors stopped on the object at the lift (hands
+  // without a CAN model; the Barrett emulator does not report it).
+  std::optional<std::uint32_t> dofs_stopped_on_object;  // the same test at the planned grasp
+  double grasp_position_error_m = 0.0;                  // true wrist vs planned, at "close"
   std::uint32_t approaches_tried = 0;
   std::uint32_t grasps_executed = 0;
   std::uint32_t grasps_held = 0;
 
   // RT loop
+  double rate_hz = 0.0;           // configured
+  double measured_rate_hz = 0.0;  // cycles per second of the loop's clock while armed
   std::uint64_t cycles = 0;
   std::uint64_t overruns = 0;                 // on the loop's clock
+  std::uint64_t missed_releases = 0;          // realtime: release points skipped after overruns
   std::uint64_t wall_cycles_over_period = 0;  // lockstep: wall compute > period (host load)
   double compute_us_p999 = 0.0;               // wall-clock compute time of run_cycle
   double compute_us_max = 0.0;
-  double latency_us_p99 = 0.0;                         // wake-up latency on the loop's clock
+  double latency_us_p99 = 0.0;  // wake-up latency on the loop's clock
+  double latency_us_max = 0.0;
+  // Realtime: the thread attributes refused in best-effort mode (SCHED_FIFO
+  // without the privilege, ...).
+  std::vector<std::string> rt_setup_failures;
+  // Realtime: how late the simulated devices stepped after their 1 ms ticks
+  // (the world thread's wake-up latency plus the previous tick's work).
+  double device_step_late_us_p99 = 0.0;
+  double device_step_late_us_max = 0.0;
   std::optional<std::uint64_t> allocations_after_arm;  // nullopt: not measured
 
   // CAN (host side); absent for hands without a CAN model.

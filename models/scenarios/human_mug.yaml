@@ -1,0 +1,20 @@
+# The 20-DOF human hand model on the mug, from above, then from the side. It
+# has no CAN model: the controller drives simulated motors that move each DOF
+# directly and stop it where its links touch the mug.
+# What is checked, and all that is claimed: the planner shows a pre-shape, the
+# user closes on it, and the fingers close onto the mug and stop there
+# (min_dofs_stopped_on_object). No hold is claimed: planner/closing's lift
+# test crashes inside ODE for this hand model, so handsim does not run it
+# (the report says so under lift_test_skipped).
+name: human-mug
+hand: human
+object: mug
+approaches_from: [[0, 0, 1], [1, 0, 0]]
+seed: 1
+duration_s: 25
+expect:
+  max_time_to_first_preshape_s: 5
+  max_time_to_close_s: 12
+  min_dofs_stopped_on_object: 6
+  lifecycle: armed
+  max_allocations_after_arm: 0

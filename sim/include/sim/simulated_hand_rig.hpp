@@ -1,0 +1,89 @@
+// The hand side of a handsim session, whichever hand it is: the simulated
+// device(s) with their contact physics, and the firmware's HandActuator port
+// over them. Two rigs: the Barrett (the real Barrett driver on the virtual
+// CAN bus, puck emulator) and the simulated motors of hands without a CAN
+// model (human, DLR, Robonaut). The runner sets the wrist pose, steps
+// device() on the device thread and hands actuator() to the RT loop.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include "firmware/hand_limits.hpp"
+#include "firmware/ports/hand_actuator.hpp"
+#include "hal/clock.hpp"
+#include "planner/core/pose.hpp"
+#include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+#include "sim/session_result.hpp"
+#include "sim/stepped_device.hpp"
+
+namespace sim {
+
+// The simulated hand's posture in model DOFs, with the breakaway records (NaN
+// while engaged) the lift test and the scene export need.
+struct HandPosture {
+  std::size_t dof_count = 0;
+  std::array<double, firmware::kMaxHandDofs> dofs_rad{};
+  std::array<double, firmware::kMaxHandDofs> breakaway_at_rad{};
+  std::span<const double> dofs() const noexcept { return {dofs_rad.data(), dof_count}; }
+  std::span<const double> breakaway() const noexcept {
+    return {breakaway_at_rad.data(), dof_count};
+  }
+};
+
+class SimulatedHandRig {
+ public:
+  virtual ~SimulatedHandRig() = default;
+
+  // Configuration time: brings the device up through the firmware's drivers
+  // with `clock` stepping the devices while it waits. Throws
+  // std::runtime_error naming the problem.
+  virtual void bring_up(hal::Clock& clock) = 0;
+  virtual SteppedDevice& device() noexcept = 0;
+  // The Barrett's CAN bus; false for simulated motors.
+  virtual bool has_can() const noexcept = 0;
+  virtual firmware::HandActuator& actuator() noexcept = 0;
+
+  // Device thread, before the devices step.
+  virtual void set_hand_pose(const planner::Pose& X_ObjectHand) noexcept = 0;
+  // Device thread.
+  virtual HandPosture posture() const noexcept = 0;
+
+  // Faults of the scenario (CAN hands only; false: this rig has no such part).
+  // Device thread.
+  virtual bool silence_puck(std::size_t /*puck*/) noexcept { return false; }
+  virtual bool inject_bus_off() noexcept { return false; }
+
+  // Device thread; call after the RT loop stopped or from its own thread in lockstep.
+  virtual void mark_arm_time() noexcept {}
+  // Fills the CAN, motor and contact figures at the end of a run.
+  virtual void finish(SessionResult& result, double run_s) const = 0;
+  // DOFs stopped on the object now (simulated motors only).
+  virtual std::optional<std::uint32_t> dofs_stopped_on_object() const noexcept {
+    return std::nullopt;
+  }
+};
+
+std::unique_ptr<SimulatedHandRig> make_barrett_hand_rig(const planner::models::HandModel& hand,
+                                                        const planner::models::ObjectModel& object,
+                                                        const hal::Clock& rt_clock);
+std::unique_ptr<SimulatedHandRig> make_motor_hand_rig(
+    const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
+    std::span<const double> tracking_speed_rad_per_s);
+
+// The rig for `hand`: the Barrett CAN hand for the 4-DOF "barrett" model,
+// simulated motors for any other. rt_clock: what the RT loop's driver
+// objects read time from (the Barrett HandLink's deadlines).
+// tracking_speed_rad_per_s: the simulated motors' speed per DOF.
+// Construct inside a models::OdeThreadScope on the device thread.
+std::unique_ptr<SimulatedHandRig> make_hand_rig(const planner::models::HandModel& hand,
+                                                const planner::models::ObjectModel& object,
+                                                const hal::Clock& rt_clock,
+                                                std::span<const double> tracking_speed_rad_per_s);
+
+}  // namespace sim

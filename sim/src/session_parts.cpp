@@ -1,0 +1,142 @@
+// Pieces both session runners use; see the header.
+#include "session_parts.hpp"
+
+#include <stdexcept>
+
+namespace sim::detail {
+
+namespace {
+
+// The transmitter stands this far from the object along world -x, so every
+// wrist position of a scenario stays inside the 36-inch range in the
+// forward hemisphere.
+constexpr double kTrackerOffset_m = 0.45;
+
+}  // namespace
+
+UserWorld make_world(const planner::models::HandModel& hand,
+                     const planner::models::ObjectModel& object) {
+  UserWorld world;
+  world.X_WorldObject = object.X_WorldObject;
+  world.center_Object = object.mass.center_of_mass_m;
+  world.R_HandApproach = hand.X_HandApproach().linear();
+  world.X_WorldTracker = planner::Pose::Identity();
+  world.X_WorldTracker.translation() =
+      object.X_WorldObject * world.center_Object - planner::Vector3(kTrackerOffset_m, 0.0, 0.0);
+  return world;
+}
+
+FlockTrackerConfig tracker_config_for(const Scenario& scenario) {
+  FlockTrackerConfig config;
+  config.seed = scenario.seed;
+  config.position_noise_m = scenario.tracker.position_noise_m;
+  config.angle_noise_rad = scenario.tracker.angle_noise_rad;
+  config.byte_drop_probability = scenario.tracker.byte_drop_probability;
+  for (const auto& silence : scenario.tracker.silences_s) {
+    config.silences.push_back({kArmTimeNs + to_ns(silence[0]), kArmTimeNs + to_ns(silence[1])});
+  }
+  return config;
+}
+
+std::vector<planner::Vector3> approach_directions(const Scenario& scenario) {
+  std::vector<planner::Vector3> approaches;
+  for (const auto& from : scenario.approaches_from) {
+    approaches.emplace_back(from[0], from[1], from[2]);
+  }
+  return approaches;
+}
+
+std::vector<double> tracking_speeds(const firmware::ControllerConfig& config) {
+  std::vector<double> speeds;
+  for (const firmware::DofConfig& dof : config.dofs) {
+    speeds.push_back(dof.limits.max_velocity_rad_s);
+  }
+  return speeds;
+}
+
+void check_faults_fit(const Scenario& scenario, const SimulatedHandRig& rig) {
+  if (!rig.has_can() && (scenario.can.puck_silent_at_s || scenario.can.bus_off_at_s)) {
+    throw std::runtime_error("scenario '" + scenario.name + "' (" + scenario.source +
+                             "): can faults need a CAN hand; '" + scenario.hand +
+                             "' runs on simulated motors");
+  }
+}
+
+const planner::online::GraspSolution* find_solution(
+    const planner::online::SolutionSnapshot& snapshot, std::uint64_t id) {
+  for (std::uint32_t i = 0; i < snapshot.solution_count; ++i) {
+    if (snapshot.solutions[i].solution_id == id) {
+      return &snapshot.solutions[i];
+    }
+  }
+  return nullptr;
+}
+
+LiftOutcome lift_outcome(const planner::closing::LiftTestResult& result) {
+  LiftOutcome outcome;
+  outcome.held = result.held;
+  outcome.max_displacement_m = result.max_displacement_m;
+  outcome.max_rotation_rad = result.max_rotation_rad;
+  outcome.initial_penetration_m = result.initial_penetration_m;
+  outcome.held_per_direction = result.held_per_direction;
+  return outcome;
+}
+
+void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser& user,
+                  planner::online::GraspSolution& executed) {
+  ++result.grasps_executed;
+  if (result.time_to_close_s) {
+    return;
+  }
+  result.time_to_close_s = to_s(now_ns - kArmTimeNs);
+  if (const planner::online::GraspSolution* shown = user.shown_grasp()) {
+    executed = *shown;
+    result.epsilon = executed.epsilon;
+    result.planned_closed_dofs_rad.assign(executed.closed_dofs_rad.begin(),
+                                          executed.closed_dofs_rad.begin() + executed.dof_count);
+    result.grasp_position_error_m = (planner::from_row_major(executed.X_ObjectHand).translation() -
+                                     user.X_ObjectHand().translation())
+                                        .norm();
+  }
+}
+
+bool lift_test_available(const planner::models::HandModel& hand) {
+  return hand.name() == "barrett";
+}
+
+void record_lift(SessionResult& result, const planner::closing::LiftTest& lift_test,
+                 const planner::models::HandModel& hand, const planner::Pose& grasp_X_ObjectHand,
+                 const HandPosture& posture, bool controller_holding,
+                 const planner::online::GraspSolution& executed,
+                 std::optional<std::uint32_t> dofs_stopped_on_object) {
+  if (!lift_test_available(hand)) {
+    if (result.executed_dofs_rad.empty()) {
+      result.executed_dofs_rad.assign(posture.dofs().begin(), posture.dofs().end());
+      result.dofs_stopped_on_object = dofs_stopped_on_object;
+      result.lift_test_skipped = kNoLiftTestReason;
+    }
+    return;
+  }
+  const planner::closing::LiftTestResult lift =
+      lift_test.run(grasp_X_ObjectHand, posture.dofs(), posture.breakaway());
+  const bool held = controller_holding && lift.held;
+  result.grasps_held += held ? 1U : 0U;
+  if (result.lift_test) {
+    return;
+  }
+  result.lift_test = lift_outcome(lift);
+  result.grasp_held = held;
+  result.executed_dofs_rad.assign(posture.dofs().begin(), posture.dofs().end());
+  result.dofs_stopped_on_object = dofs_stopped_on_object;
+  if (executed.dof_count == hand.dof_count()) {
+    // The planner's closed posture has no breakaway record here; the
+    // comparison is indicative.
+    const std::vector<double> no_breakaway(hand.dof_count(), std::nan(""));
+    result.planned_lift_test = lift_outcome(
+        lift_test.run(planner::from_row_major(executed.X_ObjectHand),
+                      std::span<const double>(executed.closed_dofs_rad.data(), executed.dof_count),
+                      no_breakaway));
+  }
+}
+
+}  // namespace sim::detail

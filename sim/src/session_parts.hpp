@@ -1,0 +1,81 @@
+// What the lockstep and the realtime session runners share: the arming time,
+// the simulated world's placement, the tracker's configuration from the
+// scenario, the user's view of the planner's solutions, and the lift test of
+// an executed grasp. Internal to sim_runner.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "firmware/controller_config.hpp"
+#include "hal/clock.hpp"
+#include "planner/closing/lift_test.hpp"
+#include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+#include "planner/online/solution_snapshot.hpp"
+#include "sim/flock_tracker_simulator.hpp"
+#include "sim/scenario.hpp"
+#include "sim/scripted_user.hpp"
+#include "sim/session_result.hpp"
+#include "sim/simulated_hand_rig.hpp"
+
+namespace sim::detail {
+
+inline constexpr hal::TimeNs kNsPerS = 1'000'000'000;
+// Devices are brought up (Barrett wake-up and HI, Flock RTS reset: about 3.5 s
+// of simulated time) before this; the loop arms here, so scenario times (fault
+// injection, tracker silences) are counted from a fixed point.
+inline constexpr hal::TimeNs kArmTimeNs = 6 * kNsPerS;
+
+inline hal::TimeNs to_ns(double seconds) {
+  return static_cast<hal::TimeNs>(std::llround(seconds * 1e9));
+}
+inline double to_s(hal::TimeNs ns) {
+  return static_cast<double>(ns) * 1e-9;
+}
+
+// The object where its model puts it, the transmitter beside it.
+UserWorld make_world(const planner::models::HandModel& hand,
+                     const planner::models::ObjectModel& object);
+
+FlockTrackerConfig tracker_config_for(const Scenario& scenario);
+
+std::vector<planner::Vector3> approach_directions(const Scenario& scenario);
+
+// The simulated motors track targets as fast as the safety envelope lets
+// the firmware command them.
+std::vector<double> tracking_speeds(const firmware::ControllerConfig& config);
+
+// Throws std::runtime_error when the scenario injects CAN faults into a hand
+// without a CAN model.
+void check_faults_fit(const Scenario& scenario, const SimulatedHandRig& rig);
+
+const planner::online::GraspSolution* find_solution(
+    const planner::online::SolutionSnapshot& snapshot, std::uint64_t id);
+
+LiftOutcome lift_outcome(const planner::closing::LiftTestResult& result);
+
+// The first "close": what was planned, how far the wrist was from it.
+void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser& user,
+                  planner::online::GraspSolution& executed);
+
+// Whether planner/closing's LiftTest can judge this hand's grasps. It
+// segfaults inside ODE's dWorldQuickStep for the human and DLR models (seen
+// with planner/closing at f51412f), so until that is fixed only the Barrett's
+// grasps are lift-tested; the others report why not.
+bool lift_test_available(const planner::models::HandModel& hand);
+inline constexpr const char* kNoLiftTestReason =
+    "planner/closing's LiftTest runs for the Barrett only (it crashed inside ODE's quickstep for "
+    "the human and DLR hands)";
+
+// After a lift: did the object come along? The lift test of planner/closing
+// at the executed grasp: the true wrist pose at the close and the simulated
+// hand's final joint angles (breakaway included).
+void record_lift(SessionResult& result, const planner::closing::LiftTest& lift_test,
+                 const planner::models::HandModel& hand, const planner::Pose& grasp_X_ObjectHand,
+                 const HandPosture& posture, bool controller_holding,
+                 const planner::online::GraspSolution& executed,
+                 std::optional<std::uint32_t> dofs_stopped_on_object);
+
+}  // namespace sim::detail
