@@ -7,7 +7,8 @@
 //
 // usage: lift_diagnostic [candidates_per_object] [joint_torque_nm]
 //   [time_step_s] [gravity_m_per_s2] [self_locking 0|1]
-//   [stop_when_decided 0|1] [velocity_motor 0|1] [--quiet]
+//   [stop_when_decided 0|1] [velocity_motor 0|1] [contact_erp]
+//   [contact_cfm] [solver_iterations] [--quiet]
 #include <time.h>
 
 #include <algorithm>
@@ -94,6 +95,15 @@ int main(int argc, char** argv) {
         break;
       case 6:
         lift_config.velocity_motor = value != 0.0;
+        break;
+      case 7:
+        lift_config.contact_erp = value;
+        break;
+      case 8:
+        lift_config.contact_cfm = value;
+        break;
+      case 9:
+        lift_config.solver_iterations = static_cast<int>(value);
         break;
       default:
         break;

@@ -112,8 +112,10 @@ TEST(LiftTest, InitialPenetrationFailsWithoutSimulating) {
 
 TEST(LiftTest, SameGraspGivesTheSameResult) {
   const EnvelopingGrasp grasp;
-  const LiftTestResult first = grasp.lift();
-  const LiftTestResult second = grasp.lift();
+  LiftTestConfig config;
+  config.duration_per_direction_s = 0.2;  // enough steps for runs to diverge, if they could
+  const LiftTestResult first = grasp.lift(config);
+  const LiftTestResult second = grasp.lift(config);
   EXPECT_EQ(first.held, second.held);
   EXPECT_EQ(first.displacement_per_direction_m, second.displacement_per_direction_m);
   EXPECT_EQ(first.rotation_per_direction_rad, second.rotation_per_direction_rad);

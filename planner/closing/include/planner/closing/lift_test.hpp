@@ -41,9 +41,9 @@ struct LiftTestConfig {
   // How the torque is applied. true: as the Barrett closes, a velocity
   // motor (the DOF's closing speed from the hand model) whose torque is
   // capped at joint_torque_nm, so a blocked finger presses with exactly that
-  // torque; ODE solves it implicitly. false: an explicit constant torque,
-  // which makes the 50 g links chatter at 1 ms steps (hinge rates of
-  // 1-2 rad/s after 1 s, the object never at rest; see lift_diagnostic).
+  // torque. false: an explicit constant torque. (Both leave the contacts
+  // chattering at 1 ms steps, hinge rates of 0.3-2 rad/s after 1 s, so the
+  // rest stop below rarely fires; see lift_diagnostic.)
   bool velocity_motor = true;
   double finger_link_mass_kg = 0.05;
   // The finger joints are driven through worm gears (devices.md §B) and the
@@ -52,12 +52,19 @@ struct LiftTestConfig {
   // torque but the object cannot push it back open. false: free hinges
   // (backdrivable), the model before issue 6.
   bool self_locking_fingers = true;
-  // Contact and joint softness (ODE ERP/CFM) and solver iterations.
+  // Contact and joint softness (ODE ERP/CFM) and QuickStep iterations.
+  // Iterations: a convergence study with lift_diagnostic (36 force-closure
+  // grasps, 1 ms steps) held 22 / 26 / 28 of them at 30 / 100 / 200
+  // iterations and 12 / 15 / 15 of the 17 with epsilon > 0.05: at 30 the
+  // unconverged solver lets grasps creep loose, an artefact. 100 is the
+  // cheapest converged count for accepted grasps (~0.5 s CPU per grasp
+  // against ~0.2 s at 30). ODE's exact dWorldStep is no alternative: its
+  // LCP fails ("s <= 0") on these contact sets.
   double contact_erp = 0.2;
   double contact_cfm = 1e-5;
   double joint_erp = 0.2;
   double joint_cfm = 1e-6;
-  int solver_iterations = 30;
+  int solver_iterations = 100;
   double max_displacement_m = 0.02;
   double max_rotation_rad = 0.2617993877991494;  // 15 degrees
   double max_initial_penetration_m = 0.001;
