@@ -1,5 +1,6 @@
 // Stage 1 end to end on the Barrett hand: the wired HandObjectSearch finds
-// potential force-closure pre-grasps near the user's approach, runs without
+// potential force-closure pre-grasps near the user's approach, offers the
+// user's own approach as a candidate at once, runs without
 // heap allocation after warm-up (ODE included) and measures the approach
 // distance.
 #include "planner/search/hand_object_search.hpp"
@@ -48,6 +49,32 @@ TEST_F(BarrettStage1, FindsAPotentialForceClosurePreGraspNearTheApproach) {
     EXPECT_TRUE(
         candidate.X_ObjectHand.isApprox(search.planner().X_ObjectHand(candidate.state), 1e-12));
   }
+}
+
+TEST_F(BarrettStage1, TheUsersOwnApproachIsACandidateBeforeAnyStep) {
+  HandObjectSearch search(hand, cylinder, field, X_ObjectReference);
+  const Stage1Planner& planner = search.planner();
+  ASSERT_GT(planner.statistics().seeds_admitted, 0u);
+  ASSERT_EQ(planner.candidates().size(), planner.statistics().seeds_admitted);
+  const double object_distance_m =
+      approach_distance_m(field, X_ObjectReference, hand.X_HandApproach(), 0.2);
+  const Vector3 approach_Object = X_ObjectReference.linear() * Vector3::UnitZ();
+  for (const Candidate& seed : planner.candidates().candidates()) {
+    // Straight along the user's approach, stopped short of the object.
+    const Vector3 moved_m = seed.X_ObjectHand.translation() - X_ObjectReference.translation();
+    EXPECT_TRUE(seed.X_ObjectHand.linear().isApprox(X_ObjectReference.linear(), 1e-12));
+    EXPECT_NEAR(moved_m.cross(approach_Object).norm(), 0.0, 1e-9);
+    EXPECT_GT(moved_m.dot(approach_Object), 0.0);
+    EXPECT_LT(moved_m.dot(approach_Object), object_distance_m);
+  }
+  // A re-target seeds again; no seeds configured, none.
+  search.planner().clear_candidates();
+  search.retarget(X_ObjectReference);
+  EXPECT_GT(planner.candidates().size(), 0u);
+  HandObjectSearchConfig unseeded;
+  unseeded.seed_standoffs_m.clear();
+  HandObjectSearch plain(hand, cylinder, field, X_ObjectReference, unseeded);
+  EXPECT_EQ(plain.planner().candidates().size(), 0u);
 }
 
 TEST_F(BarrettStage1, CandidatePosturesMapToTheDofsTheSearchPlaced) {

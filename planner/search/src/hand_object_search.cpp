@@ -43,7 +43,30 @@ HandObjectSearch::HandObjectSearch(const models::HandModel& hand, const models::
       energy_(posed_hand_, distance_field, object, config.energy),
       planner_(with_hand_space(hand, config.stage1), legality_, energy_, X_ObjectReference) {
   retarget(X_ObjectReference);
-  planner_.reset(config.stage1.seed);
+  planner_.reset(config.stage1.seed);  // clears the candidates: seed again
+  offer_seeds(object_distance_m_);
+}
+
+void HandObjectSearch::offer_seeds(double object_distance_m) noexcept {
+  const ApproachSpace& space = planner_.space();
+  const std::size_t amplitudes = space.eigengrasp_count();
+  for (const double standoff_m : config_.seed_standoffs_m) {
+    for (std::size_t shape = 0; shape < 3; ++shape) {
+      SearchState state = space.default_state();
+      state.values[space.wrist1_index()] = 0.0;
+      state.values[space.wrist2_index()] = 0.0;
+      const SearchVariable& distance = space.variable(space.distance_index());
+      state.values[space.distance_index()] =
+          std::clamp(object_distance_m - standoff_m, distance.min_value, distance.max_value);
+      for (std::size_t i = 0; i < amplitudes; ++i) {
+        const bool at_minimum = (shape == 1 && i > 0) || shape == 2;
+        if (at_minimum) {
+          state.values[i] = space.variable(i).min_value;
+        }
+      }
+      planner_.offer_seed(state);
+    }
+  }
 }
 
 void HandObjectSearch::retarget(const Pose& X_ObjectReference, RetargetMode mode) {
@@ -51,6 +74,8 @@ void HandObjectSearch::retarget(const Pose& X_ObjectReference, RetargetMode mode
       approach_distance_m(distance_field_, X_ObjectReference, planner_.space().X_HandApproach(),
                           config_.max_approach_distance_m);
   planner_.retarget(X_ObjectReference, distance_m, mode);
+  object_distance_m_ = distance_m;
+  offer_seeds(distance_m);
 }
 
 }  // namespace planner::search

@@ -83,6 +83,28 @@ void Stage1Planner::set_current_state(const SearchState& state) {
   current_needs_evaluation_ = true;
 }
 
+bool Stage1Planner::offer_seed(const SearchState& state) noexcept {
+  Pose X_ObjectHand_value;
+  const Evaluation evaluation = evaluate(state, X_ObjectHand_value);
+  if (!evaluation.legal) {
+    return false;
+  }
+  Candidate candidate;
+  candidate.id = next_candidate_id_;
+  candidate.state = state;
+  candidate.eigengrasp_count = space_.eigengrasp_count();
+  candidate.X_ObjectHand = X_ObjectHand_value;
+  candidate.energy = evaluation.energy;
+  candidate.found_at_evaluation = statistics_.evaluations;
+  if (!candidates_.offer(candidate)) {
+    return false;
+  }
+  ++next_candidate_id_;
+  ++statistics_.candidates_admitted;
+  ++statistics_.seeds_admitted;
+  return true;
+}
+
 bool Stage1Planner::searched(std::size_t index) const {
   const SearchVariable& variable = space_.variable(index);
   return variable.max_jump > 0.0 && variable.range() > 0.0;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "planner/models/collision_world.hpp"
 #include "planner/models/hand_model.hpp"
@@ -30,6 +31,13 @@ struct HandObjectSearchConfig {
   // Object distance along the approach is looked for up to this far
   // (the reference caps it at 200 mm).
   double max_approach_distance_m = 0.200;
+  // On every re-target, offer stage 2 the user's own approach at once: the
+  // hand straight along it (no tilt), its approach point this far short of
+  // the object, in each seed pre-shape (see seed_states). Why: the annealing
+  // needs tens of ms to a few hundred to reach a candidate, while pointing
+  // the hand at the object is often a grasp already (paper section 2: the
+  // user steers; issue #6). Empty: no seeds.
+  std::vector<double> seed_standoffs_m = {0.010, 0.030};
 };
 
 // Distance from the hand's approach point along its approach direction to
@@ -60,6 +68,10 @@ class HandObjectSearch {
 
  private:
   static Stage1Config with_hand_space(const models::HandModel& hand, Stage1Config config);
+  // Pre-shapes: the eigengrasp origin; the origin with every amplitude but
+  // the first at its minimum; every amplitude at its minimum (Barrett: spread
+  // 1.13 rad with fingers at 0.79 rad, spread 1.13 open, spread 0 open).
+  void offer_seeds(double object_distance_m) noexcept;
 
   const models::SignedDistanceField& distance_field_;
   HandObjectSearchConfig config_;
@@ -68,6 +80,7 @@ class HandObjectSearch {
   HandLegality legality_;
   PotentialQualityEnergy energy_;
   Stage1Planner planner_;
+  double object_distance_m_ = 0.0;
 };
 
 }  // namespace planner::search

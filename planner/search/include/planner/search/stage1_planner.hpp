@@ -86,6 +86,7 @@ struct Stage1Statistics {
   std::uint64_t reanneals = 0;
   std::uint64_t retargets = 0;
   std::uint64_t candidates_admitted = 0;
+  std::uint64_t seeds_admitted = 0;  // of which were offer_seed() states
 };
 
 class Stage1Planner {
@@ -109,6 +110,12 @@ class Stage1Planner {
 
   // Jump to a given state (e.g. a seed from elsewhere); evaluated on the next step.
   void set_current_state(const SearchState& state);
+
+  // Evaluates `state` once and, if legal, offers it to the candidate buffer
+  // whatever its energy (no threshold); the annealing state is untouched.
+  // For states worth a stage-2 test at once, e.g. the user's own approach
+  // right after a re-target. Returns whether it was admitted.
+  bool offer_seed(const SearchState& state) noexcept;
 
   StepResult step();
   // Runs count steps; returns how many ran (always count).
