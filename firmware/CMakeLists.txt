@@ -13,6 +13,7 @@ add_library(firmware STATIC
   src/key_names.cpp
   src/lifecycle.cpp
   src/log_format.cpp
+  src/logger_thread.cpp
   src/periodic_driver.cpp
   src/realtime_setup.cpp
   src/safety_envelope.cpp

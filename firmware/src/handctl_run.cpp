@@ -1,6 +1,6 @@
 // The hardware composition root of `handctl run`: configuration, the on-line
-// planner, devices, hand bring-up, planner and RT threads (ControllerSession),
-// status line per second, JSON report on exit.
+// planner, devices, hand bring-up, the logger thread, planner and RT threads
+// (ControllerSession), status line per second, JSON report on exit.
 #include "firmware/handctl_run.hpp"
 
 #include <sys/mman.h>
@@ -30,6 +30,7 @@
 #include "firmware/controller_session.hpp"
 #include "firmware/flock_wrist_tracker.hpp"
 #include "firmware/key_names.hpp"
+#include "firmware/logger_thread.hpp"
 #include "firmware/periodic_driver.hpp"
 #include "firmware/realtime_setup.hpp"
 #include "tools/can_connection.hpp"
@@ -136,26 +137,30 @@ struct TransitionLog {
   std::uint64_t not_kept = 0;
 };
 
-// Drains the log ring into stderr lines (the control thread is the logger).
-void drain_log(LogRing& log, TransitionLog& transitions) {
-  std::array<LogRecord, 64> records{};
-  std::array<char, 192> line{};
-  for (std::size_t count = log.drain(records); count > 0; count = log.drain(records)) {
-    for (std::size_t index = 0; index < count; ++index) {
-      format_log_record(records[index], line);
-      std::fprintf(stderr, "log %s\n", line.data());
-      const LogEvent event = records[index].event;
-      if (event == LogEvent::lifecycle_transition || event == LogEvent::interaction_transition) {
-        if (transitions.entries.size() < TransitionLog::kMaxEntries) {
-          transitions.entries.push_back(
-              {{"time_ns", records[index].time_ns}, {"log", std::string(line.data())}});
-        } else {
-          ++transitions.not_kept;
-        }
+// The logger thread's sink: "log ..." lines on stderr, and the transitions
+// kept for the report (read by the control thread after the logger stopped).
+class HandctlLogSink final : public LogSink {
+ public:
+  explicit HandctlLogSink(TransitionLog& transitions) : transitions_(transitions) {}
+
+  void write(const LogRecord& record, std::string_view line) override {
+    std::fprintf(stderr, "log %.*s\n", static_cast<int>(line.size()), line.data());
+    if (record.event == LogEvent::lifecycle_transition ||
+        record.event == LogEvent::interaction_transition) {
+      if (transitions_.entries.size() < TransitionLog::kMaxEntries) {
+        transitions_.entries.push_back({{"time_ns", record.time_ns}, {"log", std::string(line)}});
+      } else {
+        ++transitions_.not_kept;
       }
     }
   }
-}
+  // stderr is unbuffered; the flush still matters when it is redirected
+  // through a buffered stream by the service manager.
+  void flush() override { std::fflush(stderr); }
+
+ private:
+  TransitionLog& transitions_;
+};
 
 void print_status(const ControlTelemetry& telemetry, const PlannerCounters& planner,
                   double elapsed_s) {
@@ -194,8 +199,13 @@ int handctl_run(std::span<const std::string_view> arguments) {
   drivers::PosixClock clock;
   auto log = std::make_unique<LogRing>();
   TransitionLog transitions;
+  HandctlLogSink log_sink(transitions);
   Lifecycle lifecycle(*log);
   RtSetupReport rt_report;
+  // First, so every return below drains and flushes the log (its destructor
+  // stops it); a refused thread spec ends in the refusal to arm further down.
+  LoggerThread logger(*log, log_sink, clock);
+  logger.start(thread_spec(config.threads, ThreadRole::logger), options->best_effort, rt_report);
 
   // Models and planner memory first: a bad model is a configuration error
   // (exit 2) found before any device is touched.
@@ -216,6 +226,8 @@ int handctl_run(std::span<const std::string_view> arguments) {
       config.hand_model.c_str(), config.object_mesh.c_str(), planner->tester_count(),
       planner->tester_count() == 1 ? "" : "s");
   lock_process_memory(rt_report);
+  CpuWakeLatencyRequest wake_latency;  // held until handctl exits
+  wake_latency.acquire(rt_report);
 
   std::unique_ptr<hal::CanBus> can = tools::open_can_bus(config.can_interface, clock, error);
   if (!can) {
@@ -280,7 +292,6 @@ int handctl_run(std::span<const std::string_view> arguments) {
         "handctl run: refusing to arm without real-time set-up (--best-effort to override)\n",
         stderr);
     lifecycle.raise_fault(clock.now_ns(), TransitionReason::rt_setup_failed);
-    drain_log(*log, transitions);
     return 1;
   }
   g_stop_requested.store(false);
@@ -295,11 +306,13 @@ int handctl_run(std::span<const std::string_view> arguments) {
         stderr);
     session->stop();
     link.send_stop();
-    drain_log(*log, transitions);
     return 1;
   }
   for (const std::string& failure : rt_report.failures) {
     std::fprintf(stderr, "handctl run: best effort: %s\n", failure.c_str());
+  }
+  for (const std::string& note : rt_report.notes) {
+    std::fprintf(stderr, "handctl run: note: %s\n", note.c_str());
   }
   std::printf("handctl run: armed at %.0f Hz on %s; planner running\n", config.rate_hz,
               config.can_interface.c_str());
@@ -309,7 +322,6 @@ int handctl_run(std::span<const std::string_view> arguments) {
   while (!g_stop_requested.load() && !session->loop().shutdown_requested() &&
          lifecycle.state() != LifecycleState::shut_down) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    drain_log(*log, transitions);
     const auto now = std::chrono::steady_clock::now();
     const double elapsed_s = std::chrono::duration<double>(now - started).count();
     if (now >= next_status) {
@@ -331,7 +343,7 @@ int handctl_run(std::span<const std::string_view> arguments) {
   std::signal(SIGTERM, SIG_DFL);
   const bool ended_in_fault = lifecycle.state() == LifecycleState::fault;
   lifecycle.shut_down(clock.now_ns());
-  drain_log(*log, transitions);
+  logger.stop();  // everything logged so far is written; transitions are complete
   munlockall();
 
   const ControlTelemetry& telemetry = session->loop().telemetry();
@@ -345,6 +357,7 @@ int handctl_run(std::span<const std::string_view> arguments) {
       {"config", options->config_path},
       {"best_effort", options->best_effort},
       {"rt_setup_failures", rt_report.failures},
+      {"rt_setup_notes", rt_report.notes},
       {"rate_hz", config.rate_hz},
       {"duration_s", armed_s},
       {"transitions", transitions.entries},
@@ -398,6 +411,7 @@ int handctl_run(std::span<const std::string_view> arguments) {
         {"out_of_range", telemetry.tracker.out_of_range}}},
       {"rejected_targets", telemetry.rejected_targets},
       {"log_records_dropped", log->dropped()},
+      {"log_records_written", logger.counters().records_written},
   };
   std::ofstream file(options->report_path);
   file << report.dump(2) << '\n';

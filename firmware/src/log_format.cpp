@@ -78,6 +78,10 @@ std::size_t format_log_record(const LogRecord& record, std::span<char> buffer) n
                               sv(event), event.data(), sv(status), status.data());
       break;
     }
+    case LogEvent::log_records_dropped:
+      written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s dropped=%.0f total=%.0f",
+                              time_s, sv(event), event.data(), a[0], a[1]);
+      break;
     default:
       written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s %g %g %g", time_s, sv(event),
                               event.data(), a[0], a[1], a[2]);

@@ -2,10 +2,14 @@
 #include "firmware/realtime_setup.hpp"
 
 #include <alloca.h>
+#include <fcntl.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <utility>
@@ -43,12 +47,46 @@ __attribute__((noinline)) void prefault_stack(std::size_t bytes) noexcept {
   }
 }
 
+CpuWakeLatencyRequest::~CpuWakeLatencyRequest() {
+  if (fd_ >= 0) {
+    ::close(fd_);  // the kernel drops the request with the last descriptor
+  }
+}
+
+bool CpuWakeLatencyRequest::acquire(RtSetupReport& report) {
+  if (fd_ >= 0) {
+    return true;
+  }
+  constexpr const char* kDevice = "/dev/cpu_dma_latency";
+  const int fd = ::open(kDevice, O_WRONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int error_number = errno;
+    report.notes.push_back(std::string("no CPU wake-up latency request: open ") + kDevice + ": " +
+                           errno_text(error_number) +
+                           " (idle CPUs may halt; wake-ups pay the exit latency)");
+    return false;
+  }
+  const std::int32_t latency_us = 0;
+  if (::write(fd, &latency_us, sizeof(latency_us)) != static_cast<ssize_t>(sizeof(latency_us))) {
+    const int error_number = errno;
+    ::close(fd);
+    report.notes.push_back(std::string("no CPU wake-up latency request: write ") + kDevice + ": " +
+                           errno_text(error_number));
+    return false;
+  }
+  fd_ = fd;
+  return true;
+}
+
 SpecifiedThread::~SpecifiedThread() {
   join();
 }
 
 void* SpecifiedThread::trampoline(void* self) noexcept {
   auto* thread = static_cast<SpecifiedThread*>(self);
+  if (thread->tight_timer_slack_) {
+    prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // 0 would mean "the default" again
+  }
   prefault_stack(thread->prefault_bytes_);
   thread->body_();
   return nullptr;
@@ -57,6 +95,7 @@ void* SpecifiedThread::trampoline(void* self) noexcept {
 bool SpecifiedThread::start(const ThreadSpec& spec, bool best_effort, std::function<void()> body,
                             RtSetupReport& report) {
   body_ = std::move(body);
+  tight_timer_slack_ = spec.policy == SchedulingPolicy::fifo;
   prefault_bytes_ = spec.stack_bytes > 2 * kStackHeadroomBytes
                         ? spec.stack_bytes - kStackHeadroomBytes
                         : spec.stack_bytes / 2;

@@ -38,6 +38,11 @@ hand_add_gtest(firmware_realtime_run
   LIBRARIES firmware drivers
   LABELS bench)
 
+hand_add_gtest(firmware_logger_threads_tests
+  SOURCES logger_thread_threads_test.cpp
+  LIBRARIES firmware drivers
+  LABELS threads)
+
 hand_add_gtest(firmware_session_threads_tests
   SOURCES controller_session_threads_test.cpp
   LIBRARIES firmware drivers

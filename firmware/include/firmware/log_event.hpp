@@ -22,6 +22,7 @@ enum class LogEvent : std::uint16_t {
   command_received,          // args: command code, latency s
   setpoint_rejected,         // args: dof index (non-finite target held)
   actuator_command_failed,   // args: hal::Status code
+  log_records_dropped,       // args: lost since the last report, lost in total (logger thread)
 };
 
 constexpr std::string_view to_string(LogEvent event) noexcept {
@@ -54,6 +55,8 @@ constexpr std::string_view to_string(LogEvent event) noexcept {
       return "setpoint_rejected";
     case LogEvent::actuator_command_failed:
       return "actuator_command_failed";
+    case LogEvent::log_records_dropped:
+      return "log_records_dropped";
   }
   return "unknown";
 }
