@@ -32,6 +32,7 @@ add_executable(handctl
   src/handctl_main.cpp
   src/tools/can_probe.cpp
   src/tools/hand_command.cpp
+  src/tools/latency.cpp
   src/tools/tracker_echo.cpp)
 target_include_directories(handctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(handctl PRIVATE firmware hand_warnings)

@@ -17,12 +17,14 @@ struct Subcommand {
   int (*run)(std::span<const std::string_view> arguments);  // nullptr: not in this build
 };
 
-constexpr std::array<Subcommand, 4> kSubcommands{{
+constexpr std::array<Subcommand, 5> kSubcommands{{
     {"run", "--config FILE.yaml [--best-effort]   the real controller", firmware::handctl_run},
     {"tracker-echo", "--port DEVICE ...                   print Flock of Birds records",
      tools::tracker_echo},
     {"can-probe", "--can IFACE                         wake and list the pucks", tools::can_probe},
     {"hand", "--can IFACE init|open|close|move     one-off hand commands", tools::hand_command},
+    {"latency", "--config FILE.yaml [--duration-s S]  RT loop wake-up latency, no devices",
+     tools::latency},
 }};
 
 void print_usage(std::FILE* stream) {

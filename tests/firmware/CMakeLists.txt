@@ -52,3 +52,12 @@ hand_add_gtest(firmware_planner_tests
   SOURCES controller_planner_test.cpp
   LIBRARIES firmware drivers
   LABELS integration)
+
+# handctl latency on the real clock (best effort: no SCHED_FIFO needed): the
+# subcommand runs and prints its distribution; the figures are for
+# toolchain/latency-compare.sh, not a gate.
+add_test(NAME handctl_latency_smoke
+         COMMAND handctl latency --config ${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml
+                 --duration-s 0.5 --best-effort)
+set_tests_properties(handctl_latency_smoke PROPERTIES LABELS bench TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "wake_latency n=[1-9][0-9]*")

@@ -49,6 +49,10 @@ class DurationHistogram {
 
   std::uint64_t count() const noexcept { return count_; }
   std::int64_t max_ns() const noexcept { return max_ns_; }
+  std::int64_t bin_width_ns() const noexcept { return bin_width_ns_; }
+  // Durations in [index, index + 1) bin widths; index < kBinCount.
+  std::uint64_t bin_count(std::size_t index) const noexcept { return bins_[index]; }
+  std::uint64_t overflow_count() const noexcept { return overflow_; }
 
   // Upper edge of the bin where the cumulative count reaches fraction (0..1).
   // Walks all bins: call from the report, not every cycle.

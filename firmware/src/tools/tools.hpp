@@ -11,5 +11,6 @@ namespace tools {
 int tracker_echo(std::span<const std::string_view> arguments);
 int can_probe(std::span<const std::string_view> arguments);
 int hand_command(std::span<const std::string_view> arguments);
+int latency(std::span<const std::string_view> arguments);
 
 }  // namespace tools

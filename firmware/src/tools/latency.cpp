@@ -1,0 +1,246 @@
+// handctl latency: the wake-up latency of the real RT loop on this machine.
+// Runs ControlLoop under PeriodicDriver on the configuration's rt_loop thread
+// (period from rt.rate_hz, policy, priority, CPU) with the same real-time
+// set-up as handctl run, but over still devices: an idle hand at its open
+// posture, a tracker reporting one fixed pose, no button. No CAN bus or
+// tracker is needed, so the figure can be compared with cyclictest
+// (toolchain/latency-compare.sh) on the prosthesis computer itself.
+#include <sys/mman.h>
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "drivers/linux/posix_clock.hpp"
+#include "firmware/config_parser.hpp"
+#include "firmware/control_loop.hpp"
+#include "firmware/periodic_driver.hpp"
+#include "firmware/realtime_setup.hpp"
+#include "tools/command_line.hpp"
+#include "tools/tools.hpp"
+
+namespace tools {
+namespace {
+
+constexpr std::string_view kUsage =
+    "usage: handctl latency --config FILE.yaml [--duration-s S] [--best-effort]\n"
+    "                       [--histogram FILE]\n"
+    "Runs the RT loop over still devices (no hand, tracker or button needed) on\n"
+    "the configuration's rt_loop thread at rt.rate_hz for S seconds (default 10)\n"
+    "and prints the wake-up latency distribution (now - release point, right\n"
+    "after the sleep returns) and the loop's compute time, in microseconds.\n"
+    "--histogram FILE writes the wake-up latencies as cyclictest's --histfile\n"
+    "does (one line per microsecond bin: bin count), for a like-for-like merge.\n";
+
+constexpr std::array<OptionSpec, 5> kOptions{{{"--config", true},
+                                              {"--duration-s", true},
+                                              {"--histogram", true},
+                                              {"--best-effort", false},
+                                              {"--help", false}}};
+
+// An idle hand: accepts every command, reports its open posture, healthy.
+class StillHand final : public firmware::HandActuator {
+ public:
+  explicit StillHand(const firmware::ControllerConfig& config) : dof_count_(config.dofs.size()) {
+    for (std::size_t index = 0; index < dof_count_; ++index) {
+      feedback_.position_rad[index] = config.dofs[index].open_rad;
+    }
+    feedback_.dof_count = static_cast<std::uint32_t>(dof_count_);
+  }
+  std::size_t dof_count() const noexcept override { return dof_count_; }
+  hal::Status set_position_targets(std::span<const double> /*targets_rad*/) noexcept override {
+    return hal::Status::ok;
+  }
+  hal::Status close_with_torque_stop(double /*torque_limit_nm*/) noexcept override {
+    return hal::Status::ok;
+  }
+  hal::Status hold() noexcept override { return hal::Status::ok; }
+  hal::Status stop() noexcept override { return hal::Status::ok; }
+  hal::Status read_feedback(firmware::HandFeedback& feedback) noexcept override {
+    feedback = feedback_;
+    return hal::Status::ok;
+  }
+  firmware::ActuatorHealth health() const noexcept override { return firmware::ActuatorHealth::ok; }
+
+ private:
+  std::size_t dof_count_;
+  firmware::HandFeedback feedback_;
+};
+
+// A tracker reporting the same pose, freshly stamped, on every poll.
+class StillTracker final : public firmware::WristTracker {
+ public:
+  explicit StillTracker(const hal::Clock& clock) : clock_(clock) {}
+  hal::Status poll(hal::WristSample& newest) noexcept override {
+    newest = {};
+    newest.time_ns = clock_.now_ns();
+    newest.position_m = {0.0, 0.0, -0.1};
+    ++samples_;
+    return hal::Status::ok;
+  }
+  firmware::TrackerCounters counters() const noexcept override { return {samples_, 0, 0}; }
+
+ private:
+  const hal::Clock& clock_;
+  std::uint64_t samples_ = 0;
+};
+
+class NoButton final : public hal::CommandInput {
+ public:
+  hal::Status poll(hal::CommandEvent& /*event*/) noexcept override {
+    return hal::Status::would_block;
+  }
+};
+
+void print_distribution(const char* name, const firmware::DurationHistogram& histogram) {
+  const firmware::DurationSummary summary = histogram.summary();
+  auto us = [](std::int64_t nanoseconds) { return static_cast<double>(nanoseconds) * 1e-3; };
+  std::printf("%s n=%llu min=%.1f mean=%.1f p50=%.1f p90=%.1f p99=%.1f p99.9=%.1f max=%.1f (us)\n",
+              name, static_cast<unsigned long long>(summary.count), us(summary.min_ns),
+              summary.mean_ns * 1e-3, us(histogram.percentile_ns(0.5)),
+              us(histogram.percentile_ns(0.9)), us(summary.p99_ns), us(summary.p999_ns),
+              us(summary.max_ns));
+}
+
+// cyclictest's histogram file layout: "%06d %06d" per bin, then the
+// overflow count and the maximum as comment lines.
+bool write_histogram(const std::string& path, const firmware::DurationHistogram& histogram) {
+  std::FILE* file = std::fopen(path.c_str(), "w");
+  if (file == nullptr) {
+    return false;
+  }
+  const std::int64_t bin_us = histogram.bin_width_ns() / 1000;
+  for (std::size_t index = 0; index < firmware::DurationHistogram::kBinCount; ++index) {
+    if (histogram.bin_count(index) > 0) {
+      std::fprintf(file, "%06lld %06llu\n", static_cast<long long>(index) * bin_us,
+                   static_cast<unsigned long long>(histogram.bin_count(index)));
+    }
+  }
+  std::fprintf(file, "# Histogram Overflows: %05llu\n# Max Latencies: %05lld\n",
+               static_cast<unsigned long long>(histogram.overflow_count()),
+               static_cast<long long>(histogram.max_ns() / 1000));
+  return std::fclose(file) == 0;
+}
+
+}  // namespace
+
+int latency(std::span<const std::string_view> arguments) {
+  std::string error;
+  const auto parsed = parse_arguments(arguments, kOptions, error);
+  if (parsed && parsed->has_flag("--help")) {
+    std::fputs(std::string(kUsage).c_str(), stdout);
+    return kExitOk;
+  }
+  if (parsed && !parsed->value("--config")) {
+    error = "option '--config' is required";
+  }
+  double duration_s = 10.0;
+  if (parsed && error.empty()) {
+    if (const auto text = parsed->value("--duration-s")) {
+      const auto value = parse_double("--duration-s", *text, error);
+      duration_s = value.value_or(0.0);
+      if (value && !(duration_s > 0.0)) {
+        error = "option '--duration-s' must be > 0";
+      }
+    }
+  }
+  if (!parsed || !error.empty()) {
+    std::fprintf(stderr, "handctl latency: %s\n%s", error.c_str(), std::string(kUsage).c_str());
+    return kExitUsage;
+  }
+  const std::string config_path(*parsed->value("--config"));
+  const firmware::ConfigResult loaded = firmware::load_config_file(config_path);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "handctl latency: %s\n", loaded.error.message().c_str());
+    return kExitUsage;
+  }
+  firmware::ControllerConfig config = *loaded.config;
+  config.watchdogs.max_overruns_per_s = 1'000'000;  // measure overruns, never fault on them
+  const bool best_effort = parsed->has_flag("--best-effort");
+
+  drivers::PosixClock clock;
+  StillHand hand(config);
+  StillTracker tracker(clock);
+  NoButton button;
+  auto wrist_box = std::make_unique<firmware::WristPoseBox>();
+  auto snapshot_box = std::make_unique<firmware::SnapshotBox>();
+  auto telemetry_box = std::make_unique<firmware::TelemetryBox>();
+  auto log = std::make_unique<firmware::LogRing>();
+  firmware::Lifecycle lifecycle(*log);
+  auto loop = std::make_unique<firmware::ControlLoop>(
+      config, firmware::ControlLoopPorts{hand, tracker, button, *wrist_box, *snapshot_box,
+                                         *telemetry_box, lifecycle, *log});
+  auto driver = std::make_unique<firmware::PeriodicDriver>(
+      clock, *loop, lifecycle, *log, config.rate_hz, config.watchdogs.max_overruns_per_s);
+  lifecycle.configure(clock.now_ns());
+
+  firmware::RtSetupReport report;
+  firmware::lock_process_memory(report);
+  firmware::CpuWakeLatencyRequest wake_latency;
+  wake_latency.acquire(report);
+  if (!report.ok() && !best_effort) {
+    for (const std::string& failure : report.failures) {
+      std::fprintf(stderr, "handctl latency: %s\n", failure.c_str());
+    }
+    std::fputs("handctl latency: real-time set-up failed (--best-effort to measure anyway)\n",
+               stderr);
+    return kExitFailure;
+  }
+  lifecycle.arm(clock.now_ns());
+  const firmware::ThreadSpec& spec =
+      firmware::thread_spec(config.threads, firmware::ThreadRole::rt_loop);
+  std::atomic<bool> stop{false};
+  firmware::SpecifiedThread rt_thread;
+  if (!rt_thread.start(
+          spec, best_effort, [&] { driver->run(stop); }, report)) {
+    for (const std::string& failure : report.failures) {
+      std::fprintf(stderr, "handctl latency: %s\n", failure.c_str());
+    }
+    return kExitFailure;
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(duration_s));
+  stop.store(true);
+  rt_thread.join();
+  munlockall();
+
+  const firmware::CycleStats& stats = driver->stats();
+  std::printf("handctl latency: %.0f Hz (period %.0f us), thread %.*s %s", config.rate_hz,
+              static_cast<double>(driver->period_ns()) * 1e-3, static_cast<int>(spec.name.size()),
+              spec.name.data(),
+              spec.policy == firmware::SchedulingPolicy::fifo ? "SCHED_FIFO" : "SCHED_OTHER");
+  if (spec.policy == firmware::SchedulingPolicy::fifo) {
+    std::printf(" priority %d", spec.priority);
+  }
+  if (spec.cpu >= 0) {
+    std::printf(" on CPU %d", spec.cpu);
+  }
+  std::printf(", %.1f s\n", duration_s);
+  for (const std::string& failure : report.failures) {
+    std::printf("best effort: %s\n", failure.c_str());
+  }
+  for (const std::string& note : report.notes) {
+    std::printf("note: %s\n", note.c_str());
+  }
+  std::printf("cpu wake-up latency request (/dev/cpu_dma_latency = 0): %s\n",
+              wake_latency.held() ? "held" : "not held");
+  std::printf("cycles=%llu overruns=%llu missed_releases=%llu\n",
+              static_cast<unsigned long long>(stats.cycles),
+              static_cast<unsigned long long>(stats.overruns),
+              static_cast<unsigned long long>(stats.missed_releases));
+  print_distribution("wake_latency", stats.wake_latency);
+  print_distribution("compute", stats.compute);
+  if (const auto path = parsed->value("--histogram")) {
+    if (!write_histogram(std::string(*path), stats.wake_latency)) {
+      std::fprintf(stderr, "handctl latency: cannot write the histogram to '%.*s'\n",
+                   static_cast<int>(path->size()), path->data());
+      return kExitFailure;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace tools
