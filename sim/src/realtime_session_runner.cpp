@@ -128,12 +128,24 @@ class AllocationProbe final : public firmware::HandActuator {
 
 // The simulated devices must answer like hardware, within the Barrett
 // driver's 10 ms reply deadline, so this thread keeps off the planner's CPUs
-// (measured unpinned on a loaded 2-core machine: devices stepped up to 23 ms
-// late, the loop latched actuator_not_answering). It shares the RT loop's
-// CPU, where the loop takes tens of microseconds per cycle. Best effort: a
-// refusal goes into the report.
-void pin_to_rt_cpu(const firmware::ThreadTable& threads, std::vector<std::string>& failures) {
-  const int cpu = firmware::thread_spec(threads, firmware::ThreadRole::rt_loop).cpu;
+// and runs just below the RT loop's priority: measured on a loaded 2-core
+// machine, unpinned the devices stepped up to 23 ms late and pinned at
+// normal priority up to 12 ms, and the loop latched actuator_not_answering.
+// It shares the RT loop's CPU, where the loop takes tens of microseconds per
+// cycle. Best effort: a refusal goes into the report.
+void make_device_thread_timely(const firmware::ThreadTable& threads,
+                               std::vector<std::string>& failures) {
+  const firmware::ThreadSpec& rt = firmware::thread_spec(threads, firmware::ThreadRole::rt_loop);
+  if (rt.policy == firmware::SchedulingPolicy::fifo && rt.priority > 1) {
+    sched_param param{};
+    param.sched_priority = rt.priority - 1;
+    const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
+    if (error != 0) {
+      failures.push_back("device thread: SCHED_FIFO " + std::to_string(param.sched_priority) +
+                         " refused: " + std::strerror(error));
+    }
+  }
+  const int cpu = rt.cpu;
   if (cpu < 0) {
     return;
   }
@@ -246,7 +258,7 @@ SessionResult run_realtime_session(const SessionOptions& options) {
     throw std::runtime_error("realtime session could not arm: " + why);
   }
   result.rt_setup_failures = rt_report.failures;
-  pin_to_rt_cpu(config.threads, result.rt_setup_failures);
+  make_device_thread_timely(config.threads, result.rt_setup_failures);
   const hal::TimeNs armed_ns = clock.now_ns();
   rig->mark_arm_time();
 
@@ -262,14 +274,17 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   std::array<firmware::LogRecord, 64> drained{};
 
   firmware::DurationHistogram world_late(1'000);
+  firmware::DurationHistogram step_time(1'000);
   while (clock.now_ns() < end_ns) {
     (void)clock.sleep_until_ns(next_tick_ns);
     const hal::TimeNs now_ns = clock.now_ns();
     world_late.record(now_ns - next_tick_ns);
-    // Late (host load): catch up to now instead of a burst of short ticks.
-    next_tick_ns = std::max(next_tick_ns + kWorldTickNs, now_ns + 1);
+    // Late (host load): the next tick a full tick from now, so a thread that
+    // cannot keep up still sleeps (it may run SCHED_FIFO) instead of spinning.
+    next_tick_ns = std::max(next_tick_ns + kWorldTickNs, now_ns + kWorldTickNs / 2);
     rig->set_hand_pose(user.X_ObjectHand());
     device_clock.step_devices();
+    step_time.record(clock.now_ns() - now_ns);
 
     if (scenario.can.puck_silent_at_s && !puck_silenced &&
         now_ns >= kArmTimeNs + to_ns(*scenario.can.puck_silent_at_s)) {
@@ -356,6 +371,8 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   result.allocations_after_arm = actuator.allocations();
   result.device_step_late_us_p99 = static_cast<double>(world_late.percentile_ns(0.99)) * 1e-3;
   result.device_step_late_us_max = static_cast<double>(world_late.max_ns()) * 1e-3;
+  result.device_step_us_p99 = static_cast<double>(step_time.percentile_ns(0.99)) * 1e-3;
+  result.device_step_us_max = static_cast<double>(step_time.max_ns()) * 1e-3;
   const firmware::ControlTelemetry& final_telemetry = session.loop().telemetry();
   result.approaches_tried = user.approaches_tried();
   result.user_gave_up = user.gave_up();

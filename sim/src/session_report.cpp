@@ -142,6 +142,10 @@ std::string report_json(const SessionResult& r) {
        lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_late_us_p99)},
       {"device_step_late_us_max",
        lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_late_us_max)},
+      {"device_step_us_p99",
+       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_us_p99)},
+      {"device_step_us_max",
+       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_us_max)},
       {"clock", lockstep ? "simulated: overruns and latency are on the simulated clock (0 by "
                            "construction in lockstep); compute times are wall-clock"
                          : "real: CLOCK_MONOTONIC (PosixClock), PeriodicDriver on its own "

@@ -61,6 +61,9 @@ struct SessionResult {
   // (the world thread's wake-up latency plus the previous tick's work).
   double device_step_late_us_p99 = 0.0;
   double device_step_late_us_max = 0.0;
+  // Realtime: how long stepping the devices (with their ODE contact queries) took.
+  double device_step_us_p99 = 0.0;
+  double device_step_us_max = 0.0;
   std::optional<std::uint64_t> allocations_after_arm;  // nullopt: not measured
 
   // CAN (host side); absent for hands without a CAN model.
