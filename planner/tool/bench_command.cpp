@@ -181,6 +181,7 @@ nlohmann::json run_bench(const BenchOptions& options) {
                               {"capped", stage2.stage2_capped},
                               {"lift_tests", stage2.lift_tests},
                               {"lift_held", stage2.lift_held},
+                              {"lift_cpu_ms_per_test", 1e3 * stage2.lift_cpu_s_per_test},
                               {"objects", stage2.object_names},
                               {"object_runs_solved", stage2.object_runs_solved},
                               {"force_closure_by_material", materials}};

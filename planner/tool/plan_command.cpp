@@ -183,7 +183,13 @@ nlohmann::json solution_json(const planner::online::TestedGrasp& grasp,
                              {"max_displacement_m", lift->max_displacement_m},
                              {"max_rotation_rad", lift->max_rotation_rad},
                              {"initial_penetration_m", lift->initial_penetration_m},
-                             {"held_per_direction", lift->held_per_direction}};
+                             {"held_per_direction", lift->held_per_direction},
+                             {"displacement_per_direction_m", lift->displacement_per_direction_m},
+                             {"rotation_per_direction_rad", lift->rotation_per_direction_rad},
+                             {"directions_run", lift->directions_run},
+                             {"initial_contact_links", lift->initial_contact_links},
+                             {"initial_contact_fingers", lift->initial_contact_fingers},
+                             {"simulated_s", lift->simulated_s}};
   }
   return solution;
 }

@@ -219,6 +219,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
     ode = std::make_unique<models::OdeThreadScope>();
   }
   std::vector<double> times_s;
+  double lift_cpu_s = 0.0;
   for (const std::string& name : object_names(options)) {
     const models::ObjectModel object = models::make_builtin_object(name);
     std::unique_ptr<closing::LiftTest> lift_test;
@@ -269,10 +270,12 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       for (std::size_t rank = 0; rank < lifts; ++rank) {
         const TestedGrasp& grasp = planner.pipeline().solution(rank);
         const std::size_t dofs = grasp.solution.dof_count;
+        const double lift_start_s = thread_cpu_s();
         const closing::LiftTestResult lift =
             lift_test->run(from_row_major(grasp.solution.X_ObjectHand),
                            std::span<const double>(grasp.solution.closed_dofs_rad.data(), dofs),
                            std::span<const double>(grasp.breakaway_at.data(), dofs));
+        lift_cpu_s += thread_cpu_s() - lift_start_s;
         ++result.lift_tests;
         result.lift_held += lift.held ? 1 : 0;
       }
@@ -283,6 +286,8 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   }
   result.time_to_first_solution_s_median = quantile(times_s, 0.5);
   result.time_to_first_solution_s_p95 = quantile(times_s, 0.95);
+  result.lift_cpu_s_per_test =
+      result.lift_tests > 0 ? lift_cpu_s / static_cast<double>(result.lift_tests) : 0.0;
   result.lift_success_rate = result.lift_tests > 0 ? static_cast<double>(result.lift_held) /
                                                          static_cast<double>(result.lift_tests)
                                                    : 0.0;
