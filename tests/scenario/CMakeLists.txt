@@ -4,6 +4,10 @@ hand_add_gtest(scenario_loader_tests
   SOURCES scenario_loader_test.cpp
   LIBRARIES sim_runner)
 
+hand_add_gtest(simulated_motor_hand_tests
+  SOURCES simulated_motor_hand_test.cpp
+  LIBRARIES sim_runner)
+
 hand_add_gtest(scenario_tests
   SOURCES default_scenario_test.cpp scenario_files_test.cpp
   LIBRARIES sim_runner
