@@ -249,6 +249,7 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   // locked: a simulator on a shared machine need not pin gigabytes, and
   // without privileges mlockall would only fail.
   device_clock.sleep_until_ns(kArmTimeNs);
+  rig->mark_arm_time();  // before the RT thread starts sending
   firmware::RtSetupReport rt_report;
   if (!session.arm(/*best_effort=*/true, rt_report)) {
     std::string why;
@@ -260,7 +261,6 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   result.rt_setup_failures = rt_report.failures;
   make_device_thread_timely(config.threads, result.rt_setup_failures);
   const hal::TimeNs armed_ns = clock.now_ns();
-  rig->mark_arm_time();
 
   const hal::TimeNs end_ns = kArmTimeNs + to_ns(scenario.duration_s);
   hal::TimeNs next_tick_ns = armed_ns + kWorldTickNs;
