@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
 # Wake-up latency of the RT loop against cyclictest (Debian rt-tests) on this
-# machine, in one invocation and so under the same load: ROUNDS rounds, each
-# running cyclictest and `handctl latency` for SECONDS seconds back to back
-# (order alternating per round, so a load drift hits both alike), with the
-# same period, scheduling policy, priority and CPU: those of the
-# configuration's rt.rate_hz and threads.rt_loop. Both histograms (1 us bins)
-# are merged over the rounds and read with the same percentile rule (upper
-# edge of the bin where the cumulative count reaches the fraction).
-# Prints both distributions and the ratio of the p99 values (target <= 1.2).
+# machine, in one invocation: ROUNDS rounds of SECONDS seconds, cyclictest and
+# `handctl latency` with the same period, scheduling policy, priority and
+# CPU: those of the configuration's rt.rate_hz and threads.rt_loop. Both
+# histograms (1 us bins) are merged over the rounds and read with the same
+# percentile rule (upper edge of the bin where the cumulative count reaches
+# the fraction). Prints per-round p99s, both distributions and the ratio of
+# the p99 values (target <= 1.2).
 #
-# Usage: toolchain/latency-compare.sh [HANDCTL] [CONFIG] [SECONDS] [ROUNDS]
-# Defaults: build/bin/handctl, firmware/config/handctl.yaml, 10, 3.
+# MODE concurrent (default) runs the two at the same time on the same CPU,
+# so each sees the very same host and load hiccups; with a 2 ms period and a
+# few microseconds of work each their wake-ups rarely meet (the per-round
+# lines would show it). MODE sequential runs them back to back, the order
+# alternating per round; on a loaded machine the load then differs between
+# the two by more than the effect being measured (per-round p99s of 79 to
+# 727 us were seen here).
+#
+# Usage: toolchain/latency-compare.sh [HANDCTL] [CONFIG] [SECONDS] [ROUNDS] [MODE]
+# Defaults: build/bin/handctl, firmware/config/handctl.yaml, 10, 3, concurrent.
 # Needs root or CAP_SYS_NICE for SCHED_FIFO; without it both run SCHED_OTHER.
 set -euo pipefail
 
@@ -19,6 +26,11 @@ handctl=${1:-$here/build/bin/handctl}
 config=${2:-$here/firmware/config/handctl.yaml}
 seconds=${3:-10}
 rounds=${4:-3}
+mode=${5:-concurrent}
+case "$mode" in
+  sequential | concurrent) ;;
+  *) echo "latency-compare: MODE must be sequential or concurrent, got '$mode'" >&2; exit 2 ;;
+esac
 for tool in "$handctl" "$(command -v cyclictest || true)"; do
   if [ -z "$tool" ] || [ ! -x "$tool" ]; then
     echo "latency-compare: needs $handctl and cyclictest (apt-get install rt-tests;" \
@@ -64,10 +76,14 @@ run_handctl() {
     "${best_effort[@]}" >"$work/handctl.$1.out"
 }
 
-echo "latency-compare: $rounds x ${seconds}s each, period ${interval_us} us, SCHED_${policy^^}" \
-     "$( [ "$policy" = fifo ] && echo "priority $priority ")on CPU $cpu; $(uptime)"
+echo "latency-compare: $rounds x ${seconds}s each, $mode, period ${interval_us} us," \
+     "SCHED_${policy^^} $( [ "$policy" = fifo ] && echo "priority $priority ")on CPU $cpu; $(uptime)"
 for round in $(seq 1 "$rounds"); do
-  if [ $((round % 2)) -eq 1 ]; then
+  if [ "$mode" = concurrent ]; then
+    run_handctl "$round" &
+    run_cyclictest "$round"
+    wait
+  elif [ $((round % 2)) -eq 1 ]; then
     run_cyclictest "$round"
     run_handctl "$round"
   else
@@ -80,7 +96,7 @@ grep -E '^(handctl latency|best effort|note|cpu wake-up)' "$work/handctl.1.out"
 # Merged distribution of one tool: count, percentiles (upper bin edges) and
 # the largest maximum, in microseconds.
 distribution() {
-  cat "$work/$1".[0-9]* | awk -v name="$1" '
+  cat "$work/$1".${2:-[0-9]*} | awk -v name="$1" '
     /^# Histogram Overflows:/ { overflow += $4; next }
     /^# Max Latencies:/ { for (i = 4; i <= NF; ++i) if ($i + 0 > max) max = $i + 0; next }
     /^#/ { next }
@@ -95,11 +111,15 @@ distribution() {
              pct(0.5), pct(0.9), pct(0.99), pct(0.999), max
     }'
 }
+p99() { sed -n 's/.* p99=\([0-9]*\) .*/\1/p' <<<"$1"; }
+for round in $(seq 1 "$rounds"); do
+  echo "round $round: p99 cyclictest $(p99 "$(distribution cyclictest "$round")") us," \
+       "handctl $(p99 "$(distribution handctl "$round")") us"
+done
 cyclic=$(distribution cyclictest)
 loop=$(distribution handctl)
 echo "$cyclic"
 echo "$loop"
-p99() { sed -n 's/.* p99=\([0-9]*\) .*/\1/p' <<<"$1"; }
 awk -v loop="$(p99 "$loop")" -v cyclic="$(p99 "$cyclic")" 'BEGIN {
   ratio = cyclic > 0 ? loop / cyclic : 0
   printf "p99 ratio handctl/cyclictest = %.2f (target <= 1.2)\n", ratio
