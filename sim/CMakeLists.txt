@@ -41,9 +41,9 @@ target_link_libraries(sim_runner
   PUBLIC sim firmware drivers planner_online planner_closing planner_models
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
 
-add_executable(handsim src/handsim_main.cpp src/handsim_allocation_counter.cpp)
-target_link_libraries(handsim PRIVATE sim_runner hand_warnings)
-if(HAND_SANITIZERS)
-  target_compile_definitions(handsim PRIVATE HAND_SANITIZER_ALLOCATOR=1)
-endif()
+add_subdirectory(allocation_counter)
+
+# handsim counts what the RT cycle allocates after arming for its report.
+add_executable(handsim src/handsim_main.cpp)
+target_link_libraries(handsim PRIVATE sim_runner hand_allocation_counter hand_warnings)
 install(TARGETS handsim RUNTIME DESTINATION bin COMPONENT tools)

@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "handsim_allocation_counter.hpp"
+#include "allocation_counter/allocation_counter.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/session_report.hpp"
 #include "sim/session_runner.hpp"
@@ -140,7 +140,7 @@ int run_command(std::span<char*> arguments) {
 
   sim::SessionOptions options;
   options.scenario = scenario;
-  options.thread_allocations = &handsim_thread_allocations;
+  options.thread_allocations = &allocation_counter::thread_allocation_count;
   options.replay_path = run.replay_path;
   options.export_scene_path = run.export_scene_path;
   if (!run.quiet) {

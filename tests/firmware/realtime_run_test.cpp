@@ -80,7 +80,10 @@ TEST(RealtimeRun, FiveHundredHertzOnTheRealClock) {
       [&] { driver->run(stop); }, report));
 
   // The planner side: a new snapshot every 20 ms, as a busy planner would.
+  // The cycle count is judged against the wall time the run really took: on
+  // a loaded machine 150 sleeps of 20 ms last well over 3 s.
   constexpr int kSeconds = 3;
+  const std::int64_t started_ns = clock.now_ns();
   for (int tick = 0; tick < kSeconds * 50; ++tick) {
     auto& snapshot = snapshot_box->writer_slot();
     snapshot = {};
@@ -94,6 +97,7 @@ TEST(RealtimeRun, FiveHundredHertzOnTheRealClock) {
   }
   stop = true;
   rt_thread.join();
+  const double elapsed_s = static_cast<double>(clock.now_ns() - started_ns) * 1e-9;
   munlockall();
 
   for (const std::string& failure : report.failures) {
@@ -107,8 +111,11 @@ TEST(RealtimeRun, FiveHundredHertzOnTheRealClock) {
   print_summary("wake latency", stats.wake_latency.summary());
   print_summary("compute", stats.compute.summary());
 
-  EXPECT_GE(stats.cycles + stats.missed_releases, kSeconds * 500U * 9 / 10);
-  EXPECT_LE(stats.cycles, kSeconds * 500U * 11 / 10);
+  const double released = static_cast<double>(stats.cycles + stats.missed_releases);
+  EXPECT_GE(released, elapsed_s * 500.0 * 0.9) << "elapsed " << elapsed_s << " s";
+  // One more period than the wall time allows would mean a release ran early.
+  EXPECT_LE(static_cast<double>(stats.cycles), elapsed_s * 500.0 + 1.0)
+      << "elapsed " << elapsed_s << " s";
   EXPECT_EQ(stats.compute.count(), stats.cycles);
   EXPECT_GT(actuator.count(firmware_test::ActuatorCall::position), stats.cycles / 2);
   EXPECT_EQ(lifecycle.state(), firmware::LifecycleState::armed);

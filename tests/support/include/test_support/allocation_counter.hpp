@@ -1,18 +1,16 @@
-// Counts heap allocations (every malloc-family call in the process, which
-// includes operator new and C libraries such as ODE), so tests can prove that
-// a real-time path allocates nothing (DESIGN.md §5). Linked into every test
-// binary.
+// The allocation counter (sim/allocation_counter) as the tests use it: every
+// test binary links it, so tests can prove that a real-time path allocates
+// nothing (DESIGN.md §5).
 #pragma once
 
 #include <cstdint>
 
+#include "allocation_counter/allocation_counter.hpp"
+
 namespace test_support {
 
-// Allocations by any thread since the program started.
-std::uint64_t allocation_count() noexcept;
-
-// Allocations by the calling thread since it started.
-std::uint64_t thread_allocation_count() noexcept;
+using allocation_counter::allocation_count;
+using allocation_counter::thread_allocation_count;
 
 // Counts allocations made by the calling thread while it is alive.
 class AllocationScope {
