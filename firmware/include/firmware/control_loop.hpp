@@ -98,7 +98,6 @@ class ControlLoop {
   bool have_feedback_ = false;
   bool envelope_synced_ = false;  // setpoint follows the commanded posture
   bool safe_state_entered_ = false;
-  InteractionState previous_interaction_ = InteractionState::approach;
   ControlTelemetry telemetry_{};
   std::atomic<bool> shutdown_requested_{false};
 };
