@@ -27,9 +27,14 @@ struct GraspCheckConfig {
   ClosingConfig closing;
   ContactModelConfig contacts;
   // Acceptance: force closure and epsilon above this (torque scaled by the
-  // object's max radius, unit normal forces, L1 GWS). 0.05 rejects the
-  // grasps that close only by a sliver (one finger barely touching, contacts
-  // nearly coplanar) and whose lift tests mostly fail; see the issue report.
+  // object's max radius, unit normal forces, L1 GWS). Measured against the
+  // lift test (issue 6; tests/closing/lift_diagnostic, 66 force-closure
+  // grasps of the bench's candidates on the 12 built-in objects): above
+  // 0 / 0.02 / 0.05 / 0.08 / 0.10 / 0.15 it accepts 66 / 50 / 31 / 21 / 17 /
+  // 7 of them and 68 / 68 / 77 / 76 / 82 / 100 % of those hold. 0.05 stays:
+  // in `grasp-tool bench` 0.10 raised the lift success only from 0.73 to
+  // 0.80 (74 and 64 tests, within noise) but doubled the median time to a
+  // first solution (0.20 -> 0.41 s) and solved 51 instead of 57 of 96 runs.
   double epsilon_threshold = 0.05;
   bool compute_volume = true;
   std::size_t max_quality_contacts = 16;
