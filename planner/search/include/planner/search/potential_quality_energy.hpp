@@ -27,13 +27,14 @@
 //   E_c. Negative means "potentially force closure"; positive values guide
 //   the search toward the object.
 //
-//   obstacles (this project's addition, on by default): when the object has
-//   obstacles and some contact has f_i > 0, a FingerSweep forecasts the
-//   closing; the contacts on a finger it sees reaching into an obstacle
-//   before the object count as f_i = 0, and each adds
-//   blocked_contact_penalty to the sum behind E_c, as if it were that far
-//   off in mm. Such fingers stop on the table in stage 2, so their contacts
-//   never form.
+//   closing forecast (this project's addition, on by default): when some
+//   contact has f_i > 0, a FingerSweep forecasts the closing; the contacts
+//   on a finger it sees reaching into an obstacle before the object (or, with
+//   drop_missing_fingers, jamming into another finger or closing to its limit
+//   without touching the object) count as f_i = 0, and each adds
+//   blocked_contact_penalty to the sum behind E_c, as if it were that far off
+//   in mm. Such fingers stop on the table, or off the object, in stage 2, so
+//   their contacts never form.
 #pragma once
 
 #include <cstddef>
@@ -67,9 +68,14 @@ struct PotentialQualityConfig {
   // Facet pool of the 6-D solver (~250 bytes each); a state needing more
   // reports no potential closure (counted in statistics). Unused in 3-D.
   std::size_t max_facets_6d = 50000;
-  // See "obstacles" above; false: the reference's obstacle-blind energy.
+  // See "closing forecast" above; false: the reference's energy, blind to
+  // obstacles and to how the fingers close.
   bool obstacle_aware = true;
   double blocked_contact_penalty = 50.0;
+  // Also drop fingers forecast to miss the object. Why: pre-grasps with the
+  // fingers nearly closed and the object off to one side scored as potential
+  // closure, then jammed the fingers together in stage 2 (14% of the
+  // closings, 7% of them force closure).
   bool drop_missing_fingers = true;
   FingerSweepConfig sweep;
 };
@@ -82,7 +88,7 @@ struct PotentialQualityBreakdown {
   bool potential_closure = false;
   std::size_t active_contacts = 0;
   std::size_t scaled_points = 0;
-  std::size_t blocked_contacts = 0;  // dropped: their finger reaches an obstacle first
+  std::size_t blocked_contacts = 0;  // dropped by the closing forecast
 };
 
 class PotentialQualityEnergy final : public SearchEnergy {
