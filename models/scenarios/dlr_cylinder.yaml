@@ -3,8 +3,8 @@
 # stops where its links touch the cylinder.
 # What is checked, and all that is claimed: a pre-shape is shown, the user
 # closes on it, and the fingers close onto the cylinder and stop there. No
-# hold is claimed: planner/closing's lift test crashes inside ODE for this
-# hand model, so handsim does not run it (lift_test_skipped in the report).
+# hold is claimed: the lift test runs on the executed grasp and, at seed 1,
+# the cylinder slips (13.5 mm, 15 degrees).
 name: dlr-cylinder
 hand: dlr
 object: cylinder

@@ -3,9 +3,9 @@
 # each DOF directly and stop it where its links touch the cylinder.
 # What is checked, and all that is claimed: the planner shows a pre-shape, the
 # user closes on it, and the fingers close onto the cylinder and stop there
-# (min_dofs_stopped_on_object). No hold is claimed: planner/closing's lift
-# test crashes inside ODE for this hand model, so handsim does not run it
-# (the report says so under lift_test_skipped). (On the mug, the planner of
+# (min_dofs_stopped_on_object). No hold is claimed: the lift test runs on
+# the executed grasp and, at seed 1, the cylinder slips (13.5 mm, 16 degrees).
+# (On the mug, the planner of
 # 2026-12-13 02:15 showed no pre-shape from above or the side at seed 1; at
 # 01:50 it did.)
 name: human-cylinder

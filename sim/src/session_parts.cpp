@@ -100,23 +100,11 @@ void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser&
   }
 }
 
-bool lift_test_available(const planner::models::HandModel& hand) {
-  return hand.name() == "barrett";
-}
-
 void record_lift(SessionResult& result, const planner::closing::LiftTest& lift_test,
                  const planner::models::HandModel& hand, const planner::Pose& grasp_X_ObjectHand,
                  const HandPosture& posture, bool controller_holding,
                  const planner::online::GraspSolution& executed,
                  std::optional<std::uint32_t> dofs_stopped_on_object) {
-  if (!lift_test_available(hand)) {
-    if (result.executed_dofs_rad.empty()) {
-      result.executed_dofs_rad.assign(posture.dofs().begin(), posture.dofs().end());
-      result.dofs_stopped_on_object = dofs_stopped_on_object;
-      result.lift_test_skipped = kNoLiftTestReason;
-    }
-    return;
-  }
   const planner::closing::LiftTestResult lift =
       lift_test.run(grasp_X_ObjectHand, posture.dofs(), posture.breakaway());
   const bool held = controller_holding && lift.held;

@@ -60,15 +60,6 @@ LiftOutcome lift_outcome(const planner::closing::LiftTestResult& result);
 void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser& user,
                   planner::online::GraspSolution& executed);
 
-// Whether planner/closing's LiftTest can judge this hand's grasps. It
-// segfaults inside ODE's dWorldQuickStep for the human and DLR models (seen
-// with planner/closing at f51412f), so until that is fixed only the Barrett's
-// grasps are lift-tested; the others report why not.
-bool lift_test_available(const planner::models::HandModel& hand);
-inline constexpr const char* kNoLiftTestReason =
-    "planner/closing's LiftTest runs for the Barrett only (it crashed inside ODE's quickstep for "
-    "the human and DLR hands)";
-
 // After a lift: did the object come along? The lift test of planner/closing
 // at the executed grasp: the true wrist pose at the close and the simulated
 // hand's final joint angles (breakaway included).

@@ -113,9 +113,6 @@ std::string report_json(const SessionResult& r) {
   } else {
     report["lift_test"] = nullptr;
   }
-  if (!r.lift_test_skipped.empty()) {
-    report["lift_test_skipped"] = r.lift_test_skipped;
-  }
   report["approaches_tried"] = r.approaches_tried;
   report["executed_grasp"] = {
       {"planned_closed_dofs_rad", r.planned_closed_dofs_rad},
@@ -205,8 +202,7 @@ std::string summary_text(const SessionResult& r) {
                   r.lift_test->held ? "held" : "dropped", r.lift_test->max_displacement_m * 1e3,
                   r.lift_test->max_rotation_rad * 180.0 / 3.14159265358979, r.approaches_tried);
   } else {
-    std::snprintf(line, sizeof line, "lift test: not run%s%s   approaches tried: %u\n",
-                  r.lift_test_skipped.empty() ? "" : ": ", r.lift_test_skipped.c_str(),
+    std::snprintf(line, sizeof line, "lift test: not run   approaches tried: %u\n",
                   r.approaches_tried);
   }
   text += line;

@@ -65,8 +65,9 @@ TEST(SideApproach, UserTriesTheNextDirectionAndCloses) {
 // Hands without a CAN model run on simulated motors: the controller closes
 // them and every DOF stops where its links touch the object. (Measured
 // planned-vs-executed differences: DLR 0.005 rad, human 0.15 rad, so no
-// as-planned check here.) No hold is claimed: the lift test
-// is not run for these hands and the report says why.
+// as-planned check here.) The lift test judges the executed grasp as for the
+// Barrett; no hold is claimed (measured at seed 1: both drop the cylinder,
+// 13.5 mm and over 15 degrees), only that the test ran on the executed posture.
 class HandWithoutCan : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HandWithoutCan, ClosesOnTheObjectAndStopsThereWithoutAllocating) {
@@ -76,9 +77,8 @@ TEST_P(HandWithoutCan, ClosesOnTheObjectAndStopsThereWithoutAllocating) {
   ASSERT_TRUE(result.dofs_stopped_on_object.has_value());
   EXPECT_GE(*result.dofs_stopped_on_object, 1U);
   EXPECT_EQ(result.executed_dofs_rad.size(), result.planned_closed_dofs_rad.size());
-  EXPECT_FALSE(result.lift_test.has_value());
-  EXPECT_FALSE(result.lift_test_skipped.empty());
-  EXPECT_FALSE(result.grasp_held);
+  ASSERT_TRUE(result.lift_test.has_value()) << sim::summary_text(result);
+  EXPECT_LT(result.lift_test->initial_penetration_m, 0.001);
   EXPECT_EQ(result.interaction, "holding");
   EXPECT_EQ(result.lifecycle, "armed");
   ASSERT_TRUE(result.allocations_after_arm.has_value());

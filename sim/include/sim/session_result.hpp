@@ -30,7 +30,6 @@ struct SessionResult {
   std::optional<double> time_to_close_s;           // from arming to the "close" press
   std::optional<double> epsilon;                   // planned epsilon of the grasp executed
   std::optional<LiftOutcome> lift_test;            // of the first executed grasp
-  std::string lift_test_skipped;                   // why lift_test is absent after a lift
   // The first executed grasp: what the planner planned and what the hand did.
   std::vector<double> planned_closed_dofs_rad;
   std::vector<double> executed_dofs_rad;
