@@ -16,23 +16,26 @@ hand_add_gtest(quality_crosscheck_tests
 
 # The command itself: a good file prints the four fields, a bad one exits 2
 # naming the field.
+# The script runs grasp-tool itself, so ctest's emulator (qemu-user for a
+# cross build) is not applied: pass it in front of the binary.
 set(quality_cli ${CMAKE_CURRENT_SOURCE_DIR}/run_grasp_tool.sh)
+set(grasp_tool ${CMAKE_CROSSCOMPILING_EMULATOR} $<TARGET_FILE:grasp-tool>)
 set(quality_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME quality.cli_good_file
-         COMMAND ${quality_cli} 0 "\"force_closure\":true" $<TARGET_FILE:grasp-tool> quality
+         COMMAND ${quality_cli} 0 "\"force_closure\":true" ${grasp_tool} quality
                  --contacts ${quality_data}/tetrahedral_grasp.json)
 # L-infinity on 4 edges per contact (5^4 = 625 sum points) keeps Qhull quick.
 foreach(method fast qhull)
   add_test(NAME quality.cli_linf_${method}
-           COMMAND ${quality_cli} 0 "\"epsilon\":0.97194231349" $<TARGET_FILE:grasp-tool> quality
+           COMMAND ${quality_cli} 0 "\"epsilon\":0.97194231349" ${grasp_tool} quality
                    --contacts ${quality_data}/tetrahedral_grasp_4_edges.json --method ${method}
                    --gws linf)
 endforeach()
 add_test(NAME quality.cli_bad_file
          COMMAND ${quality_cli} 2 "1].normal: must be a unit vector"
-                 $<TARGET_FILE:grasp-tool> quality --contacts ${quality_data}/bad_normal.json)
+                 ${grasp_tool} quality --contacts ${quality_data}/bad_normal.json)
 add_test(NAME quality.cli_bad_option
-         COMMAND ${quality_cli} 2 "--method must be fast or qhull" $<TARGET_FILE:grasp-tool>
+         COMMAND ${quality_cli} 2 "--method must be fast or qhull" ${grasp_tool}
                  quality --contacts ${quality_data}/tetrahedral_grasp.json --method slow)
 set_tests_properties(quality.cli_good_file quality.cli_linf_fast quality.cli_linf_qhull quality.cli_bad_file
                      quality.cli_bad_option PROPERTIES LABELS unit TIMEOUT 30)
