@@ -3,41 +3,14 @@
 
 #include <stdexcept>
 
+#include "link_touch_world.hpp"
+
 namespace sim {
-
-namespace {
-
-planner::models::CollisionWorldOptions world_options() {
-  planner::models::CollisionWorldOptions options;
-  // One contact per link/body pair is enough to say the link touches.
-  options.max_contacts_per_pair = 1;
-  // Finger-finger contact is not modelled (as for the Barrett emulator's hook).
-  options.check_self_collision = false;
-  options.include_obstacles = true;
-  return options;
-}
-
-// Links at or below `link` in the tree.
-planner::models::LinkMask subtree(const planner::models::HandModel& hand, int link) {
-  planner::models::LinkMask mask = 0;
-  for (std::size_t i = 0; i < hand.link_count(); ++i) {
-    for (int walk = static_cast<int>(i); walk >= 0;
-         walk = hand.links()[static_cast<std::size_t>(walk)].parent_link) {
-      if (walk == link) {
-        mask |= planner::models::LinkMask{1} << i;
-        break;
-      }
-    }
-  }
-  return mask;
-}
-
-}  // namespace
 
 DofContactPhysics::DofContactPhysics(const planner::models::HandModel& hand,
                                      const planner::models::ObjectModel& object)
     : hand_(hand),
-      world_(hand, object, world_options()),
+      world_(hand, object, detail::link_touch_world_options()),
       dof_links_(hand.dof_count(), 0),
       X_ObjectLink_(hand.link_count(), planner::Pose::Identity()) {
   if (hand.link_count() > 64) {
@@ -47,7 +20,7 @@ DofContactPhysics::DofContactPhysics(const planner::models::HandModel& hand,
   for (std::size_t dof = 0; dof < hand.dof_count(); ++dof) {
     for (const planner::models::JointCoupling& coupling : hand.dofs()[dof].joints) {
       const int child = hand.joints()[static_cast<std::size_t>(coupling.joint)].child_link;
-      dof_links_[dof] |= subtree(hand, child);
+      dof_links_[dof] |= planner::models::subtree_links(hand, child);
     }
   }
 }

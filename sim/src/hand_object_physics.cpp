@@ -4,37 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "link_touch_world.hpp"
+
 namespace sim {
-
-namespace {
-
-planner::models::CollisionWorldOptions world_options() {
-  planner::models::CollisionWorldOptions options;
-  options.max_contacts_per_pair = 1;
-  // Finger-finger contact is left to the puck's own stall (TSTOP); the hook
-  // answers object and support contacts only.
-  options.check_self_collision = false;
-  options.include_obstacles = true;
-  return options;
-}
-
-// Links below `link` in the tree, including it.
-planner::models::LinkMask subtree(const planner::models::HandModel& hand, int link) {
-  planner::models::LinkMask mask = 0;
-  for (std::size_t i = 0; i < hand.link_count(); ++i) {
-    int walk = static_cast<int>(i);
-    while (walk >= 0) {
-      if (walk == link) {
-        mask |= planner::models::LinkMask{1} << i;
-        break;
-      }
-      walk = hand.links()[static_cast<std::size_t>(walk)].parent_link;
-    }
-  }
-  return mask;
-}
-
-}  // namespace
 
 BarrettPosture barrett_posture(const BarrettHandEmulator& emulator) noexcept {
   using namespace barrett_units;
@@ -53,7 +25,7 @@ BarrettPosture barrett_posture(const BarrettHandEmulator& emulator) noexcept {
 HandObjectPhysics::HandObjectPhysics(const planner::models::HandModel& hand,
                                      const planner::models::ObjectModel& object)
     : hand_(hand),
-      world_(hand, object, world_options()),
+      world_(hand, object, detail::link_touch_world_options()),
       dofs_(hand.dof_count(), 0.0),
       joints_(hand.joint_count(), 0.0),
       X_ObjectLink_(hand.link_count(), planner::Pose::Identity()) {
@@ -73,8 +45,9 @@ HandObjectPhysics::HandObjectPhysics(const planner::models::HandModel& hand,
     const int proximal_link =
         hand.joints()[static_cast<std::size_t>(links.proximal_joint)].child_link;
     const int distal_link = hand.joints()[static_cast<std::size_t>(links.distal_joint)].child_link;
-    links.distal_links = subtree(hand, distal_link);
-    links.proximal_links = subtree(hand, proximal_link) & ~links.distal_links;
+    links.distal_links = planner::models::subtree_links(hand, distal_link);
+    links.proximal_links =
+        planner::models::subtree_links(hand, proximal_link) & ~links.distal_links;
   }
 }
 

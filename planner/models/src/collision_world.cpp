@@ -283,4 +283,18 @@ std::size_t CollisionWorld::contacts(std::span<const Pose> X_ObjectLink, LinkMas
   return written;
 }
 
+LinkMask subtree_links(const HandModel& hand, int link) noexcept {
+  LinkMask mask = 0;
+  for (std::size_t i = 0; i < hand.link_count(); ++i) {
+    for (int walk = static_cast<int>(i); walk >= 0;
+         walk = hand.links()[static_cast<std::size_t>(walk)].parent_link) {
+      if (walk == link) {
+        mask |= LinkMask{1} << i;
+        break;
+      }
+    }
+  }
+  return mask;
+}
+
 }  // namespace planner::models

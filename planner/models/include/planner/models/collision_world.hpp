@@ -32,6 +32,9 @@ namespace planner::models {
 using LinkMask = std::uint64_t;
 inline constexpr LinkMask kAllLinks = ~LinkMask{0};
 
+// The links at or below `link` in the hand's tree (the link itself included).
+LinkMask subtree_links(const HandModel& hand, int link) noexcept;
+
 struct CollisionContact {
   enum class Other { object, obstacle, link };
   Vector3 position_m = Vector3::Zero();  // in the object frame
