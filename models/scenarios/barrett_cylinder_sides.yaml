@@ -9,6 +9,8 @@ approaches_from: [[0, 1, 0], [1, 0, 0], [0, 0, 1]]
 seed: 1
 duration_s: 40
 expect:
+  # Measured at 6b6008c: the lift test holds the executed grasp (2.0 mm, 2.9 deg).
+  grasp_held: true
   max_time_to_first_preshape_s: 20
   max_time_to_close_s: 30
   max_allocations_after_arm: 0

@@ -41,6 +41,7 @@ TEST_P(PaperExample, ExecutesThePlannedGraspWithoutAllocating) {
   const sim::SessionResult result = run_file(GetParam());
   ASSERT_TRUE(result.time_to_close_s.has_value()) << sim::summary_text(result);
   ASSERT_TRUE(result.lift_test.has_value());
+  EXPECT_TRUE(result.grasp_held) << sim::summary_text(result);
   expect_executed_as_planned(result);
   EXPECT_EQ(result.lifecycle, "armed");
   ASSERT_TRUE(result.allocations_after_arm.has_value());
