@@ -10,6 +10,7 @@ hand_add_gtest(models_tests
     other_hands_test.cpp
     bad_input_test.cpp
     models_directory_test.cpp
+    ode_global_lock_test.cpp
   LIBRARIES planner_models)
 
 

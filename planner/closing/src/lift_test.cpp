@@ -56,7 +56,7 @@ void near_callback(void* data, dGeomID a, dGeomID b) {
   dContactGeom geoms[kMaxContactsPerPair];
   int count = 0;
   {
-    const std::lock_guard<std::mutex> lock(models::ode_global_mutex());
+    const std::lock_guard<PriorityInheritanceMutex> lock(models::ode_global_mutex());
     count = dCollide(a, b, kMaxContactsPerPair, geoms, sizeof(dContactGeom));
   }
   for (int i = 0; i < count; ++i) {

@@ -113,7 +113,7 @@ struct CollisionWorld::Impl {
       }
       int count = 0;
       {
-        const std::lock_guard<std::mutex> lock(ode_global_mutex());
+        const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
         count = dCollide(geom, other, flags, buffer.data(), sizeof(dContactGeom));
       }
       for (int c = 0; c < count; ++c) {

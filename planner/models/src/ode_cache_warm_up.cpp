@@ -39,7 +39,7 @@ void warm_up_ode_trimesh_caches(const TriangleMesh& mesh) {
                                             dCreateSphere(nullptr, radius),
                                             dCreateCapsule(nullptr, radius, 1e-3)};
   std::array<dContactGeom, 64> contacts{};
-  const std::lock_guard<std::mutex> lock(ode_global_mutex());
+  const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
   for (const dGeomID geom : enclosing) {
     dGeomSetPosition(geom, centre.x(), centre.y(), centre.z());
     // As the legality check asks (one contact, unimportant) and as stage 2

@@ -7,13 +7,13 @@
 
 namespace planner::models {
 
-std::mutex& ode_global_mutex() noexcept {
-  static std::mutex mutex;
+PriorityInheritanceMutex& ode_global_mutex() noexcept {
+  static PriorityInheritanceMutex mutex;
   return mutex;
 }
 
 OdeThreadScope::OdeThreadScope() {
-  const std::lock_guard<std::mutex> lock(ode_global_mutex());
+  const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
   if (dInitODE2(0) == 0) {
     throw std::runtime_error("ODE: dInitODE2 failed");
   }
@@ -24,7 +24,7 @@ OdeThreadScope::OdeThreadScope() {
 }
 
 OdeThreadScope::~OdeThreadScope() {
-  const std::lock_guard<std::mutex> lock(ode_global_mutex());
+  const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
   dCleanupODEAllDataForThread();
   dCloseODE();
 }

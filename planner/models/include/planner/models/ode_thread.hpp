@@ -6,6 +6,8 @@
 
 #include <mutex>
 
+#include "planner/core/priority_inheritance_mutex.hpp"
+
 namespace planner::models {
 
 // One process-wide lock for ODE's shared state. Why: Debian's ODE 0.16 is
@@ -16,7 +18,9 @@ namespace planner::models {
 // threaded planner segfaulted in OBBCollider within a few runs. Every
 // dCollide in the planner, and ODE's reference-counted init/close, hold it.
 // Uncontended it costs tens of ns against the ~5-20 us of a dCollide.
-std::mutex& ode_global_mutex() noexcept;
+// Priority inheritance: handsim --realtime steps its device physics (ODE) on
+// a SCHED_FIFO thread that must not wait behind a preempted planner thread.
+PriorityInheritanceMutex& ode_global_mutex() noexcept;
 
 class OdeThreadScope {
  public:
