@@ -58,7 +58,9 @@ TEST_F(LinkFixture, JointTargetsBecomeOneSetPPerPuckInCounts) {
     ASSERT_EQ(frame.dlc, 6);
     EXPECT_EQ(frame.data[0], 0xB0);
     const std::int32_t counts =
-        static_cast<std::int32_t>(frame.data[2] | (frame.data[3] << 8) | (frame.data[4] << 16) |
+        static_cast<std::int32_t>(static_cast<std::uint32_t>(frame.data[2]) |
+                                  (static_cast<std::uint32_t>(frame.data[3]) << 8) |
+                                  (static_cast<std::uint32_t>(frame.data[4]) << 16) |
                                   (static_cast<std::uint32_t>(frame.data[5]) << 24));
     EXPECT_EQ(counts, expected[i]) << "puck " << i;
   }

@@ -59,7 +59,7 @@ void BM_FlockParserPerByte(benchmark::State& state) {
     }
   }
   benchmark::DoNotOptimize(records);
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * stream.size()));
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(stream.size()));
 }
 BENCHMARK(BM_FlockParserPerByte);
 

@@ -10,7 +10,7 @@ GraspCheck::GraspCheck(const models::HandModel& hand, const models::ObjectModel&
                        const GraspCheckConfig& config, const MonotonicClock* clock)
     : config_(config),
       world_(hand, object),
-      closer_(hand, object, clearance, samples, world_, config.closing, clock),
+      closer_(hand, clearance, samples, world_, config.closing, clock),
       contact_model_(hand, config.contacts),
       evaluator_(config.max_quality_contacts, quality::kDefaultFrictionEdges,
                  quality::kSoftEllipsoidEdges, config.max_facets),

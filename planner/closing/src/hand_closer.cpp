@@ -18,12 +18,10 @@ models::LinkMask bit(std::size_t link) {
 }
 }  // namespace
 
-HandCloser::HandCloser(const models::HandModel& hand, const models::ObjectModel& object,
-                       const ClearanceField& clearance, const LinkSurfaceSamples& samples,
-                       models::CollisionWorld& world, const ClosingConfig& config,
-                       const MonotonicClock* clock)
+HandCloser::HandCloser(const models::HandModel& hand, const ClearanceField& clearance,
+                       const LinkSurfaceSamples& samples, models::CollisionWorld& world,
+                       const ClosingConfig& config, const MonotonicClock* clock)
     : hand_(hand),
-      object_(object),
       clearance_(clearance),
       samples_(samples),
       world_(world),

@@ -69,10 +69,9 @@ class HandCloser {
  public:
   // All references must outlive the closer. `clock` may be null (then only
   // the step cap bounds the work, as in deterministic tests).
-  HandCloser(const models::HandModel& hand, const models::ObjectModel& object,
-             const ClearanceField& clearance, const LinkSurfaceSamples& samples,
-             models::CollisionWorld& world, const ClosingConfig& config,
-             const MonotonicClock* clock);
+  HandCloser(const models::HandModel& hand, const ClearanceField& clearance,
+             const LinkSurfaceSamples& samples, models::CollisionWorld& world,
+             const ClosingConfig& config, const MonotonicClock* clock);
 
   // pregrasp_dofs: one value per hand DOF. \note allocation-free, bounded.
   const ClosingResult& close(const Pose& X_ObjectHand,
@@ -96,7 +95,6 @@ class HandCloser {
   std::size_t touching_links(std::span<const Pose> X_ObjectLink, models::LinkMask mask) noexcept;
 
   const models::HandModel& hand_;
-  const models::ObjectModel& object_;
   const ClearanceField& clearance_;
   const LinkSurfaceSamples& samples_;
   models::CollisionWorld& world_;
