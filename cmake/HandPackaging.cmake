@@ -24,5 +24,5 @@ if(HAND_DEB_ARCHITECTURE)
 endif()
 # Runtime libraries of the target, named as Debian names them.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libode8, libccd2, libqhull-r8.0, libyaml-cpp0.7, liburdfdom-model3.0, libassimp5, libstdc++6")
+    "libode8, libccd2, libqhull-r8.0, libyaml-cpp0.7, liburdfdom-model3.0, libtinyxml2-9, libassimp5, libstdc++6")
 include(CPack)
