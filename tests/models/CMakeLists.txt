@@ -5,6 +5,7 @@ hand_add_gtest(models_tests
     mesh_test.cpp
     object_set_test.cpp
     signed_distance_field_test.cpp
+    obstacle_distance_field_test.cpp
     collision_world_test.cpp
     third_party_urdf_test.cpp
     other_hands_test.cpp

@@ -5,14 +5,12 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planner/closing/obstacle_distance.hpp"
-
 namespace planner::closing {
 
 ClearanceField::ClearanceField(const models::ObjectModel& object,
                                const models::SignedDistanceField& exact,
                                ClearanceFieldOptions options)
-    : object_(object), cell_size_m_(options.cell_size_m) {
+    : obstacles_(object.obstacles), cell_size_m_(options.cell_size_m) {
   if (!(options.cell_size_m > 0.0) || !(options.margin_m >= 0.0)) {
     throw std::invalid_argument("ClearanceField: cell size must be > 0 and margin >= 0");
   }
@@ -30,8 +28,7 @@ ClearanceField::ClearanceField(const models::ObjectModel& object,
     for (int j = 0; j < ny_; ++j) {
       for (int i = 0; i < nx_; ++i) {
         const Vector3 p = origin_ + cell_size_m_ * Vector3(i, j, k);
-        const double d =
-            std::min(exact.distance(p), obstacles_signed_distance(object.obstacles, p));
+        const double d = std::min(exact.distance(p), obstacles_.signed_distance(p));
         values_[index++] = static_cast<float>(d);
       }
     }
@@ -58,7 +55,7 @@ double ClearanceField::distance(const Vector3& p_Object) const noexcept {
   }
   // Past the grid: the obstacles (a large table) are measured exactly, the
   // object through the border value plus the distance to it.
-  return std::min(inside + beyond, obstacles_signed_distance(object_.obstacles, p_Object));
+  return std::min(inside + beyond, obstacles_.signed_distance(p_Object));
 }
 
 }  // namespace planner::closing

@@ -35,6 +35,7 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
     : hand_(hand),
       distance_field_(distance_field),
       config_(config),
+      obstacles_(object.obstacles),
       link_dof_(hand.link_count(), -1),
       dofs_(hand.dof_count(), 0.0),
       X_ObjectLink_(hand.link_count(), Pose::Identity()),
@@ -87,26 +88,6 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
   for (const models::VirtualContact& contact : hand.virtual_contacts()) {
     contact_link_.push_back(static_cast<std::size_t>(std::max(contact.link, 0)));
   }
-  for (const models::Obstacle& obstacle : object.obstacles) {
-    const bool is_box = obstacle.shape == models::Obstacle::Shape::box;
-    obstacles_.push_back(
-        {obstacle.X_ObjectObstacle.inverse(), is_box,
-         is_box ? Vector3(0.5 * obstacle.box_size_m)
-                : Vector3(obstacle.radius_m, obstacle.radius_m, 0.5 * obstacle.height_m)});
-  }
-}
-
-bool FingerSweep::inside_obstacle(const Vector3& p_Object) const noexcept {
-  for (const ObstacleShape& obstacle : obstacles_) {
-    const Vector3 p = obstacle.X_ObstacleObject * p_Object;
-    const bool inside = obstacle.is_box ? (p.cwiseAbs() - obstacle.half_size_m).maxCoeff() < 0.0
-                                        : std::hypot(p.x(), p.y()) < obstacle.half_size_m.x() &&
-                                              std::abs(p.z()) < obstacle.half_size_m.z();
-    if (inside) {
-      return true;
-    }
-  }
-  return false;
 }
 
 void FingerSweep::check_contacts() noexcept {
@@ -150,7 +131,7 @@ void FingerSweep::check_contacts() noexcept {
     const Pose& X_ObjectBoxLink = X_ObjectLink_[box.link];
     for (const Vector3& corner_Link : box.corners_Link) {
       const Vector3 corner_Object = X_ObjectBoxLink * corner_Link;
-      if (inside_obstacle(corner_Object)) {
+      if (obstacles_.contains(corner_Object)) {
         closing_[d] = 0;
         stops_[d] = SweepStop::obstacle;
         break;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <limits>
 
 namespace planner::search {
 
@@ -58,17 +57,6 @@ SphereBounds bounds_of(const CollisionShape& shape) {
   return bounds;
 }
 
-double box_distance(const Vector3& p_Box, const Vector3& half_size_m) {
-  const Vector3 outside = (p_Box.cwiseAbs() - half_size_m).cwiseMax(0.0);
-  return outside.norm();
-}
-
-double cylinder_distance(const Vector3& p_Cylinder, double radius_m, double half_height_m) {
-  const double radial = std::max(std::hypot(p_Cylinder.x(), p_Cylinder.y()) - radius_m, 0.0);
-  const double axial = std::max(std::abs(p_Cylinder.z()) - half_height_m, 0.0);
-  return std::hypot(radial, axial);
-}
-
 }  // namespace
 
 HandLegality::HandLegality(PosedHand& posed_hand, models::CollisionWorld& world,
@@ -79,6 +67,7 @@ HandLegality::HandLegality(PosedHand& posed_hand, models::CollisionWorld& world,
       distance_field_(distance_field),
       distance_error_m_(std::sqrt(3.0) * distance_field.cell_size_m()),
       check_self_collision_(check_self_collision),
+      obstacles_(object.obstacles),
       self_pairs_(posed_hand.hand().self_collision_pairs()) {
   const auto& links = posed_hand.hand().links();
   for (std::size_t link = 0; link < links.size(); ++link) {
@@ -110,25 +99,6 @@ HandLegality::HandLegality(PosedHand& posed_hand, models::CollisionWorld& world,
     }
   }
   shape_centers_Object_.resize(shapes_.size());
-  for (const models::Obstacle& obstacle : object.obstacles) {
-    const bool is_box = obstacle.shape == models::Obstacle::Shape::box;
-    obstacles_.push_back(
-        {obstacle.X_ObjectObstacle.inverse(), is_box,
-         is_box ? Vector3(0.5 * obstacle.box_size_m)
-                : Vector3(obstacle.radius_m, obstacle.radius_m, 0.5 * obstacle.height_m)});
-  }
-}
-
-double HandLegality::obstacle_distance(const Vector3& p_Object) const noexcept {
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const ObstacleShape& obstacle : obstacles_) {
-    const Vector3 p_Obstacle = obstacle.X_ObstacleObject * p_Object;
-    nearest =
-        std::min(nearest, obstacle.is_box ? box_distance(p_Obstacle, obstacle.half_size_m)
-                                          : cylinder_distance(p_Obstacle, obstacle.half_size_m.x(),
-                                                              obstacle.half_size_m.z()));
-  }
-  return nearest;
 }
 
 bool HandLegality::is_legal(const HandPlacement& placement) noexcept {
@@ -152,8 +122,9 @@ bool HandLegality::is_legal(const HandPlacement& placement) noexcept {
       return false;
     }
     // A tiny slack on the obstacle side covers rounding in the placement.
+    // Signed distances: a point inside an obstacle is near it for any radius.
     bool near_object = object_distance_m - distance_error_m_ <= shape.outer_radius_m;
-    bool near_obstacle = obstacle_distance(center_Object) <= shape.outer_radius_m + 1e-6;
+    bool near_obstacle = obstacles_.signed_distance(center_Object) <= shape.outer_radius_m + 1e-6;
     if ((near_object || near_obstacle) && shape.part_count > 0) {
       // Near by the whole shape's sphere: ask its pieces' spheres.
       const bool object_near_before = near_object;
@@ -167,8 +138,8 @@ bool HandLegality::is_legal(const HandPlacement& placement) noexcept {
                                       distance_field_.distance(part_Object) - distance_error_m_ <=
                                           parts_[p].outer_radius_m);
         near_obstacle =
-            near_obstacle || (obstacle_near_before &&
-                              obstacle_distance(part_Object) <= parts_[p].outer_radius_m + 1e-6);
+            near_obstacle || (obstacle_near_before && obstacles_.signed_distance(part_Object) <=
+                                                          parts_[p].outer_radius_m + 1e-6);
         if (near_object && (near_obstacle || !obstacle_near_before)) {
           break;
         }

@@ -11,6 +11,7 @@
 
 #include "planner/core/pose.hpp"
 #include "planner/models/object_model.hpp"
+#include "planner/models/obstacle_distance_field.hpp"
 #include "planner/models/signed_distance_field.hpp"
 
 namespace planner::closing {
@@ -39,7 +40,7 @@ class ClearanceField {
                    static_cast<std::size_t>(i)];
   }
 
-  const models::ObjectModel& object_;
+  models::ObstacleDistanceField obstacles_;
   Vector3 origin_ = Vector3::Zero();
   Vector3 far_corner_ = Vector3::Zero();
   double cell_size_m_ = 0.0;

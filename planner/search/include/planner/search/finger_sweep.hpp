@@ -29,6 +29,7 @@
 #include "planner/core/pose.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
+#include "planner/models/obstacle_distance_field.hpp"
 #include "planner/models/signed_distance_field.hpp"
 
 namespace planner::search {
@@ -66,11 +67,6 @@ class FingerSweep {
   int closing_dof_of_link(std::size_t link) const noexcept { return link_dof_[link]; }
 
  private:
-  struct ObstacleShape {
-    Pose X_ObstacleObject;
-    bool is_box = true;
-    Vector3 half_size_m = Vector3::Zero();  // cylinder: (radius, radius, half height)
-  };
   struct LinkBox {
     std::size_t link = 0;
     std::array<Vector3, 8> corners_Link{};
@@ -80,14 +76,13 @@ class FingerSweep {
     double radius_m = 0.0;
   };
 
-  bool inside_obstacle(const Vector3& p_Object) const noexcept;
   // Marks every still-closing DOF whose links touch something at X_ObjectLink_.
   void check_contacts() noexcept;
 
   const models::HandModel& hand_;
   const models::SignedDistanceField& distance_field_;
   FingerSweepConfig config_;
-  std::vector<ObstacleShape> obstacles_;
+  models::ObstacleDistanceField obstacles_;
   std::vector<LinkBox> boxes_;  // collision boxes of the links a closing DOF drives
   std::vector<std::pair<Vector3, Vector3>> axes_Object_;  // per box, this step
   std::vector<int> link_dof_;

@@ -22,6 +22,7 @@
 
 #include "planner/models/collision_world.hpp"
 #include "planner/models/object_model.hpp"
+#include "planner/models/obstacle_distance_field.hpp"
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/search/posed_hand.hpp"
 #include "planner/search/state_evaluation.hpp"
@@ -63,14 +64,6 @@ class HandLegality final : public LegalityCheck {
     Vector3 center_Link;
     double outer_radius_m;
   };
-  struct ObstacleShape {
-    Pose X_ObstacleObject;
-    bool is_box;
-    Vector3 half_size_m;  // box: half edges; cylinder: (radius, radius, half height)
-  };
-
-  double obstacle_distance(const Vector3& p_Object) const noexcept;
-
   PosedHand& posed_hand_;
   models::CollisionWorld& world_;
   const models::SignedDistanceField& distance_field_;
@@ -78,7 +71,7 @@ class HandLegality final : public LegalityCheck {
   bool check_self_collision_;
   std::vector<ShapeSphere> shapes_;
   std::vector<PartSphere> parts_;
-  std::vector<ObstacleShape> obstacles_;
+  models::ObstacleDistanceField obstacles_;
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<Vector3> shape_centers_Object_;  // scratch, one per shape
   HandLegalityStatistics statistics_;
