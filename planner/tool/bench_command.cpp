@@ -34,16 +34,25 @@ namespace {
 struct BenchOptions {
   bool json = false;
   bool quick = false;  // small counts: a smoke run of every measurement
+  // Time to first solution from the plan-command wrist poses as they are,
+  // not moved to where a user can hold the open hand (see user_approach).
+  bool plan_poses = false;
 };
 
 void print_bench_usage(std::FILE* stream) {
   std::fputs(
-      "usage: grasp-tool bench [--json] [--quick]\n"
+      "usage: grasp-tool bench [--json] [--quick] [--plan-poses]\n"
       "\n"
       "Measures the planner on this machine: epsilon (fast vs Qhull), stage-1\n"
       "evaluations/s, stage-2 closings/s, time to the first solution over the\n"
       "object set x 8 approaches, lift-test success. Several minutes in full;\n"
-      "--quick uses small counts (seconds; figures are rough).\n",
+      "--quick uses small counts (seconds; figures are rough).\n"
+      "\n"
+      "Each approach starts where a user can hold the open hand: the wrist\n"
+      "15 cm from the object's centre along the direction, raised in 5 deg\n"
+      "steps and backed off in 1 cm steps (up to 25 cm) until the hand is\n"
+      "clear of the table and stand. --plan-poses starts from the pose\n"
+      "`grasp-tool plan` uses as it is, even with the palm inside the table.\n",
       stream);
 }
 
@@ -124,6 +133,7 @@ nlohmann::json run_bench(const BenchOptions& options) {
 
 #if GRASP_TOOL_HAS_STAGE2_BENCH
   planner::online::Stage2BenchOptions stage2_options;
+  stage2_options.user_holdable_approaches = !options.plan_poses;
   if (options.quick) {
     stage2_options.objects = {"cylinder"};
     stage2_options.time_limit_s = 0.5;
@@ -168,23 +178,29 @@ nlohmann::json run_bench(const BenchOptions& options) {
          {"force_closure_rate",
           rate.closings > 0 ? number_or_null(rate.force_closure_rate) : nlohmann::json(nullptr)}});
   }
-  report["stage2_details"] = {{"closings_timed", stage2.stage2_closings_timed},
-                              {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
-                              {"runs", stage2.runs},
-                              {"runs_solved", stage2.runs_solved},
-                              {"time_limit_s", stage2_options.time_limit_s},
-                              {"closings", stage2.stage2_closings},
-                              {"accepted", stage2.stage2_accepted},
-                              {"invalid_start", stage2.stage2_invalid_start},
-                              {"no_force_closure", stage2.stage2_no_force_closure},
-                              {"below_threshold", stage2.stage2_below_threshold},
-                              {"capped", stage2.stage2_capped},
-                              {"lift_tests", stage2.lift_tests},
-                              {"lift_held", stage2.lift_held},
-                              {"lift_cpu_ms_per_test", 1e3 * stage2.lift_cpu_s_per_test},
-                              {"objects", stage2.object_names},
-                              {"object_runs_solved", stage2.object_runs_solved},
-                              {"force_closure_by_material", materials}};
+  report["stage2_details"] = {
+      {"closings_timed", stage2.stage2_closings_timed},
+      {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
+      {"runs", stage2.runs},
+      {"runs_solved", stage2.runs_solved},
+      {"time_limit_s", stage2_options.time_limit_s},
+      {"closings", stage2.stage2_closings},
+      {"accepted", stage2.stage2_accepted},
+      {"invalid_start", stage2.stage2_invalid_start},
+      {"no_force_closure", stage2.stage2_no_force_closure},
+      {"below_threshold", stage2.stage2_below_threshold},
+      {"capped", stage2.stage2_capped},
+      {"approach_poses", options.plan_poses ? "plan-command poses as they are"
+                                            : "user-holdable (raised, backed off)"},
+      {"approaches_moved", stage2.approaches_moved},
+      {"approaches_not_clear", stage2.approaches_not_clear},
+      {"approach_elevation_deg_median", stage2.approach_elevation_deg_median},
+      {"lift_tests", stage2.lift_tests},
+      {"lift_held", stage2.lift_held},
+      {"lift_cpu_ms_per_test", 1e3 * stage2.lift_cpu_s_per_test},
+      {"objects", stage2.object_names},
+      {"object_runs_solved", stage2.object_runs_solved},
+      {"force_closure_by_material", materials}};
   medians["time_to_first_solution"] = {{"runs", stage2.runs},
                                        {"over", "objects x 8 approach directions"}};
 #else
@@ -210,6 +226,8 @@ int run_bench_command(std::span<char*> arguments) {
       options.json = true;
     } else if (flag == "--quick") {
       options.quick = true;
+    } else if (flag == "--plan-poses") {
+      options.plan_poses = true;
     } else {
       std::fprintf(stderr, "grasp-tool bench: unknown option '%s'\n\n", argument);
       print_bench_usage(stderr);

@@ -259,6 +259,7 @@ int run(const PlanOptions& options) {
   report["stage1_steps"] = counters.stage1_steps;
   report["stage2_closings"] = counters.stage2_closings;
   report["stage2_capped"] = counters.stage2_capped;
+  report["stage1_restarts"] = counters.restarts;
   report["stage2_accepted"] = counters.stage2_accepted;
   report["stage2_invalid_start"] = counters.stage2_invalid_start;
   report["stage2_no_force_closure"] = counters.stage2_no_force_closure;

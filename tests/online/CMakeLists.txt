@@ -1,8 +1,19 @@
 hand_add_gtest(online_tests
   SOURCES approach_distance_test.cpp candidate_outbox_test.cpp solution_list_test.cpp
           online_planner_deterministic_test.cpp annealing_search_test.cpp
+          user_approach_test.cpp
   LIBRARIES planner_online)
 hand_add_gtest(online_threads_tests
   SOURCES online_planner_threads_test.cpp
   LIBRARIES planner_online Threads::Threads
   LABELS threads)
+
+# Issue-6 tool (not a test): where the bench approaches start.
+add_executable(approach_diagnostic approach_diagnostic.cpp)
+set_target_properties(approach_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(approach_diagnostic PRIVATE planner_online hand_warnings)
+
+# Issue-6 tool (not a test): time to first solution per object x direction.
+add_executable(ttfs_diagnostic ttfs_diagnostic.cpp)
+set_target_properties(ttfs_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(ttfs_diagnostic PRIVATE planner_online hand_warnings Threads::Threads)

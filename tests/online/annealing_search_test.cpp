@@ -10,6 +10,7 @@
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/online/candidate_outbox.hpp"
+#include "planner/online/online_grasp_planner.hpp"
 #include "planner/online/stage2_bench.hpp"
 
 namespace {
@@ -55,6 +56,52 @@ TEST(AnnealingSearch, HumanHandCandidatesHaveEveryDof) {
     EXPECT_GE(best.dofs_rad[d], hand.dofs()[d].lower - 1e-9);
     EXPECT_LE(best.dofs_rad[d], hand.dofs()[d].upper + 1e-9);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Runs `slices` search slices of 100 steps; returns candidates forwarded.
+std::size_t forwarded_in(planner::online::AnnealingSearch& search, int slices) {
+  std::size_t forwarded = 0;
+  for (int slice = 0; slice < slices; ++slice) {
+    planner::online::CandidateOutbox outbox(1000);
+    search.search(100, outbox);
+    forwarded += outbox.size();
+  }
+  return forwarded;
+}
+
+// A novelty distance larger than any two pre-grasps can be apart lets one
+// candidate through per target; 0 lets every one through; a retarget
+// forgets what was sent.
+TEST(AnnealingSearch, NearCopiesOfRecentCandidatesAreNotForwarded) {
+  const planner::models::HandModel hand = planner::models::load_hand("barrett");
+  const planner::models::ObjectModel object = planner::models::make_builtin_object("cylinder");
+  const planner::models::SignedDistanceField field(object.mesh);
+  const Pose target =
+      planner::online::wrist_pose_towards(hand, object.mass.center_of_mass_m, Vector3(1, 0, 0));
+
+  planner::online::AnnealingSearch every_one(
+      hand, object, field, planner::online::online_search_config(), {.novelty_distance = 0.0});
+  every_one.retarget(target);
+  ASSERT_TRUE(every_one.begin_thread());
+  EXPECT_GT(forwarded_in(every_one, 20), 5u);
+  EXPECT_EQ(every_one.repeats_skipped(), 0u);
+  every_one.end_thread();
+
+  planner::online::AnnealingSearch one_per_target(
+      hand, object, field, planner::online::online_search_config(), {.novelty_distance = 100.0});
+  one_per_target.retarget(target);
+  ASSERT_TRUE(one_per_target.begin_thread());
+  EXPECT_EQ(forwarded_in(one_per_target, 20), 1u);
+  EXPECT_GT(one_per_target.repeats_skipped(), 0u);
+  Pose moved = target;
+  moved.translation().z() += 0.01;
+  one_per_target.retarget(moved);
+  EXPECT_EQ(forwarded_in(one_per_target, 20), 1u);
+  one_per_target.end_thread();
 }
 
 }  // namespace

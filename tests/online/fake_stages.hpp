@@ -51,6 +51,7 @@ class FakeSearch final : public planner::online::PreGraspSearch {
     target_ = X_ObjectHand;
     retargets_.fetch_add(1);
   }
+  void restart() noexcept override { restarts_.fetch_add(1); }
 
   std::size_t search(std::size_t max_steps, CandidateOutbox& outbox) noexcept override {
     for (std::size_t i = 0; i < max_steps; ++i) {
@@ -75,6 +76,7 @@ class FakeSearch final : public planner::online::PreGraspSearch {
   }
 
   std::uint64_t retargets() const { return retargets_.load(); }
+  std::uint64_t restarts() const { return restarts_.load(); }
   const Pose& target() const { return target_; }
 
  private:
@@ -84,6 +86,7 @@ class FakeSearch final : public planner::online::PreGraspSearch {
   std::uint64_t next_id_ = 0;
   Pose target_ = Pose::Identity();
   std::atomic<std::uint64_t> retargets_{0};
+  std::atomic<std::uint64_t> restarts_{0};
 };
 
 // Accepts one candidate in `accept_every` (by id); epsilon from the energy.

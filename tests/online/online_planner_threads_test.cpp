@@ -95,6 +95,43 @@ TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
   EXPECT_GE(testers_that_worked, 2u);
 }
 
+// Stage 1 restarts while the testers reject everything, at the configured
+// period, and never once a solution has come for the current target.
+TEST(OnlinePlannerThreads, StageOneRestartsOnlyWhileNothingIsAccepted) {
+  for (const bool testers_accept : {false, true}) {
+    FakeSearch search(3, 20);
+    // accept_every 1: every candidate accepted; a huge one: none (ids stay small).
+    FakeTester tester(testers_accept ? 1 : 1'000'000'000, 2000);
+    std::vector<GraspTester*> tester_pointers{&tester};
+    SteadyClock clock;
+    LatestValueBox<WristPoseInput> wrist_box;
+    LatestValueBox<SolutionSnapshot> snapshot_box;
+    OnlinePlannerConfig config;
+    config.slice_period_ns = 20'000'000;
+    config.restart_without_solution_ns = 50'000'000;
+    OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+                          wrist_at(0.0));
+    ThreadExecutor executor;
+    const auto started = std::chrono::steady_clock::now();
+    ASSERT_TRUE(planner.start(executor));
+    std::this_thread::sleep_for(400ms);
+    planner.stop();
+    const double ran_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const auto counters = planner.counters();
+    EXPECT_EQ(counters.restarts, search.restarts());
+    if (testers_accept) {
+      EXPECT_GT(counters.stage2_accepted, 0u);
+      EXPECT_EQ(search.restarts(), 0u);
+    } else {
+      EXPECT_EQ(counters.stage2_accepted, 0u);
+      EXPECT_GE(search.restarts(), 3u);  // 400 ms / 50 ms, allowing for a loaded machine
+      // Never faster than the period.
+      EXPECT_LE(static_cast<double>(search.restarts()), ran_s / 0.05 + 1.0);
+    }
+  }
+}
+
 TEST(OnlinePlannerThreads, StageOneNeverWaitsForStuckTesters) {
   FakeSearch search(2, 5);
   BlockingTester stuck;

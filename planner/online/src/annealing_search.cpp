@@ -16,7 +16,8 @@ AnnealingSearch::AnnealingSearch(const models::HandModel& hand, const models::Ob
       distance_field_(distance_field),
       config_(config),
       options_(options),
-      dofs_(hand.dof_count()) {}
+      dofs_(hand.dof_count()),
+      recent_(options.recent_memory) {}
 
 AnnealingSearch::~AnnealingSearch() = default;
 
@@ -38,11 +39,36 @@ void AnnealingSearch::end_thread() noexcept {
   ode_.reset();
 }
 
+bool AnnealingSearch::is_repeat(const search::Candidate& found) const noexcept {
+  if (options_.novelty_distance <= 0.0) {
+    return false;
+  }
+  const search::CandidateBuffer& buffer = search_->planner().candidates();
+  for (std::size_t i = 0; i < recent_count_; ++i) {
+    if (buffer.distance(recent_[i], found) < options_.novelty_distance) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void AnnealingSearch::retarget(const Pose& X_ObjectHand) noexcept {
   X_ObjectHandTarget_ = X_ObjectHand;
+  recent_count_ = 0;  // a new approach: old pre-grasps say nothing about it
   if (search_) {
     search_->retarget(X_ObjectHand);
   }
+}
+
+void AnnealingSearch::restart() noexcept {
+  if (!search_) {
+    return;
+  }
+  ++restarts_;
+  // A large odd stride keeps the restart streams apart from the seeds of
+  // neighbouring runs (benchmarks use seed + direction index).
+  search_->planner().reset(config_.stage1.seed + restarts_ * 0x9E3779B97F4A7C15ull);
+  search_->retarget(X_ObjectHandTarget_);  // offers the seed pre-grasps again
 }
 
 std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outbox) noexcept {
@@ -58,6 +84,10 @@ std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outb
       continue;
     }
     newest = std::max(newest, found.id);
+    if (is_repeat(found)) {
+      repeats_skipped_.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
     // The search varies only the first eigengrasps; the rest are padded with
     // zero (the human hand has 6, two are searched).
     if (!search::amplitudes_to_dofs(hand_, found.amplitudes(), dofs_)) {
@@ -70,6 +100,11 @@ std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outb
     candidate.energy = found.energy;
     candidate.id = found.id;
     outbox.push(candidate);
+    if (!recent_.empty()) {
+      recent_[recent_next_] = found;
+      recent_next_ = (recent_next_ + 1) % recent_.size();
+      recent_count_ = std::min(recent_count_ + 1, recent_.size());
+    }
   }
   last_candidate_id_ = newest;
   if (options_.stream_candidates) {

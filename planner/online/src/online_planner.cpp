@@ -90,6 +90,7 @@ bool OnlinePlanner::start(Executor& executor) {
   stop_requested_.store(false);
   executor_ = &executor;
   counters_.started_ns.store(clock_.now_ns(), kRelaxed);
+  search_started_ns_ = counters_.started_ns.load(kRelaxed);
   started_clock_ = true;
   for (std::size_t i = 0; i < workers_.size(); ++i) {
     const WorkerRole role = i == 0 ? WorkerRole::kStage1Search : WorkerRole::kStage2Tester;
@@ -130,6 +131,8 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
         ++target_generation_;
         counters_.retargets.fetch_add(1, kRelaxed);
         search_.retarget(X_ObjectHandNow_);
+        search_started_ns_ = now_ns;
+        solution_since_search_start_ = false;
       }
     }
   }
@@ -186,10 +189,22 @@ bool OnlinePlanner::collect_results() noexcept {
       if (!lane->results.pop(collected_scratch_)) {
         break;
       }
+      solution_since_search_start_ = solution_since_search_start_ || collected_scratch_.accepted;
       changed = solutions_.offer(collected_scratch_, X_ObjectHandNow_) || changed;
     }
   }
   return changed;
+}
+
+void OnlinePlanner::restart_search_if_stuck(std::int64_t now_ns) noexcept {
+  if (config_.restart_without_solution_ns <= 0 || solution_since_search_start_) {
+    return;
+  }
+  if (now_ns - search_started_ns_ >= config_.restart_without_solution_ns) {
+    search_.restart();
+    search_started_ns_ = now_ns;
+    counters_.restarts.fetch_add(1, kRelaxed);
+  }
 }
 
 void OnlinePlanner::publish(std::int64_t now_ns) noexcept {
@@ -221,6 +236,7 @@ void OnlinePlanner::run_stage1_loop() noexcept {
       if (collect_results()) {
         publish(now_ns);  // a new solution is shown at once, not at the next slice
       }
+      restart_search_if_stuck(now_ns);
       if (now_ns >= slice_end_ns) {
         break;
       }

@@ -15,12 +15,14 @@
 #include "planner/closing/grasp_check.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/closing/link_surface_samples.hpp"
+#include "planner/models/collision_world.hpp"
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/online/online_grasp_planner.hpp"
 #include "planner/quality/friction_table.hpp"
+#include "planner/search/approach_space.hpp"
 #include "planner/search/hand_object_search.hpp"
 #include "planner/search/posed_hand.hpp"
 
@@ -88,6 +90,66 @@ Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Obj
   X_ObjectHand.linear() = R_ObjectApproach * R_HandApproach.transpose();
   X_ObjectHand.translation() = center_Object + distance_m * from.normalized();
   return X_ObjectHand;
+}
+
+UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
+                           const Vector3& from) {
+  const search::ApproachSpace space(
+      search::approach_space_for(hand, search::ApproachSpaceConfig{}));
+  const search::SearchState start = space.default_state();
+  search::PosedHand posed(hand);
+  models::CollisionWorld world(hand, object,
+                               {.max_contacts_per_pair = 1, .check_self_collision = false});
+  std::vector<models::CollisionContact> contacts(4 * (1 + object.obstacles.size()));
+  // The palm only: the fingers' shape is the planner's to choose.
+  const models::LinkMask palm = models::LinkMask{1} << hand.palm_link();
+  std::uint64_t placement_id = 0;
+  // Slides the palm along the approach axis in 5 mm steps: clear when it
+  // reaches the object before any obstacle.
+  const auto palm_reaches_object = [&](const Pose& X_ObjectWrist) {
+    const Vector3 approach = (X_ObjectWrist * space.X_HandApproach()).linear().col(2);
+    for (int step_mm = 0; step_mm <= 300; step_mm += 5) {
+      Pose X_ObjectMoved = X_ObjectWrist;
+      X_ObjectMoved.translation() += 1e-3 * step_mm * approach;
+      posed.place({++placement_id, start, space.amplitudes(start), X_ObjectMoved});
+      const std::size_t count = world.contacts(posed.X_ObjectLink(), palm, contacts);
+      const auto touched = std::span<const models::CollisionContact>(contacts.data(), count);
+      if (std::any_of(touched.begin(), touched.end(), [](const models::CollisionContact& c) {
+            return c.other == models::CollisionContact::Other::obstacle;
+          })) {
+        return false;
+      }
+      if (!touched.empty()) {
+        return true;
+      }
+    }
+    return true;  // never touched anything within 30 cm
+  };
+  const Vector3 center = object.mass.center_of_mass_m;
+  const Vector3 direction = from.normalized();
+  const double degree = std::numbers::pi / 180.0;
+  const double azimuth = std::atan2(direction.y(), direction.x());
+  const double start_elevation_deg = std::asin(std::clamp(direction.z(), -1.0, 1.0)) / degree;
+  UserApproach approach;
+  approach.X_ObjectWrist = wrist_pose_towards(hand, center, direction, approach.distance_m);
+  approach.elevation_deg = start_elevation_deg;
+  for (int step = 0; start_elevation_deg + 5.0 * (step - 1) < 90.0; ++step) {
+    const double elevation_deg = std::min(start_elevation_deg + 5.0 * step, 90.0);
+    const double elevation = elevation_deg * degree;
+    const Vector3 raised =
+        step == 0 ? direction
+                  : Vector3(std::cos(elevation) * std::cos(azimuth),
+                            std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+    const Pose X_ObjectWrist = wrist_pose_towards(hand, center, raised, approach.distance_m);
+    if (palm_reaches_object(X_ObjectWrist)) {
+      approach.X_ObjectWrist = X_ObjectWrist;
+      approach.elevation_deg = elevation_deg;
+      approach.moved = step > 0;
+      approach.clear = true;
+      return approach;
+    }
+  }
+  return approach;
 }
 
 std::vector<Vector3> bench_approach_directions() {
@@ -214,11 +276,13 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
                                     Stage2Bench& result) {
   const models::HandModel hand = models::load_hand("barrett");
   const SteadyMonotonicClock clock;
+  // Lift tests and user_approach() use ODE on this thread.
   std::unique_ptr<models::OdeThreadScope> ode;
-  if (options.run_lift_tests) {
+  if (options.run_lift_tests || options.user_holdable_approaches) {
     ode = std::make_unique<models::OdeThreadScope>();
   }
   std::vector<double> times_s;
+  std::vector<double> elevations_deg;
   double lift_cpu_s = 0.0;
   for (const std::string& name : object_names(options)) {
     const models::ObjectModel object = models::make_builtin_object(name);
@@ -235,9 +299,20 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       config.tester_count =
           options.tester_threads > 0 ? options.tester_threads : default_tester_count();
       config.seed = options.seed + d;
-      OnlineGraspPlanner planner(
-          hand, object, config, clock, wrist_box, snapshot_box,
-          wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]));
+      UserApproach approach;
+      if (options.user_holdable_approaches) {
+        approach = user_approach(hand, object, directions[d]);
+        result.approaches_moved += approach.moved ? 1 : 0;
+        result.approaches_not_clear += approach.clear ? 0 : 1;
+      } else {
+        approach.X_ObjectWrist =
+            wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]);
+        approach.elevation_deg = std::asin(std::clamp(directions[d].normalized().z(), -1.0, 1.0)) *
+                                 180.0 / std::numbers::pi;
+      }
+      elevations_deg.push_back(approach.elevation_deg);
+      OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
+                                 approach.X_ObjectWrist);
       if (!planner.start(executor)) {
         planner.stop();
         executor.join_all();
@@ -258,13 +333,16 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       result.stage2_no_force_closure += counters.stage2_no_force_closure;
       result.stage2_below_threshold += counters.stage2_below_threshold;
       result.stage2_capped += counters.stage2_capped;
+      result.stage1_restarts += counters.restarts;
       if (counters.first_solution_ns < 0) {
         times_s.push_back(options.time_limit_s);
+        result.run_first_solution_s.push_back(-1.0);
         continue;
       }
       ++solved;
       times_s.push_back(1e-9 *
                         static_cast<double>(counters.first_solution_ns - counters.started_ns));
+      result.run_first_solution_s.push_back(times_s.back());
       const std::size_t lifts =
           lift_test ? std::min(options.lift_tests_per_run, planner.pipeline().solution_count()) : 0;
       for (std::size_t rank = 0; rank < lifts; ++rank) {
@@ -286,6 +364,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   }
   result.time_to_first_solution_s_median = quantile(times_s, 0.5);
   result.time_to_first_solution_s_p95 = quantile(times_s, 0.95);
+  result.approach_elevation_deg_median = quantile(elevations_deg, 0.5);
   result.lift_cpu_s_per_test =
       result.lift_tests > 0 ? lift_cpu_s / static_cast<double>(result.lift_tests) : 0.0;
   result.lift_success_rate = result.lift_tests > 0 ? static_cast<double>(result.lift_held) /

@@ -24,6 +24,16 @@ struct AnnealingSearchOptions {
   // Empty the stage-1 candidate buffer once its new entries are forwarded,
   // so stage 1 keeps streaming candidates instead of only ever-better ones.
   bool stream_candidates = true;
+  // A new candidate within novelty_distance (the candidate buffer's
+  // distance: max of translation / 0.2 m, rotation / 2 pi, amplitude /
+  // range; 0.025 = 5 mm, 9 deg or 2.5 % of an amplitude's range) of one of
+  // the last recent_memory forwarded is not forwarded again. Why: the
+  // annealing walk re-admits near copies of what it already sent once the
+  // buffer is emptied, and stage 2, the bottleneck, closed the same failing
+  // pre-grasp over and over (a level glass approach: no solution in 2 s for
+  // 2 of 6 seeds). 0 turns it off.
+  double novelty_distance = 0.025;
+  std::size_t recent_memory = 64;
 };
 
 class AnnealingSearch final : public PreGraspSearch {
@@ -39,11 +49,18 @@ class AnnealingSearch final : public PreGraspSearch {
   bool begin_thread() noexcept override;
   void end_thread() noexcept override;
   void retarget(const Pose& X_ObjectHand) noexcept override;
+  // Resets the annealing (hot again, from the default state) with the next
+  // seed of a fixed sequence, so runs stay reproducible per seed.
+  void restart() noexcept override;
   std::size_t search(std::size_t max_steps, CandidateOutbox& outbox) noexcept override;
 
   // Hand placements evaluated so far (legality checks); any thread.
   std::uint64_t evaluations() const noexcept {
     return evaluations_.load(std::memory_order_relaxed);
+  }
+  // Candidates not forwarded as near copies of recent ones; any thread.
+  std::uint64_t repeats_skipped() const noexcept {
+    return repeats_skipped_.load(std::memory_order_relaxed);
   }
 
  private:
@@ -56,8 +73,15 @@ class AnnealingSearch final : public PreGraspSearch {
   std::unique_ptr<models::OdeThreadScope> ode_;
   std::unique_ptr<search::HandObjectSearch> search_;
   std::uint64_t last_candidate_id_ = 0;
+  std::uint64_t restarts_ = 0;
   std::vector<double> dofs_;
   std::atomic<std::uint64_t> evaluations_{0};
+  std::atomic<std::uint64_t> repeats_skipped_{0};
+  // Ring of the last forwarded candidates (sized in the constructor).
+  bool is_repeat(const search::Candidate& found) const noexcept;
+  std::vector<search::Candidate> recent_;
+  std::size_t recent_count_ = 0;
+  std::size_t recent_next_ = 0;
 };
 
 }  // namespace planner::online

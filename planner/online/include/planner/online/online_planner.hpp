@@ -39,6 +39,12 @@ struct OnlinePlannerConfig {
   // Stage 1 checks the clock, flushes candidates and collects results after
   // every batch of this many steps.
   std::size_t stage1_steps_per_batch = 25;
+  // Stage 1 restarts (PreGraspSearch::restart) when the current target has
+  // had no solution for this long since the last retarget or restart; 0 =
+  // never. Why: the time to a first solution has a long tail of walks stuck
+  // in a region whose closings all fail (a level glass approach: 2 of 6
+  // seeds found nothing in 2 s, their closings 80 % without force closure).
+  std::int64_t restart_without_solution_ns = 250'000'000;
   std::size_t max_solutions = kMaxSolutions;  // K
   // Stage 1's sorted candidate buffer (GraspIt! keeps 20).
   std::size_t outbox_capacity = 20;
@@ -113,6 +119,8 @@ class OnlinePlanner {
   bool flush_outbox() noexcept;
   bool collect_results() noexcept;
   void publish(std::int64_t now_ns) noexcept;
+  // Threaded mode only (deterministic slices never restart).
+  void restart_search_if_stuck(std::int64_t now_ns) noexcept;
   void run_stage1_loop() noexcept;
   void run_tester_loop(std::size_t lane_index) noexcept;
   void test_one(std::size_t lane_index, const CandidatePreGrasp& candidate) noexcept;
@@ -131,6 +139,8 @@ class OnlinePlanner {
   WristPoseInput last_wrist_{};
   bool have_wrist_input_ = false;
   std::uint64_t target_generation_ = 0;
+  std::int64_t search_started_ns_ = 0;  // last retarget or restart
+  bool solution_since_search_start_ = false;
   std::uint64_t snapshot_sequence_ = 0;
   std::uint64_t dropped_reported_ = 0;
   bool started_clock_ = false;

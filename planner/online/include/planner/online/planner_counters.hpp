@@ -10,6 +10,7 @@ namespace planner::online {
 struct PlannerCountersSnapshot {
   std::uint64_t slices = 0;
   std::uint64_t retargets = 0;
+  std::uint64_t restarts = 0;  // stage 1 restarted: no solution for restart_without_solution_ns
   std::uint64_t stage1_steps = 0;
   std::uint64_t candidates_queued = 0;   // handed to the testers
   std::uint64_t candidates_dropped = 0;  // worst dropped because the queue was full
@@ -30,6 +31,7 @@ struct PlannerCountersSnapshot {
 struct PlannerCounters {
   std::atomic<std::uint64_t> slices{0};
   std::atomic<std::uint64_t> retargets{0};
+  std::atomic<std::uint64_t> restarts{0};
   std::atomic<std::uint64_t> stage1_steps{0};
   std::atomic<std::uint64_t> candidates_queued{0};
   std::atomic<std::uint64_t> candidates_dropped{0};
@@ -49,6 +51,7 @@ struct PlannerCounters {
     PlannerCountersSnapshot copy;
     copy.slices = slices.load(relaxed);
     copy.retargets = retargets.load(relaxed);
+    copy.restarts = restarts.load(relaxed);
     copy.stage1_steps = stage1_steps.load(relaxed);
     copy.candidates_queued = candidates_queued.load(relaxed);
     copy.candidates_dropped = candidates_dropped.load(relaxed);

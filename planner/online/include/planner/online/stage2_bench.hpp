@@ -25,6 +25,25 @@ namespace planner::online {
 Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Object,
                         const Vector3& from, double distance_m = 0.15);
 
+// Where a user would start an approach from `from`: the plan-command pose
+// (wrist 15 cm from the centre, pointing at it) when the palm, slid along
+// its approach axis, reaches the object before it touches an obstacle
+// (table, stand); otherwise the same with the direction raised in 5 deg
+// steps (same azimuth, still pointing at the centre) until it does. Why:
+// for table-top objects lower than the palm is wide, a level approach puts
+// the palm into the table on its way (the 8 cm sphere: palm rim 5 cm below
+// the table top), and the planner's cone pivots about the palm, so it cannot
+// reach the object from there; a real user comes from a little higher.
+struct UserApproach {
+  Pose X_ObjectWrist = Pose::Identity();
+  double elevation_deg = 0.0;  // of the direction used, above the object's xy plane
+  double distance_m = 0.15;    // wrist to the object's centre
+  bool moved = false;          // differs from the plan-command pose
+  bool clear = false;          // false: nothing clear was found (plan-command pose kept)
+};
+UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
+                           const Vector3& from);
+
 // The benchmark's 8 approach directions (object frame, towards the hand):
 // 4 level (azimuth 0, 90, 180, 270 deg), 3 at 45 deg elevation (azimuth 45,
 // 165, 285 deg) and straight from above. None from below the support.
@@ -44,6 +63,9 @@ struct Stage2BenchOptions {
   // object (over the 8 directions), each closed once per material.
   std::size_t candidates_per_object = 24;
   std::size_t stage1_steps_per_direction = 1500;
+  // Time to first solution from user_approach() poses (default) or from the
+  // plan-command poses as they are (the palm may start inside the table).
+  bool user_holdable_approaches = true;
   // Lift test on up to this many accepted solutions per timed run.
   std::size_t lift_tests_per_run = 2;
   bool run_lift_tests = true;
@@ -92,6 +114,12 @@ struct Stage2Bench {
   std::uint64_t stage2_no_force_closure = 0;
   std::uint64_t stage2_below_threshold = 0;
   std::uint64_t stage2_capped = 0;
+  std::uint64_t stage1_restarts = 0;  // OnlinePlannerConfig::restart_without_solution_ns
+  // Runs whose reference pose user_approach() moved; of those without any
+  // clear pose (the plan-command pose was used).
+  std::size_t approaches_moved = 0;
+  std::size_t approaches_not_clear = 0;
+  double approach_elevation_deg_median = 0.0;  // over the runs, as used
   // Lift test of accepted solutions (NaN-free: 0 when none were tested).
   double lift_success_rate = 0.0;
   std::size_t lift_tests = 0;
@@ -101,6 +129,9 @@ struct Stage2Bench {
   // Per object: runs solved of runs (same order as the objects run).
   std::vector<std::string> object_names;
   std::vector<std::size_t> object_runs_solved;
+  // Every run in order (object-major, then bench direction): time to the
+  // first solution, or a negative value when the run found none.
+  std::vector<double> run_first_solution_s;
 };
 
 // Closing throughput and the per-material rates only (no threads).

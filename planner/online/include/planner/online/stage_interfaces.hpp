@@ -24,6 +24,10 @@ class PreGraspSearch {
   virtual void end_thread() noexcept {}
   // The user's hand moved: the search now pivots around X_ObjectHand.
   virtual void retarget(const Pose& X_ObjectHand) noexcept = 0;
+  // Stage 2 found nothing for a while: start afresh around the same target
+  // with a new random stream (an annealing walk can settle where the
+  // potential quality is good and the closed grasps are not).
+  virtual void restart() noexcept {}
   // Runs at most max_steps search steps and adds the candidates it finds to
   // `outbox` (which drops the worst when full). Returns the steps run.
   virtual std::size_t search(std::size_t max_steps, CandidateOutbox& outbox) noexcept = 0;

@@ -1,0 +1,40 @@
+// Time to the first solution of the threaded on-line planner for every
+// object x bench approach direction, as `grasp-tool bench` measures it (one
+// line per object, seconds; -1 = none within the limit), so the runs that
+// fail can be told from the slow ones. Not a test: a tool for the issue-6
+// work. usage: ttfs_diagnostic [time_limit_s] [--plan-poses] [object...]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "fake_stages.hpp"
+#include "planner/online/stage2_bench.hpp"
+
+int main(int argc, char** argv) {
+  planner::online::Stage2BenchOptions options;
+  options.run_lift_tests = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--plan-poses") == 0) {
+      options.user_holdable_approaches = false;
+    } else if (i == 1 && std::atof(argv[i]) > 0.0) {
+      options.time_limit_s = std::atof(argv[i]);
+    } else {
+      options.objects.emplace_back(argv[i]);
+    }
+  }
+  online_test::ThreadExecutor executor;
+  planner::online::Stage2Bench result;
+  planner::online::measure_time_to_first_solution(executor, options, result);
+  std::size_t run = 0;
+  for (const std::string& name : result.object_names) {
+    std::printf("%-9s", name.c_str());
+    for (std::size_t d = 0; d < planner::online::bench_approach_directions().size(); ++d) {
+      std::printf(" %6.3f", result.run_first_solution_s[run++]);
+    }
+    std::printf("\n");
+  }
+  std::printf("solved %zu of %zu, median %.3f s, p95 %.3f s (unsolved count as %.1f s)\n",
+              result.runs_solved, result.runs, result.time_to_first_solution_s_median,
+              result.time_to_first_solution_s_p95, options.time_limit_s);
+  return 0;
+}
