@@ -23,6 +23,7 @@ add_library(sim_runner STATIC
   src/barrett_hand_rig.cpp
   src/dof_contact_physics.cpp
   src/motor_hand_rig.cpp
+  src/session_devices.cpp
   src/session_parts.cpp
   src/simulated_hand_rig.cpp
   src/simulated_motor_actuator.cpp

@@ -19,26 +19,21 @@
 #include <string>
 #include <vector>
 
-#include "drivers/flock/flock_tracker.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "firmware/control_loop.hpp"
 #include "firmware/controller_planner.hpp"
 #include "firmware/controller_session.hpp"
 #include "firmware/duration_histogram.hpp"
-#include "firmware/flock_wrist_tracker.hpp"
 #include "firmware/planner_service.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/online/online_grasp_planner.hpp"
+#include "session_devices.hpp"
 #include "session_parts.hpp"
-#include "sim/flock_tracker_simulator.hpp"
 #include "sim/replay_writer.hpp"
-#include "sim/scene_export.hpp"
-#include "sim/scripted_command_input.hpp"
 #include "sim/scripted_user.hpp"
-#include "sim/serial_pipe.hpp"
 #include "sim/session_runner.hpp"
 #include "sim/session_wall_clock.hpp"
 #include "sim/sim_controller_config.hpp"
@@ -192,34 +187,18 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   SessionWallClock clock(posix);
   WallSteppingClock device_clock(clock, kWorldTickNs);
   planner::models::OdeThreadScope ode;
-  const std::vector<double> speeds = detail::tracking_speeds(config);
-  const std::unique_ptr<SimulatedHandRig> rig = make_hand_rig(hand, object, clock, speeds);
-  detail::check_faults_fit(scenario, *rig);
-
-  ScriptedCommandInput commands(clock, 256);
-  ScriptedUser user(scenario.user, detail::approach_directions(scenario), world, commands);
-  rig->set_hand_pose(user.X_ObjectHand());
-  SerialPipe pipe(8192);
-  FlockTrackerSimulator tracker_simulator(pipe.device_end(), user,
-                                          detail::tracker_config_for(scenario));
-  tracker_simulator.follow_rts_of(pipe.device_end());
-  device_clock.add_device(rig->device());
-  device_clock.add_device(tracker_simulator);
+  detail::SessionDevices devices(scenario, hand, object, world, config, clock, device_clock);
+  for (SteppedDevice* device : devices.stepped_devices()) {
+    device_clock.add_device(*device);
+  }
+  SimulatedHandRig& rig = devices.rig();
+  ScriptedUser& user = devices.user();
 
   // Configuration time: the real drivers bring the devices up while this
   // thread keeps them running. The Flock driver sleeps only in start(); later
   // the RT thread just reads the time.
-  rig->bring_up(device_clock);
-  drivers::flock::FlockTracker flock(pipe.host_end(), device_clock,
-                                     drivers::flock::TrackerConfig{});
-  if (flock.start() != hal::Status::ok) {
-    throw std::runtime_error("simulated Flock of Birds: start-up failed");
-  }
-  if (clock.now_ns() >= kArmTimeNs) {
-    throw std::runtime_error("device bring-up took longer than the fixed arming time");
-  }
-  firmware::FlockWristTracker wrist_tracker(flock);
-  AllocationProbe actuator(rig->actuator(), options.thread_allocations);
+  devices.bring_up();
+  AllocationProbe actuator(rig.actuator(), options.thread_allocations);
 
   // The planner on its own threads, free-running on the session's clock.
   firmware::WristPoseBox wrist_box;
@@ -239,8 +218,8 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   auto log = std::make_unique<firmware::LogRing>();
   firmware::Lifecycle lifecycle(*log);
   firmware::ControllerSession session(
-      config, firmware::ControllerDevices{actuator, wrist_tracker, commands}, planner_service,
-      clock, lifecycle, *log);
+      config, firmware::ControllerDevices{actuator, devices.wrist_tracker(), devices.commands()},
+      planner_service, clock, lifecycle, *log);
   ReplayWriter replay(options.replay_path);
   std::vector<PendingLift> lifts;
   lifts.reserve(scenario.user.cycles + 1);
@@ -249,7 +228,7 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   // locked: a simulator on a shared machine need not pin gigabytes, and
   // without privileges mlockall would only fail.
   device_clock.sleep_until_ns(kArmTimeNs);
-  rig->mark_arm_time();  // before the RT thread starts sending
+  rig.mark_arm_time();  // before the RT thread starts sending
   firmware::RtSetupReport rt_report;
   if (!session.arm(/*best_effort=*/true, rt_report)) {
     std::string why;
@@ -282,17 +261,17 @@ SessionResult run_realtime_session(const SessionOptions& options) {
     // Late (host load): the next tick a full tick from now, so a thread that
     // cannot keep up still sleeps (it may run SCHED_FIFO) instead of spinning.
     next_tick_ns = std::max(next_tick_ns + kWorldTickNs, now_ns + kWorldTickNs / 2);
-    rig->set_hand_pose(user.X_ObjectHand());
+    rig.set_hand_pose(user.X_ObjectHand());
     device_clock.step_devices();
     step_time.record(clock.now_ns() - now_ns);
 
     if (scenario.can.puck_silent_at_s && !puck_silenced &&
         now_ns >= kArmTimeNs + to_ns(*scenario.can.puck_silent_at_s)) {
-      puck_silenced = rig->silence_puck(scenario.can.silent_puck);
+      puck_silenced = rig.silence_puck(scenario.can.silent_puck);
     }
     if (scenario.can.bus_off_at_s && !bus_off_injected &&
         now_ns >= kArmTimeNs + to_ns(*scenario.can.bus_off_at_s)) {
-      bus_off_injected = rig->inject_bus_off();
+      bus_off_injected = rig.inject_bus_off();
     }
 
     if (const planner::online::SolutionSnapshot* fresh = planner_box.read();
@@ -314,7 +293,7 @@ SessionResult run_realtime_session(const SessionOptions& options) {
     view.selected = telemetry.has_selection
                         ? detail::find_solution(snapshot_seen, telemetry.selected_solution_id)
                         : nullptr;
-    const HandPosture hand_now = rig->posture();
+    const HandPosture hand_now = rig.posture();
     view.hand_dofs_rad = hand_now.dofs();
     const UserEvents events = user.update(now_ns, view);
     if (events.close_pressed) {
@@ -323,8 +302,7 @@ SessionResult run_realtime_session(const SessionOptions& options) {
     if (events.lift_done && lifts.size() < lifts.capacity()) {
       const bool holding = telemetry.interaction == firmware::InteractionState::holding &&
                            lifecycle.state() == firmware::LifecycleState::armed;
-      lifts.push_back(
-          {user.grasp_X_ObjectHand(), hand_now, holding, rig->dofs_stopped_on_object()});
+      lifts.push_back({user.grasp_X_ObjectHand(), hand_now, holding, rig.dofs_stopped_on_object()});
     }
     log->drain(drained);
 
@@ -374,14 +352,8 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   result.device_step_us_p99 = static_cast<double>(step_time.percentile_ns(0.99)) * 1e-3;
   result.device_step_us_max = static_cast<double>(step_time.max_ns()) * 1e-3;
   const firmware::ControlTelemetry& final_telemetry = session.loop().telemetry();
-  result.approaches_tried = user.approaches_tried();
-  result.user_gave_up = user.gave_up();
   const double run_s = to_s(stopped_ns - kArmTimeNs);
-  rig->finish(result, run_s);
-  const drivers::flock::TrackerCounters tracker = flock.counters();
-  result.tracker_records = tracker.parser.records;
-  result.tracker_resyncs = tracker.parser.resyncs;
-  result.tracker_rejected_bytes = tracker.parser.bytes_dropped;
+  devices.finish(result, run_s);
   result.lifecycle = std::string(firmware::to_string(lifecycle.state()));
   if (lifecycle.state() == firmware::LifecycleState::fault) {
     result.fault_reason = std::string(firmware::to_string(lifecycle.fault_reason()));
@@ -396,11 +368,7 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   result.stage2_accepted = counters.stage2_accepted;
   result.simulated_s = run_s;
 
-  if (!options.export_scene_path.empty()) {
-    const HandPosture posture = rig->posture();
-    export_scene_obj(options.export_scene_path, hand, object, user.X_ObjectHand(), posture.dofs(),
-                     posture.breakaway());
-  }
+  devices.export_final_scene(options.export_scene_path);
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

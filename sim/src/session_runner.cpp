@@ -6,27 +6,20 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <stdexcept>
-#include <vector>
 
-#include "drivers/flock/flock_tracker.hpp"
 #include "firmware/control_loop.hpp"
 #include "firmware/controller_planner.hpp"
 #include "firmware/duration_histogram.hpp"
-#include "firmware/flock_wrist_tracker.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/online/online_grasp_planner.hpp"
+#include "session_devices.hpp"
 #include "session_parts.hpp"
 #include "sim/device_stepping_clock.hpp"
-#include "sim/flock_tracker_simulator.hpp"
 #include "sim/replay_writer.hpp"
-#include "sim/scene_export.hpp"
-#include "sim/scripted_command_input.hpp"
 #include "sim/scripted_user.hpp"
-#include "sim/serial_pipe.hpp"
 #include "sim/sim_controller_config.hpp"
 #include "sim/simulated_clock.hpp"
 #include "sim/simulated_hand_rig.hpp"
@@ -59,31 +52,15 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   SimulatedClock time(0);
   DeviceSteppingClock clock(time);
   planner::models::OdeThreadScope ode;
-  const std::vector<double> speeds = detail::tracking_speeds(config);
-  const std::unique_ptr<SimulatedHandRig> rig = make_hand_rig(hand, object, clock, speeds);
-  detail::check_faults_fit(scenario, *rig);
-
-  ScriptedCommandInput commands(clock, 256);
-  ScriptedUser user(scenario.user, detail::approach_directions(scenario), world, commands);
-  rig->set_hand_pose(user.X_ObjectHand());
-
-  SerialPipe pipe(8192);
-  FlockTrackerSimulator tracker_simulator(pipe.device_end(), user,
-                                          detail::tracker_config_for(scenario));
-  tracker_simulator.follow_rts_of(pipe.device_end());
-  clock.add_device(rig->device());
-  clock.add_device(tracker_simulator);
+  detail::SessionDevices devices(scenario, hand, object, world, config, clock, clock);
+  for (SteppedDevice* device : devices.stepped_devices()) {
+    clock.add_device(*device);
+  }
+  SimulatedHandRig& rig = devices.rig();
+  ScriptedUser& user = devices.user();
 
   // Configuration time: the real drivers bring the devices up.
-  rig->bring_up(clock);
-  drivers::flock::FlockTracker flock(pipe.host_end(), clock, drivers::flock::TrackerConfig{});
-  if (flock.start() != hal::Status::ok) {
-    throw std::runtime_error("simulated Flock of Birds: start-up failed");
-  }
-  if (clock.now_ns() >= kArmTimeNs) {
-    throw std::runtime_error("device bring-up took longer than the fixed arming time");
-  }
-  firmware::FlockWristTracker wrist_tracker(flock);
+  devices.bring_up();
 
   // The controller.
   firmware::WristPoseBox wrist_box;
@@ -93,8 +70,9 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   auto log = std::make_unique<firmware::LogRing>();
   firmware::Lifecycle lifecycle(*log);
   firmware::ControlLoop loop(
-      config, firmware::ControlLoopPorts{rig->actuator(), wrist_tracker, commands, wrist_box,
-                                         firmware_box, telemetry_box, lifecycle, *log});
+      config,
+      firmware::ControlLoopPorts{rig.actuator(), devices.wrist_tracker(), devices.commands(),
+                                 wrist_box, firmware_box, telemetry_box, lifecycle, *log});
 
   // The planner, deterministic: fixed work per slice of simulated time.
   firmware::HalMonotonicClock planner_clock(clock);
@@ -114,7 +92,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   clock.sleep_until_ns(kArmTimeNs);
   lifecycle.configure(clock.now_ns());
   lifecycle.arm(clock.now_ns());
-  rig->mark_arm_time();
+  rig.mark_arm_time();
   const hal::TimeNs period_ns = to_ns(1.0 / scenario.rate_hz);
   const hal::TimeNs slice_ns = to_ns(scenario.planner.slice_s);
   const hal::TimeNs end_ns = kArmTimeNs + to_ns(scenario.duration_s);
@@ -136,7 +114,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   while (clock.now_ns() < end_ns) {
     // The wrist holds still within a cycle; the physics sees it before the
     // devices step.
-    rig->set_hand_pose(user.X_ObjectHand());
+    rig.set_hand_pose(user.X_ObjectHand());
     clock.sleep_until_ns(next_release_ns);
     const hal::TimeNs now_ns = clock.now_ns();
     wake_latency.record(now_ns - next_release_ns);
@@ -145,11 +123,11 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
     // Faults scheduled by the scenario.
     if (scenario.can.puck_silent_at_s && !puck_silenced &&
         now_ns >= kArmTimeNs + to_ns(*scenario.can.puck_silent_at_s)) {
-      puck_silenced = rig->silence_puck(scenario.can.silent_puck);
+      puck_silenced = rig.silence_puck(scenario.can.silent_puck);
     }
     if (scenario.can.bus_off_at_s && !bus_off_injected &&
         now_ns >= kArmTimeNs + to_ns(*scenario.can.bus_off_at_s)) {
-      bus_off_injected = rig->inject_bus_off();
+      bus_off_injected = rig.inject_bus_off();
     }
 
     // Relay the newest planner snapshot to the loop, keeping a copy for the
@@ -203,7 +181,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
     view.selected = telemetry.has_selection
                         ? detail::find_solution(snapshot_seen, telemetry.selected_solution_id)
                         : nullptr;
-    const HandPosture hand_now = rig->posture();
+    const HandPosture hand_now = rig.posture();
     view.hand_dofs_rad = hand_now.dofs();
     const UserEvents events = user.update(now_ns, view);
     if (events.close_pressed) {
@@ -213,7 +191,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
       const bool hand_held = loop.interaction_state() == firmware::InteractionState::holding &&
                              lifecycle.state() == firmware::LifecycleState::armed;
       detail::record_lift(result, lift_test, hand, user.grasp_X_ObjectHand(), hand_now, hand_held,
-                          executed, rig->dofs_stopped_on_object());
+                          executed, rig.dofs_stopped_on_object());
     }
 
     // The planner's fixed work for this slice of simulated time.
@@ -254,8 +232,6 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
 
   // Measurements.
   const firmware::ControlTelemetry& telemetry = loop.telemetry();
-  result.approaches_tried = user.approaches_tried();
-  result.user_gave_up = user.gave_up();
   result.overruns = overruns;
   result.wall_cycles_over_period = wall_over_period;
   result.compute_us_p999 = static_cast<double>(compute_wall.percentile_ns(0.999)) * 1e-3;
@@ -265,11 +241,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
     result.allocations_after_arm = allocations;
   }
   const double run_s = to_s(clock.now_ns() - kArmTimeNs);
-  rig->finish(result, run_s);
-  const drivers::flock::TrackerCounters tracker = flock.counters();
-  result.tracker_records = tracker.parser.records;
-  result.tracker_resyncs = tracker.parser.resyncs;
-  result.tracker_rejected_bytes = tracker.parser.bytes_dropped;
+  devices.finish(result, run_s);
   result.lifecycle = std::string(firmware::to_string(lifecycle.state()));
   if (lifecycle.state() == firmware::LifecycleState::fault) {
     result.fault_reason = std::string(firmware::to_string(lifecycle.fault_reason()));
@@ -285,11 +257,7 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   result.simulated_s = run_s;
   result.measured_rate_hz = run_s > 0.0 ? static_cast<double>(result.cycles) / run_s : 0.0;
 
-  if (!options.export_scene_path.empty()) {
-    const HandPosture posture = rig->posture();
-    export_scene_obj(options.export_scene_path, hand, object, user.X_ObjectHand(), posture.dofs(),
-                     posture.breakaway());
-  }
+  devices.export_final_scene(options.export_scene_path);
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -1,0 +1,74 @@
+// The simulated devices of a handsim session (hand rig, Flock of Birds
+// simulator, scripted user and command input) and the real drivers that
+// bring them up, wired the same way for the lockstep and the realtime
+// runner; only the clocks differ. Internal to sim_runner.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "drivers/flock/flock_tracker.hpp"
+#include "firmware/controller_config.hpp"
+#include "firmware/flock_wrist_tracker.hpp"
+#include "hal/clock.hpp"
+#include "planner/models/hand_model.hpp"
+#include "planner/models/object_model.hpp"
+#include "sim/flock_tracker_simulator.hpp"
+#include "sim/scenario.hpp"
+#include "sim/scripted_command_input.hpp"
+#include "sim/scripted_user.hpp"
+#include "sim/serial_pipe.hpp"
+#include "sim/session_result.hpp"
+#include "sim/simulated_hand_rig.hpp"
+#include "sim/stepped_device.hpp"
+
+namespace sim::detail {
+
+class SessionDevices {
+ public:
+  // rt_clock: what the RT side reads (the rig's actuator, the command
+  // input). device_clock: whose sleeps step the devices, for the drivers'
+  // blocking bring-up. Both, and hand and object, must outlive this. Throws
+  // std::runtime_error when the scenario's faults do not fit the hand.
+  SessionDevices(const Scenario& scenario, const planner::models::HandModel& hand,
+                 const planner::models::ObjectModel& object, const UserWorld& world,
+                 const firmware::ControllerConfig& config, const hal::Clock& rt_clock,
+                 hal::Clock& device_clock);
+  SessionDevices(const SessionDevices&) = delete;
+  SessionDevices& operator=(const SessionDevices&) = delete;
+
+  // What the device clock must step (its add_device), before bring_up().
+  std::array<SteppedDevice*, 2> stepped_devices() noexcept;
+
+  // Configuration time: the real drivers bring the devices up while the
+  // device clock's sleeps step them. Throws std::runtime_error when the
+  // Flock does not start or bring-up runs past the fixed arming time.
+  void bring_up();
+
+  SimulatedHandRig& rig() noexcept { return *rig_; }
+  ScriptedUser& user() noexcept { return user_; }
+  ScriptedCommandInput& commands() noexcept { return commands_; }
+  firmware::FlockWristTracker& wrist_tracker() noexcept { return wrist_tracker_; }
+
+  // The devices' and the user's measurements after run_s of armed time.
+  void finish(SessionResult& result, double run_s);
+
+  // The scene as it ends (hand, object, wrist pose) to an OBJ file; nothing
+  // for an empty path.
+  void export_final_scene(const std::string& path);
+
+ private:
+  const planner::models::HandModel& hand_;
+  const planner::models::ObjectModel& object_;
+  hal::Clock& device_clock_;
+  std::unique_ptr<SimulatedHandRig> rig_;
+  ScriptedCommandInput commands_;
+  ScriptedUser user_;
+  SerialPipe pipe_;
+  FlockTrackerSimulator tracker_simulator_;
+  drivers::flock::FlockTracker flock_;
+  firmware::FlockWristTracker wrist_tracker_;
+};
+
+}  // namespace sim::detail
