@@ -1,5 +1,6 @@
 // The process-wide ODE lock: an ordinary lock between threads, and with
-// priority inheritance, so a SCHED_FIFO waiter lifts a preempted holder.
+// priority inheritance, so a SCHED_FIFO waiter lifts a preempted holder;
+// misuse of the lock aborts.
 #include <gtest/gtest.h>
 #include <pthread.h>
 #include <sched.h>
@@ -102,6 +103,16 @@ TEST(OdeGlobalLock, FifoWaiterLendsItsPriorityToTheHolder) {
   }
   EXPECT_EQ(before, 20) << "the holder starts as a nice-0 SCHED_OTHER thread";
   EXPECT_EQ(during, -1 - kWaiterPriority) << "boosted to the FIFO waiter's priority";
+}
+
+// glibc checks the owner of a priority-inheritance mutex on unlock (EPERM);
+// the wrapper must not carry on as if the unlock had worked.
+TEST(PriorityInheritanceMutexDeathTest, UnlockWithoutHoldingItAborts) {
+  PriorityInheritanceMutex mutex;
+  if (!mutex.inherits_priority()) {
+    GTEST_SKIP() << "a plain mutex does not check its owner on unlock";
+  }
+  EXPECT_DEATH(mutex.unlock(), "PriorityInheritanceMutex: unlock failed");
 }
 
 }  // namespace

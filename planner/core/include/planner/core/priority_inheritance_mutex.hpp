@@ -8,7 +8,9 @@
 
 #include <pthread.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace planner {
 
@@ -30,14 +32,26 @@ class PriorityInheritanceMutex {
   PriorityInheritanceMutex(const PriorityInheritanceMutex&) = delete;
   PriorityInheritanceMutex& operator=(const PriorityInheritanceMutex&) = delete;
 
-  void lock() noexcept { pthread_mutex_lock(&mutex_); }
+  // pthread reports only misuse here (EINVAL, EPERM: a destroyed mutex, an
+  // unlock by a thread that does not hold it). Carrying on would break the
+  // exclusion callers rely on, and no noexcept caller could handle it, so a
+  // failure aborts with a message.
+  void lock() noexcept { check(pthread_mutex_lock(&mutex_), "lock"); }
   bool try_lock() noexcept { return pthread_mutex_trylock(&mutex_) == 0; }
-  void unlock() noexcept { pthread_mutex_unlock(&mutex_); }
+  void unlock() noexcept { check(pthread_mutex_unlock(&mutex_), "unlock"); }
 
   // False where the system has no priority-inheritance futexes.
   bool inherits_priority() const noexcept { return inherits_priority_; }
 
  private:
+  static void check(int error, const char* operation) noexcept {
+    if (error != 0) {
+      std::fprintf(stderr, "PriorityInheritanceMutex: %s failed: %s\n", operation,
+                   std::strerror(error));
+      std::abort();
+    }
+  }
+
   pthread_mutex_t mutex_;
   bool inherits_priority_ = false;
 };
