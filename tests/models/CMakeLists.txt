@@ -9,6 +9,7 @@ hand_add_gtest(models_tests
     collision_world_test.cpp
     third_party_urdf_test.cpp
     other_hands_test.cpp
+    other_hands_kinematics_test.cpp
     bad_input_test.cpp
     models_directory_test.cpp
     ode_global_lock_test.cpp
