@@ -20,7 +20,9 @@ add_library(firmware STATIC
   src/solution_selection.cpp
   src/thread_table_executor.cpp
   src/tools/can_connection.cpp
+  src/tools/can_probe.cpp
   src/tools/command_line.cpp
+  src/tools/hand_command.cpp
   src/wrist_frame.cpp)
 target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -30,8 +32,7 @@ target_link_libraries(firmware
 
 add_executable(handctl
   src/handctl_main.cpp
-  src/tools/can_probe.cpp
-  src/tools/hand_command.cpp
+  src/tools/can_tools.cpp
   src/tools/latency.cpp
   src/tools/tracker_echo.cpp)
 target_include_directories(handctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -6,13 +6,16 @@
 #include <vector>
 
 #include "drivers/barrett/hand_setup.hpp"
-#include "drivers/linux/posix_clock.hpp"
-#include "tools/can_connection.hpp"
+#include "firmware/can_bringup_tools.hpp"
 #include "tools/command_line.hpp"
-#include "tools/tools.hpp"
 
-namespace tools {
+namespace firmware {
 namespace {
+
+using tools::kExitFailure;
+using tools::kExitOk;
+using tools::kExitUsage;
+using tools::OptionSpec;
 
 constexpr std::string_view kUsage =
     "usage: handctl can-probe --can IFACE|cannelloni:REMOTE_PORT[:LOCAL_PORT] [--verbose]\n"
@@ -55,9 +58,10 @@ std::string_view stat_name(std::int32_t stat) {
 
 }  // namespace
 
-int can_probe(std::span<const std::string_view> arguments) {
+int can_probe_tool(std::span<const std::string_view> arguments, hal::Clock& clock,
+                   const CanBusOpener& open_bus, ToolOutput output) {
   std::string error;
-  const auto parsed = parse_arguments(arguments, kOptions, error);
+  const auto parsed = tools::parse_arguments(arguments, kOptions, error);
   if (!parsed || !parsed->positionals.empty() || !parsed->value("--can")) {
     if (parsed && !parsed->positionals.empty()) {
       error = "unexpected argument '" + parsed->positionals.front() + "'";
@@ -65,25 +69,25 @@ int can_probe(std::span<const std::string_view> arguments) {
       error = "option '--can' is required";
     }
     if (parsed && parsed->has_flag("--help")) {
-      std::fputs(std::string(kUsage).c_str(), stdout);
+      std::fputs(std::string(kUsage).c_str(), output.out);
       return kExitOk;
     }
-    std::fprintf(stderr, "handctl can-probe: %s\n%s", error.c_str(), std::string(kUsage).c_str());
+    std::fprintf(output.err, "handctl can-probe: %s\n%s", error.c_str(),
+                 std::string(kUsage).c_str());
     return kExitUsage;
   }
-  drivers::PosixClock clock;
-  auto bus = open_can_bus(*parsed->value("--can"), clock, error);
-  if (!bus) {
-    std::fprintf(stderr, "handctl can-probe: %s\n", error.c_str());
+  hal::CanBus* bus = open_bus(*parsed->value("--can"), error);
+  if (bus == nullptr) {
+    std::fprintf(output.err, "handctl can-probe: %s\n", error.c_str());
     return kExitFailure;
   }
   const bool verbose = parsed->has_flag("--verbose");
   drivers::barrett::HandSetup setup(
-      *bus, clock, {}, [verbose](const drivers::barrett::SetupProgress& progress) {
+      *bus, clock, {}, [verbose, &output](const drivers::barrett::SetupProgress& progress) {
         if (verbose || progress.status != hal::Status::ok) {
           const std::string_view step = drivers::barrett::to_string(progress.step);
           const std::string_view status = hal::to_string(progress.status);
-          std::fprintf(stderr, "  %.*s node %u: %.*s (%.*s)\n", static_cast<int>(step.size()),
+          std::fprintf(output.err, "  %.*s node %u: %.*s (%.*s)\n", static_cast<int>(step.size()),
                        step.data(), progress.node, static_cast<int>(progress.detail.size()),
                        progress.detail.data(), static_cast<int>(status.size()), status.data());
         }
@@ -91,31 +95,32 @@ int can_probe(std::span<const std::string_view> arguments) {
   std::vector<drivers::barrett::NodeInfo> found;
   std::string problem;
   const hal::Status status = setup.bring_up(found, problem);
-  std::printf("%-5s %-13s %-8s %-6s %-6s %-16s %s\n", "node", "name", "role", "vers", "cts", "stat",
-              "options");
+  std::fprintf(output.out, "%-5s %-13s %-8s %-6s %-6s %-16s %s\n", "node", "name", "role", "vers",
+               "cts", "stat", "options");
   for (const auto& node : found) {
     const std::string_view name = node_name(node.node);
     const std::string_view stat = stat_name(node.stat);
-    std::printf("%-5u %-13.*s 0x%04x   %-6d %-6d %d %-14.*s %s%s%s\n", node.node,
-                static_cast<int>(name.size()), name.data(),
-                static_cast<unsigned>(node.role < 0 ? 0 : node.role), node.vers, node.cts,
-                node.stat, static_cast<int>(stat.size()), stat.data(),
-                node.is_bhand() ? "BHAND" : "", node.has_strain_gauge() ? " strain-gauge" : "",
-                node.has_tactile() ? " tactile" : "");
+    std::fprintf(output.out, "%-5u %-13.*s 0x%04x   %-6d %-6d %d %-14.*s %s%s%s\n", node.node,
+                 static_cast<int>(name.size()), name.data(),
+                 static_cast<unsigned>(node.role < 0 ? 0 : node.role), node.vers, node.cts,
+                 node.stat, static_cast<int>(stat.size()), stat.data(),
+                 node.is_bhand() ? "BHAND" : "", node.has_strain_gauge() ? " strain-gauge" : "",
+                 node.has_tactile() ? " tactile" : "");
   }
   const hal::CanCounters counters = bus->counters();
-  std::printf("# bus frames_tx %llu frames_rx %llu error_frames %llu bus_off_events %llu\n",
-              static_cast<unsigned long long>(counters.frames_tx),
-              static_cast<unsigned long long>(counters.frames_rx),
-              static_cast<unsigned long long>(counters.error_frames),
-              static_cast<unsigned long long>(counters.bus_off_events));
+  std::fprintf(output.out,
+               "# bus frames_tx %llu frames_rx %llu error_frames %llu bus_off_events %llu\n",
+               static_cast<unsigned long long>(counters.frames_tx),
+               static_cast<unsigned long long>(counters.frames_rx),
+               static_cast<unsigned long long>(counters.error_frames),
+               static_cast<unsigned long long>(counters.bus_off_events));
   if (status != hal::Status::ok) {
-    std::printf("hand incomplete: %s\n", problem.c_str());
+    std::fprintf(output.out, "hand incomplete: %s\n", problem.c_str());
     return kExitFailure;
   }
-  std::printf("hand complete: F1, F2, F3 and spread answer (VERS %d)\n",
-              setup.hand_table().firmware_version());
+  std::fprintf(output.out, "hand complete: F1, F2, F3 and spread answer (VERS %d)\n",
+               setup.hand_table().firmware_version());
   return kExitOk;
 }
 
-}  // namespace tools
+}  // namespace firmware

@@ -9,15 +9,17 @@
 
 #include "drivers/barrett/conversions.hpp"
 #include "drivers/barrett/hand_setup.hpp"
-#include "drivers/linux/posix_clock.hpp"
-#include "tools/can_connection.hpp"
+#include "firmware/can_bringup_tools.hpp"
 #include "tools/command_line.hpp"
-#include "tools/tools.hpp"
 
-namespace tools {
+namespace firmware {
 namespace {
 
 namespace barrett = drivers::barrett;
+using tools::kExitFailure;
+using tools::kExitOk;
+using tools::kExitUsage;
+using tools::OptionSpec;
 
 constexpr std::string_view kUsage =
     "usage: handctl hand --can IFACE|cannelloni:REMOTE_PORT[:LOCAL_PORT] ACTION\n"
@@ -32,8 +34,8 @@ constexpr std::array<OptionSpec, 3> kOptions{
 constexpr double kFingerMaxRad = 140.0 * std::numbers::pi / 180.0;
 constexpr double kSpreadMaxRad = std::numbers::pi;
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "handctl hand: %s\n%s", message.c_str(), std::string(kUsage).c_str());
+int usage_error(std::FILE* err, const std::string& message) {
+  std::fprintf(err, "handctl hand: %s\n%s", message.c_str(), std::string(kUsage).c_str());
   return kExitUsage;
 }
 
@@ -52,7 +54,8 @@ bool parse_move_targets(std::string_view text,
       return false;
     }
     const std::string_view dof = item.substr(0, equals);
-    const auto value = parse_double("move " + std::string(dof), item.substr(equals + 1), error);
+    const auto value =
+        tools::parse_double("move " + std::string(dof), item.substr(equals + 1), error);
     if (!value) {
       return false;
     }
@@ -96,60 +99,61 @@ bool parse_move_targets(std::string_view text,
 
 }  // namespace
 
-int hand_command(std::span<const std::string_view> arguments) {
+int hand_tool(std::span<const std::string_view> arguments, hal::Clock& clock,
+              const CanBusOpener& open_bus, ToolOutput output) {
   std::string error;
-  const auto parsed = parse_arguments(arguments, kOptions, error);
+  const auto parsed = tools::parse_arguments(arguments, kOptions, error);
   if (!parsed) {
-    return usage_error(error);
+    return usage_error(output.err, error);
   }
   if (parsed->has_flag("--help")) {
-    std::fputs(std::string(kUsage).c_str(), stdout);
+    std::fputs(std::string(kUsage).c_str(), output.out);
     return kExitOk;
   }
   if (!parsed->value("--can")) {
-    return usage_error("option '--can' is required");
+    return usage_error(output.err, "option '--can' is required");
   }
   const auto& positionals = parsed->positionals;
   if (positionals.empty()) {
-    return usage_error("an action is required (init, open, close, move)");
+    return usage_error(output.err, "an action is required (init, open, close, move)");
   }
   const std::string& action = positionals[0];
   std::vector<std::pair<barrett::Puck, std::int32_t>> targets;
   if (action == "move") {
     if (positionals.size() != 2) {
-      return usage_error("move takes one argument DOF=rad,...");
+      return usage_error(output.err, "move takes one argument DOF=rad,...");
     }
     if (!parse_move_targets(positionals[1], targets, error)) {
-      return usage_error(error);
+      return usage_error(output.err, error);
     }
   } else if (action == "init" || action == "open" || action == "close") {
     if (positionals.size() != 1) {
-      return usage_error("unexpected argument '" + positionals[1] + "'");
+      return usage_error(output.err, "unexpected argument '" + positionals[1] + "'");
     }
   } else {
-    return usage_error("unknown action '" + action + "'");
+    return usage_error(output.err, "unknown action '" + action + "'");
   }
 
-  drivers::PosixClock clock;
-  auto bus = open_can_bus(*parsed->value("--can"), clock, error);
-  if (!bus) {
-    std::fprintf(stderr, "handctl hand: %s\n", error.c_str());
+  hal::CanBus* bus = open_bus(*parsed->value("--can"), error);
+  if (bus == nullptr) {
+    std::fprintf(output.err, "handctl hand: %s\n", error.c_str());
     return kExitFailure;
   }
   const bool verbose = parsed->has_flag("--verbose");
-  barrett::HandSetup setup(*bus, clock, {}, [verbose](const barrett::SetupProgress& progress) {
-    if (verbose || progress.status != hal::Status::ok) {
-      const std::string_view step = barrett::to_string(progress.step);
-      const std::string_view status = hal::to_string(progress.status);
-      std::fprintf(stderr, "  %.*s node %u: %.*s (%.*s)\n", static_cast<int>(step.size()),
-                   step.data(), progress.node, static_cast<int>(progress.detail.size()),
-                   progress.detail.data(), static_cast<int>(status.size()), status.data());
-    }
-  });
+  barrett::HandSetup setup(
+      *bus, clock, {}, [verbose, &output](const barrett::SetupProgress& progress) {
+        if (verbose || progress.status != hal::Status::ok) {
+          const std::string_view step = barrett::to_string(progress.step);
+          const std::string_view status = hal::to_string(progress.status);
+          std::fprintf(output.err, "  %.*s node %u: %.*s (%.*s)\n", static_cast<int>(step.size()),
+                       step.data(), progress.node, static_cast<int>(progress.detail.size()),
+                       progress.detail.data(), static_cast<int>(status.size()), status.data());
+        }
+      });
   std::vector<barrett::NodeInfo> found;
   std::string problem;
   if (setup.bring_up(found, problem) != hal::Status::ok) {
-    std::fprintf(stderr, "handctl hand: hand incomplete: %s\n", problem.c_str());
+    std::fprintf(output.err, "handctl hand: hand incomplete: %s\n", problem.c_str());
     return kExitFailure;
   }
   hal::Status status = hal::Status::ok;
@@ -163,9 +167,9 @@ int hand_command(std::span<const std::string_view> arguments) {
     status = setup.move_to(targets);
   }
   const std::string_view status_text = hal::to_string(status);
-  std::printf("hand %s: %.*s\n", action.c_str(), static_cast<int>(status_text.size()),
-              status_text.data());
+  std::fprintf(output.out, "hand %s: %.*s\n", action.c_str(), static_cast<int>(status_text.size()),
+               status_text.data());
   return status == hal::Status::ok ? kExitOk : kExitFailure;
 }
 
-}  // namespace tools
+}  // namespace firmware
