@@ -6,3 +6,10 @@ hand_add_gtest(sim_integration_tests
     flock_driver_tracker_test.cpp
   LIBRARIES sim drivers
   LABELS integration)
+
+# handctl can-probe and handctl hand (firmware/can_bringup_tools.hpp) against
+# the puck emulator: the bring-up tools' logic without a kernel CAN socket.
+hand_add_gtest(can_bringup_tools_tests
+  SOURCES can_bringup_tools_emulator_test.cpp
+  LIBRARIES firmware sim drivers
+  LABELS integration)
