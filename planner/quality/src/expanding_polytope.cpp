@@ -64,26 +64,27 @@ std::size_t max_facets_of_polytope(std::size_t vertex_count, int dimension) noex
 
 template <int D>
 ExpandingPolytope<D>::ExpandingPolytope(std::size_t max_points, std::size_t max_facets)
-    : max_vertices_(std::max<std::size_t>(max_points, static_cast<std::size_t>(D + 1))) {
+    : max_vertices_(std::max<std::size_t>(max_points, static_cast<std::size_t>(D + 1))),
+      mask_keys_(max_vertices_ <= 64) {
   const std::size_t proven_bound = max_facets_of_polytope(max_vertices_, D);
   const std::size_t facet_capacity =
       max_facets == 0 ? proven_bound : std::clamp<std::size_t>(max_facets, D + 1, proven_bound);
   vertices_.resize(max_vertices_);
   facets_.resize(facet_capacity);
+  live_offset_.resize(facet_capacity, std::numeric_limits<double>::infinity());
   free_facets_.resize(facet_capacity);
   stack_.resize(facet_capacity);
   visible_list_.resize(facet_capacity);
   horizon_.resize(facet_capacity);
   links_.resize(facet_capacity * static_cast<std::size_t>(D - 1));
-  link_table_key_.resize(kLinkTableSize);
-  link_table_entry_.resize(kLinkTableSize);
-  link_table_epoch_.resize(kLinkTableSize, 0u);
+  link_table_.resize(kLinkTableSize);
 }
 
 template <int D>
 void ExpandingPolytope<D>::reset() noexcept {
   for (std::size_t i = 0; i < high_water_; ++i) {
     facets_[i].live = false;
+    live_offset_[i] = std::numeric_limits<double>::infinity();
   }
   vertex_count_ = 0;
   free_count_ = 0;
@@ -106,16 +107,25 @@ std::int32_t ExpandingPolytope<D>::allocate_facet() noexcept {
 
 template <int D>
 std::int32_t ExpandingPolytope<D>::nearest_facet() const noexcept {
+  // Free facets hold +infinity and live offsets are finite, so this is the
+  // first live facet of least offset.
   std::int32_t best = -1;
   double best_offset = std::numeric_limits<double>::infinity();
+  const double* offsets = live_offset_.data();
   for (std::size_t i = 0; i < high_water_; ++i) {
-    const Facet& facet = facets_[i];
-    if (facet.live && facet.offset < best_offset) {
-      best_offset = facet.offset;
+    if (offsets[i] < best_offset) {
+      best_offset = offsets[i];
       best = static_cast<std::int32_t>(i);
     }
   }
   return best;
+}
+
+template <int D>
+void ExpandingPolytope<D>::set_plane(Facet& facet, const Point& normal, double offset) noexcept {
+  facet.normal = normal;
+  facet.offset = offset;
+  live_offset_[static_cast<std::size_t>(&facet - facets_.data())] = offset;
 }
 
 template <int D>
@@ -172,8 +182,7 @@ bool ExpandingPolytope<D>::make_facet_geometry(Facet& facet) noexcept {
   if (!(offset - normal.dot(interior_) > 0.0) || !std::isfinite(offset)) {
     return false;
   }
-  facet.normal = normal;
-  facet.offset = offset;
+  set_plane(facet, normal, offset);
   facet.area = area / factorial(D - 1);
   facet.exact = true;
   return true;
@@ -203,8 +212,7 @@ bool ExpandingPolytope<D>::pencil_geometry(Facet& facet, const HorizonRidge& rid
   if (!(offset - normal.dot(interior_) > 0.0)) {
     return make_facet_geometry(facet);
   }
-  facet.normal = normal;
-  facet.offset = offset;
+  set_plane(facet, normal, offset);
   facet.exact = false;
   return true;
 }
@@ -281,9 +289,11 @@ bool ExpandingPolytope<D>::build_simplex(Support& support, double scale) noexcep
     const std::int32_t id = allocate_facet();
     Facet& facet = facets_[static_cast<std::size_t>(id)];
     int slot = 0;
+    facet.vertex_mask = 0;
     for (int v = 0; v <= D; ++v) {
       if (v != i) {
         facet.vertex[static_cast<std::size_t>(slot)] = static_cast<std::uint16_t>(v);
+        facet.vertex_mask |= vertex_bit(static_cast<std::uint16_t>(v));
         facet.neighbour[static_cast<std::size_t>(slot)] = v;
         ++slot;
       }
@@ -308,7 +318,9 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
     for (Facet& facet : facets_) {
       facet.visit_epoch = 0;
     }
-    std::fill(link_table_epoch_.begin(), link_table_epoch_.end(), 0u);
+    for (LinkSlot& cell : link_table_) {
+      cell.epoch = 0;
+    }
     epoch_ = 1;
   }
   std::size_t stack_size = 0;
@@ -349,15 +361,18 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
       HorizonRidge& ridge = horizon_[horizon_count++];
       ridge.vertex = facet.vertex;
       ridge.vertex[slot] = apex;
+      ridge.vertex_mask = facet.vertex_mask & ~vertex_bit(facet.vertex[slot]);
       ridge.apex_slot = static_cast<int>(slot);
       ridge.outside_facet = g;
       ridge.outside_slot = -1;
       ridge.visible_normal = facet.normal;
       ridge.visible_offset = facet.offset;
       ridge.visible_distance = facet.distance;
+      // Two facets share at most one ridge, so the first match is the one.
       for (std::size_t q = 0; q < D; ++q) {
         if (other.neighbour[q] == f) {
           ridge.outside_slot = static_cast<int>(q);
+          break;
         }
       }
       if (ridge.outside_slot < 0) {
@@ -367,9 +382,33 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
   }
   for (std::size_t i = 0; i < visible_count; ++i) {
     facets_[static_cast<std::size_t>(visible_list_[i])].live = false;
+    live_offset_[static_cast<std::size_t>(visible_list_[i])] =
+        std::numeric_limits<double>::infinity();
     free_facets_[free_count_++] = visible_list_[i];
   }
+  // The new facets meet each other across ridges through the apex; such a
+  // ridge is named by the facet's other D-2 vertices, packed into a key. A
+  // valid cone pairs every key exactly twice; anything else means the visible
+  // region was not a disc (rounding): report instead of guessing. Small cones
+  // pair through the hash table as their facets are made, large ones by
+  // sorting afterwards.
+  const std::size_t link_total = horizon_count * static_cast<std::size_t>(D - 1);
+  const bool hash_links = link_total * 2 <= kLinkTableSize;
+  // Probe only the smallest power-of-two prefix of the table at least twice
+  // the key count: it stays at most half full and the probes stay in cache.
+  int table_bits = 6;
+  while ((std::size_t{1} << table_bits) < 2 * link_total) {
+    ++table_bits;
+  }
+  const std::size_t table_mask = (std::size_t{1} << table_bits) - 1;
+  const auto link = [this](const LinkEntry& x, const LinkEntry& y) {
+    facets_[static_cast<std::size_t>(x.facet)].neighbour[static_cast<std::size_t>(x.slot)] =
+        y.facet;
+    facets_[static_cast<std::size_t>(y.facet)].neighbour[static_cast<std::size_t>(y.slot)] =
+        x.facet;
+  };
   std::size_t link_count = 0;
+  std::size_t pairs = 0;
   for (std::size_t h = 0; h < horizon_count; ++h) {
     const HorizonRidge& ridge = horizon_[h];
     const std::int32_t id = allocate_facet();
@@ -378,6 +417,7 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
     }
     Facet& facet = facets_[static_cast<std::size_t>(id)];
     facet.vertex = ridge.vertex;
+    facet.vertex_mask = ridge.vertex_mask | vertex_bit(apex);
     facet.neighbour[static_cast<std::size_t>(ridge.apex_slot)] = ridge.outside_facet;
     facets_[static_cast<std::size_t>(ridge.outside_facet)]
         .neighbour[static_cast<std::size_t>(ridge.outside_slot)] = id;
@@ -387,74 +427,89 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
     if (!pencil_geometry(facet, ridge)) {
       return false;
     }
-    // The new facets meet each other across ridges through the apex; such a
-    // ridge is named by the facet's other D-2 vertices, packed into a key.
-    // Sort the D-1 ridge vertices once, with their slots; each key leaves one out.
-    std::array<std::uint32_t, D> sorted{};
-    int count = 0;
-    for (int slot = 0; slot < D; ++slot) {
-      if (slot != ridge.apex_slot) {
-        sorted[static_cast<std::size_t>(count++)] =
-            (static_cast<std::uint32_t>(ridge.vertex[static_cast<std::size_t>(slot)]) << 8) |
-            static_cast<std::uint32_t>(slot);
-      }
-    }
-    for (int i = 1; i < count; ++i) {
-      for (int j = i;
-           j > 0 && sorted[static_cast<std::size_t>(j - 1)] > sorted[static_cast<std::size_t>(j)];
-           --j) {
-        std::swap(sorted[static_cast<std::size_t>(j - 1)], sorted[static_cast<std::size_t>(j)]);
-      }
-    }
-    for (int skip = 0; skip < count; ++skip) {
-      std::uint64_t key = 0;
-      for (int i = 0; i < count; ++i) {
-        if (i != skip) {
-          key = (key << 16) | (sorted[static_cast<std::size_t>(i)] >> 8);
+    std::array<LinkEntry, D - 1> keys;
+    if (mask_keys_) {
+      // The ridge's D-1 ids as a bit mask; each key clears one of them.
+      for (int slot = 0, k = 0; slot < D; ++slot) {
+        if (slot != ridge.apex_slot) {
+          keys[static_cast<std::size_t>(k++)] =
+              LinkEntry{ridge.vertex_mask &
+                            ~(std::uint64_t{1} << ridge.vertex[static_cast<std::size_t>(slot)]),
+                        id, slot};
         }
       }
-      links_[link_count++] =
-          LinkEntry{key, id, static_cast<int>(sorted[static_cast<std::size_t>(skip)] & 0xffu)};
+    } else {
+      // Sort the D-1 ridge ids once, with their slots; each key leaves one
+      // out: prefix and suffix packings give all D-1 keys in O(D).
+      constexpr int count = D - 1;
+      std::array<std::uint32_t, count> sorted{};
+      for (int slot = 0, k = 0; slot < D; ++slot) {
+        if (slot != ridge.apex_slot) {
+          sorted[static_cast<std::size_t>(k++)] =
+              (static_cast<std::uint32_t>(ridge.vertex[static_cast<std::size_t>(slot)]) << 8) |
+              static_cast<std::uint32_t>(slot);
+        }
+      }
+      for (int i = 1; i < count; ++i) {
+        const std::uint32_t value = sorted[static_cast<std::size_t>(i)];
+        int j = i;
+        for (; j > 0 && sorted[static_cast<std::size_t>(j - 1)] > value; --j) {
+          sorted[static_cast<std::size_t>(j)] = sorted[static_cast<std::size_t>(j - 1)];
+        }
+        sorted[static_cast<std::size_t>(j)] = value;
+      }
+      // suffix[i] packs ids i..count-1, prefix ids 0..skip-1, first id highest.
+      std::array<std::uint64_t, count + 1> suffix{};
+      for (int i = count - 1; i >= 1; --i) {
+        suffix[static_cast<std::size_t>(i)] =
+            (static_cast<std::uint64_t>(sorted[static_cast<std::size_t>(i)] >> 8)
+             << (16 * (count - 1 - i))) |
+            suffix[static_cast<std::size_t>(i + 1)];
+      }
+      std::uint64_t prefix = 0;
+      for (int skip = 0; skip < count; ++skip) {
+        // (A shift by 64 is undefined: the first key is the suffix alone.)
+        const std::uint64_t key = skip == 0 ? suffix[1]
+                                            : (prefix << (16 * (count - 1 - skip))) |
+                                                  suffix[static_cast<std::size_t>(skip + 1)];
+        keys[static_cast<std::size_t>(skip)] =
+            LinkEntry{key, id, static_cast<int>(sorted[static_cast<std::size_t>(skip)] & 0xffu)};
+        prefix = (prefix << 16) | (sorted[static_cast<std::size_t>(skip)] >> 8);
+      }
     }
-  }
-  // A valid cone pairs every key exactly twice; anything else means the
-  // visible region was not a disc (rounding): report instead of guessing.
-  // Small cones pair through a fixed hash table, large ones by sorting.
-  std::size_t pairs = 0;
-  const auto link = [this](const LinkEntry& x, const LinkEntry& y) {
-    facets_[static_cast<std::size_t>(x.facet)].neighbour[static_cast<std::size_t>(x.slot)] =
-        y.facet;
-    facets_[static_cast<std::size_t>(y.facet)].neighbour[static_cast<std::size_t>(y.slot)] =
-        x.facet;
-  };
-  if (link_count * 2 <= kLinkTableSize) {
-    for (std::size_t i = 0; i < link_count; ++i) {
-      const std::uint64_t key = links_[i].key;
+    if (!hash_links) {
+      for (const LinkEntry& entry : keys) {
+        links_[link_count++] = entry;
+      }
+      continue;
+    }
+    for (const LinkEntry& entry : keys) {
       // Linear probing in a table at most half full: ends within its size.
-      std::size_t h =
-          static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 52) & (kLinkTableSize - 1);
-      for (std::size_t probe = 0;; ++probe, h = (h + 1) & (kLinkTableSize - 1)) {
-        if (probe == kLinkTableSize) {
+      std::size_t slot =
+          static_cast<std::size_t>((entry.key * 0x9E3779B97F4A7C15ull) >> (64 - table_bits));
+      for (std::size_t probe = 0;; ++probe, slot = (slot + 1) & table_mask) {
+        if (probe > table_mask) {
           return false;
         }
-        if (link_table_epoch_[h] != epoch_) {
-          link_table_epoch_[h] = epoch_;
-          link_table_key_[h] = key;
-          link_table_entry_[h] = static_cast<std::int32_t>(i);
+        LinkSlot& cell = link_table_[slot];
+        if (cell.epoch != epoch_) {
+          cell = LinkSlot{entry, epoch_, false};
           break;
         }
-        if (link_table_key_[h] == key) {
-          if (link_table_entry_[h] < 0) {
+        if (cell.entry.key == entry.key) {
+          if (cell.paired) {
             return false;  // a third facet on the same ridge
           }
-          link(links_[static_cast<std::size_t>(link_table_entry_[h])], links_[i]);
-          link_table_entry_[h] = -1;
+          link(cell.entry, entry);
+          cell.paired = true;
           ++pairs;
           break;
         }
       }
     }
-    return 2 * pairs == link_count;
+  }
+  if (hash_links) {
+    return 2 * pairs == link_total;
   }
   std::sort(links_.begin(), links_.begin() + static_cast<std::ptrdiff_t>(link_count),
             [](const LinkEntry& x, const LinkEntry& y) { return x.key < y.key; });

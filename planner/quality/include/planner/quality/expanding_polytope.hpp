@@ -82,6 +82,7 @@ class ExpandingPolytope {
     double area = 0.0;    // (D-1)-volume of the facet simplex
     std::array<std::uint16_t, D> vertex{};    // ids into vertices_
     std::array<std::int32_t, D> neighbour{};  // facet opposite vertex[j]
+    std::uint64_t vertex_mask = 0;            // bit per vertex id, with mask_keys_ only
     std::uint32_t visit_epoch = 0;
     double distance = 0.0;  // of the point being added, set when classified
     bool visible = false;
@@ -91,6 +92,7 @@ class ExpandingPolytope {
   struct HorizonRidge {
     std::array<std::uint16_t, D> vertex;  // the new facet's vertices (apex at apex_slot)
     int apex_slot;
+    std::uint64_t vertex_mask;  // the ridge's D-1 vertices (mask_keys_)
     std::int32_t outside_facet;
     int outside_slot;
     Point visible_normal;  // plane of the visible facet this ridge bounded
@@ -102,6 +104,16 @@ class ExpandingPolytope {
     std::int32_t facet;
     int slot;
   };
+  struct LinkSlot {
+    LinkEntry entry;
+    std::uint32_t epoch = 0;  // the cell is empty unless this is the current epoch_
+    bool paired = false;
+  };
+  // Bit of a vertex id in a ridge or facet mask; 0 unless mask_keys_, so
+  // the masks stay defined (unused) for larger vertex sets.
+  std::uint64_t vertex_bit(std::uint16_t vertex) const noexcept {
+    return mask_keys_ ? std::uint64_t{1} << vertex : 0;
+  }
 
   template <class Support>
   QualityResult search(Support& support, double scale) noexcept;
@@ -109,6 +121,7 @@ class ExpandingPolytope {
   bool build_simplex(Support& support, double scale) noexcept;
   bool add_vertex(const Point& point, std::int32_t first_visible, double visible_tol) noexcept;
   bool make_facet_geometry(Facet& facet) noexcept;
+  void set_plane(Facet& facet, const Point& normal, double offset) noexcept;
   bool pencil_geometry(Facet& facet, const HorizonRidge& ridge) noexcept;
   std::int32_t allocate_facet() noexcept;
   std::int32_t nearest_facet() const noexcept;
@@ -117,11 +130,17 @@ class ExpandingPolytope {
   void reset() noexcept;
 
   std::size_t max_vertices_;
+  // Ridge keys as vertex-id bit masks (ids fit in 64 bits), else sorted ids
+  // packed 16 bits each.
+  bool mask_keys_;
   std::vector<Point> vertices_;
   std::vector<std::int32_t> vertex_source_;  // input index of each vertex, -1 if a sum
   std::vector<std::uint8_t> point_used_;     // per input point: already a vertex
   std::size_t vertex_count_ = 0;
   std::vector<Facet> facets_;
+  // Offset of each live facet, +infinity for a free one: the nearest-facet
+  // scan, run once per pass, reads this contiguous array instead of the pool.
+  std::vector<double> live_offset_;
   std::vector<std::int32_t> free_facets_;
   std::size_t free_count_ = 0;
   std::size_t high_water_ = 0;
@@ -135,9 +154,7 @@ class ExpandingPolytope {
   std::vector<HorizonRidge> horizon_;
   std::vector<LinkEntry> links_;
   static constexpr std::size_t kLinkTableSize = 4096;  // power of two
-  std::vector<std::uint64_t> link_table_key_;
-  std::vector<std::int32_t> link_table_entry_;
-  std::vector<std::uint32_t> link_table_epoch_;
+  std::vector<LinkSlot> link_table_;
   std::uint32_t epoch_ = 0;
   Point interior_ = Point::Zero();
 };
