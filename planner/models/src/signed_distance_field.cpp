@@ -9,6 +9,7 @@
 #include <map>
 #include <numbers>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "planner/models/mesh_distance.hpp"
 
@@ -65,6 +66,18 @@ void sweep(const TriangleMesh& mesh, const Grid& g, std::vector<double>& phi,
   }
 }
 
+// Keys the per-cell candidate sets: hashing beats ordered compares over the
+// ~10^5-10^6 cells of a grid.
+struct TriangleSetHash {
+  std::size_t operator()(const std::array<std::int32_t, 8>& set) const noexcept {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const std::int32_t t : set) {
+      h = (h ^ static_cast<std::uint32_t>(t)) * 1099511628211ull;
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+
 double corner_angle(const Vector3& at, const Vector3& u, const Vector3& v) {
   const Vector3 a = (u - at).normalized();
   const Vector3 b = (v - at).normalized();
@@ -72,6 +85,51 @@ double corner_angle(const Vector3& at, const Vector3& u, const Vector3& v) {
 }
 
 }  // namespace
+
+// Ericson's closest point on a triangle (Real-Time Collision Detection
+// §5.1.5, as in mesh_distance.cpp) with d3..d6 derived from d1, d2 and the
+// stored edge dot products: ab.(p-b) = ab.(p-a) - ab.ab, and so on.
+Vector3 SignedDistanceField::closest_point_on(const QueryTriangle& tri, const Vector3& p,
+                                              TriangleFeature& feature) noexcept {
+  const Vector3 ap = p - tri.a;
+  const double d1 = tri.ab.dot(ap);
+  const double d2 = tri.ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) {
+    feature = TriangleFeature::vertex_a;
+    return tri.a;
+  }
+  const double d3 = d1 - tri.ab_ab;
+  const double d4 = d2 - tri.ab_ac;
+  if (d3 >= 0.0 && d4 <= d3) {
+    feature = TriangleFeature::vertex_b;
+    return tri.a + tri.ab;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
+    feature = TriangleFeature::edge_ab;
+    return tri.a + tri.ab * (d1 / tri.ab_ab);
+  }
+  const double d5 = d1 - tri.ab_ac;
+  const double d6 = d2 - tri.ac_ac;
+  if (d6 >= 0.0 && d5 <= d6) {
+    feature = TriangleFeature::vertex_c;
+    return tri.a + tri.ac;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
+    feature = TriangleFeature::edge_ca;
+    return tri.a + tri.ac * (d2 / tri.ac_ac);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    feature = TriangleFeature::edge_bc;
+    const double along_bc = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return tri.a + tri.ab + (tri.ac - tri.ab) * along_bc;
+  }
+  feature = TriangleFeature::face;
+  const double denominator = 1.0 / (va + vb + vc);
+  return tri.a + tri.ab * (vb * denominator) + tri.ac * (vc * denominator);
+}
 
 SignedDistanceField::SignedDistanceField(const TriangleMesh& mesh, SdfOptions options) {
   validate_mesh(mesh, "signed distance field");
@@ -85,6 +143,7 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& mesh, SdfOptions op
   nx_ = static_cast<int>(std::ceil(extent.x() / cell_size_m_)) + 1;
   ny_ = static_cast<int>(std::ceil(extent.y() / cell_size_m_)) + 1;
   nz_ = static_cast<int>(std::ceil(extent.z() / cell_size_m_)) + 1;
+  grid_max_ = origin_ + cell_size_m_ * Vector3(nx_ - 1, ny_ - 1, nz_ - 1);
   const Grid g{origin_, cell_size_m_, nx_, ny_, nz_};
   const std::size_t count =
       static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) * static_cast<std::size_t>(nz_);
@@ -160,50 +219,98 @@ SignedDistanceField::SignedDistanceField(const TriangleMesh& mesh, SdfOptions op
       }
     }
   }
-  closest_triangle_.assign(closest.begin(), closest.end());
+  build_cell_lists(closest);
   // Pseudo-normals: faces; edges = sum of the two adjacent face normals;
   // vertices = angle-weighted sum of the incident face normals.
   const std::size_t triangle_count = mesh.triangles.size();
-  triangles_.resize(triangle_count);
-  face_normals_.resize(triangle_count);
+  std::vector<std::array<Vector3, 3>> corners(triangle_count);
+  std::vector<Vector3> face_normals(triangle_count);
   std::vector<Vector3> vertex_sum(mesh.vertices_m.size(), Vector3::Zero());
   std::map<std::pair<std::uint32_t, std::uint32_t>, Vector3> edge_sum;
   for (std::size_t t = 0; t < triangle_count; ++t) {
     const auto& tri = mesh.triangles[t];
     for (std::size_t corner = 0; corner < 3; ++corner) {
-      triangles_[t][corner] = mesh.vertices_m[tri[corner]];
+      corners[t][corner] = mesh.vertices_m[tri[corner]];
     }
-    const Vector3 cross =
-        (triangles_[t][1] - triangles_[t][0]).cross(triangles_[t][2] - triangles_[t][0]);
+    const Vector3 cross = (corners[t][1] - corners[t][0]).cross(corners[t][2] - corners[t][0]);
     const double norm = cross.norm();
-    face_normals_[t] = norm > 0.0 ? Vector3(cross / norm) : Vector3(Vector3::UnitZ());
+    face_normals[t] = norm > 0.0 ? Vector3(cross / norm) : Vector3(Vector3::UnitZ());
     for (std::size_t corner = 0; corner < 3; ++corner) {
       const std::uint32_t v = tri[corner];
       const std::uint32_t next = tri[(corner + 1) % 3];
-      vertex_sum[v] += corner_angle(triangles_[t][corner], triangles_[t][(corner + 1) % 3],
-                                    triangles_[t][(corner + 2) % 3]) *
-                       face_normals_[t];
+      vertex_sum[v] += corner_angle(corners[t][corner], corners[t][(corner + 1) % 3],
+                                    corners[t][(corner + 2) % 3]) *
+                       face_normals[t];
       // try_emplace with an explicit zero: Eigen vectors default-construct
       // uninitialised.
       edge_sum.try_emplace({std::min(v, next), std::max(v, next)}, Vector3::Zero()).first->second +=
-          face_normals_[t];
+          face_normals[t];
     }
   }
-  edge_normals_.resize(triangle_count);
-  vertex_normals_.resize(triangle_count);
+  const auto edge_normal = [&](std::uint32_t v, std::uint32_t w) -> const Vector3& {
+    return edge_sum.at({std::min(v, w), std::max(v, w)});
+  };
+  triangles_.resize(triangle_count);
+  pseudo_normals_.resize(triangle_count);
   for (std::size_t t = 0; t < triangle_count; ++t) {
     const auto& tri = mesh.triangles[t];
-    for (std::size_t corner = 0; corner < 3; ++corner) {
-      const std::uint32_t v = tri[corner];
-      const std::uint32_t next = tri[(corner + 1) % 3];
-      edge_normals_[t][corner] = edge_sum.at({std::min(v, next), std::max(v, next)});
-      vertex_normals_[t][corner] = vertex_sum[v];
-    }
+    const Vector3 ab = corners[t][1] - corners[t][0];
+    const Vector3 ac = corners[t][2] - corners[t][0];
+    triangles_[t] = {corners[t][0], ab, ac, ab.dot(ab), ab.dot(ac), ac.dot(ac)};
+    auto& normals = pseudo_normals_[t];
+    normals[static_cast<std::size_t>(TriangleFeature::vertex_a)] = vertex_sum[tri[0]];
+    normals[static_cast<std::size_t>(TriangleFeature::vertex_b)] = vertex_sum[tri[1]];
+    normals[static_cast<std::size_t>(TriangleFeature::vertex_c)] = vertex_sum[tri[2]];
+    normals[static_cast<std::size_t>(TriangleFeature::edge_ab)] = edge_normal(tri[0], tri[1]);
+    normals[static_cast<std::size_t>(TriangleFeature::edge_bc)] = edge_normal(tri[1], tri[2]);
+    normals[static_cast<std::size_t>(TriangleFeature::edge_ca)] = edge_normal(tri[2], tri[0]);
+    normals[static_cast<std::size_t>(TriangleFeature::face)] = face_normals[t];
   }
 }
 
-Vector3 SignedDistanceField::grid_max() const noexcept {
-  return origin_ + cell_size_m_ * Vector3(nx_ - 1, ny_ - 1, nz_ - 1);
+void SignedDistanceField::build_cell_lists(const std::vector<int>& closest) {
+  const Grid g{origin_, cell_size_m_, nx_, ny_, nz_};
+  const auto cells_x = static_cast<std::size_t>(nx_ - 1);
+  const auto cells_y = static_cast<std::size_t>(ny_ - 1);
+  const auto cells_z = static_cast<std::size_t>(nz_ - 1);
+  cell_list_start_.resize(cells_x * cells_y * cells_z);
+  cell_lists_.clear();
+  std::unordered_map<std::array<std::int32_t, 8>, std::uint32_t, TriangleSetHash> list_of_set;
+  std::size_t cell = 0;
+  for (int k = 0; k + 1 < nz_; ++k) {
+    for (int j = 0; j + 1 < ny_; ++j) {
+      for (int i = 0; i + 1 < nx_; ++i, ++cell) {
+        // Sorted, distinct, padded with -1: the key of the cell's set.
+        std::array<std::int32_t, 8> set;
+        set.fill(-1);
+        std::size_t count = 0;
+        for (int corner = 0; corner < 8; ++corner) {
+          const int t =
+              closest[g.index(i + (corner & 1), j + ((corner >> 1) & 1), k + ((corner >> 2) & 1))];
+          bool present = t < 0;
+          for (std::size_t s = 0; s < count; ++s) {
+            present = present || set[s] == t;
+          }
+          if (present) {
+            continue;
+          }
+          std::size_t at = count++;
+          for (; at > 0 && set[at - 1] > t; --at) {
+            set[at] = set[at - 1];
+          }
+          set[at] = t;
+        }
+        const auto [entry, added] =
+            list_of_set.try_emplace(set, static_cast<std::uint32_t>(cell_lists_.size()));
+        if (added) {
+          cell_lists_.push_back(static_cast<std::int32_t>(count));
+          cell_lists_.insert(cell_lists_.end(), set.begin(),
+                             set.begin() + static_cast<std::ptrdiff_t>(count));
+        }
+        cell_list_start_[cell] = entry->second;
+      }
+    }
+  }
 }
 
 double SignedDistanceField::trilinear(const Vector3& clamped, Vector3* gradient) const noexcept {
@@ -253,72 +360,42 @@ SignedDistanceField::Result SignedDistanceField::query(const Vector3& p_Object) 
     const Vector3 normal = outside / beyond;
     return {d, normal, p_Object - d * normal};
   }
+  // Inside the grid: (p - origin) / h >= 0, so the casts truncate toward
+  // the cell's low corner; the min keeps points on the far faces in the last cell.
   const Vector3 cell = (p_Object - origin_) / cell_size_m_;
-  const int i = std::min(static_cast<int>(cell.x()), nx_ - 2);
-  const int j = std::min(static_cast<int>(cell.y()), ny_ - 2);
-  const int k = std::min(static_cast<int>(cell.z()), nz_ - 2);
-  const auto sy = static_cast<std::size_t>(nx_);
-  const std::size_t sz = sy * static_cast<std::size_t>(ny_);
-  const std::size_t base = static_cast<std::size_t>(k) * sz + static_cast<std::size_t>(j) * sy +
-                           static_cast<std::size_t>(i);
-  const std::size_t corners[8] = {base,      base + 1,      base + sy,      base + sy + 1,
-                                  base + sz, base + sz + 1, base + sz + sy, base + sz + sy + 1};
-  std::int32_t seen[8];
-  int seen_count = 0;
+  const auto i = static_cast<std::size_t>(std::min(static_cast<int>(cell.x()), nx_ - 2));
+  const auto j = static_cast<std::size_t>(std::min(static_cast<int>(cell.y()), ny_ - 2));
+  const auto k = static_cast<std::size_t>(std::min(static_cast<int>(cell.z()), nz_ - 2));
+  const auto cells_x = static_cast<std::size_t>(nx_ - 1);
+  const auto cells_y = static_cast<std::size_t>(ny_ - 1);
+  const std::int32_t* list = cell_lists_.data() + cell_list_start_[(k * cells_y + j) * cells_x + i];
+  const std::int32_t count = list[0];
   double best_squared = std::numeric_limits<double>::infinity();
   Vector3 best_point = p_Object;
-  Vector3 best_pseudo_normal = Vector3::UnitZ();
-  Vector3 best_face_normal = Vector3::UnitZ();
-  for (const std::size_t corner : corners) {
-    const std::int32_t t = closest_triangle_[corner];
-    bool duplicate = t < 0;
-    for (int s = 0; s < seen_count && !duplicate; ++s) {
-      duplicate = seen[s] == t;
-    }
-    if (duplicate) {
-      continue;
-    }
-    seen[seen_count++] = t;
-    const auto index = static_cast<std::size_t>(t);
-    const auto& tri = triangles_[index];
+  std::int32_t best_triangle = -1;
+  TriangleFeature best_feature = TriangleFeature::face;
+  for (std::int32_t n = 1; n <= count; ++n) {
+    const std::int32_t t = list[n];
     TriangleFeature feature{};
-    const Vector3 q = closest_point_on_triangle(p_Object, tri[0], tri[1], tri[2], feature);
+    const Vector3 q = closest_point_on(triangles_[static_cast<std::size_t>(t)], p_Object, feature);
     const double squared = (q - p_Object).squaredNorm();
     if (squared < best_squared) {
       best_squared = squared;
       best_point = q;
-      best_face_normal = face_normals_[index];
-      switch (feature) {
-        case TriangleFeature::face:
-          best_pseudo_normal = face_normals_[index];
-          break;
-        case TriangleFeature::edge_ab:
-          best_pseudo_normal = edge_normals_[index][0];
-          break;
-        case TriangleFeature::edge_bc:
-          best_pseudo_normal = edge_normals_[index][1];
-          break;
-        case TriangleFeature::edge_ca:
-          best_pseudo_normal = edge_normals_[index][2];
-          break;
-        case TriangleFeature::vertex_a:
-          best_pseudo_normal = vertex_normals_[index][0];
-          break;
-        case TriangleFeature::vertex_b:
-          best_pseudo_normal = vertex_normals_[index][1];
-          break;
-        case TriangleFeature::vertex_c:
-          best_pseudo_normal = vertex_normals_[index][2];
-          break;
-      }
+      best_triangle = t;
+      best_feature = feature;
     }
   }
+  if (best_triangle < 0) {
+    return {std::numeric_limits<double>::infinity(), Vector3::UnitZ(), p_Object};
+  }
+  const auto& normals = pseudo_normals_[static_cast<std::size_t>(best_triangle)];
   const double unsigned_distance = std::sqrt(best_squared);
   const Vector3 offset = p_Object - best_point;
-  const bool inside = offset.dot(best_pseudo_normal) < 0.0;
+  const bool inside = offset.dot(normals[static_cast<std::size_t>(best_feature)]) < 0.0;
   const Vector3 normal = unsigned_distance > 1e-12
                              ? Vector3((inside ? -offset : offset) / unsigned_distance)
-                             : best_face_normal;
+                             : normals[static_cast<std::size_t>(TriangleFeature::face)];
   return {inside ? -unsigned_distance : unsigned_distance, normal, best_point};
 }
 

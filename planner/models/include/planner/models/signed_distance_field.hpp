@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "planner/models/mesh_distance.hpp"
 #include "planner/models/triangle_mesh.hpp"
 
 namespace planner::models {
@@ -50,7 +51,7 @@ class SignedDistanceField {
 
   double cell_size_m() const noexcept { return cell_size_m_; }
   const Vector3& grid_min() const noexcept { return origin_; }
-  Vector3 grid_max() const noexcept;
+  const Vector3& grid_max() const noexcept { return grid_max_; }
   std::size_t node_count() const noexcept { return values_.size(); }
 
  private:
@@ -62,15 +63,38 @@ class SignedDistanceField {
   Result query(const Vector3& p_Object) const noexcept;
   double trilinear(const Vector3& clamped, Vector3* gradient) const noexcept;
 
+  // Corner a, edges ab and ac and their dot products, so that a query's
+  // closest-point test needs two dot products instead of six.
+  struct QueryTriangle {
+    Vector3 a;
+    Vector3 ab;
+    Vector3 ac;
+    double ab_ab;
+    double ab_ac;
+    double ac_ac;
+  };
+
   Vector3 origin_ = Vector3::Zero();
+  Vector3 grid_max_ = Vector3::Zero();
   double cell_size_m_ = 0.0;
   int nx_ = 0, ny_ = 0, nz_ = 0;
-  std::vector<float> values_;                      // node distances, x fastest
-  std::vector<std::int32_t> closest_triangle_;     // per node
-  std::vector<std::array<Vector3, 3>> triangles_;  // corner positions
-  std::vector<Vector3> face_normals_;
-  std::vector<std::array<Vector3, 3>> edge_normals_;    // per triangle: ab, bc, ca
-  std::vector<std::array<Vector3, 3>> vertex_normals_;  // per triangle corner
+  std::vector<float> values_;  // node distances, x fastest
+  // The query's candidates, per cell (x fastest): the distinct closest
+  // triangles of its 8 corner nodes, found once here instead of gathering
+  // and deduplicating 8 node entries per query. cell_list_start_ points into
+  // cell_lists_ at a count followed by that many triangle indices; cells
+  // with the same set share one list.
+  std::vector<std::uint32_t> cell_list_start_;
+  std::vector<std::int32_t> cell_lists_;
+  std::vector<QueryTriangle> triangles_;
+  // Per triangle, indexed by TriangleFeature (vertices a, b, c, edges ab,
+  // bc, ca, face), so the sign test needs no switch.
+  std::vector<std::array<Vector3, 7>> pseudo_normals_;
+
+  // Fills cell_list_start_ and cell_lists_ from each node's closest triangle.
+  void build_cell_lists(const std::vector<int>& closest);
+  static Vector3 closest_point_on(const QueryTriangle& tri, const Vector3& p,
+                                  TriangleFeature& feature) noexcept;
 };
 
 }  // namespace planner::models
