@@ -168,13 +168,7 @@ struct PendingLift {
 SessionResult run_realtime_session(const SessionOptions& options) {
   const Scenario& scenario = options.scenario;
   const auto wall_start = std::chrono::steady_clock::now();
-  SessionResult result;
-  result.scenario = scenario.name;
-  result.hand = scenario.hand;
-  result.object = scenario.object;
-  result.mode = "realtime";
-  result.seed = scenario.seed;
-  result.rate_hz = scenario.rate_hz;
+  SessionResult result = detail::start_result(scenario, "realtime");
 
   const planner::models::HandModel hand = planner::models::load_hand(scenario.hand);
   const planner::models::ObjectModel object =
@@ -354,18 +348,8 @@ SessionResult run_realtime_session(const SessionOptions& options) {
   const firmware::ControlTelemetry& final_telemetry = session.loop().telemetry();
   const double run_s = to_s(stopped_ns - kArmTimeNs);
   devices.finish(result, run_s);
-  result.lifecycle = std::string(firmware::to_string(lifecycle.state()));
-  if (lifecycle.state() == firmware::LifecycleState::fault) {
-    result.fault_reason = std::string(firmware::to_string(lifecycle.fault_reason()));
-  }
-  result.interaction = std::string(firmware::to_string(session.loop().interaction_state()));
-  result.close_refused = final_telemetry.close_refused;
-  result.close_commands = final_telemetry.close_commands;
-  const auto counters = planner.pipeline().counters();
-  result.planner_slices = counters.slices;
-  result.stage1_steps = counters.stage1_steps;
-  result.stage2_closings = counters.stage2_closings;
-  result.stage2_accepted = counters.stage2_accepted;
+  detail::record_controller_and_planner(result, lifecycle, session.loop().interaction_state(),
+                                        final_telemetry, planner.pipeline().counters());
   result.simulated_s = run_s;
 
   devices.export_final_scene(options.export_scene_path);

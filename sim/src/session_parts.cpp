@@ -14,6 +14,34 @@ constexpr double kTrackerOffset_m = 0.45;
 
 }  // namespace
 
+SessionResult start_result(const Scenario& scenario, const char* mode) {
+  SessionResult result;
+  result.scenario = scenario.name;
+  result.hand = scenario.hand;
+  result.object = scenario.object;
+  result.mode = mode;
+  result.rate_hz = scenario.rate_hz;
+  result.seed = scenario.seed;
+  return result;
+}
+
+void record_controller_and_planner(SessionResult& result, const firmware::Lifecycle& lifecycle,
+                                   firmware::InteractionState interaction,
+                                   const firmware::ControlTelemetry& telemetry,
+                                   const planner::online::PlannerCountersSnapshot& counters) {
+  result.lifecycle = std::string(firmware::to_string(lifecycle.state()));
+  if (lifecycle.state() == firmware::LifecycleState::fault) {
+    result.fault_reason = std::string(firmware::to_string(lifecycle.fault_reason()));
+  }
+  result.interaction = std::string(firmware::to_string(interaction));
+  result.close_refused = telemetry.close_refused;
+  result.close_commands = telemetry.close_commands;
+  result.planner_slices = counters.slices;
+  result.stage1_steps = counters.stage1_steps;
+  result.stage2_closings = counters.stage2_closings;
+  result.stage2_accepted = counters.stage2_accepted;
+}
+
 UserWorld make_world(const planner::models::HandModel& hand,
                      const planner::models::ObjectModel& object) {
   UserWorld world;

@@ -1,5 +1,6 @@
 // What the lockstep and the realtime session runners share: the arming time,
-// the simulated world's placement, the tracker's configuration from the
+// the report's scenario fields and its controller and planner outcome, the
+// simulated world's placement, the tracker's configuration from the
 // scenario, the user's view of the planner's solutions, and the lift test of
 // an executed grasp. Internal to sim_runner.
 #pragma once
@@ -9,10 +10,14 @@
 #include <vector>
 
 #include "firmware/controller_config.hpp"
+#include "firmware/interaction.hpp"
+#include "firmware/lifecycle.hpp"
+#include "firmware/telemetry.hpp"
 #include "hal/clock.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
+#include "planner/online/planner_counters.hpp"
 #include "planner/online/solution_snapshot.hpp"
 #include "sim/flock_tracker_simulator.hpp"
 #include "sim/scenario.hpp"
@@ -34,6 +39,16 @@ inline hal::TimeNs to_ns(double seconds) {
 inline double to_s(hal::TimeNs ns) {
   return static_cast<double>(ns) * 1e-9;
 }
+
+// A report with the scenario's name, hand, object, seed and rate filled in.
+SessionResult start_result(const Scenario& scenario, const char* mode);
+
+// Where the controller ended (lifecycle, interaction, close commands) and
+// what the planner did.
+void record_controller_and_planner(SessionResult& result, const firmware::Lifecycle& lifecycle,
+                                   firmware::InteractionState interaction,
+                                   const firmware::ControlTelemetry& telemetry,
+                                   const planner::online::PlannerCountersSnapshot& counters);
 
 // The object where its model puts it, the transmitter beside it.
 UserWorld make_world(const planner::models::HandModel& hand,

@@ -34,13 +34,7 @@ using detail::to_s;
 SessionResult run_lockstep_session(const SessionOptions& options) {
   const Scenario& scenario = options.scenario;
   const auto wall_start = std::chrono::steady_clock::now();
-  SessionResult result;
-  result.scenario = scenario.name;
-  result.hand = scenario.hand;
-  result.object = scenario.object;
-  result.mode = "lockstep";
-  result.rate_hz = scenario.rate_hz;
-  result.seed = scenario.seed;
+  SessionResult result = detail::start_result(scenario, "lockstep");
 
   const planner::models::HandModel hand = planner::models::load_hand(scenario.hand);
   const planner::models::ObjectModel object =
@@ -242,18 +236,8 @@ SessionResult run_lockstep_session(const SessionOptions& options) {
   }
   const double run_s = to_s(clock.now_ns() - kArmTimeNs);
   devices.finish(result, run_s);
-  result.lifecycle = std::string(firmware::to_string(lifecycle.state()));
-  if (lifecycle.state() == firmware::LifecycleState::fault) {
-    result.fault_reason = std::string(firmware::to_string(lifecycle.fault_reason()));
-  }
-  result.interaction = std::string(firmware::to_string(loop.interaction_state()));
-  result.close_refused = telemetry.close_refused;
-  result.close_commands = telemetry.close_commands;
-  const auto counters = planner.pipeline().counters();
-  result.planner_slices = counters.slices;
-  result.stage1_steps = counters.stage1_steps;
-  result.stage2_closings = counters.stage2_closings;
-  result.stage2_accepted = counters.stage2_accepted;
+  detail::record_controller_and_planner(result, lifecycle, loop.interaction_state(), telemetry,
+                                        planner.pipeline().counters());
   result.simulated_s = run_s;
   result.measured_rate_hz = run_s > 0.0 ? static_cast<double>(result.cycles) / run_s : 0.0;
 
