@@ -7,6 +7,7 @@ add_library(planner_closing STATIC
   src/grasp_contacts.cpp
   src/hand_closer.cpp
   src/lift_test.cpp
+  src/lift_contact_surface.cpp
   src/link_surface_samples.cpp)
 target_include_directories(planner_closing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_closing

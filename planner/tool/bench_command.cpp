@@ -48,11 +48,12 @@ void print_bench_usage(std::FILE* stream) {
       "object set x 8 approaches, lift-test success. Several minutes in full;\n"
       "--quick uses small counts (seconds; figures are rough).\n"
       "\n"
-      "Each approach starts where a user can hold the open hand: the wrist\n"
-      "15 cm from the object's centre along the direction, raised in 5 deg\n"
-      "steps and backed off in 1 cm steps (up to 25 cm) until the hand is\n"
-      "clear of the table and stand. --plan-poses starts from the pose\n"
-      "`grasp-tool plan` uses as it is, even with the palm inside the table.\n",
+      "Each approach starts where a user would: the wrist 15 cm from the\n"
+      "object's centre along the direction, pointing at it, the direction\n"
+      "raised in 5 deg steps until the palm, slid along its approach axis,\n"
+      "reaches the object before the table or stand. --plan-poses starts\n"
+      "from the pose `grasp-tool plan` uses as it is (for low objects the\n"
+      "palm's path runs into the table).\n",
       stream);
 }
 
@@ -131,6 +132,40 @@ nlohmann::json run_bench(const BenchOptions& options) {
                               {"legal_fraction", stage1.legal_fraction},
                               {"ode_query_fraction", stage1.ode_query_fraction}};
 
+  // Stage-1 convergence: steps and CPU time until the first negative-energy
+  // candidate (potential force closure), built-in objects x 8 approaches. A
+  // run that never gets there counts at the step limit (censored), so the
+  // median is reported only when at least half the runs got there.
+  planner::search::Stage1ConvergenceOptions convergence_options;
+  if (options.quick) {
+    convergence_options.directions = 2;
+    convergence_options.max_steps = 1000;
+  }
+  const planner::search::Stage1Convergence convergence =
+      planner::search::measure_stage1_convergence(convergence_options);
+  const bool half_converged = convergence.runs > 0 && 2 * convergence.converged >= convergence.runs;
+  const std::string runs_reached =
+      std::to_string(convergence.converged) + " of " + std::to_string(convergence.runs);
+  const std::string convergence_note =
+      runs_reached + " runs reached a negative energy within " +
+      std::to_string(convergence.max_steps) +
+      " steps; median over all runs with the others counted at the step limit (lower median), "
+      "null when fewer than half reached it; time is this thread's CPU time";
+  put(report, "stage1_first_negative_steps_median",
+      half_converged ? std::optional<double>(convergence.median_steps_censored) : std::nullopt);
+  put(report, "stage1_first_negative_ms_median",
+      half_converged ? std::optional<double>(1e3 * convergence.median_cpu_s_censored)
+                     : std::nullopt);
+  report["stage1_first_negative_runs"] = runs_reached;
+  report["notes"]["stage1_first_negative_steps_median"] = convergence_note;
+  report["notes"]["stage1_first_negative_ms_median"] = convergence_note;
+  medians["stage1_first_negative"] = {
+      {"runs", convergence.runs},
+      {"converged", convergence.converged},
+      {"max_steps", convergence.max_steps},
+      {"over", "built-in objects x " + std::to_string(convergence_options.directions) +
+                   " approach directions"}};
+
 #if GRASP_TOOL_HAS_STAGE2_BENCH
   planner::online::Stage2BenchOptions stage2_options;
   stage2_options.user_holdable_approaches = !options.plan_poses;
@@ -190,8 +225,10 @@ nlohmann::json run_bench(const BenchOptions& options) {
       {"no_force_closure", stage2.stage2_no_force_closure},
       {"below_threshold", stage2.stage2_below_threshold},
       {"capped", stage2.stage2_capped},
-      {"approach_poses", options.plan_poses ? "plan-command poses as they are"
-                                            : "user-holdable (raised, backed off)"},
+      {"stage1_restarts", stage2.stage1_restarts},
+      {"approach_poses", options.plan_poses
+                             ? "plan-command poses as they are"
+                             : "user-holdable (raised until the palm's path is clear)"},
       {"approaches_moved", stage2.approaches_moved},
       {"approaches_not_clear", stage2.approaches_not_clear},
       {"approach_elevation_deg_median", stage2.approach_elevation_deg_median},

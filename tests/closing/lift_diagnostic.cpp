@@ -8,7 +8,7 @@
 // usage: lift_diagnostic [candidates_per_object] [joint_torque_nm]
 //   [time_step_s] [gravity_m_per_s2] [self_locking 0|1]
 //   [stop_when_decided 0|1] [velocity_motor 0|1] [contact_erp]
-//   [contact_cfm] [solver_iterations] [--quiet]
+//   [contact_cfm] [solver_iterations] [soft_spin_friction 0|1] [--quiet]
 #include <time.h>
 
 #include <algorithm>
@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
         break;
       case 9:
         lift_config.solver_iterations = static_cast<int>(value);
+        break;
+      case 10:
+        lift_config.soft_contact_spin_friction = value != 0.0;
         break;
       default:
         break;

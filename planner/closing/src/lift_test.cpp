@@ -9,6 +9,7 @@
 #include <mutex>
 #include <vector>
 
+#include "planner/closing/lift_contact_surface.hpp"
 #include "planner/models/ode_thread.hpp"
 
 namespace planner::closing {
@@ -30,6 +31,9 @@ struct StepContext {
   double max_depth_m = 0.0;
   bool measure_only = false;
   std::vector<std::uint8_t>* touching = nullptr;  // per link, filled when measuring
+  // Link poses at the closed posture, to tell soft contact regions (the
+  // fingers move by millimetres while the test runs).
+  const std::vector<Pose>* X_ObjectLink = nullptr;
 };
 
 void set_rotation(dReal* ode_rotation, const Matrix3& R) {
@@ -67,10 +71,11 @@ void near_callback(void* data, dGeomID a, dGeomID b) {
     }
     dContact contact{};
     contact.geom = geoms[i];
-    contact.surface.mode = dContactApprox1 | dContactSoftCFM | dContactSoftERP;
-    contact.surface.mu = context.contact_model->link_friction(static_cast<std::size_t>(link));
-    contact.surface.soft_cfm = context.config->contact_cfm;
-    contact.surface.soft_erp = context.config->contact_erp;
+    const Vector3 p_Object(geoms[i].pos[0], geoms[i].pos[1], geoms[i].pos[2]);
+    const auto link_index = static_cast<std::size_t>(link);
+    contact.surface =
+        lift_contact_surface(*context.contact_model, *context.config, link_index,
+                             (*context.X_ObjectLink)[link_index].inverse() * p_Object);
     const dJointID joint = dJointCreateContact(context.world, context.contacts, &contact);
     dJointAttach(joint, dGeomGetBody(a), dGeomGetBody(b));
   }
@@ -294,6 +299,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     context.contacts = contact_group;
     context.contact_model = &contact_model_;
     context.config = &config_;
+    context.X_ObjectLink = &X_ObjectLink;
     if (direction == 0) {
       std::vector<std::uint8_t> touching(hand_.link_count(), 0);
       context.measure_only = true;

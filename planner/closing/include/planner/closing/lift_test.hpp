@@ -62,6 +62,12 @@ struct LiftTestConfig {
   // LCP fails ("s <= 0") on these contact sets.
   double contact_erp = 0.2;
   double contact_cfm = 1e-5;
+  // Spin (torsional) friction at contacts the hand marks soft, matching the
+  // soft-finger quality model (lift_contact_surface.hpp); false: plain
+  // Coulomb point contacts everywhere. Measured on the lift diagnostic's 42
+  // force-closure grasps: held 30 -> 31 of 42, 16 -> 17 of 19 above
+  // epsilon 0.05 (a flask grasp that pivoted now holds).
+  bool soft_contact_spin_friction = true;
   double joint_erp = 0.2;
   double joint_cfm = 1e-6;
   int solver_iterations = 100;
