@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Runs `grasp-tool bench --json --quick` and checks its JSON: it parses, has
 every figure key, each figure is a positive number or null and then named in
-"missing", and the machine block names the core count."""
+"missing", the stage-1 convergence figures say how many runs reached a
+negative energy, and the machine block names the core count."""
 import json
 import subprocess
 import sys
@@ -12,6 +13,8 @@ FIGURES = [
     "epsilon_speedup_vs_qhull",
     "stage1_evals_per_s",
     "stage1_evals_per_s_mesh",
+    "stage1_first_negative_steps_median",
+    "stage1_first_negative_ms_median",
     "stage2_closings_per_s",
     "time_to_first_solution_s_median",
     "time_to_first_solution_s_p95",
@@ -49,6 +52,12 @@ def main():
     for key in ALWAYS_MEASURED:
         if isinstance(report.get(key), (int, float)) and report[key] <= 0:
             failures.append(f"{key} must be > 0, got {report[key]}")
+    runs = report.get("stage1_first_negative_runs")
+    if not isinstance(runs, str) or len(runs.split(" of ")) != 2:
+        failures.append(f"stage1_first_negative_runs is not 'k of n': {runs!r}")
+    for key in ("stage1_first_negative_steps_median", "stage1_first_negative_ms_median"):
+        if key not in report.get("notes", {}):
+            failures.append(f"{key} has no note saying how censored runs count")
     machine = report.get("machine", {})
     if not isinstance(machine.get("nproc"), int) or machine["nproc"] < 1:
         failures.append(f"machine.nproc missing or < 1: {machine!r}")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -70,6 +71,17 @@ double median(std::vector<double> values) {
   return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
 }
 
+// The ceil(n/2)-th smallest: with censored runs sorted last, a measured
+// value whenever at least half the runs are not censored.
+double lower_median(std::vector<double> values) {
+  if (values.empty()) {
+    return 0.0;
+  }
+  const auto middle = static_cast<std::ptrdiff_t>((values.size() - 1) / 2);
+  std::nth_element(values.begin(), values.begin() + middle, values.end());
+  return values[static_cast<std::size_t>(middle)];
+}
+
 }  // namespace
 
 Pose bench_reference_pose(const models::ObjectModel& object, int direction) {
@@ -124,8 +136,11 @@ Stage1Convergence measure_stage1_convergence(const Stage1ConvergenceOptions& opt
   const models::OdeThreadScope ode;
   const models::HandModel hand = models::load_hand("barrett");
   Stage1Convergence result;
+  result.max_steps = options.max_steps;
   std::vector<double> steps;
   std::vector<double> times_s;
+  std::vector<double> steps_censored;
+  std::vector<double> cpu_s_censored;
   for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
     const models::ObjectModel object = models::make_builtin_object(info.name);
     const models::SignedDistanceField field(object.mesh);
@@ -135,20 +150,33 @@ Stage1Convergence measure_stage1_convergence(const Stage1ConvergenceOptions& opt
       HandObjectSearch search(hand, object, field, bench_reference_pose(object, direction), config);
       ++result.runs;
       const auto start = Clock::now();
-      for (std::size_t step = 1; step <= options.max_steps; ++step) {
+      const double cpu_start_s = thread_cpu_s();
+      bool converged = false;
+      for (std::size_t step = 1; step <= options.max_steps && !converged; ++step) {
         search.planner().step();
         const CandidateBuffer& candidates = search.planner().candidates();
         if (candidates.size() > 0 && candidates[0].energy < 0.0) {
           times_s.push_back(std::chrono::duration<double>(Clock::now() - start).count());
           steps.push_back(static_cast<double>(step));
+          steps_censored.push_back(static_cast<double>(step));
           ++result.converged;
-          break;
+          converged = true;
         }
+      }
+      // A run that never got there counts at the step limit, and its time as
+      // longer than every run that got there (the CPU time of its max_steps
+      // is only a lower bound), so both sort after the converged runs.
+      const double cpu_s = thread_cpu_s() - cpu_start_s;
+      cpu_s_censored.push_back(converged ? cpu_s : std::numeric_limits<double>::infinity());
+      if (!converged) {
+        steps_censored.push_back(static_cast<double>(options.max_steps));
       }
     }
   }
   result.median_steps = median(steps);
   result.median_time_s = median(times_s);
+  result.median_steps_censored = lower_median(steps_censored);
+  result.median_cpu_s_censored = lower_median(cpu_s_censored);
   return result;
 }
 

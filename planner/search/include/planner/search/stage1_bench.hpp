@@ -49,12 +49,21 @@ struct Stage1ConvergenceOptions {
 struct Stage1Convergence {
   std::size_t runs = 0;
   std::size_t converged = 0;  // runs with a negative-energy candidate within max_steps
-  double median_steps = 0.0;  // over converged runs
+  std::size_t max_steps = 0;  // the step limit of every run
+  double median_steps = 0.0;  // over converged runs only (biased low when some never converge)
   double median_time_s = 0.0;
+  // Over all runs, a run that never reached a negative energy counted at
+  // max_steps, and its time as longer than any converged run's (censored).
+  // The lower median (the ceil(runs/2)-th smallest), so it is a measured
+  // value exactly when at least half the runs converged; otherwise it is
+  // max_steps or infinity, and callers should not report it as the median.
+  double median_steps_censored = 0.0;
+  double median_cpu_s_censored = 0.0;  // this thread's CPU time, the same runs
 };
 
 // Steps and time until the first candidate with negative energy (potential
 // force closure), over every built-in object x `directions` approaches.
+// Wall time (median_time_s) and this thread's CPU time (median_cpu_s_censored).
 Stage1Convergence measure_stage1_convergence(const Stage1ConvergenceOptions& options = {});
 
 }  // namespace planner::search
