@@ -1,5 +1,5 @@
 hand_add_gtest(closing_tests
-  SOURCES hand_closer_test.cpp
+  SOURCES hand_closer_test.cpp link_surface_samples_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
 hand_add_gtest(lift_tests

@@ -124,11 +124,26 @@ double HandCloser::clearance_m(std::size_t link, const Pose& X_ObjectLink) const
   if (sphere_bound >= config_.max_step_motion_m / config_.advancement_fraction) {
     return sphere_bound;
   }
-  double nearest = kInfinity;
-  for (const Vector3& p_Link : samples.points_Link) {
-    nearest = std::min(nearest, clearance_.distance(X_ObjectLink * p_Link));
+  // The same per cluster: a far cluster's sphere bound is enough (any value
+  // past the threshold gives the same, capped, step); a near one is visited.
+  // The result is the old link-wide value or a tighter valid lower bound.
+  const double enough_m = config_.max_step_motion_m / config_.advancement_fraction;
+  double clearance = kInfinity;
+  for (const SampleCluster& cluster : samples.clusters) {
+    const double cluster_bound =
+        clearance_.distance(X_ObjectLink * cluster.center_Link) - cluster.radius_m;
+    if (cluster_bound >= enough_m) {
+      clearance = std::min(clearance, cluster_bound);
+      continue;
+    }
+    double nearest = kInfinity;
+    for (std::size_t i = cluster.begin; i < cluster.end; ++i) {
+      nearest = std::min(nearest, clearance_.distance(X_ObjectLink * samples.points_Link[i]));
+    }
+    clearance =
+        std::min(clearance, std::max(nearest - 0.5 * config_.sample_spacing_m, cluster_bound));
   }
-  return std::max(nearest - 0.5 * config_.sample_spacing_m, sphere_bound);
+  return std::max(clearance, sphere_bound);
 }
 
 void HandCloser::update_joint_rates() noexcept {

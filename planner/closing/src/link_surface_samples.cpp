@@ -129,12 +129,62 @@ void sample_shape(const CollisionShape& shape, double spacing_m, std::vector<Vec
   }
 }
 
+// The sphere around points[begin, end): centre of their box, radius to the
+// farthest plus the half-spacing bulge.
+SampleCluster bounding_cluster(const std::vector<Vector3>& points, std::size_t begin,
+                               std::size_t end, double half_spacing_m) {
+  SampleCluster cluster;
+  cluster.begin = begin;
+  cluster.end = end;
+  Vector3 low = points[begin];
+  Vector3 high = points[begin];
+  for (std::size_t i = begin; i < end; ++i) {
+    low = low.cwiseMin(points[i]);
+    high = high.cwiseMax(points[i]);
+  }
+  cluster.center_Link = 0.5 * (low + high);
+  for (std::size_t i = begin; i < end; ++i) {
+    cluster.radius_m = std::max(cluster.radius_m, (points[i] - cluster.center_Link).norm());
+  }
+  cluster.radius_m += half_spacing_m;
+  return cluster;
+}
+
+// Reorders points[begin, end) into clusters of at most max_points by median
+// splits along the longest box extent (depth bounded by log2 of the count).
+void split_into_clusters(std::vector<Vector3>& points, std::size_t begin, std::size_t end,
+                         std::size_t max_points, double half_spacing_m,
+                         std::vector<SampleCluster>& out) {
+  const SampleCluster whole = bounding_cluster(points, begin, end, half_spacing_m);
+  if (end - begin <= max_points) {
+    out.push_back(whole);
+    return;
+  }
+  Vector3 low = points[begin];
+  Vector3 high = points[begin];
+  for (std::size_t i = begin; i < end; ++i) {
+    low = low.cwiseMin(points[i]);
+    high = high.cwiseMax(points[i]);
+  }
+  Eigen::Index axis = 0;
+  (high - low).maxCoeff(&axis);
+  const std::size_t middle = begin + (end - begin) / 2;
+  const auto first = points.begin() + static_cast<std::ptrdiff_t>(begin);
+  std::nth_element(first, points.begin() + static_cast<std::ptrdiff_t>(middle),
+                   points.begin() + static_cast<std::ptrdiff_t>(end),
+                   [axis](const Vector3& a, const Vector3& b) { return a[axis] < b[axis]; });
+  split_into_clusters(points, begin, middle, max_points, half_spacing_m, out);
+  split_into_clusters(points, middle, end, max_points, half_spacing_m, out);
+}
+
 }  // namespace
 
 LinkSurfaceSamples::LinkSurfaceSamples(const models::HandModel& hand, double spacing_m,
-                                       std::size_t max_points_per_link) {
-  if (!(spacing_m > 0.0) || max_points_per_link < 8) {
-    throw std::invalid_argument("LinkSurfaceSamples: spacing must be > 0, max points >= 8");
+                                       std::size_t max_points_per_link,
+                                       std::size_t max_points_per_cluster) {
+  if (!(spacing_m > 0.0) || max_points_per_link < 8 || max_points_per_cluster < 1) {
+    throw std::invalid_argument(
+        "LinkSurfaceSamples: spacing must be > 0, max points >= 8, cluster size >= 1");
   }
   links_.resize(hand.link_count());
   for (std::size_t i = 0; i < hand.link_count(); ++i) {
@@ -166,6 +216,8 @@ LinkSurfaceSamples::LinkSurfaceSamples(const models::HandModel& hand, double spa
     }
     // Curved surfaces bulge between samples by less than half a spacing.
     link.radius_m += 0.5 * spacing_m;
+    split_into_clusters(points, 0, points.size(), max_points_per_cluster, 0.5 * spacing_m,
+                        link.clusters);
     link.points_Link = std::move(points);
   }
 }
