@@ -2,7 +2,8 @@
 // object x bench approach direction, as `grasp-tool bench` measures it (one
 // line per object, seconds; -1 = none within the limit), so the runs that
 // fail can be told from the slow ones. Not a test: a tool for the issue-6
-// work. usage: ttfs_diagnostic [time_limit_s] [--plan-poses] [object...]
+// work. usage: ttfs_diagnostic [time_limit_s] [--plan-poses] [--testers N]
+// [object...]
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--plan-poses") == 0) {
       options.user_holdable_approaches = false;
+    } else if (std::strcmp(argv[i], "--testers") == 0 && i + 1 < argc) {
+      options.tester_threads = static_cast<std::size_t>(std::atoi(argv[++i]));
     } else if (i == 1 && std::atof(argv[i]) > 0.0) {
       options.time_limit_s = std::atof(argv[i]);
     } else {
