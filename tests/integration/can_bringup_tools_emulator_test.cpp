@@ -14,6 +14,7 @@
 #include "drivers/barrett/conversions.hpp"
 #include "firmware/can_bringup_tools.hpp"
 #include "sim/barrett_hand_emulator.hpp"
+#include "sim/barrett_puck_protocol.hpp"
 #include "sim/device_stepping_clock.hpp"
 #include "sim/simulated_clock.hpp"
 #include "sim/stepped_device.hpp"
@@ -21,15 +22,19 @@
 
 namespace {
 
-constexpr std::uint8_t kPropCmd = 29;
-constexpr std::uint8_t kPropMode = 8;
-constexpr std::uint8_t kPropE = 52;
-constexpr std::uint8_t kPropP = 48;
-constexpr std::int32_t kCmdHi = 13;
-constexpr std::int32_t kCmdClose = 18;
-constexpr std::int32_t kCmdOpen = 20;
-constexpr std::int32_t kModeTrapezoidal = 5;
-constexpr std::uint32_t kHandGroupId = 0x405;  // host to group 5
+// The emulator's own protocol table (written apart from drivers/barrett, so
+// the expectations do not restate what the tools under test use).
+namespace puck = sim::barrett;
+constexpr std::uint8_t kPropCmd = puck::prop::CMD;
+constexpr std::uint8_t kPropMode = puck::prop::MODE;
+constexpr std::uint8_t kPropE = puck::prop::E;
+constexpr std::uint8_t kPropP = puck::prop::P;
+constexpr std::int32_t kCmdHi = puck::cmd::HI;
+constexpr std::int32_t kCmdClose = puck::cmd::C;
+constexpr std::int32_t kCmdOpen = puck::cmd::O;
+constexpr auto kModeTrapezoidal = static_cast<std::int32_t>(puck::Mode::trapezoidal);
+// Host (node 0) to the hand group.
+constexpr std::uint32_t kHandGroupId = puck::kGroupFlag | puck::kGroupHand;
 
 // Every frame on the bus, host's and pucks', in order.
 class FrameRecorder final : public sim::SteppedDevice {
