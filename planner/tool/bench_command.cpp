@@ -240,6 +240,37 @@ nlohmann::json run_bench(const BenchOptions& options) {
       {"force_closure_by_material", materials}};
   medians["time_to_first_solution"] = {{"runs", stage2.runs},
                                        {"over", "objects x 8 approach directions"}};
+  // Issue 5: the stage-1 energy space's effect on stage 2, same candidate
+  // collection as the closing figures (--quick: its tiny counts).
+  const planner::online::EnergySpaceComparison spaces =
+      planner::online::measure_energy_space_effects(stage2_options);
+  const auto space_json = [&](const planner::online::EnergySpaceEffect& effect) {
+    const bool closed = effect.closings > 0;
+    return nlohmann::json{
+        {"objects", effect.objects},
+        {"candidates", effect.candidates},
+        {"closings", effect.closings},
+        {"force_closure", effect.force_closure},
+        {"force_closure_rate",
+         closed ? number_or_null(effect.force_closure_rate) : nlohmann::json(nullptr)},
+        {"accepted", effect.accepted},
+        {"accepted_rate", closed ? number_or_null(effect.accepted_rate) : nlohmann::json(nullptr)},
+        {"stage1_steps", effect.stage1_steps},
+        {"stage1_cpu_s", effect.stage1_cpu_s},
+        {"stage1_cpu_ms_per_candidate",
+         effect.candidates > 0 ? number_or_null(1e3 * effect.stage1_cpu_s_per_candidate)
+                               : nlohmann::json(nullptr)}};
+  };
+  report["stage1_energy_space_effect"] = {
+      {"force_3d", space_json(spaces.force_3d)},
+      {"wrench_6d", space_json(spaces.wrench_6d)},
+      {"method",
+       "objects x 8 bench directions, " +
+           std::to_string(stage2_options.stage1_steps_per_direction) +
+           " stage-1 steps each (same seeds), up to " +
+           std::to_string(stage2_options.candidates_per_object) +
+           " candidates per object, each closed once with the default GraspCheck and material; "
+           "rates over converged closings; CPU of the collecting thread"}};
 #else
   for (const char* key : {"stage2_closings_per_s", "time_to_first_solution_s_median",
                           "time_to_first_solution_s_p95", "lift_success_rate"}) {

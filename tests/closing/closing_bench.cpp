@@ -3,7 +3,9 @@
 // epsilon, stage-1 candidates as input), force-closure rate per object
 // material, and the whole threaded planner's time to the first solution
 // from a new approach direction with the lift-test success of what it
-// accepted. Counters carry the figures; wall times are those of the runs.
+// accepted, and what the 6-D stage-1 energy does to the force-closure and
+// acceptance rates against the default 3-D one. Counters carry the figures;
+// wall times are those of the runs.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -56,6 +58,25 @@ void BM_ClosingChecks(benchmark::State& state, const char* object) {
 BENCHMARK_CAPTURE(BM_ClosingChecks, cylinder, "cylinder")->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_ClosingChecks, mug, "mug")->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK_CAPTURE(BM_ClosingChecks, object_set, nullptr)->Iterations(1)->Unit(benchmark::kSecond);
+
+// Issue 5: stage-1 candidates from the default 3-D force space and the 6-D
+// wrench space (same seeds and counts), each closed once, default material.
+void BM_EnergySpaceEffect(benchmark::State& state) {
+  planner::online::EnergySpaceComparison result;
+  for (auto _ : state) {
+    result = planner::online::measure_energy_space_effects(Stage2BenchOptions{});
+  }
+  for (const auto* effect : {&result.force_3d, &result.wrench_6d}) {
+    const std::string prefix = effect->space + "_";
+    state.counters[prefix + "candidates"] = static_cast<double>(effect->candidates);
+    state.counters[prefix + "closings"] = static_cast<double>(effect->closings);
+    state.counters[prefix + "fc_rate"] = effect->force_closure_rate;
+    state.counters[prefix + "accepted_rate"] = effect->accepted_rate;
+    state.counters[prefix + "stage1_cpu_ms_per_candidate"] =
+        1e3 * effect->stage1_cpu_s_per_candidate;
+  }
+}
+BENCHMARK(BM_EnergySpaceEffect)->Iterations(1)->Unit(benchmark::kSecond);
 
 void BM_TimeToFirstSolution(benchmark::State& state) {
   Stage2BenchOptions options;

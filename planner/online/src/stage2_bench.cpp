@@ -177,6 +177,7 @@ std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
   for (std::size_t d = 0; d < directions.size(); ++d) {
     search::HandObjectSearchConfig config;
     config.stage1.seed = options.seed + d;
+    config.energy.space = options.stage1_energy_space;
     search::HandObjectSearch search(
         hand, object, field, wrist_pose_towards(hand, object.mass.center_of_mass_m, directions[d]),
         config);
@@ -204,6 +205,52 @@ std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
     }
   }
   return pregrasps;
+}
+
+EnergySpaceEffect measure_energy_space_effect(const Stage2BenchOptions& options,
+                                              search::PotentialQualitySpace space) {
+  const models::OdeThreadScope ode;
+  const models::HandModel hand = models::load_hand("barrett");
+  Stage2BenchOptions collect_options = options;
+  collect_options.stage1_energy_space = space;
+  EnergySpaceEffect effect;
+  effect.space = space == search::PotentialQualitySpace::wrench_6d ? "wrench_6d" : "force_3d";
+  const closing::GraspCheckConfig check_config;
+  for (const std::string& name : object_names(options)) {
+    const models::ObjectModel object = models::make_builtin_object(name);
+    const models::SignedDistanceField field(object.mesh);
+    const closing::ClearanceField clearance(object, field);
+    const closing::LinkSurfaceSamples samples(hand, check_config.closing.sample_spacing_m);
+    const double cpu_start_s = thread_cpu_s();
+    const std::vector<PreGrasp> pregrasps = collect_pregrasps(hand, object, field, collect_options);
+    effect.stage1_cpu_s += thread_cpu_s() - cpu_start_s;
+    effect.stage1_steps += bench_approach_directions().size() * options.stage1_steps_per_direction;
+    ++effect.objects;
+    effect.candidates += pregrasps.size();
+    closing::GraspCheck check(hand, object, clearance, samples, check_config, nullptr);
+    for (const PreGrasp& pregrasp : pregrasps) {
+      const closing::GraspCheckResult& checked =
+          check.check(pregrasp.X_ObjectHand, pregrasp.dofs_rad);
+      if (check.closing().status == closing::ClosingStatus::converged) {
+        ++effect.closings;
+        effect.force_closure += checked.force_closure ? 1 : 0;
+        effect.accepted += checked.accepted ? 1 : 0;
+      }
+    }
+  }
+  const auto closings = static_cast<double>(effect.closings);
+  effect.force_closure_rate =
+      effect.closings > 0 ? static_cast<double>(effect.force_closure) / closings : 0.0;
+  effect.accepted_rate =
+      effect.closings > 0 ? static_cast<double>(effect.accepted) / closings : 0.0;
+  effect.stage1_cpu_s_per_candidate =
+      effect.candidates > 0 ? effect.stage1_cpu_s / static_cast<double>(effect.candidates) : 0.0;
+  return effect;
+}
+
+EnergySpaceComparison measure_energy_space_effects(const Stage2BenchOptions& options) {
+  return {measure_energy_space_effect(options, search::PotentialQualitySpace::force_3d),
+          measure_energy_space_effect(options, search::PotentialQualitySpace::wrench_6d)};
 }
 
 Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options) {

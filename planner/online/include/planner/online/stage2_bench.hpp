@@ -2,8 +2,9 @@
 // tests/closing/closing_bench: closing checks per second on one core, time
 // to the first force-closure solution of the real threaded planner from a
 // new approach direction, lift-test success of the accepted solutions and
-// force-closure rates per object material. Not real-time code: loads the
-// Barrett hand and the built-in objects and times with steady_clock.
+// force-closure rates per object material, and the stage-1 energy space's
+// effect on stage 2 (3-D vs 6-D). Not real-time code: loads the Barrett
+// hand and the built-in objects and times with steady_clock.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +17,7 @@
 #include "planner/models/object_model.hpp"
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/online/executor.hpp"
+#include "planner/search/potential_quality_energy.hpp"
 
 namespace planner::online {
 
@@ -63,6 +65,9 @@ struct Stage2BenchOptions {
   // object (over the 8 directions), each closed once per material.
   std::size_t candidates_per_object = 24;
   std::size_t stage1_steps_per_direction = 1500;
+  // Stage-1 energy space of collect_pregrasps (the planner's default: 3-D
+  // force space; measure_energy_space_effect() sets both in turn).
+  search::PotentialQualitySpace stage1_energy_space = search::PotentialQualitySpace::force_3d;
   // Time to first solution from user_approach() poses (default) or from the
   // plan-command poses as they are (the palm may start inside the table).
   bool user_holdable_approaches = true;
@@ -77,9 +82,9 @@ struct PreGrasp {
 };
 
 // Stage-1 candidates from every bench direction (options.seed + direction,
-// options.stage1_steps_per_direction each), best first per direction,
-// interleaved so a short list still covers the directions; at most
-// options.candidates_per_object.
+// options.stage1_steps_per_direction each, options.stage1_energy_space),
+// best first per direction, interleaved so a short list still covers the
+// directions; at most options.candidates_per_object.
 std::vector<PreGrasp> collect_pregrasps(const models::HandModel& hand,
                                         const models::ObjectModel& object,
                                         const models::SignedDistanceField& field,
@@ -133,6 +138,34 @@ struct Stage2Bench {
   // first solution, or a negative value when the run found none.
   std::vector<double> run_first_solution_s;
 };
+
+// What the stage-1 energy space does to stage 2 (issue 5): candidates
+// collected as collect_pregrasps does (same seeds, steps and count per
+// object) in one space, each closed once with the default GraspCheck
+// (default material). Rates are over the converged closings (0 when none).
+struct EnergySpaceEffect {
+  std::string space;  // "force_3d" or "wrench_6d"
+  std::size_t objects = 0;
+  std::size_t candidates = 0;       // collected (at most candidates_per_object each)
+  std::size_t closings = 0;         // converged closings
+  std::size_t force_closure = 0;    // of which had force closure
+  std::size_t accepted = 0;         // of which also passed the epsilon threshold
+  double force_closure_rate = 0.0;  // force_closure / closings
+  double accepted_rate = 0.0;       // accepted / closings
+  // Thread CPU of the stage-1 collection (all objects x 8 directions x
+  // stage1_steps_per_direction steps), and per collected candidate.
+  double stage1_cpu_s = 0.0;
+  double stage1_cpu_s_per_candidate = 0.0;
+  std::size_t stage1_steps = 0;  // annealing steps run in total
+};
+struct EnergySpaceComparison {
+  EnergySpaceEffect force_3d;
+  EnergySpaceEffect wrench_6d;
+};
+// options.stage1_energy_space is ignored (both are measured); single thread.
+EnergySpaceEffect measure_energy_space_effect(const Stage2BenchOptions& options,
+                                              search::PotentialQualitySpace space);
+EnergySpaceComparison measure_energy_space_effects(const Stage2BenchOptions& options = {});
 
 // Closing throughput and the per-material rates only (no threads).
 Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options = {});
