@@ -31,6 +31,9 @@ TEST(LiftContactSurface, SpinFrictionOnSoftRegionsOnly) {
     EXPECT_EQ(spins, contact.soft) << "virtual contact on link " << link;
     if (contact.soft) {
       ++soft_seen;
+      // ODE takes rhoN (and mu2) only in axis-dependent mode.
+      EXPECT_NE(surface.mode & dContactAxisDep, 0);
+      EXPECT_DOUBLE_EQ(surface.mu2, surface.mu);
       EXPECT_DOUBLE_EQ(surface.rhoN, surface.mu * model.soft_torsion_radius_m());
       EXPECT_DOUBLE_EQ(surface.rho, 0.0);
       EXPECT_DOUBLE_EQ(surface.rho2, 0.0);

@@ -108,7 +108,9 @@ TEST(OnlinePlannerThreads, StageOneRestartsOnlyWhileNothingIsAccepted) {
     LatestValueBox<SolutionSnapshot> snapshot_box;
     OnlinePlannerConfig config;
     config.slice_period_ns = 20'000'000;
-    config.restart_without_solution_ns = 50'000'000;
+    // Accepting: a long period, so a slow first acceptance (TSan, a loaded
+    // machine) cannot fire a restart before it.
+    config.restart_without_solution_ns = testers_accept ? 200'000'000 : 50'000'000;
     OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
                           wrist_at(0.0));
     ThreadExecutor executor;
@@ -130,6 +132,36 @@ TEST(OnlinePlannerThreads, StageOneRestartsOnlyWhileNothingIsAccepted) {
       EXPECT_LE(static_cast<double>(search.restarts()), ran_s / 0.05 + 1.0);
     }
   }
+}
+
+// Tracker noise (a jitter within 1 mm, a retarget every slice) is not a new
+// approach: the restart timer keeps running.
+TEST(OnlinePlannerThreads, StageOneRestartsWhileTheWristOnlyJitters) {
+  FakeSearch search(4, 20);
+  FakeTester tester(1'000'000'000, 2000);  // accepts nothing
+  std::vector<GraspTester*> tester_pointers{&tester};
+  SteadyClock clock;
+  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  OnlinePlannerConfig config;
+  config.slice_period_ns = 10'000'000;
+  config.restart_without_solution_ns = 50'000'000;
+  OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+                        wrist_at(0.0));
+  ThreadExecutor executor;
+  ASSERT_TRUE(planner.start(executor));
+  const auto deadline = std::chrono::steady_clock::now() + 400ms;
+  for (int tick = 0; std::chrono::steady_clock::now() < deadline; ++tick) {
+    WristPoseInput wrist;
+    wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.0001 * (tick % 10)));
+    wrist.time_ns = tick + 1;
+    wrist_box.write(wrist);
+    std::this_thread::sleep_for(5ms);
+  }
+  planner.stop();
+  const auto counters = planner.counters();
+  EXPECT_GT(counters.retargets, 5u);
+  EXPECT_GE(search.restarts(), 3u);
 }
 
 TEST(OnlinePlannerThreads, StageOneNeverWaitsForStuckTesters) {

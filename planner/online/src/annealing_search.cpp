@@ -53,8 +53,14 @@ bool AnnealingSearch::is_repeat(const search::Candidate& found) const noexcept {
 }
 
 void AnnealingSearch::retarget(const Pose& X_ObjectHand) noexcept {
+  // A new approach: old pre-grasps say nothing about it. Tracker noise (a
+  // retarget every slice) is not a new approach.
+  if (moved_beyond(X_ObjectHandMemoryStart_, X_ObjectHand, kNewApproachTranslation_m,
+                   kNewApproachRotation_rad)) {
+    recent_count_ = 0;
+    X_ObjectHandMemoryStart_ = X_ObjectHand;
+  }
   X_ObjectHandTarget_ = X_ObjectHand;
-  recent_count_ = 0;  // a new approach: old pre-grasps say nothing about it
   if (search_) {
     search_->retarget(X_ObjectHand);
   }
@@ -65,10 +71,19 @@ void AnnealingSearch::restart() noexcept {
     return;
   }
   ++restarts_;
-  // A large odd stride keeps the restart streams apart from the seeds of
-  // neighbouring runs (benchmarks use seed + direction index).
-  search_->planner().reset(config_.stage1.seed + restarts_ * 0x9E3779B97F4A7C15ull);
-  search_->retarget(X_ObjectHandTarget_);  // offers the seed pre-grasps again
+  // reset() zeroes the planner's statistics: keep the running total.
+  evaluations_before_restarts_ += search_->planner().statistics().evaluations;
+  // SplitMix64's finaliser of (seed, restart): streams unrelated to each
+  // other and to the neighbouring runs' seeds (benchmarks use seed +
+  // direction index), unlike a fixed stride, which reseed's own increment
+  // would turn into overlapping states.
+  std::uint64_t z = config_.stage1.seed ^ (restarts_ * 0xD1B54A32D192ED03ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  search_->planner().reset(z ^ (z >> 31));
+  // Offers the seed pre-grasps again; the novelty memory is kept, so the
+  // ones already sent are not tested twice.
+  search_->retarget(X_ObjectHandTarget_);
 }
 
 std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outbox) noexcept {
@@ -77,7 +92,8 @@ std::size_t AnnealingSearch::search(std::size_t max_steps, CandidateOutbox& outb
   }
   search::Stage1Planner& planner = search_->planner();
   const std::size_t steps = planner.step(max_steps);
-  evaluations_.store(planner.statistics().evaluations, std::memory_order_relaxed);
+  evaluations_.store(evaluations_before_restarts_ + planner.statistics().evaluations,
+                     std::memory_order_relaxed);
   std::uint64_t newest = last_candidate_id_;
   for (const search::Candidate& found : planner.candidates().candidates()) {
     if (found.id <= last_candidate_id_) {

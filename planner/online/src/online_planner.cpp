@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "planner/online/target_motion.hpp"
+
 namespace planner::online {
 
 namespace {
@@ -91,6 +93,8 @@ bool OnlinePlanner::start(Executor& executor) {
   executor_ = &executor;
   counters_.started_ns.store(clock_.now_ns(), kRelaxed);
   search_started_ns_ = counters_.started_ns.load(kRelaxed);
+  X_ObjectHandAtSearchStart_ = X_ObjectHandNow_;
+  solution_since_search_start_ = false;
   started_clock_ = true;
   for (std::size_t i = 0; i < workers_.size(); ++i) {
     const WorkerRole role = i == 0 ? WorkerRole::kStage1Search : WorkerRole::kStage2Tester;
@@ -131,8 +135,12 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
         ++target_generation_;
         counters_.retargets.fetch_add(1, kRelaxed);
         search_.retarget(X_ObjectHandNow_);
-        search_started_ns_ = now_ns;
-        solution_since_search_start_ = false;
+        if (moved_beyond(X_ObjectHandAtSearchStart_, X_ObjectHandNow_, kNewApproachTranslation_m,
+                         kNewApproachRotation_rad)) {
+          X_ObjectHandAtSearchStart_ = X_ObjectHandNow_;
+          search_started_ns_ = now_ns;
+          solution_since_search_start_ = false;
+        }
       }
     }
   }

@@ -100,7 +100,12 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
   search::PosedHand posed(hand);
   models::CollisionWorld world(hand, object,
                                {.max_contacts_per_pair = 1, .check_self_collision = false});
-  std::vector<models::CollisionContact> contacts(4 * (1 + object.obstacles.size()));
+  // One contact per palm shape and body at most (one per pair asked), so
+  // object contacts can never crowd out an obstacle contact.
+  std::vector<models::CollisionContact> contacts(
+      std::max<std::size_t>(
+          1, hand.links()[static_cast<std::size_t>(hand.palm_link())].shapes.size()) *
+      (1 + object.obstacles.size()));
   // The palm only: the fingers' shape is the planner's to choose.
   const models::LinkMask palm = models::LinkMask{1} << hand.palm_link();
   std::uint64_t placement_id = 0;

@@ -16,6 +16,7 @@
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/online/stage_interfaces.hpp"
+#include "planner/online/target_motion.hpp"
 #include "planner/search/hand_object_search.hpp"
 
 namespace planner::online {
@@ -74,6 +75,10 @@ class AnnealingSearch final : public PreGraspSearch {
   std::unique_ptr<search::HandObjectSearch> search_;
   std::uint64_t last_candidate_id_ = 0;
   std::uint64_t restarts_ = 0;
+  std::uint64_t evaluations_before_restarts_ = 0;
+  // Target when recent_ was last emptied (a move beyond target_motion.hpp's
+  // thresholds from it empties it again).
+  Pose X_ObjectHandMemoryStart_ = Pose::Identity();
   std::vector<double> dofs_;
   std::atomic<std::uint64_t> evaluations_{0};
   std::atomic<std::uint64_t> repeats_skipped_{0};

@@ -39,9 +39,10 @@ struct OnlinePlannerConfig {
   // Stage 1 checks the clock, flushes candidates and collects results after
   // every batch of this many steps.
   std::size_t stage1_steps_per_batch = 25;
-  // Stage 1 restarts (PreGraspSearch::restart) when the current target has
-  // had no solution for this long since the last retarget or restart; 0 =
-  // never. Why: the time to a first solution has a long tail of walks stuck
+  // Threaded mode: stage 1 restarts (PreGraspSearch::restart) when the
+  // current target has had no solution for this long since the last restart
+  // or move beyond 5 mm / 9 deg (target_motion.hpp; tracker noise does not
+  // count); 0 = never. Why: the time to a first solution has a long tail of walks stuck
   // in a region whose closings all fail (a level glass approach: 2 of 6
   // seeds found nothing in 2 s, their closings 80 % without force closure).
   std::int64_t restart_without_solution_ns = 250'000'000;
@@ -139,7 +140,10 @@ class OnlinePlanner {
   WristPoseInput last_wrist_{};
   bool have_wrist_input_ = false;
   std::uint64_t target_generation_ = 0;
-  std::int64_t search_started_ns_ = 0;  // last retarget or restart
+  // Last restart, or last retarget that moved the hand beyond the
+  // target_motion.hpp thresholds from X_ObjectHandAtSearchStart_.
+  std::int64_t search_started_ns_ = 0;
+  Pose X_ObjectHandAtSearchStart_ = Pose::Identity();
   bool solution_since_search_start_ = false;
   std::uint64_t snapshot_sequence_ = 0;
   std::uint64_t dropped_reported_ = 0;
