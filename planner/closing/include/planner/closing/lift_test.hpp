@@ -65,8 +65,10 @@ struct LiftTestConfig {
   // Spin (torsional) friction at contacts the hand marks soft, matching the
   // soft-finger quality model (lift_contact_surface.hpp); false: plain
   // Coulomb point contacts everywhere. Measured on the lift diagnostic's 42
-  // force-closure grasps: held 30 -> 31 of 42, 16 -> 17 of 19 above
-  // epsilon 0.05 (a flask grasp that pivoted now holds).
+  // force-closure grasps (`lift_diagnostic 10 ... 100 0|1`): held 30 -> 31 of
+  // 42, 16 -> 17 of 19 above epsilon 0.05; the torque bound (about 1 mm x
+  // the normal force) is small, so the effect is at the noise level: it is
+  // kept for consistency with the quality model, not for the figure.
   bool soft_contact_spin_friction = true;
   double joint_erp = 0.2;
   double joint_cfm = 1e-6;
