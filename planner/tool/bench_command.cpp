@@ -48,12 +48,14 @@ void print_bench_usage(std::FILE* stream) {
       "object set x 8 approaches, lift-test success. Several minutes in full;\n"
       "--quick uses small counts (seconds; figures are rough).\n"
       "\n"
-      "Each approach starts where a user would: the wrist 15 cm from the\n"
-      "object's centre along the direction, pointing at it, the direction\n"
-      "raised in 5 deg steps until the palm, slid along its approach axis,\n"
-      "reaches the object before the table or stand. --plan-poses starts\n"
-      "from the pose `grasp-tool plan` uses as it is (for low objects the\n"
-      "palm's path runs into the table).\n",
+      "Each approach starts where a user would: pointing at the object's\n"
+      "centre along the direction, the palm 8 cm short of where it would\n"
+      "first touch the object, the direction raised in 5 deg steps until\n"
+      "the palm, slid along its approach axis, reaches the object before\n"
+      "the table or stand. --plan-poses starts from the pose `grasp-tool\n"
+      "plan` uses as it is (wrist 15 cm from the centre: for low objects\n"
+      "the palm's path runs into the table, for large ones it starts on or\n"
+      "inside the object).\n",
       stream);
 }
 
@@ -228,10 +230,12 @@ nlohmann::json run_bench(const BenchOptions& options) {
       {"stage1_restarts", stage2.stage1_restarts},
       {"approach_poses", options.plan_poses
                              ? "plan-command poses as they are"
-                             : "user-holdable (raised until the palm's path is clear)"},
-      {"approaches_moved", stage2.approaches_moved},
+                             : "user-holdable (palm 8 cm short of the object, raised "
+                               "until the palm's path is clear)"},
+      {"approaches_raised", stage2.approaches_raised},
       {"approaches_not_clear", stage2.approaches_not_clear},
       {"approach_elevation_deg_median", stage2.approach_elevation_deg_median},
+      {"approach_distance_m_median", stage2.approach_distance_m_median},
       {"lift_tests", stage2.lift_tests},
       {"lift_held", stage2.lift_held},
       {"lift_cpu_ms_per_test", 1e3 * stage2.lift_cpu_s_per_test},

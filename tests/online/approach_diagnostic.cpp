@@ -1,8 +1,8 @@
 // Where the benchmark's approaches start: for every built-in object and
 // bench approach direction, the user-holdable reference pose
 // (planner::online::user_approach) as "elevation_deg/distance_cm", with a
-// '*' where the plan-command pose (wrist 15 cm from the centre) had the
-// open hand inside the table or stand, and '!' where no clear pose was
+// '*' where the direction was raised because the palm's path ran into the
+// table or stand, and '!' where no clear pose was
 // found. Not a test: a tool for the issue-6 work.
 #include <cstdio>
 #include <string>
@@ -22,7 +22,7 @@ int main() {
     for (const Vector3& from : online::bench_approach_directions()) {
       const online::UserApproach approach = online::user_approach(hand, object, from);
       std::printf(" %5.0f/%2.0f%c", approach.elevation_deg, 100.0 * approach.distance_m,
-                  !approach.clear ? '!' : (approach.moved ? '*' : ' '));
+                  !approach.clear ? '!' : (approach.raised ? '*' : ' '));
     }
     std::printf("\n");
   }

@@ -93,7 +93,7 @@ Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Obj
 }
 
 UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
-                           const Vector3& from) {
+                           const Vector3& from, double standoff_m) {
   const search::ApproachSpace space(
       search::approach_space_for(hand, search::ApproachSpaceConfig{}));
   const search::SearchState start = space.default_state();
@@ -109,28 +109,38 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
   // The palm only: the fingers' shape is the planner's to choose.
   const models::LinkMask palm = models::LinkMask{1} << hand.palm_link();
   std::uint64_t placement_id = 0;
-  // Slides the palm along the approach axis in 5 mm steps: clear when it
-  // reaches the object before any obstacle.
-  const auto palm_reaches_object = [&](const Pose& X_ObjectWrist) {
-    const Vector3 approach = (X_ObjectWrist * space.X_HandApproach()).linear().col(2);
-    for (int step_mm = 0; step_mm <= 300; step_mm += 5) {
-      Pose X_ObjectMoved = X_ObjectWrist;
-      X_ObjectMoved.translation() += 1e-3 * step_mm * approach;
-      posed.place({++placement_id, start, space.amplitudes(start), X_ObjectMoved});
-      const std::size_t count = world.contacts(posed.X_ObjectLink(), palm, contacts);
-      const auto touched = std::span<const models::CollisionContact>(contacts.data(), count);
-      if (std::any_of(touched.begin(), touched.end(), [](const models::CollisionContact& c) {
-            return c.other == models::CollisionContact::Other::obstacle;
-          })) {
-        return false;
-      }
-      if (!touched.empty()) {
-        return true;
-      }
+  enum class Touch { nothing, the_object, an_obstacle };
+  const auto palm_touch = [&](const Pose& X_ObjectWrist) {
+    posed.place({++placement_id, start, space.amplitudes(start), X_ObjectWrist});
+    const std::size_t count = world.contacts(posed.X_ObjectLink(), palm, contacts);
+    const auto touched = std::span<const models::CollisionContact>(contacts.data(), count);
+    if (std::any_of(touched.begin(), touched.end(), [](const models::CollisionContact& c) {
+          return c.other == models::CollisionContact::Other::obstacle;
+        })) {
+      return Touch::an_obstacle;
     }
-    return true;  // never touched anything within 30 cm
+    return touched.empty() ? Touch::nothing : Touch::the_object;
   };
   const Vector3 center = object.mass.center_of_mass_m;
+  // Far enough out that the palm starts clear of the object from any side.
+  const double far_m = object.max_radius_m + 0.30;
+  constexpr double kSlideStep_m = 0.002;
+  // Slides the palm in from far_m towards the centre: the wrist's distance
+  // from the centre where it first touches the object, or a negative value
+  // when it touches an obstacle first (or never touches the object).
+  const auto first_object_touch_m = [&](const Vector3& direction) {
+    for (double distance_m = far_m; distance_m > 0.0; distance_m -= kSlideStep_m) {
+      switch (palm_touch(wrist_pose_towards(hand, center, direction, distance_m))) {
+        case Touch::an_obstacle:
+          return -1.0;
+        case Touch::the_object:
+          return distance_m;
+        case Touch::nothing:
+          break;
+      }
+    }
+    return -1.0;
+  };
   const Vector3 direction = from.normalized();
   const double degree = std::numbers::pi / 180.0;
   const double azimuth = std::atan2(direction.y(), direction.x());
@@ -145,11 +155,13 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
         step == 0 ? direction
                   : Vector3(std::cos(elevation) * std::cos(azimuth),
                             std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
-    const Pose X_ObjectWrist = wrist_pose_towards(hand, center, raised, approach.distance_m);
-    if (palm_reaches_object(X_ObjectWrist)) {
-      approach.X_ObjectWrist = X_ObjectWrist;
+    const double touch_m = first_object_touch_m(raised);
+    if (touch_m > 0.0) {
+      // Backed off along the same clear path, so the start is clear too.
+      approach.distance_m = touch_m + standoff_m;
+      approach.X_ObjectWrist = wrist_pose_towards(hand, center, raised, approach.distance_m);
       approach.elevation_deg = elevation_deg;
-      approach.moved = step > 0;
+      approach.raised = step > 0;
       approach.clear = true;
       return approach;
     }
@@ -335,6 +347,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   }
   std::vector<double> times_s;
   std::vector<double> elevations_deg;
+  std::vector<double> distances_m;
   double lift_cpu_s = 0.0;
   for (const std::string& name : object_names(options)) {
     const models::ObjectModel object = models::make_builtin_object(name);
@@ -354,7 +367,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       UserApproach approach;
       if (options.user_holdable_approaches) {
         approach = user_approach(hand, object, directions[d]);
-        result.approaches_moved += approach.moved ? 1 : 0;
+        result.approaches_raised += approach.raised ? 1 : 0;
         result.approaches_not_clear += approach.clear ? 0 : 1;
       } else {
         approach.X_ObjectWrist =
@@ -363,6 +376,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
                                  180.0 / std::numbers::pi;
       }
       elevations_deg.push_back(approach.elevation_deg);
+      distances_m.push_back(approach.distance_m);
       OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
                                  approach.X_ObjectWrist);
       if (!planner.start(executor)) {
@@ -417,6 +431,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   result.time_to_first_solution_s_median = quantile(times_s, 0.5);
   result.time_to_first_solution_s_p95 = quantile(times_s, 0.95);
   result.approach_elevation_deg_median = quantile(elevations_deg, 0.5);
+  result.approach_distance_m_median = quantile(distances_m, 0.5);
   result.lift_cpu_s_per_test =
       result.lift_tests > 0 ? lift_cpu_s / static_cast<double>(result.lift_tests) : 0.0;
   result.lift_success_rate = result.lift_tests > 0 ? static_cast<double>(result.lift_held) /

@@ -27,24 +27,39 @@ namespace planner::online {
 Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Object,
                         const Vector3& from, double distance_m = 0.15);
 
-// Where a user would start an approach from `from`: the plan-command pose
-// (wrist 15 cm from the centre, pointing at it) when the palm, slid along
-// its approach axis, reaches the object before it touches an obstacle
-// (table, stand); otherwise the same with the direction raised in 5 deg
-// steps (same azimuth, still pointing at the centre) until it does. Why:
-// for table-top objects lower than the palm is wide, a level approach puts
-// the palm into the table on its way (the 8 cm sphere: palm rim 5 cm below
-// the table top), and the planner's cone pivots about the palm, so it cannot
-// reach the object from there; a real user comes from a little higher.
+// How far short of the object a user's palm is when a new approach starts
+// (see user_approach): the paper's sequence is initial approach, finger
+// pre-shaping from the planner, continued approach, close (Fig. 2a), so the
+// planner starts with the hand some way off. 8 cm: the open fingers at the
+// planner's start posture reach about 16 mm ahead of the palm, so on compact
+// objects the whole hand starts about 6 cm clear (user_approach_test checks
+// it). Measured sensitivity on the three hardest objects (book, torus,
+// airplane; 24 runs, 3 s limit): 20 solved at 5 cm, 19 at 8 cm, 10 with
+// the fixed 15 cm from the centre.
+inline constexpr double kUserApproachStandoff_m = 0.08;
+
+// Where a user would start an approach from `from`: pointing at the
+// object's centre along `from`, the palm standoff_m short of where it would
+// first touch the object when slid in along its approach axis. Where the
+// palm would touch an obstacle (table, stand) first, the direction is
+// raised in 5 deg steps (same azimuth) until it reaches the object first.
+// Why not `grasp-tool plan`'s fixed 15 cm from the centre: that puts the
+// palm on or inside large objects (the airplane's wings reach 17 cm from
+// its centre, the book's edge touches the tilted palm at 16 cm) and leaves
+// small ones 11 cm away. Why raise: for table-top objects lower than the
+// palm is wide, a level approach puts the palm into the table on its way
+// (the 8 cm sphere: palm rim 5 cm below the table top), and the planner's
+// cone pivots about the palm, so it cannot reach the object from there; a
+// real user comes from a little higher.
 struct UserApproach {
   Pose X_ObjectWrist = Pose::Identity();
   double elevation_deg = 0.0;  // of the direction used, above the object's xy plane
   double distance_m = 0.15;    // wrist to the object's centre
-  bool moved = false;          // differs from the plan-command pose
-  bool clear = false;          // false: nothing clear was found (plan-command pose kept)
+  bool raised = false;         // the direction was raised above `from`
+  bool clear = false;          // false: no clear path found (plan-command pose kept)
 };
 UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
-                           const Vector3& from);
+                           const Vector3& from, double standoff_m = kUserApproachStandoff_m);
 
 // The benchmark's 8 approach directions (object frame, towards the hand):
 // 4 level (azimuth 0, 90, 180, 270 deg), 3 at 45 deg elevation (azimuth 45,
@@ -69,7 +84,8 @@ struct Stage2BenchOptions {
   // force space; measure_energy_space_effect() sets both in turn).
   search::PotentialQualitySpace stage1_energy_space = search::PotentialQualitySpace::force_3d;
   // Time to first solution from user_approach() poses (default) or from the
-  // plan-command poses as they are (the palm may start inside the table).
+  // plan-command poses as they are (the palm may start inside the table or
+  // the object).
   bool user_holdable_approaches = true;
   // Lift test on up to this many accepted solutions per timed run.
   std::size_t lift_tests_per_run = 2;
@@ -120,11 +136,13 @@ struct Stage2Bench {
   std::uint64_t stage2_below_threshold = 0;
   std::uint64_t stage2_capped = 0;
   std::uint64_t stage1_restarts = 0;  // OnlinePlannerConfig::restart_without_solution_ns
-  // Runs whose reference pose user_approach() moved; of those without any
-  // clear pose (the plan-command pose was used).
-  std::size_t approaches_moved = 0;
+  // Runs whose direction user_approach() raised; runs without any clear
+  // path (the plan-command pose was used); the wrist's distance from the
+  // object's centre at the start (median).
+  std::size_t approaches_raised = 0;
   std::size_t approaches_not_clear = 0;
   double approach_elevation_deg_median = 0.0;  // over the runs, as used
+  double approach_distance_m_median = 0.0;
   // Lift test of accepted solutions (NaN-free: 0 when none were tested).
   double lift_success_rate = 0.0;
   std::size_t lift_tests = 0;
