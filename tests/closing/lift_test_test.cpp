@@ -76,6 +76,9 @@ TEST(LiftTest, EnvelopingCylinderGraspHoldsInAllSixDirections) {
 // its two links and, with rubber's friction of 1, holds it alone.)
 TEST(LiftTest, OneFingerAloneDoesNotHold) {
   planner::closing::GraspCheckConfig check_config;
+  // About 410 steps, most of them minimum steps next to the disk: the
+  // default cap of 400 would stop this closing unfinished.
+  check_config.closing.max_steps = 500;
   check_config.closing.approach_to_contact = false;
   ClosingRig rig(make_object("disk", make_cylinder(kRadius_m, 0.02)), check_config);
   rig.check->check(barrett_facing_minus_x(Vector3(kRadius_m + 0.060 + kBarrettPalmOffset_m, 0, 0)),

@@ -115,35 +115,11 @@ bool HandCloser::place(std::span<const double> dofs, std::span<Pose> X_ObjectLin
 }
 
 double HandCloser::clearance_m(std::size_t link, const Pose& X_ObjectLink) const noexcept {
-  // Distances are 1-Lipschitz, so the bounding sphere gives a lower bound
-  // from one lookup; the samples are visited only when the link is close
-  // enough for the bound to limit the step.
-  const LinkSamples& samples = samples_.link(link);
-  const double sphere_bound =
-      clearance_.distance(X_ObjectLink * samples.center_Link) - samples.radius_m;
-  if (sphere_bound >= config_.max_step_motion_m / config_.advancement_fraction) {
-    return sphere_bound;
-  }
-  // The same per cluster: a far cluster's sphere bound is enough (any value
-  // past the threshold gives the same, capped, step); a near one is visited.
-  // The result is the old link-wide value or a tighter valid lower bound.
+  // Any clearance past this gives the same, capped, step.
   const double enough_m = config_.max_step_motion_m / config_.advancement_fraction;
-  double clearance = kInfinity;
-  for (const SampleCluster& cluster : samples.clusters) {
-    const double cluster_bound =
-        clearance_.distance(X_ObjectLink * cluster.center_Link) - cluster.radius_m;
-    if (cluster_bound >= enough_m) {
-      clearance = std::min(clearance, cluster_bound);
-      continue;
-    }
-    double nearest = kInfinity;
-    for (std::size_t i = cluster.begin; i < cluster.end; ++i) {
-      nearest = std::min(nearest, clearance_.distance(X_ObjectLink * samples.points_Link[i]));
-    }
-    clearance =
-        std::min(clearance, std::max(nearest - 0.5 * config_.sample_spacing_m, cluster_bound));
-  }
-  return std::max(clearance, sphere_bound);
+  return link_clearance_lower_bound_m(
+      samples_.link(link), X_ObjectLink,
+      [this](const Vector3& p_Object) { return clearance_.distance(p_Object); }, enough_m);
 }
 
 void HandCloser::update_joint_rates() noexcept {

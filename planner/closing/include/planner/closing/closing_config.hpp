@@ -25,8 +25,9 @@ struct ClosingConfig {
   // ... and never less than this, so a closing near a surface still moves
   // and the collision check plus bisection finish the job.
   double min_step_motion_m = 0.0005;
-  // Spacing of the link surface samples the clearance is measured at; half of
-  // it is subtracted from every clearance as a cushion.
+  // Spacing of the link surface samples the clearance is measured at (links
+  // over the per-link point budget get a coarser one); every clearance is
+  // reduced by how far the link surface can be from its samples.
   double sample_spacing_m = 0.006;
   // Bounded work: every placed posture (an FK and a collision query) counts
   // as a step; a closing stopping at a cap is reported as capped.

@@ -3,7 +3,9 @@
 // bounds link speeds with. Built once per hand; immutable, shared by threads.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "planner/core/pose.hpp"
@@ -11,23 +13,60 @@
 
 namespace planner::closing {
 
-// A run of neighbouring samples [begin, end) and a sphere holding them (plus
-// the half-spacing a curved surface bulges between samples), so a clearance
-// query can skip the run with one lookup when the sphere is far enough.
+// A run of neighbouring samples [begin, end) and a sphere holding them and
+// the surface they cover, so a clearance query can skip the run with one
+// lookup when the sphere is far enough.
 struct SampleCluster {
   std::size_t begin = 0;
   std::size_t end = 0;
   Vector3 center_Link = Vector3::Zero();
   double radius_m = 0.0;
+  // Every point of the link's surface is within its cluster's cover_m of one
+  // of that cluster's samples (the largest covering radius of the sampled
+  // shapes the cluster's points came from), so the nearest sample's distance
+  // minus cover_m bounds the covered surface's distance from below.
+  double cover_m = 0.0;
 };
 
 struct LinkSamples {
   std::vector<Vector3> points_Link;  // empty for links without collision shapes
   Vector3 center_Link = Vector3::Zero();
   double radius_m = 0.0;  // every point of the link's shapes is within it
+  // The spacing the link was sampled at: the asked one, or coarser where the
+  // per-link point budget made it grow (the Barrett palm).
+  double spacing_m = 0.0;
   // Cover points_Link in order (points are stored cluster by cluster).
   std::vector<SampleCluster> clusters;
 };
+
+// A lower bound on the distance from the link's surface, at X_ObjectLink, to
+// what `distance` measures (object frame, 1-Lipschitz). A cluster whose
+// sphere bound reaches enough_m is not visited: callers that cap their step
+// treat any value past enough_m alike. \note allocation-free.
+template <typename Distance>
+double link_clearance_lower_bound_m(const LinkSamples& samples, const Pose& X_ObjectLink,
+                                    const Distance& distance, double enough_m) noexcept {
+  // The bounding sphere gives a bound from one lookup; the samples are
+  // visited only when the link is close enough for it to limit the step.
+  const double sphere_bound = distance(X_ObjectLink * samples.center_Link) - samples.radius_m;
+  if (sphere_bound >= enough_m) {
+    return sphere_bound;
+  }
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const SampleCluster& cluster : samples.clusters) {
+    const double cluster_bound = distance(X_ObjectLink * cluster.center_Link) - cluster.radius_m;
+    if (cluster_bound >= enough_m) {
+      clearance = std::min(clearance, cluster_bound);
+      continue;
+    }
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = cluster.begin; i < cluster.end; ++i) {
+      nearest = std::min(nearest, distance(X_ObjectLink * samples.points_Link[i]));
+    }
+    clearance = std::min(clearance, std::max(nearest - cluster.cover_m, cluster_bound));
+  }
+  return std::max(clearance, sphere_bound);
+}
 
 class LinkSurfaceSamples {
  public:
