@@ -13,6 +13,12 @@ CandidateOutbox::CandidateOutbox(std::size_t capacity) : slots_(capacity) {
 }
 
 void CandidateOutbox::push(const CandidatePreGrasp& candidate) noexcept {
+  CandidatePreGrasp stamped = candidate;
+  stamped.target_generation = target_generation_;
+  insert(stamped);
+}
+
+void CandidateOutbox::insert(const CandidatePreGrasp& candidate) noexcept {
   if (size_ == slots_.size()) {
     ++dropped_;
     if (candidate.energy >= slots_[size_ - 1].energy) {

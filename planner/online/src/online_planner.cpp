@@ -94,6 +94,7 @@ bool OnlinePlanner::start(Executor& executor) {
   counters_.started_ns.store(clock_.now_ns(), kRelaxed);
   search_started_ns_ = counters_.started_ns.load(kRelaxed);
   X_ObjectHandAtSearchStart_ = X_ObjectHandNow_;
+  search_start_generation_ = target_generation_;
   solution_since_search_start_ = false;
   started_clock_ = true;
   for (std::size_t i = 0; i < workers_.size(); ++i) {
@@ -133,11 +134,13 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
       if (moved) {
         X_ObjectHandNow_ = from_row_major(last_wrist_.X_ObjectWrist) * config_.X_WristHand;
         ++target_generation_;
+        outbox_.set_target_generation(target_generation_);
         counters_.retargets.fetch_add(1, kRelaxed);
         search_.retarget(X_ObjectHandNow_);
         if (moved_beyond(X_ObjectHandAtSearchStart_, X_ObjectHandNow_, kNewApproachTranslation_m,
                          kNewApproachRotation_rad)) {
           X_ObjectHandAtSearchStart_ = X_ObjectHandNow_;
+          search_start_generation_ = target_generation_;
           search_started_ns_ = now_ns;
           solution_since_search_start_ = false;
         }
@@ -178,7 +181,6 @@ bool OnlinePlanner::flush_outbox() noexcept {
     }
     CandidatePreGrasp candidate;
     outbox_.pop_best(candidate);
-    candidate.target_generation = target_generation_;
     TesterLane& lane = *lanes_[best_lane];
     lane.candidates.push(candidate);
     lane.wakeups.fetch_add(1, std::memory_order_release);
@@ -197,7 +199,12 @@ bool OnlinePlanner::collect_results() noexcept {
       if (!lane->results.pop(collected_scratch_)) {
         break;
       }
-      solution_since_search_start_ = solution_since_search_start_ || collected_scratch_.accepted;
+      // Kept either way (re-ranked by distance to the current wrist), but only
+      // a grasp found for the current approach stops its restarts.
+      solution_since_search_start_ =
+          solution_since_search_start_ ||
+          (collected_scratch_.accepted &&
+           collected_scratch_.target_generation >= search_start_generation_);
       changed = solutions_.offer(collected_scratch_, X_ObjectHandNow_) || changed;
     }
   }
@@ -259,6 +266,7 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
   scratch = TestedGrasp{};
   const bool accepted = tester.test(candidate, scratch);
   scratch.candidate_id = candidate.id;
+  scratch.target_generation = candidate.target_generation;
   scratch.accepted = accepted;
   scratch.tested_at_ns = clock_.now_ns();
   counters_.stage2_closings.fetch_add(1, kRelaxed);

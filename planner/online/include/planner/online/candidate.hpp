@@ -23,7 +23,8 @@ struct CandidatePreGrasp {
   double energy = 0.0;
   // Unique, increasing: lets tests and logs follow one candidate.
   std::uint64_t id = 0;
-  // Which wrist re-targeting produced it (counts up on every re-target).
+  // Which wrist re-targeting it was found for (counts up on every
+  // re-target); the outbox sets it when stage 1 hands the candidate over.
   std::uint64_t target_generation = 0;
 
   Pose X_ObjectHand() const { return from_row_major(X_ObjectHand_row_major); }

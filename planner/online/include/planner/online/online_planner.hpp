@@ -99,6 +99,9 @@ class OnlinePlanner {
   // The ranked solutions with contacts and closing details. Only while not
   // running (after stop() or between deterministic slices).
   std::size_t solution_count() const noexcept { return solutions_.size(); }
+  // Whether a grasp found for the current approach (target_motion.hpp) was
+  // accepted: what stops stage-1 restarts. Same access rule as above.
+  bool has_solution_for_current_target() const noexcept { return solution_since_search_start_; }
   const TestedGrasp& solution(std::size_t rank) const noexcept { return solutions_[rank]; }
 
  private:
@@ -144,6 +147,9 @@ class OnlinePlanner {
   // target_motion.hpp thresholds from X_ObjectHandAtSearchStart_.
   std::int64_t search_started_ns_ = 0;
   Pose X_ObjectHandAtSearchStart_ = Pose::Identity();
+  // target_generation_ then: results for older candidates are for another
+  // approach and do not count as a solution for this one.
+  std::uint64_t search_start_generation_ = 0;
   bool solution_since_search_start_ = false;
   std::uint64_t snapshot_sequence_ = 0;
   std::uint64_t dropped_reported_ = 0;

@@ -43,6 +43,8 @@ struct TestedGrasp {
   bool accepted = false;  // force closure and epsilon above the threshold
   ClosingStatus closing_status = ClosingStatus::kConverged;
   std::uint64_t candidate_id = 0;
+  // The candidate's target_generation: which wrist target it was found for.
+  std::uint64_t target_generation = 0;
   std::int64_t tested_at_ns = 0;  // planner clock when the test finished
 };
 
