@@ -226,6 +226,8 @@ nlohmann::json run_bench(const BenchOptions& options) {
       {"invalid_start", stage2.stage2_invalid_start},
       {"no_force_closure", stage2.stage2_no_force_closure},
       {"below_threshold", stage2.stage2_below_threshold},
+      {"refinement_closings", stage2.stage2_refinement_closings},
+      {"refined_accepted", stage2.stage2_refined_accepted},
       {"capped", stage2.stage2_capped},
       {"stage1_restarts", stage2.stage1_restarts},
       {"approach_poses", options.plan_poses

@@ -3,7 +3,10 @@
 // line per object, seconds; -1 = none within the limit), so the runs that
 // fail can be told from the slow ones. Not a test: a tool for the issue-6
 // work. usage: ttfs_diagnostic [time_limit_s] [--plan-poses] [--testers N]
-// [object...]
+// [--refine ATTEMPTS] [--counters] [object...]; --refine sets stage 2's
+// local refinement attempts (0 = off); --counters adds a line per run: stage-1 steps,
+// candidates queued and dropped, closings, no force closure, below the
+// epsilon threshold, refinement closings and refined solutions, restarts.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -13,10 +16,15 @@
 
 int main(int argc, char** argv) {
   planner::online::Stage2BenchOptions options;
+  bool print_counters = false;
   options.run_lift_tests = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--plan-poses") == 0) {
       options.user_holdable_approaches = false;
+    } else if (std::strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
+      options.refinement.attempts = static_cast<std::size_t>(std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--counters") == 0) {
+      print_counters = true;
     } else if (std::strcmp(argv[i], "--testers") == 0 && i + 1 < argc) {
       options.tester_threads = static_cast<std::size_t>(std::atoi(argv[++i]));
     } else if (i == 1 && std::atof(argv[i]) > 0.0) {
@@ -35,6 +43,23 @@ int main(int argc, char** argv) {
       std::printf(" %6.3f", result.run_first_solution_s[run++]);
     }
     std::printf("\n");
+  }
+  if (print_counters) {
+    for (std::size_t i = 0; i < result.run_counters.size(); ++i) {
+      const planner::online::PlannerCountersSnapshot& c = result.run_counters[i];
+      std::printf(
+          "run %2zu %6.3f s: steps %llu queued %llu dropped %llu closings %llu no_fc %llu "
+          "below %llu refinement_closings %llu refined_accepted %llu restarts %llu\n",
+          i, result.run_first_solution_s[i], static_cast<unsigned long long>(c.stage1_steps),
+          static_cast<unsigned long long>(c.candidates_queued),
+          static_cast<unsigned long long>(c.candidates_dropped),
+          static_cast<unsigned long long>(c.stage2_closings),
+          static_cast<unsigned long long>(c.stage2_no_force_closure),
+          static_cast<unsigned long long>(c.stage2_below_threshold),
+          static_cast<unsigned long long>(c.stage2_refinement_closings),
+          static_cast<unsigned long long>(c.stage2_refined_accepted),
+          static_cast<unsigned long long>(c.restarts));
+    }
   }
   std::printf("solved %zu of %zu, median %.3f s, p95 %.3f s (unsolved count as %.1f s)\n",
               result.runs_solved, result.runs, result.time_to_first_solution_s_median,

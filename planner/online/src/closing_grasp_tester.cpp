@@ -1,11 +1,27 @@
 // GraspTester over closing::GraspCheck (see closing_grasp_tester.hpp).
 #include "planner/online/closing_grasp_tester.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 namespace planner::online {
 
 namespace {
+
+// splitmix64: a perturbation stream from the candidate's id, so a test is
+// reproducible (deterministic mode) and allocation-free.
+std::uint64_t next_random(std::uint64_t& state) noexcept {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// Uniform in [-1, 1).
+double symmetric_random(std::uint64_t& state) noexcept {
+  return 2.0 * (static_cast<double>(next_random(state) >> 11) * 0x1.0p-53) - 1.0;
+}
 
 ClosingStatus to_online(closing::ClosingStatus status) noexcept {
   switch (status) {
@@ -28,13 +44,15 @@ ClosingGraspTester::ClosingGraspTester(const models::HandModel& hand,
                                        const closing::ClearanceField& clearance,
                                        const closing::LinkSurfaceSamples& samples,
                                        const closing::GraspCheckConfig& config,
-                                       const MonotonicClock& clock)
+                                       const MonotonicClock& clock,
+                                       const GraspRefinementConfig& refinement)
     : hand_(hand),
       object_(object),
       clearance_(clearance),
       samples_(samples),
       config_(config),
-      clock_(clock) {}
+      clock_(clock),
+      refinement_(refinement) {}
 
 ClosingGraspTester::~ClosingGraspTester() = default;
 
@@ -62,13 +80,64 @@ bool ClosingGraspTester::test(const CandidatePreGrasp& candidate, TestedGrasp& r
     return false;
   }
   const std::span<const double> pregrasp(candidate.dofs_rad.data(), candidate.dof_count);
-  const closing::GraspCheckResult& checked = check_->check(candidate.X_ObjectHand(), pregrasp);
+  bool accepted = close_and_record(candidate.X_ObjectHand(), pregrasp, result);
+  if (accepted || !result.force_closure || refinement_.attempts == 0) {
+    return accepted;
+  }
+  std::uint64_t random = candidate.id;
+  std::array<double, kMaxSolutionDofs> dofs_rad{};
+  Pose X_ObjectHand = Pose::Identity();
+  for (std::size_t attempt = 0; attempt < refinement_.attempts; ++attempt) {
+    perturb(candidate, random, X_ObjectHand, dofs_rad);
+    ++result.refinement_closings;
+    const std::uint32_t closings = result.refinement_closings;
+    TestedGrasp& attempt_result = refinement_scratch_;
+    attempt_result = TestedGrasp{};
+    if (close_and_record(X_ObjectHand,
+                         std::span<const double>(dofs_rad.data(), candidate.dof_count),
+                         attempt_result)) {
+      result = attempt_result;
+      result.refinement_closings = closings;
+      result.refined = true;
+      return true;
+    }
+  }
+  return false;
+}
+
+void ClosingGraspTester::perturb(const CandidatePreGrasp& candidate, std::uint64_t& random,
+                                 Pose& X_ObjectHand,
+                                 std::array<double, kMaxSolutionDofs>& dofs_rad) const noexcept {
+  Vector3 axis(symmetric_random(random), symmetric_random(random), symmetric_random(random));
+  if (axis.squaredNorm() < 1e-12) {
+    axis = Vector3::UnitZ();
+  }
+  const double angle_rad = refinement_.max_rotation_rad * symmetric_random(random);
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();
+  turn.translation() = Vector3(refinement_.max_shift_m * symmetric_random(random),
+                               refinement_.max_shift_m * symmetric_random(random), 0.0);
+  const Pose& X_HandApproach = hand_.X_HandApproach();
+  X_ObjectHand = candidate.X_ObjectHand() * X_HandApproach * turn * X_HandApproach.inverse();
+  const std::vector<models::Dof>& dofs = hand_.dofs();
+  for (std::size_t i = 0; i < candidate.dof_count; ++i) {
+    dofs_rad[i] = std::clamp(
+        candidate.dofs_rad[i] + refinement_.max_dof_change_rad * symmetric_random(random),
+        dofs[i].lower, dofs[i].upper);
+  }
+}
+
+bool ClosingGraspTester::close_and_record(const Pose& X_ObjectHand,
+                                          std::span<const double> pregrasp_dofs_rad,
+                                          TestedGrasp& result) noexcept {
+  const closing::GraspCheckResult& checked = check_->check(X_ObjectHand, pregrasp_dofs_rad);
   const closing::ClosingResult& closed = check_->closing();
+  const std::size_t dof_count = pregrasp_dofs_rad.size();
   GraspSolution& solution = result.solution;
-  solution.dof_count = candidate.dof_count;
-  solution.pregrasp_dofs_rad = candidate.dofs_rad;
-  std::copy_n(closed.dofs.begin(), candidate.dof_count, solution.closed_dofs_rad.begin());
-  std::copy_n(closed.breakaway_at.begin(), candidate.dof_count, result.breakaway_at.begin());
+  solution.dof_count = static_cast<std::uint32_t>(dof_count);
+  std::copy_n(pregrasp_dofs_rad.begin(), dof_count, solution.pregrasp_dofs_rad.begin());
+  std::copy_n(closed.dofs.begin(), dof_count, solution.closed_dofs_rad.begin());
+  std::copy_n(closed.breakaway_at.begin(), dof_count, result.breakaway_at.begin());
   solution.X_ObjectHand = to_row_major(closed.X_ObjectHand);
   solution.epsilon = checked.quality.epsilon;
   solution.volume = checked.quality.volume;

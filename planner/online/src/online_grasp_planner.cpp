@@ -35,8 +35,8 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
                                               config.search_flow);
   const std::size_t tester_count = std::max<std::size_t>(1, config.tester_count);
   for (std::size_t i = 0; i < tester_count; ++i) {
-    testers_.push_back(std::make_unique<ClosingGraspTester>(hand, object, *clearance_, *samples_,
-                                                            config.check, clock));
+    testers_.push_back(std::make_unique<ClosingGraspTester>(
+        hand, object, *clearance_, *samples_, config.check, clock, config.refinement));
     tester_pointers_.push_back(testers_.back().get());
   }
   OnlinePlannerConfig pipeline_config = config.pipeline;

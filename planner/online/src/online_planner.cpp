@@ -270,6 +270,7 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
   scratch.accepted = accepted;
   scratch.tested_at_ns = clock_.now_ns();
   counters_.stage2_closings.fetch_add(1, kRelaxed);
+  counters_.stage2_refinement_closings.fetch_add(scratch.refinement_closings, kRelaxed);
   if (scratch.closing_status == ClosingStatus::kStepCapReached ||
       scratch.closing_status == ClosingStatus::kTimeBudgetReached) {
     counters_.stage2_capped.fetch_add(1, kRelaxed);
@@ -283,6 +284,9 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
   }
   if (accepted) {
     counters_.stage2_accepted.fetch_add(1, kRelaxed);
+    if (scratch.refined) {
+      counters_.stage2_refined_accepted.fetch_add(1, kRelaxed);
+    }
     if (!lanes_[lane_index]->results.push(scratch)) {
       counters_.results_dropped.fetch_add(1, kRelaxed);
     }

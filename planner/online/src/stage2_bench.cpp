@@ -364,6 +364,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       config.tester_count =
           options.tester_threads > 0 ? options.tester_threads : default_tester_count();
       config.seed = options.seed + d;
+      config.refinement = options.refinement;
       UserApproach approach;
       if (options.user_holdable_approaches) {
         approach = user_approach(hand, object, directions[d]);
@@ -392,12 +393,15 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       }
       planner.stop();  // joins the threads
       const PlannerCountersSnapshot counters = planner.pipeline().counters();
+      result.run_counters.push_back(counters);
       ++result.runs;
       result.stage2_closings += counters.stage2_closings;
       result.stage2_accepted += counters.stage2_accepted;
       result.stage2_invalid_start += counters.stage2_invalid_start;
       result.stage2_no_force_closure += counters.stage2_no_force_closure;
       result.stage2_below_threshold += counters.stage2_below_threshold;
+      result.stage2_refinement_closings += counters.stage2_refinement_closings;
+      result.stage2_refined_accepted += counters.stage2_refined_accepted;
       result.stage2_capped += counters.stage2_capped;
       result.stage1_restarts += counters.restarts;
       if (counters.first_solution_ns < 0) {

@@ -1,17 +1,47 @@
 // Stage 2 for the on-line planner: a closing::GraspCheck behind the
 // GraspTester interface, built on the tester's own thread (it owns ODE data).
+//
+// Local refinement (this project's addition, on by default): a candidate
+// that closes to force closure with epsilon under the threshold is close to
+// a solution, so the tester re-closes up to `attempts` perturbed copies of
+// it (the wrist turned about the approach point and shifted across the
+// approach, each DOF moved) and reports the first one accepted instead.
+// Why: on the hard bench approaches (the torus and the book lying flat, the
+// airplane's wing tips) stage 1 sends ~150 candidates/s, 5-15 % of them
+// close to force closure below the threshold and next to none above it,
+// while the tester is idle most of the time. The reference's GuidedPlanner
+// does the same kind of local search around its seeds, in stage 1.
 #pragma once
 
+#include <array>
+#include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <span>
 
 #include "planner/closing/clearance_field.hpp"
 #include "planner/closing/grasp_check.hpp"
 #include "planner/closing/link_surface_samples.hpp"
 #include "planner/core/monotonic_clock.hpp"
+#include "planner/core/pose.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/online/stage_interfaces.hpp"
 
 namespace planner::online {
+
+struct GraspRefinementConfig {
+  // Perturbed re-closings per force-closure candidate under the threshold;
+  // 0 = off. Each is one more bounded closing, so a test can take up to
+  // attempts + 1 closings (and stop() waits for them).
+  std::size_t attempts = 6;
+  // Uniform perturbations: a turn about a random axis through the hand's
+  // approach point, a shift across the approach axis, each DOF (clamped to
+  // its limits). Small enough that the grasp stays where the user aims
+  // (the ranking's distance unit is 45 deg / 50 mm).
+  double max_rotation_rad = 0.0872664626;  // 5 deg
+  double max_shift_m = 0.005;
+  double max_dof_change_rad = 0.15;
+};
 
 class ClosingGraspTester final : public GraspTester {
  public:
@@ -19,7 +49,8 @@ class ClosingGraspTester final : public GraspTester {
   ClosingGraspTester(const models::HandModel& hand, const models::ObjectModel& object,
                      const closing::ClearanceField& clearance,
                      const closing::LinkSurfaceSamples& samples,
-                     const closing::GraspCheckConfig& config, const MonotonicClock& clock);
+                     const closing::GraspCheckConfig& config, const MonotonicClock& clock,
+                     const GraspRefinementConfig& refinement = {});
   ~ClosingGraspTester() override;
 
   bool begin_thread() noexcept override;
@@ -30,14 +61,23 @@ class ClosingGraspTester final : public GraspTester {
   closing::GraspCheck* check() noexcept { return check_.get(); }
 
  private:
+  // Closes from (X_ObjectHand, dofs) and fills `result`; returns accepted.
+  bool close_and_record(const Pose& X_ObjectHand, std::span<const double> pregrasp_dofs_rad,
+                        TestedGrasp& result) noexcept;
+  // The candidate perturbed (see GraspRefinementConfig), drawn from `random`.
+  void perturb(const CandidatePreGrasp& candidate, std::uint64_t& random, Pose& X_ObjectHand,
+               std::array<double, kMaxSolutionDofs>& dofs_rad) const noexcept;
+
   const models::HandModel& hand_;
   const models::ObjectModel& object_;
   const closing::ClearanceField& clearance_;
   const closing::LinkSurfaceSamples& samples_;
   closing::GraspCheckConfig config_;
   const MonotonicClock& clock_;
+  GraspRefinementConfig refinement_;
   std::unique_ptr<models::OdeThreadScope> ode_;
   std::unique_ptr<closing::GraspCheck> check_;
+  TestedGrasp refinement_scratch_{};  // a refinement attempt (TestedGrasp is ~2 kB)
 };
 
 }  // namespace planner::online

@@ -47,6 +47,7 @@ struct OnlineGraspPlannerConfig {
   search::HandObjectSearchConfig search = online_search_config();
   AnnealingSearchOptions search_flow;
   closing::GraspCheckConfig check;
+  GraspRefinementConfig refinement;
 };
 
 // All spare cores as testers: hardware threads minus one, at least one.

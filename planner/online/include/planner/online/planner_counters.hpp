@@ -22,6 +22,10 @@ struct PlannerCountersSnapshot {
   std::uint64_t stage2_no_force_closure = 0;  // closed, but the contacts have no force closure
   std::uint64_t stage2_below_threshold = 0;   // force closure, epsilon under the threshold
   std::uint64_t results_dropped = 0;          // solutions lost because the result queue was full
+  // Local refinement (GraspRefinementConfig): extra closings of perturbed
+  // copies, and accepted grasps that came from one (also in stage2_accepted).
+  std::uint64_t stage2_refinement_closings = 0;
+  std::uint64_t stage2_refined_accepted = 0;
   std::uint64_t snapshots_published = 0;
   // Planner clock when the first solution was published; -1 before.
   std::int64_t first_solution_ns = -1;
@@ -42,6 +46,8 @@ struct PlannerCounters {
   std::atomic<std::uint64_t> stage2_no_force_closure{0};
   std::atomic<std::uint64_t> stage2_below_threshold{0};
   std::atomic<std::uint64_t> results_dropped{0};
+  std::atomic<std::uint64_t> stage2_refinement_closings{0};
+  std::atomic<std::uint64_t> stage2_refined_accepted{0};
   std::atomic<std::uint64_t> snapshots_published{0};
   std::atomic<std::int64_t> first_solution_ns{-1};
   std::atomic<std::int64_t> started_ns{0};
@@ -62,6 +68,8 @@ struct PlannerCounters {
     copy.stage2_no_force_closure = stage2_no_force_closure.load(relaxed);
     copy.stage2_below_threshold = stage2_below_threshold.load(relaxed);
     copy.results_dropped = results_dropped.load(relaxed);
+    copy.stage2_refinement_closings = stage2_refinement_closings.load(relaxed);
+    copy.stage2_refined_accepted = stage2_refined_accepted.load(relaxed);
     copy.snapshots_published = snapshots_published.load(relaxed);
     copy.first_solution_ns = first_solution_ns.load(relaxed);
     copy.started_ns = started_ns.load(relaxed);

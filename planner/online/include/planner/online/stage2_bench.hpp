@@ -16,7 +16,9 @@
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
 #include "planner/models/signed_distance_field.hpp"
+#include "planner/online/closing_grasp_tester.hpp"
 #include "planner/online/executor.hpp"
+#include "planner/online/planner_counters.hpp"
 #include "planner/search/potential_quality_energy.hpp"
 
 namespace planner::online {
@@ -87,6 +89,8 @@ struct Stage2BenchOptions {
   // plan-command poses as they are (the palm may start inside the table or
   // the object).
   bool user_holdable_approaches = true;
+  // Stage 2's local refinement in the timed runs (the planner's default).
+  GraspRefinementConfig refinement;
   // Lift test on up to this many accepted solutions per timed run.
   std::size_t lift_tests_per_run = 2;
   bool run_lift_tests = true;
@@ -134,6 +138,8 @@ struct Stage2Bench {
   std::uint64_t stage2_invalid_start = 0;
   std::uint64_t stage2_no_force_closure = 0;
   std::uint64_t stage2_below_threshold = 0;
+  std::uint64_t stage2_refinement_closings = 0;  // GraspRefinementConfig
+  std::uint64_t stage2_refined_accepted = 0;
   std::uint64_t stage2_capped = 0;
   std::uint64_t stage1_restarts = 0;  // OnlinePlannerConfig::restart_without_solution_ns
   // Runs whose direction user_approach() raised; runs without any clear
@@ -155,6 +161,8 @@ struct Stage2Bench {
   // Every run in order (object-major, then bench direction): time to the
   // first solution, or a negative value when the run found none.
   std::vector<double> run_first_solution_s;
+  // and the planner's counters at the end of the run (same order).
+  std::vector<PlannerCountersSnapshot> run_counters;
 };
 
 // What the stage-1 energy space does to stage 2 (issue 5): candidates

@@ -42,6 +42,10 @@ struct TestedGrasp {
   bool force_closure = false;
   bool accepted = false;  // force closure and epsilon above the threshold
   ClosingStatus closing_status = ClosingStatus::kConverged;
+  // Extra closings of perturbed copies (GraspRefinementConfig) this test
+  // ran, and whether the grasp reported is one of them.
+  std::uint32_t refinement_closings = 0;
+  bool refined = false;
   std::uint64_t candidate_id = 0;
   // The candidate's target_generation: which wrist target it was found for.
   std::uint64_t target_generation = 0;

@@ -1,0 +1,185 @@
+// Stage 2's local refinement (GraspRefinementConfig): a candidate that
+// closes to force closure under the epsilon threshold is re-closed from
+// perturbed copies, and the first accepted copy is reported, within the
+// configured perturbation; otherwise the test reports the plain closing.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+
+#include "fake_stages.hpp"
+#include "planner/closing/clearance_field.hpp"
+#include "planner/closing/link_surface_samples.hpp"
+#include "planner/models/hand_loader.hpp"
+#include "planner/models/object_model.hpp"
+#include "planner/models/primitives.hpp"
+#include "planner/models/signed_distance_field.hpp"
+#include "planner/online/closing_grasp_tester.hpp"
+#include "test_support/allocation_counter.hpp"
+
+namespace {
+
+using planner::Matrix3;
+using planner::Pose;
+using planner::Vector3;
+namespace closing = planner::closing;
+namespace models = planner::models;
+namespace online = planner::online;
+
+constexpr double kCylinderRadius_m = 0.035;
+constexpr double kBarrettPalmOffset_m = 0.0835;  // wrist to palm face (barrett.urdf)
+
+// The Barrett facing the cylinder's side from +x, palm face 25 mm off, hand
+// x along the cylinder's axis: closes to an enveloping grasp.
+online::CandidatePreGrasp cylinder_candidate(std::uint64_t id) {
+  Pose X_ObjectHand = Pose::Identity();
+  Matrix3 R_ObjectHand;
+  R_ObjectHand.col(0) = Vector3::UnitZ();
+  R_ObjectHand.col(1) = Vector3::UnitY();
+  R_ObjectHand.col(2) = -Vector3::UnitX();
+  X_ObjectHand.linear() = R_ObjectHand;
+  X_ObjectHand.translation() = Vector3(kCylinderRadius_m + 0.025 + kBarrettPalmOffset_m, 0.0, 0.0);
+  // Turned 10 deg about the cylinder's axis and 6 deg across it, off
+  // centre: a generic grasp, not the symmetric one whose palm lies flush.
+  X_ObjectHand.linear() = Eigen::AngleAxisd(0.17, Vector3::UnitZ()).toRotationMatrix() *
+                          Eigen::AngleAxisd(0.10, Vector3::UnitY()).toRotationMatrix() *
+                          X_ObjectHand.linear();
+  X_ObjectHand.translation().y() += 0.008;
+  online::CandidatePreGrasp candidate;
+  candidate.set_X_ObjectHand(X_ObjectHand);
+  candidate.dof_count = 4;
+  candidate.dofs_rad = {0.3, 0.0, 0.0, 0.0};
+  candidate.id = id;
+  return candidate;
+}
+
+class GraspRefinement : public ::testing::Test {
+ protected:
+  GraspRefinement()
+      : hand_(models::load_hand("barrett")),
+        object_(models::make_object("cylinder", models::make_cylinder(kCylinderRadius_m, 0.15))),
+        exact_(object_.mesh),
+        clearance_(object_, exact_),
+        samples_(hand_, closing::GraspCheckConfig{}.closing.sample_spacing_m) {}
+
+  // A tester with the given threshold and refinement, set up on this thread.
+  std::unique_ptr<online::ClosingGraspTester> tester(double epsilon_threshold,
+                                                     const online::GraspRefinementConfig& refine) {
+    closing::GraspCheckConfig config;
+    config.epsilon_threshold = epsilon_threshold;
+    auto made = std::make_unique<online::ClosingGraspTester>(hand_, object_, clearance_, samples_,
+                                                             config, clock_, refine);
+    EXPECT_TRUE(made->begin_thread());
+    return made;
+  }
+
+  // Epsilon of the candidate's plain closing (threshold 0, no refinement).
+  double plain_epsilon(const online::CandidatePreGrasp& candidate) {
+    auto plain = tester(0.0, {.attempts = 0});
+    online::TestedGrasp result;
+    EXPECT_TRUE(plain->test(candidate, result));
+    EXPECT_TRUE(result.force_closure);
+    plain->end_thread();
+    return result.solution.epsilon;
+  }
+
+  models::HandModel hand_;
+  models::ObjectModel object_;
+  models::SignedDistanceField exact_;
+  closing::ClearanceField clearance_;
+  closing::LinkSurfaceSamples samples_;
+  online_test::SteadyClock clock_;
+};
+
+double rotation_angle_rad(const Pose& a, const Pose& b) {
+  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+}
+
+TEST_F(GraspRefinement, AGraspJustUnderTheThresholdIsRefinedIntoASolution) {
+  const online::CandidatePreGrasp candidate = cylinder_candidate(7);
+  const double epsilon = plain_epsilon(candidate);
+  ASSERT_GT(epsilon, 0.0);
+  const online::GraspRefinementConfig refine{.attempts = 32};
+  auto refining = tester(epsilon + 1e-6, refine);
+  online::TestedGrasp result;
+  ASSERT_TRUE(refining->test(candidate, result));
+  EXPECT_TRUE(result.refined);
+  EXPECT_TRUE(result.force_closure);
+  EXPECT_GT(result.solution.epsilon, epsilon + 1e-6);
+  EXPECT_GE(result.refinement_closings, 1u);
+  EXPECT_LE(result.refinement_closings, refine.attempts);
+  // Within the perturbation: each pre-grasp DOF, and the hand's turn (the
+  // closing's approach only translates the hand).
+  for (std::size_t i = 0; i < candidate.dof_count; ++i) {
+    EXPECT_LE(std::abs(result.solution.pregrasp_dofs_rad[i] - candidate.dofs_rad[i]),
+              refine.max_dof_change_rad + 1e-12)
+        << i;
+  }
+  EXPECT_LE(rotation_angle_rad(candidate.X_ObjectHand(),
+                               planner::from_row_major(result.solution.X_ObjectHand)),
+            refine.max_rotation_rad + 1e-9);
+  refining->end_thread();
+}
+
+TEST_F(GraspRefinement, NoAttemptsMeansThePlainVerdict) {
+  const online::CandidatePreGrasp candidate = cylinder_candidate(7);
+  const double epsilon = plain_epsilon(candidate);
+  auto plain = tester(epsilon + 1e-6, {.attempts = 0});
+  online::TestedGrasp result;
+  EXPECT_FALSE(plain->test(candidate, result));
+  EXPECT_TRUE(result.force_closure);
+  EXPECT_FALSE(result.refined);
+  EXPECT_EQ(result.refinement_closings, 0u);
+  EXPECT_DOUBLE_EQ(result.solution.epsilon, epsilon);
+  plain->end_thread();
+}
+
+// Closing on nothing (the palm 15 cm off, beyond the 30 mm approach) gives
+// no force closure: nothing to refine.
+TEST_F(GraspRefinement, NoForceClosureIsNotRefined) {
+  online::CandidatePreGrasp candidate = cylinder_candidate(7);
+  Pose X_ObjectHand = candidate.X_ObjectHand();
+  X_ObjectHand.translation().x() += 0.15;
+  candidate.set_X_ObjectHand(X_ObjectHand);
+  auto refining = tester(0.05, {.attempts = 8});
+  online::TestedGrasp result;
+  EXPECT_FALSE(refining->test(candidate, result));
+  EXPECT_FALSE(result.force_closure);
+  EXPECT_EQ(result.refinement_closings, 0u);
+  refining->end_thread();
+}
+
+// The perturbations come from the candidate's id: the same candidate gives
+// the same result (deterministic mode stays reproducible), another id may not.
+TEST_F(GraspRefinement, TheSameCandidateGivesTheSameRefinement) {
+  const online::CandidatePreGrasp candidate = cylinder_candidate(11);
+  const double epsilon = plain_epsilon(candidate);
+  auto refining = tester(epsilon + 1e-6, {.attempts = 32});
+  online::TestedGrasp first;
+  online::TestedGrasp second;
+  const bool first_accepted = refining->test(candidate, first);
+  const bool second_accepted = refining->test(candidate, second);
+  EXPECT_EQ(first_accepted, second_accepted);
+  EXPECT_EQ(first.refinement_closings, second.refinement_closings);
+  EXPECT_EQ(first.solution.epsilon, second.solution.epsilon);
+  EXPECT_EQ(first.solution.X_ObjectHand, second.solution.X_ObjectHand);
+  refining->end_thread();
+}
+
+TEST_F(GraspRefinement, RefiningAllocatesNothingAfterSetUp) {
+  const online::CandidatePreGrasp candidate = cylinder_candidate(7);
+  const double epsilon = plain_epsilon(candidate);
+  auto refining = tester(epsilon + 1e-6, {.attempts = 8});
+  online::TestedGrasp result;
+  refining->test(candidate, result);  // warm-up
+  test_support::AllocationScope scope;
+  for (std::uint64_t id = 20; id < 24; ++id) {
+    result = online::TestedGrasp{};
+    refining->test(cylinder_candidate(id), result);
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+  refining->end_thread();
+}
+
+}  // namespace
