@@ -3,7 +3,7 @@ hand_add_gtest(closing_tests
   LIBRARIES planner_closing
   TIMEOUT 300)
 hand_add_gtest(lift_tests
-  SOURCES lift_test_test.cpp lift_contact_surface_test.cpp
+  SOURCES lift_test_test.cpp lift_test_early_stop_test.cpp lift_contact_surface_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
 

@@ -8,7 +8,9 @@
 // usage: lift_diagnostic [candidates_per_object] [joint_torque_nm]
 //   [time_step_s] [gravity_m_per_s2] [self_locking 0|1]
 //   [stop_when_decided 0|1] [velocity_motor 0|1] [contact_erp]
-//   [contact_cfm] [solver_iterations] [soft_spin_friction 0|1] [--quiet]
+//   [contact_cfm] [solver_iterations] [soft_spin_friction 0|1]
+//   [contact_surface_layer_m] [rest_window_s] [rest_drift_m]
+//   [rest_drift_deg] [rest_limit_fraction] [--quiet]
 #include <time.h>
 
 #include <algorithm>
@@ -107,6 +109,21 @@ int main(int argc, char** argv) {
         break;
       case 10:
         lift_config.soft_contact_spin_friction = value != 0.0;
+        break;
+      case 11:
+        lift_config.contact_surface_layer_m = value;
+        break;
+      case 12:
+        lift_config.rest_window_s = value;
+        break;
+      case 13:
+        lift_config.rest_drift_m = value;
+        break;
+      case 14:
+        lift_config.rest_drift_rad = value * 0.017453292519943295;
+        break;
+      case 15:
+        lift_config.rest_limit_fraction = value;
         break;
       default:
         break;

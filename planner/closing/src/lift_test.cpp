@@ -180,6 +180,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     dWorldSetERP(world, config_.joint_erp);
     dWorldSetCFM(world, config_.joint_cfm);
     dWorldSetQuickStepNumIterations(world, config_.solver_iterations);
+    dWorldSetContactSurfaceLayer(world, config_.contact_surface_layer_m);
 
     const dBodyID object_body = dBodyCreate(world);
     dMass object_mass;
@@ -323,13 +324,16 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     const auto steps =
         static_cast<int>(std::lround(config_.duration_per_direction_s / config_.time_step_s));
     const auto rest_steps_needed =
-        static_cast<int>(std::lround(config_.rest_time_s / config_.time_step_s));
+        static_cast<int>(std::lround(config_.rest_window_s / config_.time_step_s));
     const bool decided_before = config_.stop_when_decided &&
                                 result.initial_penetration_m > config_.max_initial_penetration_m;
     double displacement_m = 0.0;  // worst over the direction's run
     double rotation_rad = 0.0;
     bool finite = true;
     int rest_steps = 0;
+    // The object's pose where the current rest window began.
+    Vector3 p_rest_anchor = center_Object;
+    Eigen::Quaterniond q_rest_anchor = Eigen::Quaterniond::Identity();
     for (int step = 0; step < steps && !decided_before; ++step) {
       for (const auto& [hinge, sign] : driven) {
         if (!config_.velocity_motor) {
@@ -370,18 +374,23 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
           rotation_rad >= config_.max_rotation_rad) {
         break;  // this direction, and so the grasp, has failed
       }
-      // At rest: with constant loads nothing changes any more, so the rest
-      // of the second would only add (at most) speed x time, under 1 mm and
-      // 0.6 degrees at the default thresholds.
-      const dReal* velocity = dBodyGetLinearVel(object_body);
-      const dReal* angular = dBodyGetAngularVel(object_body);
-      bool resting =
-          Vector3(velocity[0], velocity[1], velocity[2]).norm() < config_.rest_speed_m_per_s &&
-          Vector3(angular[0], angular[1], angular[2]).norm() < config_.rest_angular_speed_rad_per_s;
-      for (const auto& [hinge, sign] : driven) {
-        resting = resting && std::abs(static_cast<double>(dJointGetHingeAngleRate(hinge))) <
-                                 config_.rest_angular_speed_rad_per_s;
+      // At rest: the object has stayed within a small distance and angle of
+      // one pose for a whole window (its speed alone is no test: the
+      // contacts leave it vibrating at mm/s about a fixed pose) while its
+      // worst motion is well inside the limits. The verdict concerns the
+      // object only, so finger chatter does not keep the run going.
+      const Vector3 p_now(position[0], position[1], position[2]);
+      const Eigen::Quaterniond q_now(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
+      const bool inside_window = (p_now - p_rest_anchor).norm() < config_.rest_drift_m &&
+                                 q_now.angularDistance(q_rest_anchor) < config_.rest_drift_rad;
+      if (!inside_window) {
+        p_rest_anchor = p_now;
+        q_rest_anchor = q_now;
       }
+      const bool resting =
+          inside_window &&
+          displacement_m < config_.rest_limit_fraction * config_.max_displacement_m &&
+          rotation_rad < config_.rest_limit_fraction * config_.max_rotation_rad;
       rest_steps = resting ? rest_steps + 1 : 0;
       if (rest_steps >= rest_steps_needed) {
         break;

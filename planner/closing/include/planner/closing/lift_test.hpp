@@ -41,9 +41,9 @@ struct LiftTestConfig {
   // How the torque is applied. true: as the Barrett closes, a velocity
   // motor (the DOF's closing speed from the hand model) whose torque is
   // capped at joint_torque_nm, so a blocked finger presses with exactly that
-  // torque. false: an explicit constant torque. (Both leave the contacts
-  // chattering at 1 ms steps, hinge rates of 0.3-2 rad/s after 1 s, so the
-  // rest stop below rarely fires; see lift_diagnostic.)
+  // torque. false: an explicit constant torque. (Both leave the finger
+  // hinges chattering at 0.3-2 rad/s after 1 s; the rest stop below
+  // therefore looks at the object only.)
   bool velocity_motor = true;
   double finger_link_mass_kg = 0.05;
   // The finger joints are driven through worm gears (devices.md §B) and the
@@ -70,6 +70,17 @@ struct LiftTestConfig {
   // the normal force) is small, so the effect is at the noise level: it is
   // kept for consistency with the quality model, not for the figure.
   bool soft_contact_spin_friction = true;
+  // ODE's contact surface layer: contacts may sink this deep before ERP
+  // pushes them apart. With none (ODE's default) every contact is pushed
+  // out each step and made again the next: the object vibrated at a median
+  // 8 mm/s (1 mm/s with 0.3 mm) and crept by a time-step artefact, so 1 ms
+  // steps dropped grasps that hold at 0.5 ms. lift_diagnostic (66 grasps, 24
+  // candidates per object) against a 0.5 ms, 0.3 mm reference holding 52:
+  // no layer held 45 (8 reference holds lost, 1 gained), 0.3 mm holds 50
+  // (2 lost, none gained); of the 31 above epsilon 0.05 the reference and
+  // 0.3 mm hold 28, no layer 25 (no layer at 0.5 ms: 50 and 27, still
+  // converging). 0.3 mm is under a third of the 1 mm penetration limit.
+  double contact_surface_layer_m = 3e-4;
   double joint_erp = 0.2;
   double joint_cfm = 1e-6;
   int solver_iterations = 100;
@@ -79,13 +90,22 @@ struct LiftTestConfig {
   // Stop as soon as the verdict is known: a direction fails the moment the
   // object has moved beyond a limit (motion is the worst over the run, not
   // only at its end), the grasp when one direction failed (later ones are
-  // not run), and a direction holds once object and fingers have been at
-  // rest (below these speeds) for rest_time_s. false: always simulate every
-  // direction for the whole duration (diagnostics).
+  // not run), and a direction holds once the object has stayed within
+  // rest_drift_m and rest_drift_rad of one pose for rest_window_s with its
+  // worst motion under rest_limit_fraction of the limits: drifting on at
+  // the window's bound (2 mm/s, 2 deg/s) for the rest of the second would
+  // add under 2 mm and 2 deg to a motion under half the limits. (A speed
+  // test does not work: the object vibrates at mm/s about a fixed pose.)
+  // On the 66 grasps it gives the full run's verdict on every one, at 1.49 s
+  // instead of 6 s simulated per grasp (about 0.23 s CPU per grasp against
+  // 0.63 s with the old speed test, which never fired); looser windows
+  // (0.5 mm, or 0.05 s) turned 2-3 of 42 failures into holds. false:
+  // simulate every direction for the whole duration.
   bool stop_when_decided = true;
-  double rest_speed_m_per_s = 1e-3;
-  double rest_angular_speed_rad_per_s = 1e-2;
-  double rest_time_s = 0.1;
+  double rest_window_s = 0.1;
+  double rest_drift_m = 2e-4;
+  double rest_drift_rad = 3.490658503988659e-3;  // 0.2 degrees
+  double rest_limit_fraction = 0.5;
   ContactModelConfig contacts;
 };
 
