@@ -6,57 +6,26 @@
 
 #include <vector>
 
-#include "closing_fixture.hpp"
+#include "closed_cylinder_grasp.hpp"
 #include "planner/closing/lift_test.hpp"
 
 namespace {
 
 using namespace closing_test;
-using planner::closing::LiftTest;
 using planner::closing::LiftTestConfig;
 using planner::closing::LiftTestResult;
-using planner::models::make_cylinder;
-using planner::models::make_object;
 
-constexpr double kOpen[4] = {0.0, 0.0, 0.0, 0.0};
-constexpr double kRadius_m = 0.035;
-
-struct ClosedGrasp {
-  ClosedGrasp(double thickness_m, double palm_gap_m, bool approach_to_contact)
-      : rig(make_object("cylinder", make_cylinder(kRadius_m, thickness_m)),
-            check_config(approach_to_contact)) {
-    rig.check->check(
-        barrett_facing_minus_x(Vector3(kRadius_m + palm_gap_m + kBarrettPalmOffset_m, 0, 0)),
-        kOpen);
-    const auto& closing = rig.check->closing();
-    X_ObjectHand = closing.X_ObjectHand;
-    dofs.assign(closing.dofs.begin(), closing.dofs.begin() + closing.dof_count);
-    breakaway_at.assign(closing.breakaway_at.begin(),
-                        closing.breakaway_at.begin() + closing.dof_count);
-  }
-  static planner::closing::GraspCheckConfig check_config(bool approach_to_contact) {
-    planner::closing::GraspCheckConfig config;
-    config.closing.approach_to_contact = approach_to_contact;
-    return config;
-  }
-  LiftTestResult lift(bool stop_when_decided) const {
-    LiftTestConfig config;
-    config.stop_when_decided = stop_when_decided;
-    const LiftTest test(rig.hand, rig.object, config);
-    return test.run(X_ObjectHand, dofs, breakaway_at);
-  }
-
-  ClosingRig rig;
-  Pose X_ObjectHand = Pose::Identity();
-  std::vector<double> dofs;
-  std::vector<double> breakaway_at;
-};
+LiftTestResult lift(const ClosedCylinderGrasp& grasp, bool stop_when_decided) {
+  LiftTestConfig config;
+  config.stop_when_decided = stop_when_decided;
+  return grasp.lift(config);
+}
 
 TEST(LiftTestEarlyStop, HeldGraspStopsEarlyWithTheFullRunsVerdict) {
   // The enveloping grasp of lift_test_test.
-  const ClosedGrasp grasp(0.15, 0.025, true);
-  const LiftTestResult full = grasp.lift(false);
-  const LiftTestResult early = grasp.lift(true);
+  const ClosedCylinderGrasp grasp(0.15, 0.025, true);
+  const LiftTestResult full = lift(grasp, false);
+  const LiftTestResult early = lift(grasp, true);
   ASSERT_TRUE(full.held);
   EXPECT_TRUE(early.held);
   EXPECT_EQ(early.held_per_direction, full.held_per_direction);
@@ -70,9 +39,9 @@ TEST(LiftTestEarlyStop, HeldGraspStopsEarlyWithTheFullRunsVerdict) {
 
 TEST(LiftTestEarlyStop, DroppedGraspFailsInTheFullRunsFirstFailingDirection) {
   // One fingertip on a disk (lift_test_test's OneFingerAloneDoesNotHold).
-  const ClosedGrasp grasp(0.02, 0.060, false);
-  const LiftTestResult full = grasp.lift(false);
-  const LiftTestResult early = grasp.lift(true);
+  const ClosedCylinderGrasp grasp(0.02, 0.060, false);
+  const LiftTestResult full = lift(grasp, false);
+  const LiftTestResult early = lift(grasp, true);
   ASSERT_FALSE(full.held);
   EXPECT_FALSE(early.held);
   ASSERT_GE(early.directions_run, 1u);

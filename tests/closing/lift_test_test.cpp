@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "closed_cylinder_grasp.hpp"
 #include "closing_fixture.hpp"
 
 namespace {
@@ -23,29 +24,12 @@ using planner::models::make_cylinder;
 using planner::models::make_object;
 
 constexpr double kOpen[4] = {0.0, 0.0, 0.0, 0.0};
-constexpr double kRadius_m = 0.035;
+constexpr double kRadius_m = kLiftCylinderRadius_m;
 
 // The enveloping grasp of hand_closer_test: palm 25 mm from a 35 mm
 // cylinder, approach to contact, every finger closed onto the surface.
-struct EnvelopingGrasp {
-  EnvelopingGrasp() : rig(make_object("cylinder", make_cylinder(kRadius_m, 0.15))) {
-    rig.check->check(
-        barrett_facing_minus_x(Vector3(kRadius_m + 0.025 + kBarrettPalmOffset_m, 0, 0)), kOpen);
-    const auto& closing = rig.check->closing();
-    X_ObjectHand = closing.X_ObjectHand;
-    dofs.assign(closing.dofs.begin(), closing.dofs.begin() + closing.dof_count);
-    breakaway_at.assign(closing.breakaway_at.begin(),
-                        closing.breakaway_at.begin() + closing.dof_count);
-  }
-  LiftTestResult lift(const LiftTestConfig& config = {}) const {
-    const LiftTest test(rig.hand, rig.object, config);
-    return test.run(X_ObjectHand, dofs, breakaway_at);
-  }
-
-  ClosingRig rig;
-  Pose X_ObjectHand = Pose::Identity();
-  std::vector<double> dofs;
-  std::vector<double> breakaway_at;
+struct EnvelopingGrasp : ClosedCylinderGrasp {
+  EnvelopingGrasp() : ClosedCylinderGrasp(0.15, 0.025, true) {}
 };
 
 TEST(LiftTest, EnvelopingCylinderGraspHoldsInAllSixDirections) {

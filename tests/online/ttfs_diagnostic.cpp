@@ -3,7 +3,8 @@
 // line per object, seconds; -1 = none within the limit), so the runs that
 // fail can be told from the slow ones. Not a test: a tool for the issue-6
 // work. usage: ttfs_diagnostic [time_limit_s] [--plan-poses] [--testers N]
-// [--refine ATTEMPTS] [--counters] [object...]; --refine sets stage 2's
+// [--refine ATTEMPTS] [--lift] [--counters] [object...]; --lift runs the
+// bench's lift tests (held of tested, per object); --refine sets stage 2's
 // local refinement attempts (0 = off); --counters adds a line per run: stage-1 steps,
 // candidates queued and dropped, closings, no force closure, below the
 // epsilon threshold, refinement closings and refined solutions, restarts.
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
       options.user_holdable_approaches = false;
     } else if (std::strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
       options.refinement.attempts = static_cast<std::size_t>(std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--lift") == 0) {
+      options.run_lift_tests = true;
     } else if (std::strcmp(argv[i], "--counters") == 0) {
       print_counters = true;
     } else if (std::strcmp(argv[i], "--testers") == 0 && i + 1 < argc) {
@@ -60,6 +63,13 @@ int main(int argc, char** argv) {
           static_cast<unsigned long long>(c.stage2_refined_accepted),
           static_cast<unsigned long long>(c.restarts));
     }
+  }
+  if (options.run_lift_tests) {
+    for (std::size_t i = 0; i < result.object_names.size(); ++i) {
+      std::printf("lift %-9s held %zu of %zu\n", result.object_names[i].c_str(),
+                  result.object_lift_held[i], result.object_lift_tests[i]);
+    }
+    std::printf("lift held %zu of %zu\n", result.lift_held, result.lift_tests);
   }
   std::printf("solved %zu of %zu, median %.3f s, p95 %.3f s (unsolved count as %.1f s)\n",
               result.runs_solved, result.runs, result.time_to_first_solution_s_median,

@@ -356,6 +356,8 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       lift_test = std::make_unique<closing::LiftTest>(hand, object, closing::LiftTestConfig{});
     }
     std::size_t solved = 0;
+    const std::size_t lift_tests_before = result.lift_tests;
+    const std::size_t lift_held_before = result.lift_held;
     const std::vector<Vector3> directions = bench_approach_directions();
     for (std::size_t d = 0; d < directions.size(); ++d) {
       LatestValueBox<WristPoseInput> wrist_box;
@@ -431,6 +433,8 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
     result.runs_solved += solved;
     result.object_names.push_back(name);
     result.object_runs_solved.push_back(solved);
+    result.object_lift_tests.push_back(result.lift_tests - lift_tests_before);
+    result.object_lift_held.push_back(result.lift_held - lift_held_before);
   }
   result.time_to_first_solution_s_median = quantile(times_s, 0.5);
   result.time_to_first_solution_s_p95 = quantile(times_s, 0.95);

@@ -54,12 +54,15 @@ struct LiftTestConfig {
   bool self_locking_fingers = true;
   // Contact and joint softness (ODE ERP/CFM) and QuickStep iterations.
   // Iterations: a convergence study with lift_diagnostic (36 force-closure
-  // grasps, 1 ms steps) held 22 / 26 / 28 of them at 30 / 100 / 200
-  // iterations and 12 / 15 / 15 of the 17 with epsilon > 0.05: at 30 the
-  // unconverged solver lets grasps creep loose, an artefact. 100 is the
-  // cheapest converged count for accepted grasps (~0.5 s CPU per grasp
-  // against ~0.2 s at 30). ODE's exact dWorldStep is no alternative: its
-  // LCP fails ("s <= 0") on these contact sets.
+  // grasps, 1 ms steps, before the surface layer and the object-only rest
+  // stop below) held 22 / 26 / 28 of them at 30 / 100 / 200 iterations and
+  // 12 / 15 / 15 of the 17 with epsilon > 0.05: at 30 the unconverged
+  // solver lets grasps creep loose, an artefact. 100 is the cheapest
+  // converged count for accepted grasps (then ~0.5 s CPU per grasp against
+  // ~0.2 s at 30; ~0.13-0.27 s with the layer and the rest stop). With the
+  // layer, 50 iterations still lost 3 of 42 holds net. ODE's exact
+  // dWorldStep is no alternative: its LCP fails ("s <= 0") on these
+  // contact sets.
   double contact_erp = 0.2;
   double contact_cfm = 1e-5;
   // Spin (torsional) friction at contacts the hand marks soft, matching the

@@ -158,6 +158,8 @@ struct Stage2Bench {
   // Per object: runs solved of runs (same order as the objects run).
   std::vector<std::string> object_names;
   std::vector<std::size_t> object_runs_solved;
+  std::vector<std::size_t> object_lift_tests;  // lift tests and holds per object
+  std::vector<std::size_t> object_lift_held;
   // Every run in order (object-major, then bench direction): time to the
   // first solution, or a negative value when the run found none.
   std::vector<double> run_first_solution_s;
