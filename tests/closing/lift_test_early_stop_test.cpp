@@ -24,6 +24,7 @@ LiftTestResult lift(const ClosedCylinderGrasp& grasp, bool stop_when_decided) {
 TEST(LiftTestEarlyStop, HeldGraspStopsEarlyWithTheFullRunsVerdict) {
   // The enveloping grasp of lift_test_test.
   const ClosedCylinderGrasp grasp(0.15, 0.025, true);
+  ASSERT_EQ(grasp.rig.check->closing().status, planner::closing::ClosingStatus::converged);
   const LiftTestResult full = lift(grasp, false);
   const LiftTestResult early = lift(grasp, true);
   ASSERT_TRUE(full.held);
@@ -40,6 +41,7 @@ TEST(LiftTestEarlyStop, HeldGraspStopsEarlyWithTheFullRunsVerdict) {
 TEST(LiftTestEarlyStop, DroppedGraspFailsInTheFullRunsFirstFailingDirection) {
   // One fingertip on a disk (lift_test_test's OneFingerAloneDoesNotHold).
   const ClosedCylinderGrasp grasp(0.02, 0.060, false);
+  ASSERT_EQ(grasp.rig.check->closing().status, planner::closing::ClosingStatus::converged);
   const LiftTestResult full = lift(grasp, false);
   const LiftTestResult early = lift(grasp, true);
   ASSERT_FALSE(full.held);

@@ -160,6 +160,7 @@ TEST_F(GraspRefinement, TheSameCandidateGivesTheSameRefinement) {
   online::TestedGrasp second;
   const bool first_accepted = refining->test(candidate, first);
   const bool second_accepted = refining->test(candidate, second);
+  ASSERT_TRUE(first.refined);  // else this would compare two plain closings
   EXPECT_EQ(first_accepted, second_accepted);
   EXPECT_EQ(first.refinement_closings, second.refinement_closings);
   EXPECT_EQ(first.solution.epsilon, second.solution.epsilon);
@@ -167,19 +168,57 @@ TEST_F(GraspRefinement, TheSameCandidateGivesTheSameRefinement) {
   refining->end_thread();
 }
 
+// From the first test after begin_thread() (no warm-up): DESIGN §5.
 TEST_F(GraspRefinement, RefiningAllocatesNothingAfterSetUp) {
-  const online::CandidatePreGrasp candidate = cylinder_candidate(7);
-  const double epsilon = plain_epsilon(candidate);
+  const double epsilon = plain_epsilon(cylinder_candidate(7));
   auto refining = tester(epsilon + 1e-6, {.attempts = 8});
   online::TestedGrasp result;
-  refining->test(candidate, result);  // warm-up
+  std::uint32_t refinement_closings = 0;
   test_support::AllocationScope scope;
   for (std::uint64_t id = 20; id < 24; ++id) {
     result = online::TestedGrasp{};
     refining->test(cylinder_candidate(id), result);
+    refinement_closings += result.refinement_closings;
   }
   EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_GT(refinement_closings, 0u);
   refining->end_thread();
+}
+
+// The turn pivots on the approach point (the palm face for the Barrett), so
+// with no shift that point stays put however far the hand turns; a turn
+// about the wrist would swing it by 83.5 mm x the angle. The shift moves it
+// by at most max_shift_m along each axis across the approach, and the DOFs
+// stay within their change and limits.
+TEST_F(GraspRefinement, PerturbationsTurnAboutTheApproachPoint) {
+  const online::CandidatePreGrasp candidate = cylinder_candidate(3);
+  const Pose& X_HandApproach = hand_.X_HandApproach();
+  const Vector3 p_ObjectApproach = candidate.X_ObjectHand() * X_HandApproach.translation();
+  const Matrix3 R_ObjectApproach = candidate.X_ObjectHand().linear() * X_HandApproach.linear();
+  std::uint64_t random = 5;
+  Pose X_ObjectHand = Pose::Identity();
+  std::array<double, planner::online::kMaxSolutionDofs> dofs_rad{};
+  double largest_turn_rad = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    online::perturb_candidate(hand_, candidate, {.max_rotation_rad = 0.5, .max_shift_m = 0.0},
+                              random, X_ObjectHand, dofs_rad);
+    EXPECT_LT((X_ObjectHand * X_HandApproach.translation() - p_ObjectApproach).norm(), 1e-12);
+    largest_turn_rad =
+        std::max(largest_turn_rad, rotation_angle_rad(candidate.X_ObjectHand(), X_ObjectHand));
+    const online::GraspRefinementConfig shifted{.max_rotation_rad = 0.0, .max_shift_m = 0.005};
+    online::perturb_candidate(hand_, candidate, shifted, random, X_ObjectHand, dofs_rad);
+    const Vector3 moved_Approach = R_ObjectApproach.transpose() *
+                                   (X_ObjectHand * X_HandApproach.translation() - p_ObjectApproach);
+    EXPECT_LE(std::abs(moved_Approach.x()), shifted.max_shift_m + 1e-12);
+    EXPECT_LE(std::abs(moved_Approach.y()), shifted.max_shift_m + 1e-12);
+    EXPECT_LT(std::abs(moved_Approach.z()), 1e-12);  // never along the approach
+    for (std::size_t d = 0; d < candidate.dof_count; ++d) {
+      EXPECT_LE(std::abs(dofs_rad[d] - candidate.dofs_rad[d]), shifted.max_dof_change_rad + 1e-12);
+      EXPECT_GE(dofs_rad[d], hand_.dofs()[d].lower);
+      EXPECT_LE(dofs_rad[d], hand_.dofs()[d].upper);
+    }
+  }
+  EXPECT_GT(largest_turn_rad, 0.4);  // the turns did cover the range
 }
 
 }  // namespace

@@ -323,8 +323,10 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     }
     const auto steps =
         static_cast<int>(std::lround(config_.duration_per_direction_s / config_.time_step_s));
+    // At least one step: a window under half a step must not call every
+    // direction held after its first step.
     const auto rest_steps_needed =
-        static_cast<int>(std::lround(config_.rest_window_s / config_.time_step_s));
+        std::max(1, static_cast<int>(std::lround(config_.rest_window_s / config_.time_step_s)));
     const bool decided_before = config_.stop_when_decided &&
                                 result.initial_penetration_m > config_.max_initial_penetration_m;
     double displacement_m = 0.0;  // worst over the direction's run

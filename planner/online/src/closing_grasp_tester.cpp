@@ -39,6 +39,30 @@ ClosingStatus to_online(closing::ClosingStatus status) noexcept {
 
 }  // namespace
 
+void perturb_candidate(const models::HandModel& hand, const CandidatePreGrasp& candidate,
+                       const GraspRefinementConfig& refinement, std::uint64_t& random_state,
+                       Pose& X_ObjectHand,
+                       std::array<double, kMaxSolutionDofs>& dofs_rad) noexcept {
+  Vector3 axis(symmetric_random(random_state), symmetric_random(random_state),
+               symmetric_random(random_state));
+  if (axis.squaredNorm() < 1e-12) {
+    axis = Vector3::UnitZ();
+  }
+  const double angle_rad = refinement.max_rotation_rad * symmetric_random(random_state);
+  Pose turn = Pose::Identity();
+  turn.linear() = Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();
+  turn.translation() = Vector3(refinement.max_shift_m * symmetric_random(random_state),
+                               refinement.max_shift_m * symmetric_random(random_state), 0.0);
+  const Pose& X_HandApproach = hand.X_HandApproach();
+  X_ObjectHand = candidate.X_ObjectHand() * X_HandApproach * turn * X_HandApproach.inverse();
+  const std::vector<models::Dof>& dofs = hand.dofs();
+  for (std::size_t i = 0; i < candidate.dof_count; ++i) {
+    dofs_rad[i] = std::clamp(
+        candidate.dofs_rad[i] + refinement.max_dof_change_rad * symmetric_random(random_state),
+        dofs[i].lower, dofs[i].upper);
+  }
+}
+
 ClosingGraspTester::ClosingGraspTester(const models::HandModel& hand,
                                        const models::ObjectModel& object,
                                        const closing::ClearanceField& clearance,
@@ -81,14 +105,17 @@ bool ClosingGraspTester::test(const CandidatePreGrasp& candidate, TestedGrasp& r
   }
   const std::span<const double> pregrasp(candidate.dofs_rad.data(), candidate.dof_count);
   bool accepted = close_and_record(candidate.X_ObjectHand(), pregrasp, result);
-  if (accepted || !result.force_closure || refinement_.attempts == 0) {
+  // Not after a closing that ran out of time: on an overloaded core the
+  // perturbed copies would likely too, and stop() waits for them.
+  if (accepted || !result.force_closure || refinement_.attempts == 0 ||
+      result.closing_status == ClosingStatus::kTimeBudgetReached) {
     return accepted;
   }
   std::uint64_t random = candidate.id;
   std::array<double, kMaxSolutionDofs> dofs_rad{};
   Pose X_ObjectHand = Pose::Identity();
   for (std::size_t attempt = 0; attempt < refinement_.attempts; ++attempt) {
-    perturb(candidate, random, X_ObjectHand, dofs_rad);
+    perturb_candidate(hand_, candidate, refinement_, random, X_ObjectHand, dofs_rad);
     ++result.refinement_closings;
     const std::uint32_t closings = result.refinement_closings;
     TestedGrasp& attempt_result = refinement_scratch_;
@@ -103,28 +130,6 @@ bool ClosingGraspTester::test(const CandidatePreGrasp& candidate, TestedGrasp& r
     }
   }
   return false;
-}
-
-void ClosingGraspTester::perturb(const CandidatePreGrasp& candidate, std::uint64_t& random,
-                                 Pose& X_ObjectHand,
-                                 std::array<double, kMaxSolutionDofs>& dofs_rad) const noexcept {
-  Vector3 axis(symmetric_random(random), symmetric_random(random), symmetric_random(random));
-  if (axis.squaredNorm() < 1e-12) {
-    axis = Vector3::UnitZ();
-  }
-  const double angle_rad = refinement_.max_rotation_rad * symmetric_random(random);
-  Pose turn = Pose::Identity();
-  turn.linear() = Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();
-  turn.translation() = Vector3(refinement_.max_shift_m * symmetric_random(random),
-                               refinement_.max_shift_m * symmetric_random(random), 0.0);
-  const Pose& X_HandApproach = hand_.X_HandApproach();
-  X_ObjectHand = candidate.X_ObjectHand() * X_HandApproach * turn * X_HandApproach.inverse();
-  const std::vector<models::Dof>& dofs = hand_.dofs();
-  for (std::size_t i = 0; i < candidate.dof_count; ++i) {
-    dofs_rad[i] = std::clamp(
-        candidate.dofs_rad[i] + refinement_.max_dof_change_rad * symmetric_random(random),
-        dofs[i].lower, dofs[i].upper);
-  }
 }
 
 bool ClosingGraspTester::close_and_record(const Pose& X_ObjectHand,

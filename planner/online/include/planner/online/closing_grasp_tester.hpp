@@ -4,13 +4,11 @@
 // Local refinement (this project's addition, on by default): a candidate
 // that closes to force closure with epsilon under the threshold is close to
 // a solution, so the tester re-closes up to `attempts` perturbed copies of
-// it (the wrist turned about the approach point and shifted across the
-// approach, each DOF moved) and reports the first one accepted instead.
-// Why: on the hard bench approaches (the torus and the book lying flat, the
-// airplane's wing tips) stage 1 sends ~150 candidates/s, 5-15 % of them
-// close to force closure below the threshold and next to none above it,
-// while the tester is idle most of the time. The reference's GuidedPlanner
-// does the same kind of local search around its seeds, in stage 1.
+// it and reports the first one accepted instead. Why: on the hard bench
+// approaches few fresh candidates pass while the tester is often idle, and a
+// perturbed near-miss passes about 4x as often as a fresh candidate (commit
+// 27f0a9d has the figures). The reference's GuidedPlanner does the same
+// kind of local search around its seeds, in stage 1.
 #pragma once
 
 #include <array>
@@ -35,13 +33,21 @@ struct GraspRefinementConfig {
   // attempts + 1 closings (and stop() waits for them).
   std::size_t attempts = 6;
   // Uniform perturbations: a turn about a random axis through the hand's
-  // approach point, a shift across the approach axis, each DOF (clamped to
-  // its limits). Small enough that the grasp stays where the user aims
-  // (the ranking's distance unit is 45 deg / 50 mm).
+  // approach point, a shift of +-max_shift_m along each of the two axes
+  // across the approach, each DOF (clamped to its limits). Small enough
+  // that the grasp stays where the user aims (the ranking's distance unit
+  // is 45 deg / 50 mm).
   double max_rotation_rad = 0.0872664626;  // 5 deg
   double max_shift_m = 0.005;
   double max_dof_change_rad = 0.15;
 };
+
+// The candidate perturbed as above, drawn from the splitmix64 stream
+// `random_state`: the hand pose into X_ObjectHand, the DOFs into dofs_rad
+// (candidate.dof_count of them). Allocation-free.
+void perturb_candidate(const models::HandModel& hand, const CandidatePreGrasp& candidate,
+                       const GraspRefinementConfig& refinement, std::uint64_t& random_state,
+                       Pose& X_ObjectHand, std::array<double, kMaxSolutionDofs>& dofs_rad) noexcept;
 
 class ClosingGraspTester final : public GraspTester {
  public:
@@ -64,9 +70,6 @@ class ClosingGraspTester final : public GraspTester {
   // Closes from (X_ObjectHand, dofs) and fills `result`; returns accepted.
   bool close_and_record(const Pose& X_ObjectHand, std::span<const double> pregrasp_dofs_rad,
                         TestedGrasp& result) noexcept;
-  // The candidate perturbed (see GraspRefinementConfig), drawn from `random`.
-  void perturb(const CandidatePreGrasp& candidate, std::uint64_t& random, Pose& X_ObjectHand,
-               std::array<double, kMaxSolutionDofs>& dofs_rad) const noexcept;
 
   const models::HandModel& hand_;
   const models::ObjectModel& object_;

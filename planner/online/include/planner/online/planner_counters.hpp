@@ -14,9 +14,11 @@ struct PlannerCountersSnapshot {
   std::uint64_t stage1_steps = 0;
   std::uint64_t candidates_queued = 0;   // handed to the testers
   std::uint64_t candidates_dropped = 0;  // worst dropped because the queue was full
-  std::uint64_t stage2_closings = 0;     // closing checks finished
-  std::uint64_t stage2_capped = 0;       // of which hit the step cap or time budget
-  std::uint64_t stage2_accepted = 0;     // of which were solutions
+  // Candidates tested (their refinement closings are counted separately);
+  // capped and the rejection reasons below describe the closing reported.
+  std::uint64_t stage2_closings = 0;
+  std::uint64_t stage2_capped = 0;    // of which hit the step cap or time budget
+  std::uint64_t stage2_accepted = 0;  // of which were solutions
   // Why the others were rejected (each closing counts in at most one):
   std::uint64_t stage2_invalid_start = 0;     // pre-grasp in collision at the start
   std::uint64_t stage2_no_force_closure = 0;  // closed, but the contacts have no force closure

@@ -34,10 +34,11 @@ Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Obj
 // pre-shaping from the planner, continued approach, close (Fig. 2a), so the
 // planner starts with the hand some way off. 8 cm: the open fingers at the
 // planner's start posture reach about 16 mm ahead of the palm, so on compact
-// objects the whole hand starts about 6 cm clear (user_approach_test checks
-// it). Measured sensitivity on the three hardest objects (book, torus,
-// airplane; 24 runs, 3 s limit): 20 solved at 5 cm, 19 at 8 cm, 10 with
-// the fixed 15 cm from the centre.
+// objects the whole hand starts clear (user_approach_test checks no contact).
+// The choice follows that sequence, not a measured optimum: on the three
+// hardest objects (book, torus, airplane; 24 runs, 3 s limit, before stage
+// 2's refinement) 5 cm solved 20, 8 cm 19 (noise), the fixed 15 cm from the
+// centre 10.
 inline constexpr double kUserApproachStandoff_m = 0.08;
 
 // Where a user would start an approach from `from`: pointing at the
