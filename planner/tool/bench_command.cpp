@@ -240,6 +240,8 @@ nlohmann::json run_bench(const BenchOptions& options) {
       {"approach_distance_m_median", stage2.approach_distance_m_median},
       {"lift_tests", stage2.lift_tests},
       {"lift_held", stage2.lift_held},
+      {"lift_tests_refined", stage2.lift_tests_refined},
+      {"lift_held_refined", stage2.lift_held_refined},
       {"lift_cpu_ms_per_test", 1e3 * stage2.lift_cpu_s_per_test},
       {"objects", stage2.object_names},
       {"object_runs_solved", stage2.object_runs_solved},

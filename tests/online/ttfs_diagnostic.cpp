@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
       std::printf("lift %-9s held %zu of %zu\n", result.object_names[i].c_str(),
                   result.object_lift_held[i], result.object_lift_tests[i]);
     }
-    std::printf("lift held %zu of %zu\n", result.lift_held, result.lift_tests);
+    std::printf("lift held %zu of %zu (refined grasps: %zu of %zu)\n", result.lift_held,
+                result.lift_tests, result.lift_held_refined, result.lift_tests_refined);
   }
   std::printf("solved %zu of %zu, median %.3f s, p95 %.3f s (unsolved count as %.1f s)\n",
               result.runs_solved, result.runs, result.time_to_first_solution_s_median,

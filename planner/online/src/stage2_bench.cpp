@@ -428,6 +428,8 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
         lift_cpu_s += thread_cpu_s() - lift_start_s;
         ++result.lift_tests;
         result.lift_held += lift.held ? 1 : 0;
+        result.lift_tests_refined += grasp.refined ? 1 : 0;
+        result.lift_held_refined += grasp.refined && lift.held ? 1 : 0;
       }
     }
     result.runs_solved += solved;

@@ -1,14 +1,16 @@
 // Stage 2 for the on-line planner: a closing::GraspCheck behind the
 // GraspTester interface, built on the tester's own thread (it owns ODE data).
 //
-// Local refinement (this project's addition, on by default): a candidate
+// Local refinement (this project's addition, off by default): a candidate
 // that closes to force closure with epsilon under the threshold is close to
-// a solution, so the tester re-closes up to `attempts` perturbed copies of
-// it and reports the first one accepted instead. Why: on the hard bench
-// approaches few fresh candidates pass while the tester is often idle, and a
-// perturbed near-miss passes about 4x as often as a fresh candidate (commit
-// 27f0a9d has the figures). The reference's GuidedPlanner does the same
-// kind of local search around its seeds, in stage 1.
+// a solution, so the tester can re-close up to `attempts` perturbed copies
+// of it and report the first one accepted instead. On the hard bench
+// approaches a perturbed near-miss passes about 4x as often as a fresh
+// candidate (commit 27f0a9d), but over the whole bench the grasps it finds
+// hold the lift test less often (25 of 38 against 71 of 90; overall 0.75
+// against 0.82 without it) for 1-2 more of 96 runs solved within 1 s, so it
+// is off until it can pick sturdier grasps. The reference's GuidedPlanner
+// does this kind of local search around its seeds, in stage 1.
 #pragma once
 
 #include <array>
@@ -29,9 +31,10 @@ namespace planner::online {
 
 struct GraspRefinementConfig {
   // Perturbed re-closings per force-closure candidate under the threshold;
-  // 0 = off. Each is one more bounded closing, so a test can take up to
-  // attempts + 1 closings (and stop() waits for them).
-  std::size_t attempts = 6;
+  // 0 = off (default; 6 was the measured setting). Each is one more bounded
+  // closing, so a test can take up to attempts + 1 closings (and stop()
+  // waits for them).
+  std::size_t attempts = 0;
   // Uniform perturbations: a turn about a random axis through the hand's
   // approach point, a shift of +-max_shift_m along each of the two axes
   // across the approach, each DOF (clamped to its limits). Small enough

@@ -154,6 +154,8 @@ struct Stage2Bench {
   double lift_success_rate = 0.0;
   std::size_t lift_tests = 0;
   std::size_t lift_held = 0;
+  std::size_t lift_tests_refined = 0;  // of those, on grasps from stage 2's refinement
+  std::size_t lift_held_refined = 0;
   double lift_cpu_s_per_test = 0.0;  // CPU of the testing thread, mean per lift test
   std::vector<MaterialForceClosureRate> force_closure_by_material;
   // Per object: runs solved of runs (same order as the objects run).
