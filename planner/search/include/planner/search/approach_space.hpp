@@ -7,7 +7,9 @@
 //   X_ObjectHand    = X_ObjectReference * X_ReferenceHand
 //
 // X_HandApproach is the approach frame in the hand frame (origin = approach
-// point, +z = approach direction; identity for the Barrett hand). The
+// point, +z = approach direction; approach_space_for() takes it from the
+// hand model: the Barrett's palm face, 83.5 mm out along z, where GraspIt!
+// pivots on the hand origin). The
 // reference X_ObjectReference is the user's current wrist pose in the object
 // frame; it is not part of this class, so it can move at any time.
 #pragma once
