@@ -9,7 +9,10 @@ approaches_from: [[0, 0, 1]]
 seed: 7
 duration_s: 30
 tracker:
-  silences_s: [[2.35, 3.5]]   # begins as the user arrives at the grasp
+  # Begins just before the user arrives at the grasp (close first pressed at
+  # 1.78 s without the silence, seed 7, since the planner changes of
+  # 2026-12-13; it was 2.35 s before).
+  silences_s: [[1.6, 2.8]]
 expect:
   min_close_refused: 1
   lifecycle: armed
