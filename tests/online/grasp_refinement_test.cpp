@@ -68,6 +68,11 @@ class GraspRefinement : public ::testing::Test {
                                                      const online::GraspRefinementConfig& refine) {
     closing::GraspCheckConfig config;
     config.epsilon_threshold = epsilon_threshold;
+    // The verdicts here must not depend on the machine's speed: under
+    // qemu-user a closing can take longer than the 20 ms default budget, and
+    // a closing stopped by its budget is no force closure (the budget has its
+    // own tests in tests/closing).
+    config.closing.time_budget_ns = 10'000'000'000;
     auto made = std::make_unique<online::ClosingGraspTester>(hand_, object_, clearance_, samples_,
                                                              config, clock_, refine);
     EXPECT_TRUE(made->begin_thread());
