@@ -384,6 +384,8 @@ int handctl_run(std::span<const std::string_view> arguments) {
         {"candidates_dropped", pipeline.candidates_dropped},
         {"stage2_closings", pipeline.stage2_closings},
         {"stage2_capped", pipeline.stage2_capped},
+        {"idle_search_steps", pipeline.idle_search_steps},
+        {"idle_search_closings", pipeline.idle_search_closings},
         {"solutions", pipeline.stage2_accepted},
         {"snapshots_published", pipeline.snapshots_published},
         {"time_to_first_solution_s",

@@ -229,6 +229,8 @@ nlohmann::json run_bench(const BenchOptions& options) {
       {"refinement_closings", stage2.stage2_refinement_closings},
       {"refined_accepted", stage2.stage2_refined_accepted},
       {"capped", stage2.stage2_capped},
+      {"idle_search_closings", stage2.idle_search_closings},
+      {"tester_busy_fraction", stage2.tester_busy_fraction},
       {"stage1_restarts", stage2.stage1_restarts},
       {"approach_poses", options.plan_poses
                              ? "plan-command poses as they are"

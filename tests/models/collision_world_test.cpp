@@ -76,6 +76,26 @@ TEST(CollisionWorld, PalmPressedIntoABookGivesUpwardContactsWithTheDepth) {
   }
 }
 
+TEST(OdeThreadScope, AnInnerScopeEndingLeavesTheOuterOnesWorldWorking) {
+  // A tester thread holds one scope for its closing checks and another for
+  // its idle search; the inner one ending must not free the thread's ODE data.
+  OdeThreadScope outer;
+  const HandModel hand = load_hand("barrett");
+  const ObjectModel box = make_builtin_object("box");
+  CollisionWorld world(hand, box);
+  { const OdeThreadScope inner; }
+  Pose X_ObjectHand = Pose::Identity();
+  X_ObjectHand.linear() = Eigen::AngleAxisd(std::numbers::pi, Vector3::UnitX()).toRotationMatrix();
+  std::vector<Pose> X_ObjectLink(hand.link_count());
+  X_ObjectHand.translation() = Vector3(0.0, 0.0, 0.11 + 0.0835);  // palm 1 cm into the box
+  ASSERT_TRUE(hand.forward_kinematics(std::array<double, 4>{}, X_ObjectHand, X_ObjectLink));
+  EXPECT_TRUE(world.hand_collides(X_ObjectLink));
+  { const OdeThreadScope inner; }
+  X_ObjectHand.translation() = Vector3(0.0, 0.0, 0.15 + 0.0835);
+  ASSERT_TRUE(hand.forward_kinematics(std::array<double, 4>{}, X_ObjectHand, X_ObjectLink));
+  EXPECT_FALSE(world.hand_collides(X_ObjectLink));
+}
+
 TEST_F(BarrettOverBox, HandBelowTheTableTopHitsTheTable) {
   Pose X_ObjectHand = Pose::Identity();
   X_ObjectHand.translation() = Vector3(0.3, 0.0, -0.05);  // beside the box, in the table

@@ -5,7 +5,7 @@ hand_add_gtest(online_tests
           grasp_refinement_test.cpp
   LIBRARIES planner_online)
 hand_add_gtest(online_threads_tests
-  SOURCES online_planner_threads_test.cpp
+  SOURCES online_planner_threads_test.cpp idle_search_threads_test.cpp
   LIBRARIES planner_online Threads::Threads
   LABELS threads)
 
@@ -18,3 +18,8 @@ target_link_libraries(approach_diagnostic PRIVATE planner_online hand_warnings)
 add_executable(ttfs_diagnostic ttfs_diagnostic.cpp)
 set_target_properties(ttfs_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(ttfs_diagnostic PRIVATE planner_online hand_warnings Threads::Threads)
+
+# Issue-6 tool (not a test): why one approach's closings are rejected.
+add_executable(closing_diagnostic closing_diagnostic.cpp)
+set_target_properties(closing_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(closing_diagnostic PRIVATE planner_online hand_warnings)

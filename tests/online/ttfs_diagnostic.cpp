@@ -3,16 +3,19 @@
 // line per object, seconds; -1 = none within the limit), so the runs that
 // fail can be told from the slow ones. Not a test: a tool for the issue-6
 // work. usage: ttfs_diagnostic [time_limit_s] [--plan-poses] [--testers N]
-// [--refine ATTEMPTS] [--lift] [--counters] [object...]; --lift runs the
+// [--refine ATTEMPTS] [--no-idle-search] [--lift] [--counters] [object...];
+// --no-idle-search: testers wait for stage 1 (no search of their own); --lift runs the
 // bench's lift tests (held of tested, per object); --refine sets stage 2's
 // local refinement attempts (0 = off); --counters adds a line per run: stage-1 steps,
 // candidates queued and dropped, closings, no force closure, below the
 // epsilon threshold, refinement closings and refined solutions, restarts.
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "fake_stages.hpp"
+#include "planner/online/online_grasp_planner.hpp"
 #include "planner/online/stage2_bench.hpp"
 
 int main(int argc, char** argv) {
@@ -24,6 +27,8 @@ int main(int argc, char** argv) {
       options.user_holdable_approaches = false;
     } else if (std::strcmp(argv[i], "--refine") == 0 && i + 1 < argc) {
       options.refinement.attempts = static_cast<std::size_t>(std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--no-idle-search") == 0) {
+      options.tester_idle_search = false;
     } else if (std::strcmp(argv[i], "--lift") == 0) {
       options.run_lift_tests = true;
     } else if (std::strcmp(argv[i], "--counters") == 0) {
@@ -52,7 +57,8 @@ int main(int argc, char** argv) {
       const planner::online::PlannerCountersSnapshot& c = result.run_counters[i];
       std::printf(
           "run %2zu %6.3f s: steps %llu queued %llu dropped %llu closings %llu no_fc %llu "
-          "below %llu refinement_closings %llu refined_accepted %llu restarts %llu\n",
+          "below %llu refinement_closings %llu refined_accepted %llu restarts %llu busy %.0f%% "
+          "idle_steps %llu idle_closings %llu\n",
           i, result.run_first_solution_s[i], static_cast<unsigned long long>(c.stage1_steps),
           static_cast<unsigned long long>(c.candidates_queued),
           static_cast<unsigned long long>(c.candidates_dropped),
@@ -61,7 +67,17 @@ int main(int argc, char** argv) {
           static_cast<unsigned long long>(c.stage2_below_threshold),
           static_cast<unsigned long long>(c.stage2_refinement_closings),
           static_cast<unsigned long long>(c.stage2_refined_accepted),
-          static_cast<unsigned long long>(c.restarts));
+          static_cast<unsigned long long>(c.restarts),
+          100.0 * static_cast<double>(c.stage2_busy_ns) /
+              std::max(1.0, static_cast<double>(options.tester_threads > 0
+                                                    ? options.tester_threads
+                                                    : planner::online::default_tester_count()) *
+                                static_cast<double>(
+                                    c.first_solution_ns >= 0
+                                        ? c.first_solution_ns - c.started_ns
+                                        : static_cast<std::int64_t>(1e9 * options.time_limit_s))),
+          static_cast<unsigned long long>(c.idle_search_steps),
+          static_cast<unsigned long long>(c.idle_search_closings));
     }
   }
   if (options.run_lift_tests) {

@@ -7,23 +7,39 @@
 
 namespace planner::models {
 
+namespace {
+// Scopes nest on one thread (a tester thread runs its closing checks and an
+// idle stage-1 search, each with its own scope): only the outermost one
+// allocates and cleans up the thread's ODE data, so an inner scope ending
+// cannot pull it from under the outer one's geoms.
+thread_local int scopes_on_this_thread = 0;
+}  // namespace
+
 PriorityInheritanceMutex& ode_global_mutex() noexcept {
   static PriorityInheritanceMutex mutex;
   return mutex;
 }
 
 OdeThreadScope::OdeThreadScope() {
+  if (scopes_on_this_thread++ > 0) {
+    return;
+  }
   const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
   if (dInitODE2(0) == 0) {
+    scopes_on_this_thread = 0;
     throw std::runtime_error("ODE: dInitODE2 failed");
   }
   if (dAllocateODEDataForThread(static_cast<unsigned>(dAllocateMaskAll)) == 0) {
     dCloseODE();
+    scopes_on_this_thread = 0;
     throw std::runtime_error("ODE: dAllocateODEDataForThread failed");
   }
 }
 
 OdeThreadScope::~OdeThreadScope() {
+  if (--scopes_on_this_thread > 0) {
+    return;
+  }
   const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
   dCleanupODEAllDataForThread();
   dCloseODE();

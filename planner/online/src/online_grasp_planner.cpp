@@ -13,6 +13,17 @@ search::HandObjectSearchConfig online_search_config() {
   return config;
 }
 
+namespace {
+// SplitMix64's finaliser of (seed, tester): a stream unrelated to stage 1's
+// and to the neighbouring runs' seeds (benchmarks use seed + direction).
+std::uint64_t idle_search_seed(std::uint64_t seed, std::size_t tester) noexcept {
+  std::uint64_t z = seed ^ ((tester + 1) * 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+}  // namespace
+
 std::size_t default_tester_count() noexcept {
   const unsigned cores = std::thread::hardware_concurrency();
   return cores > 1 ? cores - 1 : 1;
@@ -38,12 +49,20 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
     testers_.push_back(std::make_unique<ClosingGraspTester>(
         hand, object, *clearance_, *samples_, config.check, clock, config.refinement));
     tester_pointers_.push_back(testers_.back().get());
+    if (config.tester_idle_search) {
+      search::HandObjectSearchConfig idle_config = search_config;
+      idle_config.stage1.seed = idle_search_seed(config.seed, i);
+      idle_searches_.push_back(std::make_unique<AnnealingSearch>(hand, object, *distance_field_,
+                                                                 idle_config, config.search_flow));
+      idle_search_pointers_.push_back(idle_searches_.back().get());
+    }
   }
   OnlinePlannerConfig pipeline_config = config.pipeline;
   pipeline_config.X_WristHand = config.pipeline.X_WristHand;
   pipeline_config.ranking.approach_axis_Hand = hand.X_HandApproach().linear().col(2);
   pipeline_ = std::make_unique<OnlinePlanner>(pipeline_config, *search_, tester_pointers_, clock,
-                                              wrist_input, snapshot_output, initial_X_ObjectWrist);
+                                              wrist_input, snapshot_output, initial_X_ObjectWrist,
+                                              idle_search_pointers_);
 }
 
 OnlineGraspPlanner::~OnlineGraspPlanner() {

@@ -45,7 +45,8 @@ OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& 
                              std::span<GraspTester* const> testers, const MonotonicClock& clock,
                              LatestValueBox<WristPoseInput>& wrist_input,
                              LatestValueBox<SolutionSnapshot>& snapshot_output,
-                             const Pose& initial_X_ObjectWrist)
+                             const Pose& initial_X_ObjectWrist,
+                             std::span<PreGraspSearch* const> idle_searches)
     : config_(config),
       search_(search),
       testers_(testers.begin(), testers.end()),
@@ -70,12 +71,29 @@ OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& 
     throw std::invalid_argument(
         "OnlinePlanner: slice period, batch size and queue capacities must be positive");
   }
+  if (!idle_searches.empty()) {
+    if (idle_searches.size() != testers_.size()) {
+      throw std::invalid_argument("OnlinePlanner: give one idle search per tester, or none");
+    }
+    if (config.idle_search_steps_per_batch == 0 || config.idle_outbox_capacity == 0) {
+      throw std::invalid_argument(
+          "OnlinePlanner: idle search batch and outbox capacity must be positive");
+    }
+    for (PreGraspSearch* idle : idle_searches) {
+      if (idle == nullptr || idle == &search) {
+        throw std::invalid_argument(
+            "OnlinePlanner: each idle search must be its own (not null, not stage 1's)");
+      }
+    }
+  }
   lanes_.reserve(testers_.size());
   workers_.reserve(testers_.size() + 1);
   workers_.push_back(std::make_unique<Stage1Worker>(*this));
   for (std::size_t i = 0; i < testers_.size(); ++i) {
-    lanes_.push_back(std::make_unique<TesterLane>(config.candidate_queue_capacity,
-                                                  config.result_queue_capacity));
+    lanes_.push_back(
+        std::make_unique<TesterLane>(config.candidate_queue_capacity, config.result_queue_capacity,
+                                     idle_searches.empty() ? 1 : config.idle_outbox_capacity));
+    lanes_.back()->idle_search = idle_searches.empty() ? nullptr : idle_searches[i];
     workers_.push_back(std::make_unique<TesterWorker>(*this, i));
   }
   search_.retarget(X_ObjectHandNow_);
@@ -97,6 +115,7 @@ bool OnlinePlanner::start(Executor& executor) {
   search_start_generation_ = target_generation_;
   solution_since_search_start_ = false;
   started_clock_ = true;
+  publish_search_target();
   for (std::size_t i = 0; i < workers_.size(); ++i) {
     const WorkerRole role = i == 0 ? WorkerRole::kStage1Search : WorkerRole::kStage2Tester;
     const std::size_t index = i == 0 ? 0 : i - 1;
@@ -137,6 +156,7 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
         outbox_.set_target_generation(target_generation_);
         counters_.retargets.fetch_add(1, kRelaxed);
         search_.retarget(X_ObjectHandNow_);
+        publish_search_target();
         if (moved_beyond(X_ObjectHandAtSearchStart_, X_ObjectHandNow_, kNewApproachTranslation_m,
                          kNewApproachRotation_rad)) {
           X_ObjectHandAtSearchStart_ = X_ObjectHandNow_;
@@ -217,6 +237,8 @@ void OnlinePlanner::restart_search_if_stuck(std::int64_t now_ns) noexcept {
   }
   if (now_ns - search_started_ns_ >= config_.restart_without_solution_ns) {
     search_.restart();
+    ++restarts_;
+    publish_search_target();
     search_started_ns_ = now_ns;
     counters_.restarts.fetch_add(1, kRelaxed);
   }
@@ -264,11 +286,15 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
   GraspTester& tester = *testers_[lane_index];
   TestedGrasp& scratch = tester_scratch_[lane_index];
   scratch = TestedGrasp{};
+  const std::int64_t test_start_ns = clock_.now_ns();
   const bool accepted = tester.test(candidate, scratch);
   scratch.candidate_id = candidate.id;
   scratch.target_generation = candidate.target_generation;
   scratch.accepted = accepted;
   scratch.tested_at_ns = clock_.now_ns();
+  counters_.stage2_busy_ns.fetch_add(
+      static_cast<std::uint64_t>(std::max<std::int64_t>(0, scratch.tested_at_ns - test_start_ns)),
+      kRelaxed);
   counters_.stage2_closings.fetch_add(1, kRelaxed);
   counters_.stage2_refinement_closings.fetch_add(scratch.refinement_closings, kRelaxed);
   if (scratch.closing_status == ClosingStatus::kStepCapReached ||
@@ -293,27 +319,79 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
   }
 }
 
+void OnlinePlanner::publish_search_target() noexcept {
+  SearchTarget target;
+  target.X_ObjectHand = to_row_major(X_ObjectHandNow_);
+  target.generation = target_generation_;
+  target.restarts = restarts_;
+  for (const auto& lane : lanes_) {
+    if (lane->idle_search != nullptr) {
+      lane->target.write(target);
+    }
+  }
+}
+
+bool OnlinePlanner::run_idle_search(TesterLane& lane, std::size_t lane_index,
+                                    CandidatePreGrasp& candidate) noexcept {
+  const SearchTarget* target = lane.target.read();
+  if (target == nullptr) {
+    return false;
+  }
+  if (!lane.following || target->generation != lane.followed.generation) {
+    lane.idle_search->retarget(from_row_major(target->X_ObjectHand));
+    lane.idle_outbox.set_target_generation(target->generation);
+  }
+  if (lane.following && target->restarts != lane.followed.restarts) {
+    lane.idle_search->restart();
+  }
+  lane.followed = *target;
+  lane.following = true;
+  const std::size_t steps =
+      lane.idle_search->search(config_.idle_search_steps_per_batch, lane.idle_outbox);
+  counters_.idle_search_steps.fetch_add(steps, kRelaxed);
+  if (!lane.idle_outbox.pop_best(candidate)) {
+    return false;
+  }
+  // Ids from different searches may coincide: the lane in the top byte.
+  candidate.id = (candidate.id & ((std::uint64_t{1} << 56) - 1)) |
+                 (static_cast<std::uint64_t>(lane_index + 1) << 56);
+  return true;
+}
+
 void OnlinePlanner::run_tester_loop(std::size_t lane_index) noexcept {
   TesterLane& lane = *lanes_[lane_index];
   GraspTester& tester = *testers_[lane_index];
   if (!tester.begin_thread()) {
     return;
   }
+  // An idle search that cannot start leaves the tester as it was.
+  const bool idle_search = lane.idle_search != nullptr && lane.idle_search->begin_thread();
   CandidatePreGrasp candidate;
   while (true) {
     // Read the wake-up count before looking at the lane, so a push between
     // the failed pop and the wait is never missed.
     const std::uint64_t wakeups = lane.wakeups.load(std::memory_order_acquire);
     if (stop_requested_.load(std::memory_order_acquire)) {
-      tester.end_thread();
-      return;
+      break;
     }
     if (lane.candidates.pop(candidate)) {
       test_one(lane_index, candidate);
       continue;
     }
+    if (idle_search) {
+      // Stage 1's candidates first: the lane is looked at after every batch.
+      if (run_idle_search(lane, lane_index, candidate)) {
+        counters_.idle_search_closings.fetch_add(1, kRelaxed);
+        test_one(lane_index, candidate);
+      }
+      continue;
+    }
     lane.wakeups.wait(wakeups, std::memory_order_acquire);
   }
+  if (idle_search) {
+    lane.idle_search->end_thread();
+  }
+  tester.end_thread();
 }
 
 void OnlinePlanner::run_deterministic_slice() noexcept {

@@ -349,6 +349,8 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   std::vector<double> elevations_deg;
   std::vector<double> distances_m;
   double lift_cpu_s = 0.0;
+  double busy_ns = 0.0;
+  double tester_ns = 0.0;
   for (const std::string& name : object_names(options)) {
     const models::ObjectModel object = models::make_builtin_object(name);
     std::unique_ptr<closing::LiftTest> lift_test;
@@ -367,6 +369,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
           options.tester_threads > 0 ? options.tester_threads : default_tester_count();
       config.seed = options.seed + d;
       config.refinement = options.refinement;
+      config.tester_idle_search = options.tester_idle_search;
       UserApproach approach;
       if (options.user_holdable_approaches) {
         approach = user_approach(hand, object, directions[d]);
@@ -405,6 +408,12 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       result.stage2_refinement_closings += counters.stage2_refinement_closings;
       result.stage2_refined_accepted += counters.stage2_refined_accepted;
       result.stage2_capped += counters.stage2_capped;
+      result.idle_search_closings += counters.idle_search_closings;
+      busy_ns += static_cast<double>(counters.stage2_busy_ns);
+      tester_ns += static_cast<double>(config.tester_count) *
+                   static_cast<double>((counters.first_solution_ns >= 0 ? counters.first_solution_ns
+                                                                        : clock.now_ns()) -
+                                       counters.started_ns);
       result.stage1_restarts += counters.restarts;
       if (counters.first_solution_ns < 0) {
         times_s.push_back(options.time_limit_s);
@@ -440,6 +449,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   }
   result.time_to_first_solution_s_median = quantile(times_s, 0.5);
   result.time_to_first_solution_s_p95 = quantile(times_s, 0.95);
+  result.tester_busy_fraction = tester_ns > 0.0 ? busy_ns / tester_ns : 0.0;
   result.approach_elevation_deg_median = quantile(elevations_deg, 0.5);
   result.approach_distance_m_median = quantile(distances_m, 0.5);
   result.lift_cpu_s_per_test =

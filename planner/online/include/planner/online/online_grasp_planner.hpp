@@ -48,6 +48,10 @@ struct OnlineGraspPlannerConfig {
   AnnealingSearchOptions search_flow;
   closing::GraspCheckConfig check;
   GraspRefinementConfig refinement;
+  // Threaded mode: each tester searches on its own (an annealing search of
+  // its own seed, same target and restarts as stage 1) while stage 1 has no
+  // candidate for it (OnlinePlanner's idle searches).
+  bool tester_idle_search = true;
 };
 
 // All spare cores as testers: hardware threads minus one, at least one.
@@ -79,6 +83,8 @@ class OnlineGraspPlanner {
   std::unique_ptr<closing::ClearanceField> clearance_;
   std::unique_ptr<closing::LinkSurfaceSamples> samples_;
   std::unique_ptr<AnnealingSearch> search_;
+  std::vector<std::unique_ptr<AnnealingSearch>> idle_searches_;
+  std::vector<PreGraspSearch*> idle_search_pointers_;
   std::vector<std::unique_ptr<ClosingGraspTester>> testers_;
   std::vector<GraspTester*> tester_pointers_;
   std::unique_ptr<OnlinePlanner> pipeline_;

@@ -58,6 +58,11 @@ struct OnlinePlannerConfig {
   SolutionRanking ranking{};
   // The hand (palm) frame in the tracked wrist frame (the sensor mount).
   Pose X_WristHand = Pose::Identity();
+  // Threaded mode, with idle searches given: a tester whose lane is empty
+  // runs this many steps of its own search before it looks again.
+  std::size_t idle_search_steps_per_batch = 25;
+  // Each idle search's own sorted candidate buffer.
+  std::size_t idle_outbox_capacity = 8;
   // Deterministic mode: work per run_deterministic_slice().
   std::size_t deterministic_stage1_steps = 200;
   std::size_t deterministic_tests = 4;
@@ -68,12 +73,19 @@ class OnlinePlanner {
   // `testers` are used one per thread (threaded) or the first only
   // (deterministic). Every reference must outlive the planner.
   // initial_X_ObjectWrist is used until the first value in wrist_input.
-  // Allocates all its memory here.
+  // `idle_searches`: empty, or one search per tester (each with its own
+  // random stream), which that tester runs on its own thread whenever its
+  // lane is empty, testing what it finds. Why: on a 2-core machine the one
+  // tester waited for stage 1's candidates 50-75 % of the time on the slow
+  // bench approaches; the idle search turns that wait into candidates.
+  // It follows the same target and restarts as stage 1. Deterministic
+  // slices do not use it. Allocates all its memory here.
   OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& search,
                 std::span<GraspTester* const> testers, const MonotonicClock& clock,
                 LatestValueBox<WristPoseInput>& wrist_input,
                 LatestValueBox<SolutionSnapshot>& snapshot_output,
-                const Pose& initial_X_ObjectWrist);
+                const Pose& initial_X_ObjectWrist,
+                std::span<PreGraspSearch* const> idle_searches = {});
   ~OnlinePlanner();
   OnlinePlanner(const OnlinePlanner&) = delete;
   OnlinePlanner& operator=(const OnlinePlanner&) = delete;
@@ -110,12 +122,25 @@ class OnlinePlanner {
   // Why SPSC lanes rather than one multi-consumer queue: Boost's MPMC queue
   // reads recycled nodes by design, which ThreadSanitizer (rightly, by the
   // C++ memory model) reports as a race; per-tester lanes are race-free.
+  // What an idle search follows: stage 1's target and its restarts.
+  struct SearchTarget {
+    RowMajorPose X_ObjectHand{};
+    std::uint64_t generation = 0;
+    std::uint64_t restarts = 0;
+  };
   struct TesterLane {
-    TesterLane(std::size_t candidate_capacity, std::size_t result_capacity)
-        : candidates(candidate_capacity), results(result_capacity) {}
+    TesterLane(std::size_t candidate_capacity, std::size_t result_capacity,
+               std::size_t idle_capacity)
+        : candidates(candidate_capacity), results(result_capacity), idle_outbox(idle_capacity) {}
     boost::lockfree::spsc_queue<CandidatePreGrasp> candidates;  // stage 1 -> tester
     boost::lockfree::spsc_queue<TestedGrasp> results;           // tester -> stage 1
     std::atomic<std::uint64_t> wakeups{0};                      // bumped on push and on stop
+    // Idle search (tester thread only, but for `target`, written by stage 1).
+    PreGraspSearch* idle_search = nullptr;
+    LatestValueBox<SearchTarget> target;
+    CandidateOutbox idle_outbox;
+    SearchTarget followed{};
+    bool following = false;  // followed holds a target already acted on
   };
 
   void begin_slice(std::int64_t now_ns) noexcept;
@@ -128,6 +153,12 @@ class OnlinePlanner {
   void run_stage1_loop() noexcept;
   void run_tester_loop(std::size_t lane_index) noexcept;
   void test_one(std::size_t lane_index, const CandidatePreGrasp& candidate) noexcept;
+  // Stage-1 thread: tells the idle searches the current target.
+  void publish_search_target() noexcept;
+  // Tester thread: one batch of the lane's idle search; the best candidate
+  // it has, if any, in `candidate`.
+  bool run_idle_search(TesterLane& lane, std::size_t lane_index,
+                       CandidatePreGrasp& candidate) noexcept;
 
   OnlinePlannerConfig config_;
   PreGraspSearch& search_;
@@ -143,6 +174,7 @@ class OnlinePlanner {
   WristPoseInput last_wrist_{};
   bool have_wrist_input_ = false;
   std::uint64_t target_generation_ = 0;
+  std::uint64_t restarts_ = 0;
   // Last restart, or last retarget that moved the hand beyond the
   // target_motion.hpp thresholds from X_ObjectHandAtSearchStart_.
   std::int64_t search_started_ns_ = 0;

@@ -28,6 +28,13 @@ struct PlannerCountersSnapshot {
   // copies, and accepted grasps that came from one (also in stage2_accepted).
   std::uint64_t stage2_refinement_closings = 0;
   std::uint64_t stage2_refined_accepted = 0;
+  // Planner-clock time the testers spent testing (all testers summed): over
+  // testers x elapsed it says whether stage 2 or stage 1 limits the rate.
+  std::uint64_t stage2_busy_ns = 0;
+  // The testers' idle searches: steps run, and candidates of theirs tested
+  // (also in stage2_closings).
+  std::uint64_t idle_search_steps = 0;
+  std::uint64_t idle_search_closings = 0;
   std::uint64_t snapshots_published = 0;
   // Planner clock when the first solution was published; -1 before.
   std::int64_t first_solution_ns = -1;
@@ -50,6 +57,9 @@ struct PlannerCounters {
   std::atomic<std::uint64_t> results_dropped{0};
   std::atomic<std::uint64_t> stage2_refinement_closings{0};
   std::atomic<std::uint64_t> stage2_refined_accepted{0};
+  std::atomic<std::uint64_t> stage2_busy_ns{0};
+  std::atomic<std::uint64_t> idle_search_steps{0};
+  std::atomic<std::uint64_t> idle_search_closings{0};
   std::atomic<std::uint64_t> snapshots_published{0};
   std::atomic<std::int64_t> first_solution_ns{-1};
   std::atomic<std::int64_t> started_ns{0};
@@ -72,6 +82,9 @@ struct PlannerCounters {
     copy.results_dropped = results_dropped.load(relaxed);
     copy.stage2_refinement_closings = stage2_refinement_closings.load(relaxed);
     copy.stage2_refined_accepted = stage2_refined_accepted.load(relaxed);
+    copy.stage2_busy_ns = stage2_busy_ns.load(relaxed);
+    copy.idle_search_steps = idle_search_steps.load(relaxed);
+    copy.idle_search_closings = idle_search_closings.load(relaxed);
     copy.snapshots_published = snapshots_published.load(relaxed);
     copy.first_solution_ns = first_solution_ns.load(relaxed);
     copy.started_ns = started_ns.load(relaxed);

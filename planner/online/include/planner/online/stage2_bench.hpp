@@ -18,6 +18,7 @@
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/online/closing_grasp_tester.hpp"
 #include "planner/online/executor.hpp"
+#include "planner/online/online_grasp_planner.hpp"
 #include "planner/online/planner_counters.hpp"
 #include "planner/search/potential_quality_energy.hpp"
 
@@ -92,6 +93,8 @@ struct Stage2BenchOptions {
   bool user_holdable_approaches = true;
   // Stage 2's local refinement in the timed runs (the planner's default).
   GraspRefinementConfig refinement;
+  // The testers' idle searches in the timed runs (the planner's default).
+  bool tester_idle_search = OnlineGraspPlannerConfig{}.tester_idle_search;
   // Lift test on up to this many accepted solutions per timed run.
   std::size_t lift_tests_per_run = 2;
   bool run_lift_tests = true;
@@ -142,6 +145,10 @@ struct Stage2Bench {
   std::uint64_t stage2_refinement_closings = 0;  // GraspRefinementConfig
   std::uint64_t stage2_refined_accepted = 0;
   std::uint64_t stage2_capped = 0;
+  // Closings of the testers' own (idle) searches' candidates, and the share
+  // of the timed runs' wall time the testers were testing.
+  std::uint64_t idle_search_closings = 0;
+  double tester_busy_fraction = 0.0;
   std::uint64_t stage1_restarts = 0;  // OnlinePlannerConfig::restart_without_solution_ns
   // Runs whose direction user_approach() raised; runs without any clear
   // path (the plan-command pose was used); the wrist's distance from the
