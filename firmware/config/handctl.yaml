@@ -99,6 +99,7 @@ planner:
   tester_threads: 1         # stage-2 closing testers (thread planner_stage2_tester)
   seed: 1
   slice_s: 0.2              # wrist pose re-read, solutions re-ranked at most this far apart
+  tester_idle_search: true  # testers search on their own while stage 1 has nothing for them
 
 threads:
   rt_loop: {policy: fifo, priority: 80, cpu: 0, stack_kib: 256}

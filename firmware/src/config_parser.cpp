@@ -376,7 +376,7 @@ ControllerConfig parse_document(const YAML::Node& root) {
   }
   if (const YAML::Node planner_node = root["planner"]) {
     const std::string key = "planner";
-    expect_map(planner_node, key, {"tester_threads", "seed", "slice_s"});
+    expect_map(planner_node, key, {"tester_threads", "seed", "slice_s", "tester_idle_search"});
     PlannerSettings& p = config.planner;
     if (const YAML::Node testers = planner_node["tester_threads"]) {
       p.tester_threads =
@@ -387,6 +387,9 @@ ControllerConfig parse_document(const YAML::Node& root) {
           integer(seed, "planner.seed", 0, std::numeric_limits<std::int32_t>::max()));
     }
     p.slice_s = number_or(planner_node, key, "slice_s", p.slice_s, 1e-3, 10.0);
+    if (const YAML::Node idle = planner_node["tester_idle_search"]) {
+      p.tester_idle_search = boolean(idle, "planner.tester_idle_search");
+    }
   }
   if (const YAML::Node threads = root["threads"]) {
     parse_threads(threads, config);

@@ -79,6 +79,7 @@ std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConf
   planner::online::OnlineGraspPlannerConfig planner_config;
   planner_config.tester_count = config.planner.tester_threads;
   planner_config.seed = config.planner.seed;
+  planner_config.tester_idle_search = config.planner.tester_idle_search;
   planner_config.pipeline.slice_period_ns =
       static_cast<std::int64_t>(std::llround(config.planner.slice_s * 1e9));
   planner_config.pipeline.X_WristHand = config.mounting.X_WristHand;

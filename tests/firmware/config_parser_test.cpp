@@ -119,6 +119,16 @@ TEST(ConfigParser, WrongTypeIsNamed) {
   EXPECT_EQ(error.problem, "must be a number, got 'fast'");
 }
 
+TEST(ConfigParser, TesterIdleSearchCanBeTurnedOffAndMustBeABoolean) {
+  EXPECT_TRUE(firmware::parse_config(minimal(), "test.yaml").config->planner.tester_idle_search);
+  const firmware::ConfigResult off =
+      firmware::parse_config(minimal("planner:\n  tester_idle_search: false\n"), "test.yaml");
+  ASSERT_TRUE(off.ok()) << off.error.message();
+  EXPECT_FALSE(off.config->planner.tester_idle_search);
+  const auto error = error_of(minimal("planner:\n  tester_idle_search: sometimes\n"));
+  EXPECT_EQ(error.key, "planner.tester_idle_search");
+}
+
 TEST(ConfigParser, OutOfRangeIsNamed) {
   const auto error = error_of(minimal("rt:\n  rate_hz: 0\n"));
   EXPECT_EQ(error.key, "rt.rate_hz");

@@ -78,12 +78,21 @@ TEST(CollisionWorld, PalmPressedIntoABookGivesUpwardContactsWithTheDepth) {
 
 TEST(OdeThreadScope, AnInnerScopeEndingLeavesTheOuterOnesWorldWorking) {
   // A tester thread holds one scope for its closing checks and another for
-  // its idle search; the inner one ending must not free the thread's ODE data.
+  // its idle search; the inner one ending must not free the thread's ODE
+  // data. (Debian's ODE, without ODE_EXT_mt_collisions, keeps no real
+  // per-thread data, so the collision checks below would pass either way;
+  // the depth is what shows only the outermost scope set up.)
+  ASSERT_EQ(OdeThreadScope::depth_on_this_thread(), 0);
   OdeThreadScope outer;
+  EXPECT_EQ(OdeThreadScope::depth_on_this_thread(), 1);
   const HandModel hand = load_hand("barrett");
   const ObjectModel box = make_builtin_object("box");
   CollisionWorld world(hand, box);
-  { const OdeThreadScope inner; }
+  {
+    const OdeThreadScope inner;
+    EXPECT_EQ(OdeThreadScope::depth_on_this_thread(), 2);
+  }
+  EXPECT_EQ(OdeThreadScope::depth_on_this_thread(), 1);
   Pose X_ObjectHand = Pose::Identity();
   X_ObjectHand.linear() = Eigen::AngleAxisd(std::numbers::pi, Vector3::UnitX()).toRotationMatrix();
   std::vector<Pose> X_ObjectLink(hand.link_count());

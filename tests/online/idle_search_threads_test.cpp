@@ -118,17 +118,21 @@ TEST(IdleSearch, FollowsTheWristAndStageOnesRestarts) {
                         wrist_at(0.0), idle_pointers);
   ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
-  EXPECT_TRUE(wait_until([&] { return idle.retargets() >= 1 && idle.restarts() >= 2; }));
+  // Restarts are followed only once the first target was: both have happened.
+  ASSERT_TRUE(wait_until([&] { return idle.restarts() >= 2; }));
+  const std::uint64_t retargets_before_move = idle.retargets();
   WristPoseInput moved;
   moved.time_ns = clock.now_ns();
   moved.X_ObjectWrist = planner::to_row_major(wrist_at(0.1));
   wrist_box.write(moved);
-  EXPECT_TRUE(wait_until([&] { return idle.retargets() >= 2; }));
+  EXPECT_TRUE(wait_until([&] { return idle.retargets() > retargets_before_move; }));
   planner.stop();
   // Stopped and joined: the idle search's target is safe to read.
   EXPECT_NEAR(idle.target().translation().x(), 0.1, 1e-12);
   EXPECT_NEAR(stage1.target().translation().x(), 0.1, 1e-12);
+  // Restarts published between two idle batches coalesce into one.
   EXPECT_GE(planner.counters().restarts, 2u);
+  EXPECT_LE(idle.restarts(), planner.counters().restarts);
 }
 
 TEST(IdleSearch, StopReturnsPromptlyWhileTestersSearch) {

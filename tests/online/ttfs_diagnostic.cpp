@@ -68,14 +68,11 @@ int main(int argc, char** argv) {
           static_cast<unsigned long long>(c.stage2_refinement_closings),
           static_cast<unsigned long long>(c.stage2_refined_accepted),
           static_cast<unsigned long long>(c.restarts),
-          100.0 * static_cast<double>(c.stage2_busy_ns) /
-              std::max(1.0, static_cast<double>(options.tester_threads > 0
-                                                    ? options.tester_threads
-                                                    : planner::online::default_tester_count()) *
-                                static_cast<double>(
-                                    c.first_solution_ns >= 0
-                                        ? c.first_solution_ns - c.started_ns
-                                        : static_cast<std::int64_t>(1e9 * options.time_limit_s))),
+          100.0 * 1e-9 * static_cast<double>(c.stage2_busy_ns) /
+              (static_cast<double>(options.tester_threads > 0
+                                       ? options.tester_threads
+                                       : planner::online::default_tester_count()) *
+               result.run_wall_s[i]),
           static_cast<unsigned long long>(c.idle_search_steps),
           static_cast<unsigned long long>(c.idle_search_closings));
     }

@@ -44,7 +44,12 @@ struct WatchdogConfig {
 struct PlannerSettings {
   std::size_t tester_threads = 1;  // stage-2 closing testers (threads.planner_stage2_tester)
   std::uint64_t seed = 1;
-  double slice_s = 0.2;       // wrist pose re-read and solutions re-ranked at most this far apart
+  double slice_s = 0.2;  // wrist pose re-read and solutions re-ranked at most this far apart
+  // Testers run their own annealing search while stage 1 has nothing for
+  // them (OnlineGraspPlannerConfig::tester_idle_search). Where stage 1 and
+  // the testers share one pinned core it only splits that core between two
+  // searches; on their own cores it turns the testers' waiting into search.
+  bool tester_idle_search = true;
   double object_scale = 1.0;  // applied to a mesh file (not to a built-in object)
 };
 

@@ -15,6 +15,10 @@ namespace {
 thread_local int scopes_on_this_thread = 0;
 }  // namespace
 
+int OdeThreadScope::depth_on_this_thread() noexcept {
+  return scopes_on_this_thread;
+}
+
 PriorityInheritanceMutex& ode_global_mutex() noexcept {
   static PriorityInheritanceMutex mutex;
   return mutex;

@@ -26,6 +26,8 @@ bool AnnealingSearch::begin_thread() noexcept {
     ode_ = std::make_unique<models::OdeThreadScope>();
     search_ = std::make_unique<search::HandObjectSearch>(hand_, object_, distance_field_,
                                                          X_ObjectHandTarget_, config_);
+    // A new search numbers its candidates from 1 again (a stop() and start()).
+    last_candidate_id_ = 0;
     return true;
   } catch (...) {
     search_.reset();

@@ -52,6 +52,9 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
     if (config.tester_idle_search) {
       search::HandObjectSearchConfig idle_config = search_config;
       idle_config.stage1.seed = idle_search_seed(config.seed, i);
+      // Stage 1 offers the seed pre-grasps along the user's approach; the
+      // same ones from every tester would only be closed again.
+      idle_config.seed_standoffs_m.clear();
       idle_searches_.push_back(std::make_unique<AnnealingSearch>(hand, object, *distance_field_,
                                                                  idle_config, config.search_flow));
       idle_search_pointers_.push_back(idle_searches_.back().get());

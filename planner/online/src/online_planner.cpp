@@ -97,6 +97,13 @@ OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& 
     workers_.push_back(std::make_unique<TesterWorker>(*this, i));
   }
   search_.retarget(X_ObjectHandNow_);
+  // Before their begin_thread, like stage 1: a search set up around the
+  // identity would offer pre-grasps around the object's origin.
+  for (const auto& lane : lanes_) {
+    if (lane->idle_search != nullptr) {
+      lane->idle_search->retarget(X_ObjectHandNow_);
+    }
+  }
 }
 
 OnlinePlanner::~OnlinePlanner() {
@@ -379,8 +386,14 @@ void OnlinePlanner::run_tester_loop(std::size_t lane_index) noexcept {
       continue;
     }
     if (idle_search) {
-      // Stage 1's candidates first: the lane is looked at after every batch.
       if (run_idle_search(lane, lane_index, candidate)) {
+        // Stage 1's candidates first: one that arrived during the batch is
+        // tested before this one, which waits in the idle outbox.
+        if (stop_requested_.load(std::memory_order_acquire) ||
+            lane.candidates.read_available() > 0) {
+          lane.idle_outbox.push_back_best(candidate);
+          continue;
+        }
         counters_.idle_search_closings.fetch_add(1, kRelaxed);
         test_one(lane_index, candidate);
       }

@@ -397,6 +397,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
       planner.stop();  // joins the threads
+      const std::int64_t stopped_ns = clock.now_ns();
       const PlannerCountersSnapshot counters = planner.pipeline().counters();
       result.run_counters.push_back(counters);
       ++result.runs;
@@ -410,10 +411,11 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       result.stage2_capped += counters.stage2_capped;
       result.idle_search_closings += counters.idle_search_closings;
       busy_ns += static_cast<double>(counters.stage2_busy_ns);
-      tester_ns += static_cast<double>(config.tester_count) *
-                   static_cast<double>((counters.first_solution_ns >= 0 ? counters.first_solution_ns
-                                                                        : clock.now_ns()) -
-                                       counters.started_ns);
+      // Testing goes on until stop() has joined, so the busy share is of
+      // the whole run, start to stop.
+      const double run_ns = static_cast<double>(stopped_ns - counters.started_ns);
+      tester_ns += static_cast<double>(config.tester_count) * run_ns;
+      result.run_wall_s.push_back(1e-9 * run_ns);
       result.stage1_restarts += counters.restarts;
       if (counters.first_solution_ns < 0) {
         times_s.push_back(options.time_limit_s);

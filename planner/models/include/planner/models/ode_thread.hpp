@@ -28,6 +28,10 @@ class OdeThreadScope {
   ~OdeThreadScope();
   OdeThreadScope(const OdeThreadScope&) = delete;
   OdeThreadScope& operator=(const OdeThreadScope&) = delete;
+
+  // Scopes alive on the calling thread (they nest: only the outermost sets
+  // up and cleans up). A scope must end on the thread that made it.
+  static int depth_on_this_thread() noexcept;
 };
 
 }  // namespace planner::models

@@ -149,6 +149,7 @@ struct Stage2Bench {
   // of the timed runs' wall time the testers were testing.
   std::uint64_t idle_search_closings = 0;
   double tester_busy_fraction = 0.0;
+  std::vector<double> run_wall_s;     // per run, start() to the end of stop()
   std::uint64_t stage1_restarts = 0;  // OnlinePlannerConfig::restart_without_solution_ns
   // Runs whose direction user_approach() raised; runs without any clear
   // path (the plan-command pose was used); the wrist's distance from the
