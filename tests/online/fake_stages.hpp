@@ -24,6 +24,26 @@ using planner::online::CandidateOutbox;
 using planner::online::CandidatePreGrasp;
 using planner::online::TestedGrasp;
 
+// The wrist 15 cm below the object, x_m along x, hand axes as the object's.
+inline Pose wrist_at(double x_m) {
+  Pose X_ObjectWrist = Pose::Identity();
+  X_ObjectWrist.translation() = Vector3(x_m, 0.0, -0.15);
+  return X_ObjectWrist;
+}
+
+// Waits (bounded, polling every ms) until `done()` holds; false on time-out.
+template <typename Predicate>
+bool wait_until(Predicate done, std::chrono::milliseconds limit = std::chrono::milliseconds(5000)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return true;
+}
+
 // SplitMix64: tiny, seeded, identical on every platform.
 class SplitMix64 {
  public:

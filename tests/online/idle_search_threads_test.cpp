@@ -29,24 +29,6 @@ using planner::online::WristPoseInput;
 // from the testers' own searches.
 constexpr std::size_t kNever = std::size_t{1} << 62;
 
-Pose wrist_at(double x_m) {
-  Pose X_ObjectWrist = Pose::Identity();
-  X_ObjectWrist.translation() = Vector3(x_m, 0.0, -0.15);
-  return X_ObjectWrist;
-}
-
-template <typename Predicate>
-bool wait_until(Predicate done, std::chrono::milliseconds limit = 5000ms) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      return false;
-    }
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
-}
-
 OnlinePlannerConfig fast_slices() {
   OnlinePlannerConfig config;
   config.slice_period_ns = 5'000'000;

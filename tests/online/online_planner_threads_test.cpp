@@ -23,25 +23,6 @@ using planner::online::OnlinePlannerConfig;
 using planner::online::SolutionSnapshot;
 using planner::online::WristPoseInput;
 
-Pose wrist_at(double x_m) {
-  Pose X_ObjectWrist = Pose::Identity();
-  X_ObjectWrist.translation() = Vector3(x_m, 0.0, -0.15);
-  return X_ObjectWrist;
-}
-
-// Waits (bounded) until `done()` holds; false on time-out.
-template <typename Predicate>
-bool wait_until(Predicate done, std::chrono::milliseconds limit = 5000ms) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      return false;
-    }
-    std::this_thread::sleep_for(1ms);
-  }
-  return true;
-}
-
 TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
   FakeSearch search(1, 20);
   std::array<FakeTester, 3> testers{FakeTester(2, 20000), FakeTester(2, 20000),

@@ -47,12 +47,6 @@ class BurstSearch final : public planner::online::PreGraspSearch {
   std::uint64_t next_id_ = 0;
 };
 
-Pose wrist_at(double x_m) {
-  Pose X_ObjectWrist = Pose::Identity();
-  X_ObjectWrist.translation() = Vector3(x_m, 0.0, -0.15);
-  return X_ObjectWrist;
-}
-
 // One test per slice, every candidate accepted.
 struct Rig {
   explicit Rig(std::size_t candidate_queue_capacity)
