@@ -29,24 +29,30 @@ using planner::online::WristPoseInput;
 // from the testers' own searches.
 constexpr std::size_t kNever = std::size_t{1} << 62;
 
+// What every test's planner is wired to; the planner itself is made in the
+// test (it must be destroyed before these).
+class IdleSearch : public ::testing::Test {
+ protected:
+  SteadyClock clock;
+  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  ThreadExecutor executor;
+};
+
 OnlinePlannerConfig fast_slices() {
   OnlinePlannerConfig config;
   config.slice_period_ns = 5'000'000;
   return config;
 }
 
-TEST(IdleSearch, AStarvedTesterTestsWhatItsOwnSearchFinds) {
+TEST_F(IdleSearch, AStarvedTesterTestsWhatItsOwnSearchFinds) {
   FakeSearch stage1(1, kNever);
   std::array<FakeSearch, 2> idle{FakeSearch(11, 5), FakeSearch(12, 5)};
   std::array<FakeTester, 2> testers{FakeTester(1), FakeTester(1)};
   std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1]};
   std::vector<PreGraspSearch*> idle_pointers{&idle[0], &idle[1]};
-  SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
-  LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, wrist_box, snapshot_box,
                         wrist_at(0.0), idle_pointers);
-  ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
   EXPECT_TRUE(wait_until([&] {
     const SolutionSnapshot* snapshot = snapshot_box.read();
@@ -68,16 +74,12 @@ TEST(IdleSearch, AStarvedTesterTestsWhatItsOwnSearchFinds) {
   }
 }
 
-TEST(IdleSearch, WithoutIdleSearchesAStarvedTesterTestsNothing) {
+TEST_F(IdleSearch, WithoutIdleSearchesAStarvedTesterTestsNothing) {
   FakeSearch stage1(1, kNever);
   FakeTester tester(1);
   std::vector<GraspTester*> tester_pointers{&tester};
-  SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
-  LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, wrist_box, snapshot_box,
                         wrist_at(0.0));
-  ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
   std::this_thread::sleep_for(50ms);
   planner.stop();
@@ -85,20 +87,16 @@ TEST(IdleSearch, WithoutIdleSearchesAStarvedTesterTestsNothing) {
   EXPECT_EQ(planner.counters().idle_search_steps, 0u);
 }
 
-TEST(IdleSearch, FollowsTheWristAndStageOnesRestarts) {
+TEST_F(IdleSearch, FollowsTheWristAndStageOnesRestarts) {
   FakeSearch stage1(1, kNever);
   FakeSearch idle(11, 5);
   FakeTester never_accepts(kNever);
   std::vector<GraspTester*> tester_pointers{&never_accepts};
   std::vector<PreGraspSearch*> idle_pointers{&idle};
-  SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
-  LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlannerConfig config = fast_slices();
   config.restart_without_solution_ns = 10'000'000;
   OnlinePlanner planner(config, stage1, tester_pointers, clock, wrist_box, snapshot_box,
                         wrist_at(0.0), idle_pointers);
-  ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
   // Restarts are followed only once the first target was: both have happened.
   ASSERT_TRUE(wait_until([&] { return idle.restarts() >= 2; }));
@@ -117,18 +115,14 @@ TEST(IdleSearch, FollowsTheWristAndStageOnesRestarts) {
   EXPECT_LE(idle.restarts(), planner.counters().restarts);
 }
 
-TEST(IdleSearch, StopReturnsPromptlyWhileTestersSearch) {
+TEST_F(IdleSearch, StopReturnsPromptlyWhileTestersSearch) {
   FakeSearch stage1(1, kNever);
   FakeSearch idle(11, 1);
   FakeTester busy(kNever, 20000);
   std::vector<GraspTester*> tester_pointers{&busy};
   std::vector<PreGraspSearch*> idle_pointers{&idle};
-  SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
-  LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, wrist_box, snapshot_box,
                         wrist_at(0.0), idle_pointers);
-  ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
   ASSERT_TRUE(wait_until([&] { return busy.tested() > 10; }));
   const auto stop_start = std::chrono::steady_clock::now();
@@ -137,14 +131,11 @@ TEST(IdleSearch, StopReturnsPromptlyWhileTestersSearch) {
   EXPECT_FALSE(planner.running());
 }
 
-TEST(IdleSearch, OneIdleSearchPerTesterAndNeverStageOnesOwn) {
+TEST_F(IdleSearch, OneIdleSearchPerTesterAndNeverStageOnesOwn) {
   FakeSearch stage1(1);
   FakeSearch idle(2);
   std::array<FakeTester, 2> testers{FakeTester(1), FakeTester(1)};
   std::vector<GraspTester*> two_testers{&testers[0], &testers[1]};
-  SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
-  LatestValueBox<SolutionSnapshot> snapshot_box;
   const std::vector<PreGraspSearch*> one{&idle};
   EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, wrist_box, snapshot_box,
                              wrist_at(0.0), one),
