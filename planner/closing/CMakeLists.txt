@@ -8,7 +8,8 @@ add_library(planner_closing STATIC
   src/hand_closer.cpp
   src/lift_test.cpp
   src/lift_contact_surface.cpp
-  src/link_surface_samples.cpp)
+  src/link_surface_samples.cpp
+  src/posture_validity.cpp)
 target_include_directories(planner_closing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_closing
   PUBLIC planner_core planner_models planner_quality

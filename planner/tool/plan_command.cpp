@@ -264,6 +264,7 @@ int run(const PlanOptions& options) {
   report["stage2_invalid_start"] = counters.stage2_invalid_start;
   report["stage2_no_force_closure"] = counters.stage2_no_force_closure;
   report["stage2_below_threshold"] = counters.stage2_below_threshold;
+  report["stage2_invalid_posture"] = counters.stage2_invalid_posture;
   report["candidates_dropped"] = counters.candidates_dropped;
   report["tester_threads"] = options.threads;
   report["X_ObjectWrist"] = planner::to_row_major(X_ObjectWrist);

@@ -1,5 +1,5 @@
 hand_add_gtest(closing_tests
-  SOURCES hand_closer_test.cpp link_surface_samples_test.cpp
+  SOURCES hand_closer_test.cpp link_surface_samples_test.cpp posture_validity_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
 hand_add_gtest(lift_tests
@@ -19,3 +19,9 @@ endif()
 add_executable(lift_diagnostic lift_diagnostic.cpp)
 set_target_properties(lift_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(lift_diagnostic PRIVATE planner_online hand_warnings)
+
+# Not a test: how deep links reach into thin parts (rings, plates, cups) at the
+# start, after the approach and at the end of random closings (issue 15).
+add_executable(thin_part_diagnostic thin_part_diagnostic.cpp)
+set_target_properties(thin_part_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(thin_part_diagnostic PRIVATE planner_closing hand_test_support hand_warnings)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "closing_fixture.hpp"
 #include "test_support/allocation_counter.hpp"
@@ -126,6 +127,19 @@ TEST(HandCloser, StepCapStopsTheClosingAndSaysSo) {
 TEST(HandCloser, PreGraspInCollisionIsReportedInvalid) {
   ClosingRig rig(make_object("cylinder", make_cylinder(0.035, 0.15)));
   const Pose X_ObjectHand = barrett_facing_minus_x(Vector3(0.05, 0.0, 0.0));  // palm inside
+  const auto& result = rig.check->check(X_ObjectHand, kOpen);
+  EXPECT_EQ(rig.check->closing().status, ClosingStatus::invalid_start);
+  EXPECT_FALSE(result.accepted);
+}
+
+TEST(HandCloser, AHandWhollyInsideTheObjectIsAnInvalidStartThoughNoTriangleTouchesIt) {
+  // A 1 m box swallows the whole open hand: no link shape meets a triangle,
+  // so ODE reports nothing; the closer's start check must still refuse it.
+  ClosingRig rig(make_object("big box", make_box(Vector3(1.0, 1.0, 1.0))));
+  const Pose X_ObjectHand = barrett_facing_minus_x(Vector3(0.1, 0.0, 0.0));
+  std::vector<Pose> X_ObjectLink(rig.hand.link_count());
+  ASSERT_TRUE(rig.hand.forward_kinematics(kOpen, X_ObjectHand, X_ObjectLink));
+  ASSERT_FALSE(rig.check->world().hand_collides(X_ObjectLink)) << "premise: ODE sees nothing";
   const auto& result = rig.check->check(X_ObjectHand, kOpen);
   EXPECT_EQ(rig.check->closing().status, ClosingStatus::invalid_start);
   EXPECT_FALSE(result.accepted);

@@ -10,7 +10,7 @@ namespace planner::closing {
 ClearanceField::ClearanceField(const models::ObjectModel& object,
                                const models::SignedDistanceField& exact,
                                ClearanceFieldOptions options)
-    : obstacles_(object.obstacles), cell_size_m_(options.cell_size_m) {
+    : exact_(exact), obstacles_(object.obstacles), cell_size_m_(options.cell_size_m) {
   if (!(options.cell_size_m > 0.0) || !(options.margin_m >= 0.0)) {
     throw std::invalid_argument("ClearanceField: cell size must be > 0 and margin >= 0");
   }

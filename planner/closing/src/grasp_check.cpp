@@ -11,6 +11,7 @@ GraspCheck::GraspCheck(const models::HandModel& hand, const models::ObjectModel&
     : config_(config),
       world_(hand, object),
       closer_(hand, clearance, samples, world_, config.closing, clock),
+      validity_(hand, clearance, config.validity_resolution_m),
       contact_model_(hand, config.contacts),
       evaluator_(config.max_quality_contacts, quality::kDefaultFrictionEdges,
                  quality::kSoftEllipsoidEdges, config.max_facets),
@@ -44,6 +45,16 @@ const GraspCheckResult& GraspCheck::check(const Pose& X_ObjectHand,
   result_.quality = evaluator_.evaluate(contacts, frame_, false);
   result_.force_closure = quality::is_closed(result_.quality);
   result_.accepted = result_.force_closure && result_.quality.epsilon > config_.epsilon_threshold;
+  if (result_.accepted) {
+    const LinkPenetration deepest = validity_.deepest(
+        closer_.link_poses(), config_.max_link_penetration_m - config_.validity_resolution_m);
+    result_.validity_checked = true;
+    result_.deepest_link_penetration_m = deepest.depth_m;
+    result_.deepest_link = deepest.link;
+    result_.invalid_posture = deepest.capped || deepest.depth_m + config_.validity_resolution_m >
+                                                    config_.max_link_penetration_m;
+    result_.accepted = !result_.invalid_posture;
+  }
   if (result_.accepted && config_.compute_volume) {
     const quality::QualityResult with_volume = evaluator_.evaluate(contacts, frame_, true);
     if (with_volume.status == quality::QualityStatus::ok) {

@@ -114,6 +114,22 @@ bool HandCloser::place(std::span<const double> dofs, std::span<Pose> X_ObjectLin
          hand_.forward_kinematics_joints(joints_, X_ObjectHand_, X_ObjectLink);
 }
 
+bool HandCloser::any_link_inside(std::span<const Pose> X_ObjectLink) const noexcept {
+  // ODE's trimesh colliders test triangles against the link shapes, so a
+  // link wholly inside the object meets none and is not reported; one
+  // surface sample per link inside the object (exact distance) catches it
+  // (a link crossing the surface is ODE's to find). From a valid start the
+  // conservative advancement never lets a link pass wholly through.
+  for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+    if (link_has_samples_[link] != 0 &&
+        clearance_.exact_distance(X_ObjectLink[link] * samples_.link(link).points_Link.front()) <
+            -config_.contact_tolerance_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
 double HandCloser::clearance_m(std::size_t link, const Pose& X_ObjectLink) const noexcept {
   // Any clearance past this gives the same, capped, step.
   const double enough_m = config_.max_step_motion_m / config_.advancement_fraction;
@@ -421,7 +437,8 @@ const ClosingResult& HandCloser::close(const Pose& X_ObjectHand,
     breakaway_[d] = std::nan("");
   }
   hand_.clamp_dofs(dofs);
-  if (!place(dofs, X_ObjectLink_) || world_.hand_collides(X_ObjectLink_)) {
+  if (!place(dofs, X_ObjectLink_) || world_.hand_collides(X_ObjectLink_) ||
+      any_link_inside(X_ObjectLink_)) {
     result_.status = ClosingStatus::invalid_start;
     result_.X_ObjectHand = X_ObjectHand_;
     return result_;

@@ -148,6 +148,8 @@ bool ClosingGraspTester::close_and_record(const Pose& X_ObjectHand,
   solution.volume = checked.quality.volume;
   result.closing_status = to_online(closed.status);
   result.force_closure = checked.force_closure;
+  result.invalid_posture = checked.invalid_posture;
+  result.deepest_link_penetration_m = checked.deepest_link_penetration_m;
   const std::span<const closing::ContactRecord> contacts = check_->contacts();
   result.contact_count =
       static_cast<std::uint32_t>(std::min(contacts.size(), result.contacts.size()));

@@ -259,6 +259,7 @@ void OnlinePlanner::publish(std::int64_t now_ns) noexcept {
   snapshot_output_.publish();
   counters_.snapshots_published.fetch_add(1, kRelaxed);
   if (solutions_.size() > 0 && counters_.first_solution_ns.load(kRelaxed) < 0) {
+    first_shown_ = solutions_[0];
     counters_.first_solution_ns.store(now_ns, kRelaxed);
   }
 }
@@ -312,6 +313,8 @@ void OnlinePlanner::test_one(std::size_t lane_index, const CandidatePreGrasp& ca
     counters_.stage2_invalid_start.fetch_add(1, kRelaxed);
   } else if (!accepted && !scratch.force_closure) {
     counters_.stage2_no_force_closure.fetch_add(1, kRelaxed);
+  } else if (!accepted && scratch.invalid_posture) {
+    counters_.stage2_invalid_posture.fetch_add(1, kRelaxed);
   } else if (!accepted) {
     counters_.stage2_below_threshold.fetch_add(1, kRelaxed);
   }

@@ -4,9 +4,11 @@
 // trilinear interpolation (a few ns, against a few hundred for the exact
 // closest-triangle query). It only sizes conservative-advancement steps; the
 // ODE collision check decides contact, so interpolation error costs at most
-// a bisection step. Immutable after construction; share across threads.
+// a bisection step. Keeps a reference to the exact field (exact_distance).
+// Immutable after construction; share across threads.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "planner/core/pose.hpp"
@@ -30,6 +32,13 @@ class ClearanceField {
   // is nearer, of a point in the object frame. \note allocation-free.
   double distance(const Vector3& p_Object) const noexcept;
 
+  // The same distance measured exactly (the object's closest triangles and
+  // the obstacles' analytic distances, no interpolation), for checks that
+  // must not inherit the grid's error (posture_validity.hpp).
+  double exact_distance(const Vector3& p_Object) const noexcept {
+    return std::min(exact_.distance(p_Object), obstacles_.signed_distance(p_Object));
+  }
+
   std::size_t node_count() const noexcept { return values_.size(); }
 
  private:
@@ -40,6 +49,7 @@ class ClearanceField {
                    static_cast<std::size_t>(i)];
   }
 
+  const models::SignedDistanceField& exact_;  // must outlive this field
   models::ObstacleDistanceField obstacles_;
   Vector3 origin_ = Vector3::Zero();
   Vector3 far_corner_ = Vector3::Zero();

@@ -2,7 +2,8 @@
 // (HandCloser), take the ODE contacts at the closed posture, and compute the
 // exact 6-D Ferrari-Canny epsilon (and the GWS volume) with the quality
 // module's fast method. A grasp is accepted when the closing converged, it
-// has force closure and epsilon exceeds a threshold.
+// has force closure, epsilon exceeds a threshold and no link lies inside
+// the object by more than a bound (PostureValidity, independent of ODE).
 //
 // One instance per thread: construct it on the thread that runs check(),
 // inside an models::OdeThreadScope (it owns an ODE CollisionWorld).
@@ -17,6 +18,7 @@
 #include "planner/closing/grasp_contacts.hpp"
 #include "planner/closing/hand_closer.hpp"
 #include "planner/closing/link_surface_samples.hpp"
+#include "planner/closing/posture_validity.hpp"
 #include "planner/core/monotonic_clock.hpp"
 #include "planner/models/collision_world.hpp"
 #include "planner/quality/grasp_quality.hpp"
@@ -42,6 +44,14 @@ struct GraspCheckConfig {
   // Facet pool of the quality solver (~250 bytes each); a grasp needing more
   // is rejected as capacity_exceeded and counted.
   std::size_t max_facets = 50'000;
+  // Validity, checked on every grasp that would be accepted: the deepest
+  // point of any link volume may lie at most this far inside the object or
+  // an obstacle (PostureValidity: exact distance field, independent of the
+  // ODE colliders that produced the posture). A grasp over it is rejected
+  // and flagged invalid_posture. The check certifies the depth to within
+  // validity_resolution_m, and rejects unless depth + resolution <= limit.
+  double max_link_penetration_m = 0.001;
+  double validity_resolution_m = 2.5e-4;
 };
 
 struct GraspCheckResult {
@@ -51,6 +61,11 @@ struct GraspCheckResult {
   std::size_t contact_count = 0;
   double max_penetration_m = 0.0;
   bool raw_contacts_truncated = false;
+  // From the validity check (run only on grasps passing the quality test).
+  bool validity_checked = false;
+  bool invalid_posture = false;
+  double deepest_link_penetration_m = 0.0;
+  int deepest_link = -1;
 };
 
 class GraspCheck {
@@ -76,6 +91,7 @@ class GraspCheck {
   GraspCheckConfig config_;
   models::CollisionWorld world_;
   HandCloser closer_;
+  PostureValidity validity_;
   GraspContactModel contact_model_;
   quality::GraspEvaluator evaluator_;
   quality::WrenchFrame frame_;

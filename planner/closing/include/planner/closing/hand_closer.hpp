@@ -42,7 +42,7 @@ enum class ClosingStatus : std::uint8_t {
   converged,            // every moving DOF stopped by contact or its limit
   step_cap_reached,     // ClosingConfig::max_steps stopped it
   time_budget_reached,  // ClosingConfig::time_budget_ns stopped it
-  invalid_start,        // the pre-grasp was already in collision
+  invalid_start,        // the pre-grasp was already in collision (or a link inside the object)
 };
 
 enum class DofStop : std::uint8_t {
@@ -85,6 +85,7 @@ class HandCloser {
  private:
   bool out_of_budget() noexcept;
   bool place(std::span<const double> dofs, std::span<Pose> X_ObjectLink) noexcept;
+  bool any_link_inside(std::span<const Pose> X_ObjectLink) const noexcept;
   double clearance_m(std::size_t link, const Pose& X_ObjectLink) const noexcept;
   void approach(std::span<double> dofs) noexcept;
   void close_fingers(std::span<double> dofs) noexcept;

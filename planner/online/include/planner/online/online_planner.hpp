@@ -115,6 +115,11 @@ class OnlinePlanner {
   // accepted: what stops stage-1 restarts. Same access rule as above.
   bool has_solution_for_current_target() const noexcept { return solution_since_search_start_; }
   const TestedGrasp& solution(std::size_t rank) const noexcept { return solutions_[rank]; }
+  // The grasp the user was first shown: the best-ranked solution of the
+  // first snapshot that held one (what a bench of the user's outcome must
+  // judge, not whatever ranks first at the end). Same access rule as above;
+  // meaningful once counters().first_solution_ns >= 0.
+  const TestedGrasp& first_shown() const noexcept { return first_shown_; }
 
  private:
   class Stage1Worker;
@@ -170,6 +175,7 @@ class OnlinePlanner {
   // Stage-1 thread state.
   CandidateOutbox outbox_;
   SolutionList solutions_;
+  TestedGrasp first_shown_{};
   Pose X_ObjectHandNow_;
   WristPoseInput last_wrist_{};
   bool have_wrist_input_ = false;

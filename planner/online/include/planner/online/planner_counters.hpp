@@ -23,7 +23,10 @@ struct PlannerCountersSnapshot {
   std::uint64_t stage2_invalid_start = 0;     // pre-grasp in collision at the start
   std::uint64_t stage2_no_force_closure = 0;  // closed, but the contacts have no force closure
   std::uint64_t stage2_below_threshold = 0;   // force closure, epsilon under the threshold
-  std::uint64_t results_dropped = 0;          // solutions lost because the result queue was full
+  // Would have been accepted, but a link lies inside the object beyond the
+  // validity bound (closing::PostureValidity).
+  std::uint64_t stage2_invalid_posture = 0;
+  std::uint64_t results_dropped = 0;  // solutions lost because the result queue was full
   // Local refinement (GraspRefinementConfig): extra closings of perturbed
   // copies, and accepted grasps that came from one (also in stage2_accepted).
   std::uint64_t stage2_refinement_closings = 0;
@@ -54,6 +57,7 @@ struct PlannerCounters {
   std::atomic<std::uint64_t> stage2_invalid_start{0};
   std::atomic<std::uint64_t> stage2_no_force_closure{0};
   std::atomic<std::uint64_t> stage2_below_threshold{0};
+  std::atomic<std::uint64_t> stage2_invalid_posture{0};
   std::atomic<std::uint64_t> results_dropped{0};
   std::atomic<std::uint64_t> stage2_refinement_closings{0};
   std::atomic<std::uint64_t> stage2_refined_accepted{0};
@@ -79,6 +83,7 @@ struct PlannerCounters {
     copy.stage2_invalid_start = stage2_invalid_start.load(relaxed);
     copy.stage2_no_force_closure = stage2_no_force_closure.load(relaxed);
     copy.stage2_below_threshold = stage2_below_threshold.load(relaxed);
+    copy.stage2_invalid_posture = stage2_invalid_posture.load(relaxed);
     copy.results_dropped = results_dropped.load(relaxed);
     copy.stage2_refinement_closings = stage2_refinement_closings.load(relaxed);
     copy.stage2_refined_accepted = stage2_refined_accepted.load(relaxed);

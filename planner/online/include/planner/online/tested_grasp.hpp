@@ -41,6 +41,10 @@ struct TestedGrasp {
   std::array<double, kMaxSolutionDofs> breakaway_at{};
   bool force_closure = false;
   bool accepted = false;  // force closure and epsilon above the threshold
+  // Force closure above the threshold but rejected by the volumetric
+  // validity check (a link deeper than the bound inside the object).
+  bool invalid_posture = false;
+  double deepest_link_penetration_m = 0.0;  // from that check, when it ran
   ClosingStatus closing_status = ClosingStatus::kConverged;
   // Extra closings of perturbed copies (GraspRefinementConfig) this test
   // ran, and whether the grasp reported is one of them.
