@@ -16,6 +16,7 @@ add_library(planner_models STATIC
   src/models_directory.cpp
   src/signed_distance_field.cpp
   src/mesh_distance.cpp
+  src/mesh_containment.cpp
   src/obstacle_distance_field.cpp
   src/ode_thread.cpp
   src/collision_world.cpp

@@ -10,7 +10,8 @@ add_library(planner_online STATIC
   src/online_grasp_planner.cpp
   src/online_planner.cpp
   src/solution_list.cpp
-  src/stage2_bench.cpp)
+  src/stage2_bench.cpp
+  src/user_success_bench.cpp)
 target_include_directories(planner_online PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_online
   PUBLIC planner_core planner_models planner_search planner_closing Boost::headers

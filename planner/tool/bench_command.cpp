@@ -23,6 +23,7 @@
 // header is in the tree the figures are reported missing.
 #if __has_include("planner/online/stage2_bench.hpp")
 #include "planner/online/stage2_bench.hpp"
+#include "planner/online/user_success_bench.hpp"
 #include "std_thread_executor.hpp"
 #define GRASP_TOOL_HAS_STAGE2_BENCH 1
 #else
@@ -105,6 +106,8 @@ nlohmann::json run_bench(const BenchOptions& options) {
   report["machine"] = {
       {"nproc", std::thread::hardware_concurrency()},
       {"cpu_model", model.empty() ? nlohmann::json(nullptr) : nlohmann::json(model)}};
+  // The yardstick of this machine's speed, set beside every absolute figure:
+  // Qhull's epsilon on the same 4-contact grasps (machine.yardstick_*).
   report["medians"] = nlohmann::json::object();
   nlohmann::json& medians = report["medians"];
 
@@ -116,6 +119,7 @@ nlohmann::json run_bench(const BenchOptions& options) {
   put(report, "epsilon_qhull_us_4c", epsilon.epsilon_qhull_us_4c);
   put(report, "epsilon_speedup_vs_qhull", epsilon.epsilon_speedup_vs_qhull);
   medians["epsilon"] = {{"rounds", epsilon_rounds}, {"over", "rounds of 16 grasps"}};
+  report["machine"]["yardstick_epsilon_qhull_us_4c"] = epsilon.epsilon_qhull_us_4c;
 
   // Stage 1 on one core.
   planner::search::Stage1ThroughputOptions stage1_options;
@@ -181,30 +185,11 @@ nlohmann::json run_bench(const BenchOptions& options) {
   }
   grasp_tool::StdThreadExecutor executor;
   const planner::online::Stage2Bench stage2 =
-      planner::online::measure_stage2(executor, stage2_options);
+      planner::online::measure_stage2_closings(stage2_options);
   put(report, "stage2_closings_per_s",
       stage2.stage2_closings_timed > 0 ? std::optional<double>(stage2.stage2_closings_per_s)
                                        : std::nullopt,
       "no closing was timed");
-  // Runs without a solution count as the time limit (censored), so a
-  // quantile is known only when at least that share of runs was solved.
-  const auto solved_share =
-      stage2.runs > 0 ? static_cast<double>(stage2.runs_solved) / static_cast<double>(stage2.runs)
-                      : 0.0;
-  const std::string censored = std::to_string(stage2.runs_solved) + " of " +
-                               std::to_string(stage2.runs) + " runs found a solution within " +
-                               std::to_string(stage2_options.time_limit_s) + " s";
-  put(report, "time_to_first_solution_s_median",
-      solved_share >= 0.5 ? std::optional<double>(stage2.time_to_first_solution_s_median)
-                          : std::nullopt,
-      censored);
-  put(report, "time_to_first_solution_s_p95",
-      solved_share >= 0.95 ? std::optional<double>(stage2.time_to_first_solution_s_p95)
-                           : std::nullopt,
-      censored);
-  put(report, "lift_success_rate",
-      stage2.lift_tests > 0 ? std::optional<double>(stage2.lift_success_rate) : std::nullopt,
-      "no accepted solution was lift-tested");
   nlohmann::json materials = nlohmann::json::array();
   for (const auto& rate : stage2.force_closure_by_material) {
     materials.push_back(
@@ -216,41 +201,95 @@ nlohmann::json run_bench(const BenchOptions& options) {
          {"force_closure_rate",
           rate.closings > 0 ? number_or_null(rate.force_closure_rate) : nlohmann::json(nullptr)}});
   }
-  report["stage2_details"] = {
-      {"closings_timed", stage2.stage2_closings_timed},
-      {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
-      {"runs", stage2.runs},
-      {"runs_solved", stage2.runs_solved},
-      {"time_limit_s", stage2_options.time_limit_s},
-      {"closings", stage2.stage2_closings},
-      {"accepted", stage2.stage2_accepted},
-      {"invalid_start", stage2.stage2_invalid_start},
-      {"no_force_closure", stage2.stage2_no_force_closure},
-      {"below_threshold", stage2.stage2_below_threshold},
-      {"refinement_closings", stage2.stage2_refinement_closings},
-      {"refined_accepted", stage2.stage2_refined_accepted},
-      {"capped", stage2.stage2_capped},
-      {"idle_search_closings", stage2.idle_search_closings},
-      {"tester_busy_fraction", stage2.tester_busy_fraction},
-      {"stage1_restarts", stage2.stage1_restarts},
-      {"approach_poses", options.plan_poses
-                             ? "plan-command poses as they are"
-                             : "user-holdable (palm 8 cm short of the object, raised "
-                               "until the palm's path is clear)"},
-      {"approaches_raised", stage2.approaches_raised},
-      {"approaches_not_clear", stage2.approaches_not_clear},
-      {"approach_elevation_deg_median", stage2.approach_elevation_deg_median},
-      {"approach_distance_m_median", stage2.approach_distance_m_median},
-      {"lift_tests", stage2.lift_tests},
-      {"lift_held", stage2.lift_held},
-      {"lift_tests_refined", stage2.lift_tests_refined},
-      {"lift_held_refined", stage2.lift_held_refined},
-      {"lift_cpu_ms_per_test", 1e3 * stage2.lift_cpu_s_per_test},
-      {"objects", stage2.object_names},
-      {"object_runs_solved", stage2.object_runs_solved},
-      {"force_closure_by_material", materials}};
-  medians["time_to_first_solution"] = {{"runs", stage2.runs},
-                                       {"over", "objects x 8 approach directions"}};
+  report["stage2_details"] = {{"closings_timed", stage2.stage2_closings_timed},
+                              {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
+                              {"force_closure_by_material", materials}};
+
+  // What the user gets (issue 15): random user approaches, the first grasp
+  // shown, checked for validity by containment and lift-tested; seeds on
+  // and off over the same approaches.
+  planner::online::UserSuccessOptions user_options;
+  if (options.quick) {
+    user_options.objects = {"cylinder", "torus"};
+    user_options.runs_per_object = 2;
+  }
+  const planner::online::UserSuccessMode seeds_on =
+      planner::online::measure_user_success(executor, user_options, true);
+  const planner::online::UserSuccessMode seeds_off =
+      planner::online::measure_user_success(executor, user_options, false);
+  const auto censored_note = [&](const planner::online::UserSuccessMode& mode) {
+    return std::to_string(mode.solved) + " of " + std::to_string(mode.runs) +
+           " runs showed a grasp within " + std::to_string(user_options.time_limit_s) +
+           " s; unsolved runs count as the limit, so a quantile is reported only when at least "
+           "that share of runs was solved";
+  };
+  const auto solved_share = [](const planner::online::UserSuccessMode& mode) {
+    return mode.runs > 0 ? static_cast<double>(mode.solved) / static_cast<double>(mode.runs) : 0.0;
+  };
+  put(report, "time_to_first_solution_s_median",
+      solved_share(seeds_on) >= 0.5
+          ? std::optional<double>(seeds_on.time_to_first_solution_s_median)
+          : std::nullopt,
+      censored_note(seeds_on));
+  put(report, "time_to_first_solution_s_p95",
+      solved_share(seeds_on) >= 0.95 ? std::optional<double>(seeds_on.time_to_first_solution_s_p95)
+                                     : std::nullopt,
+      censored_note(seeds_on));
+  put(report, "lift_success_rate",
+      seeds_on.lift_tests > 0 ? std::optional<double>(static_cast<double>(seeds_on.lift_held) /
+                                                      static_cast<double>(seeds_on.lift_tests))
+                              : std::nullopt,
+      "no valid first-shown grasp was lift-tested");
+  put(report, "user_success_rate",
+      seeds_on.runs > 0 ? std::optional<double>(seeds_on.success.rate) : std::nullopt, "no run");
+  put(report, "user_success_rate_seeds_off",
+      seeds_off.runs > 0 ? std::optional<double>(seeds_off.success.rate) : std::nullopt, "no run");
+  const auto mode_json = [&](const planner::online::UserSuccessMode& mode) {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const auto& row : mode.objects) {
+      objects.push_back({{"object", row.name},
+                         {"runs", row.runs},
+                         {"solved", row.solved},
+                         {"valid", row.valid},
+                         {"held", row.held},
+                         {"success_rate", row.success.rate},
+                         {"success_wilson95", {row.success.low, row.success.high}}});
+    }
+    return nlohmann::json{{"seeds", mode.seeds},
+                          {"runs", mode.runs},
+                          {"successes", mode.successes},
+                          {"success_rate", mode.success.rate},
+                          {"success_wilson95", {mode.success.low, mode.success.high}},
+                          {"solved", mode.solved},
+                          {"time_to_first_solution_s_median", mode.time_to_first_solution_s_median},
+                          {"time_to_first_solution_s_p95", mode.time_to_first_solution_s_p95},
+                          {"lift_tests", mode.lift_tests},
+                          {"lift_held", mode.lift_held},
+                          {"solutions_checked", mode.solutions_checked},
+                          {"solutions_invalid", mode.solutions_invalid},
+                          {"deepest_link_depth_mm", 1e3 * mode.deepest_link_depth_m},
+                          {"stage2_closings", mode.stage2_closings},
+                          {"stage2_invalid_posture", mode.stage2_invalid_posture},
+                          {"containment_check_cpu_s", mode.check_cpu_s},
+                          {"objects", objects}};
+  };
+  report["user_success"] = {
+      {"seeds_on", mode_json(seeds_on)},
+      {"seeds_off", mode_json(seeds_off)},
+      {"method",
+       "per object " + std::to_string(user_options.runs_per_object) +
+           " random user approaches (direction level to " +
+           std::to_string(static_cast<int>(user_options.max_elevation_deg)) +
+           " deg, aim point up to 30 % of the max radius off the centre of mass, wrist roll "
+           "within +-90 deg, palm 5-15 cm short of first touch, raised until its path misses "
+           "the table or stand), the same approaches with the stage-1 seed pre-grasps on and "
+           "off; success = a grasp shown within " +
+           std::to_string(user_options.time_limit_s) +
+           " s whose links reach at most 1 mm into the object (ray-parity containment of link "
+           "volume samples every 1.5 mm, exact distance of those inside) and which holds the "
+           "lift test; unsolved runs fail; Wilson 95 % intervals"}};
+  medians["time_to_first_solution"] = {{"runs", seeds_on.runs},
+                                       {"over", "random user approaches, seeds on"}};
   // Issue 5: the stage-1 energy space's effect on stage 2, same candidate
   // collection as the closing figures (--quick: its tiny counts).
   const planner::online::EnergySpaceComparison spaces =
@@ -283,8 +322,9 @@ nlohmann::json run_bench(const BenchOptions& options) {
            " candidates per object, each closed once with the default GraspCheck and material; "
            "rates over converged closings; CPU of the collecting thread"}};
 #else
-  for (const char* key : {"stage2_closings_per_s", "time_to_first_solution_s_median",
-                          "time_to_first_solution_s_p95", "lift_success_rate"}) {
+  for (const char* key :
+       {"stage2_closings_per_s", "time_to_first_solution_s_median", "time_to_first_solution_s_p95",
+        "lift_success_rate", "user_success_rate", "user_success_rate_seeds_off"}) {
     put(report, key, std::nullopt, "stage-2 measurements are not in this build");
   }
 #endif

@@ -4,6 +4,12 @@ hand_add_gtest(online_tests
           user_approach_test.cpp energy_space_effect_test.cpp target_generation_test.cpp
           grasp_refinement_test.cpp
   LIBRARIES planner_online)
+# Minutes under qemu: integration, host only.
+hand_add_gtest(thin_part_solutions_tests
+  SOURCES thin_part_solutions_test.cpp
+  LIBRARIES planner_online
+  LABELS integration
+  TIMEOUT 300)
 hand_add_gtest(online_threads_tests
   SOURCES online_planner_threads_test.cpp idle_search_threads_test.cpp
   LIBRARIES planner_online Threads::Threads
@@ -23,3 +29,9 @@ target_link_libraries(ttfs_diagnostic PRIVATE planner_online hand_warnings Threa
 add_executable(closing_diagnostic closing_diagnostic.cpp)
 set_target_properties(closing_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(closing_diagnostic PRIVATE planner_online hand_warnings)
+
+# Issue-15 tool (not a test): every planner solution on thin-part solids
+# against the analytic oracle.
+add_executable(thin_part_planner_diagnostic thin_part_planner_diagnostic.cpp)
+set_target_properties(thin_part_planner_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(thin_part_planner_diagnostic PRIVATE planner_online hand_test_support hand_warnings)

@@ -19,6 +19,8 @@ FIGURES = [
     "time_to_first_solution_s_median",
     "time_to_first_solution_s_p95",
     "lift_success_rate",
+    "user_success_rate",
+    "user_success_rate_seeds_off",
 ]
 # Measured by modules that are in the tree: these must be numbers.
 ALWAYS_MEASURED = FIGURES[:5]
@@ -63,6 +65,16 @@ def main():
         failures.append(f"machine.nproc missing or < 1: {machine!r}")
     if "cpu_model" not in machine:
         failures.append("machine.cpu_model absent")
+    if not isinstance(machine.get("yardstick_epsilon_qhull_us_4c"), (int, float)):
+        failures.append("machine.yardstick_epsilon_qhull_us_4c absent")
+    for mode in ("seeds_on", "seeds_off"):
+        block = report.get("user_success", {}).get(mode, {})
+        low, high = (block.get("success_wilson95") or [None, None])
+        rate = block.get("success_rate")
+        if not all(isinstance(v, (int, float)) for v in (low, high, rate)) or not low <= rate <= high:
+            failures.append(f"user_success.{mode}: rate/interval missing or inconsistent: {block!r}")
+        if block.get("runs", 0) < 1 or block.get("solutions_invalid", -1) < 0:
+            failures.append(f"user_success.{mode}: no runs or no validity count")
     if "medians" not in report:
         failures.append("medians absent")
     if failures:

@@ -3,6 +3,7 @@
 
 #include <time.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +21,7 @@
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
+#include "planner/online/bench_support.hpp"
 #include "planner/online/online_grasp_planner.hpp"
 #include "planner/quality/friction_table.hpp"
 #include "planner/search/approach_space.hpp"
@@ -31,31 +33,6 @@ namespace planner::online {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-
-class SteadyMonotonicClock final : public MonotonicClock {
- public:
-  std::int64_t now_ns() const noexcept override {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               SteadyClock::now().time_since_epoch())
-        .count();
-  }
-};
-
-double thread_cpu_s() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-// Nearest-rank quantile of a sorted copy; 0 for no values.
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) {
-    return 0.0;
-  }
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
 
 std::vector<std::string> object_names(const Stage2BenchOptions& options) {
   if (!options.objects.empty()) {
@@ -75,7 +52,7 @@ constexpr quality::Material kMaterials[] = {quality::Material::glass,   quality:
 }  // namespace
 
 Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Object,
-                        const Vector3& from, double distance_m) {
+                        const Vector3& from, double distance_m, double roll_rad) {
   const Matrix3 R_HandApproach = hand.X_HandApproach().linear();
   const Vector3 approach_Object = -from.normalized();
   Vector3 up = Vector3::UnitZ();
@@ -86,6 +63,8 @@ Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Obj
   R_ObjectApproach.col(2) = approach_Object;
   R_ObjectApproach.col(0) = (up - up.dot(approach_Object) * approach_Object).normalized();
   R_ObjectApproach.col(1) = R_ObjectApproach.col(2).cross(R_ObjectApproach.col(0));
+  R_ObjectApproach =
+      R_ObjectApproach * Eigen::AngleAxisd(roll_rad, Vector3::UnitZ()).toRotationMatrix();
   Pose X_ObjectHand = Pose::Identity();
   X_ObjectHand.linear() = R_ObjectApproach * R_HandApproach.transpose();
   X_ObjectHand.translation() = center_Object + distance_m * from.normalized();
@@ -94,6 +73,12 @@ Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Obj
 
 UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
                            const Vector3& from, double standoff_m) {
+  return user_approach(hand, object, from, standoff_m, object.mass.center_of_mass_m, 0.0);
+}
+
+UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
+                           const Vector3& from, double standoff_m, const Vector3& aim_Object,
+                           double roll_rad) {
   const search::ApproachSpace space(
       search::approach_space_for(hand, search::ApproachSpaceConfig{}));
   const search::SearchState start = space.default_state();
@@ -121,7 +106,7 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
     }
     return touched.empty() ? Touch::nothing : Touch::the_object;
   };
-  const Vector3 center = object.mass.center_of_mass_m;
+  const Vector3 center = aim_Object;
   // Far enough out that the palm starts clear of the object from any side.
   const double far_m = object.max_radius_m + 0.30;
   constexpr double kSlideStep_m = 0.002;
@@ -130,7 +115,7 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
   // when it touches an obstacle first (or never touches the object).
   const auto first_object_touch_m = [&](const Vector3& direction) {
     for (double distance_m = far_m; distance_m > 0.0; distance_m -= kSlideStep_m) {
-      switch (palm_touch(wrist_pose_towards(hand, center, direction, distance_m))) {
+      switch (palm_touch(wrist_pose_towards(hand, center, direction, distance_m, roll_rad))) {
         case Touch::an_obstacle:
           return -1.0;
         case Touch::the_object:
@@ -146,7 +131,8 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
   const double azimuth = std::atan2(direction.y(), direction.x());
   const double start_elevation_deg = std::asin(std::clamp(direction.z(), -1.0, 1.0)) / degree;
   UserApproach approach;
-  approach.X_ObjectWrist = wrist_pose_towards(hand, center, direction, approach.distance_m);
+  approach.X_ObjectWrist =
+      wrist_pose_towards(hand, center, direction, approach.distance_m, roll_rad);
   approach.elevation_deg = start_elevation_deg;
   for (int step = 0; start_elevation_deg + 5.0 * (step - 1) < 90.0; ++step) {
     const double elevation_deg = std::min(start_elevation_deg + 5.0 * step, 90.0);
@@ -159,7 +145,8 @@ UserApproach user_approach(const models::HandModel& hand, const models::ObjectMo
     if (touch_m > 0.0) {
       // Backed off along the same clear path, so the start is clear too.
       approach.distance_m = touch_m + standoff_m;
-      approach.X_ObjectWrist = wrist_pose_towards(hand, center, raised, approach.distance_m);
+      approach.X_ObjectWrist =
+          wrist_pose_towards(hand, center, raised, approach.distance_m, roll_rad);
       approach.elevation_deg = elevation_deg;
       approach.raised = step > 0;
       approach.clear = true;
@@ -406,6 +393,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       result.stage2_invalid_start += counters.stage2_invalid_start;
       result.stage2_no_force_closure += counters.stage2_no_force_closure;
       result.stage2_below_threshold += counters.stage2_below_threshold;
+      result.stage2_invalid_posture += counters.stage2_invalid_posture;
       result.stage2_refinement_closings += counters.stage2_refinement_closings;
       result.stage2_refined_accepted += counters.stage2_refined_accepted;
       result.stage2_capped += counters.stage2_capped;

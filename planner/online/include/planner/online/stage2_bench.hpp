@@ -27,8 +27,10 @@ namespace planner::online {
 // The wrist as `grasp-tool plan` places it: 15 cm from `center_Object` along
 // the unit direction `from` (object towards hand), approach axis pointing at
 // the centre, hand x as close to object +z as possible.
+// roll_rad turns the hand about its approach axis from there (a user's
+// wrist roll).
 Pose wrist_pose_towards(const models::HandModel& hand, const Vector3& center_Object,
-                        const Vector3& from, double distance_m = 0.15);
+                        const Vector3& from, double distance_m = 0.15, double roll_rad = 0.0);
 
 // How far short of the object a user's palm is when a new approach starts
 // (see user_approach): the paper's sequence is initial approach, finger
@@ -64,6 +66,11 @@ struct UserApproach {
 };
 UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
                            const Vector3& from, double standoff_m = kUserApproachStandoff_m);
+// The same, pointing at aim_Object (not the centre of mass) with the wrist
+// rolled by roll_rad about the approach axis.
+UserApproach user_approach(const models::HandModel& hand, const models::ObjectModel& object,
+                           const Vector3& from, double standoff_m, const Vector3& aim_Object,
+                           double roll_rad);
 
 // The benchmark's 8 approach directions (object frame, towards the hand):
 // 4 level (azimuth 0, 90, 180, 270 deg), 3 at 45 deg elevation (azimuth 45,
@@ -142,6 +149,7 @@ struct Stage2Bench {
   std::uint64_t stage2_invalid_start = 0;
   std::uint64_t stage2_no_force_closure = 0;
   std::uint64_t stage2_below_threshold = 0;
+  std::uint64_t stage2_invalid_posture = 0;
   std::uint64_t stage2_refinement_closings = 0;  // GraspRefinementConfig
   std::uint64_t stage2_refined_accepted = 0;
   std::uint64_t stage2_capped = 0;
