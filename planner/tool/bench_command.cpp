@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -35,29 +36,31 @@ namespace {
 struct BenchOptions {
   bool json = false;
   bool quick = false;  // small counts: a smoke run of every measurement
-  // Time to first solution from the plan-command wrist poses as they are,
-  // not moved to where a user can hold the open hand (see user_approach).
-  bool plan_poses = false;
+  // User-success runs per object and mode (0: the default, 17 per object,
+  // 204 over the 12 built-ins).
+  std::size_t runs_per_object = 0;
 };
 
 void print_bench_usage(std::FILE* stream) {
   std::fputs(
-      "usage: grasp-tool bench [--json] [--quick] [--plan-poses]\n"
+      "usage: grasp-tool bench [--json] [--quick] [--runs-per-object N]\n"
       "\n"
-      "Measures the planner on this machine: epsilon (fast vs Qhull), stage-1\n"
-      "evaluations/s, stage-2 closings/s, time to the first solution over the\n"
-      "object set x 8 approaches, lift-test success. About 1.5-2 minutes in\n"
+      "Measures the planner on this machine: epsilon (fast vs Qhull; the Qhull\n"
+      "time is the machine yardstick), stage-1 evaluations/s, stage-2\n"
+      "closings/s, and what the user gets: per built-in object N random user\n"
+      "approaches (default 17: 204 runs), each run with the stage-1 seed\n"
+      "pre-grasps on and then off, the threaded planner until it shows a grasp\n"
+      "(1 s limit); the first grasp shown is checked for links inside the\n"
+      "object (ray-parity containment) and lift-tested. User success = shown\n"
+      "within 1 s, valid and held; unsolved runs fail. About 15 minutes in\n"
       "full on a 2-core machine; --quick uses small counts (seconds; figures\n"
       "are rough).\n"
       "\n"
-      "Each approach starts where a user would: pointing at the object's\n"
-      "centre along the direction, the palm 8 cm short of where it would\n"
-      "first touch the object, the direction raised in 5 deg steps until\n"
-      "the palm, slid along its approach axis, reaches the object before\n"
-      "the table or stand. --plan-poses starts from the pose `grasp-tool\n"
-      "plan` uses as it is (wrist 15 cm from the centre: for low objects\n"
-      "the palm's path runs into the table, for large ones it starts on or\n"
-      "inside the object).\n",
+      "A user approach: direction from level to straight above, aim point up to\n"
+      "30 % of the object's radius off its centre, wrist roll within +-90 deg,\n"
+      "the palm 5-15 cm short of where it would first touch the object, the\n"
+      "direction raised in 5 deg steps until that path misses the table or\n"
+      "stand.\n",
       stream);
 }
 
@@ -175,7 +178,6 @@ nlohmann::json run_bench(const BenchOptions& options) {
 
 #if GRASP_TOOL_HAS_STAGE2_BENCH
   planner::online::Stage2BenchOptions stage2_options;
-  stage2_options.user_holdable_approaches = !options.plan_poses;
   if (options.quick) {
     stage2_options.objects = {"cylinder"};
     stage2_options.time_limit_s = 0.5;
@@ -212,6 +214,9 @@ nlohmann::json run_bench(const BenchOptions& options) {
   if (options.quick) {
     user_options.objects = {"cylinder", "torus"};
     user_options.runs_per_object = 2;
+  }
+  if (options.runs_per_object > 0) {
+    user_options.runs_per_object = options.runs_per_object;
   }
   const planner::online::UserSuccessMode seeds_on =
       planner::online::measure_user_success(executor, user_options, true);
@@ -335,7 +340,12 @@ nlohmann::json run_bench(const BenchOptions& options) {
 
 int run_bench_command(std::span<char*> arguments) {
   BenchOptions options;
-  for (const char* argument : arguments) {
+  bool skip_next = false;
+  for (const auto& argument : arguments) {
+    if (skip_next) {
+      skip_next = false;
+      continue;
+    }
     const std::string_view flag = argument;
     if (flag == "--help" || flag == "-h") {
       print_bench_usage(stdout);
@@ -345,8 +355,16 @@ int run_bench_command(std::span<char*> arguments) {
       options.json = true;
     } else if (flag == "--quick") {
       options.quick = true;
-    } else if (flag == "--plan-poses") {
-      options.plan_poses = true;
+    } else if (flag == "--runs-per-object") {
+      const std::size_t index = static_cast<std::size_t>(&argument - arguments.data());
+      char* end = nullptr;
+      const long runs = index + 1 < arguments.size() ? std::strtol(arguments[index + 1], &end, 10) : 0;
+      if (runs < 1 || runs > 10000 || end == nullptr || *end != '\0') {
+        std::fprintf(stderr, "grasp-tool bench: --runs-per-object needs a count 1-10000\n");
+        return 2;
+      }
+      options.runs_per_object = static_cast<std::size_t>(runs);
+      skip_next = true;
     } else {
       std::fprintf(stderr, "grasp-tool bench: unknown option '%s'\n\n", argument);
       print_bench_usage(stderr);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <numbers>
+#include <random>
 
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
@@ -127,6 +128,41 @@ TEST_F(BarrettOverBox, CrossedFingersCollideWithEachOther) {
   const std::array<double, 4> half = {std::numbers::pi / 2, 1.0, 1.0, 0.0};
   ASSERT_TRUE(hand.forward_kinematics(half, far, X_ObjectLink));
   EXPECT_FALSE(world.hand_collides(X_ObjectLink));
+}
+
+TEST_F(BarrettOverBox, HandCollidesAgreesWithContactsOnRandomPosturesIntoTheTableAndItself) {
+  // hand_collides (one contact asked) must answer what contacts() finds,
+  // link by link: ODE 0.16's box-box collider misses deep penetrations when
+  // asked with CONTACTS_UNIMPORTANT, which let fingertips sink 5-15 mm into
+  // the table and through each other.
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal;
+  std::vector<CollisionContact> contacts(256);
+  std::size_t colliding = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::array<double, 4> dofs{};
+    for (std::size_t d = 0; d < 4; ++d) {
+      dofs[d] = hand.dofs()[d].lower + unit(random) * (hand.dofs()[d].upper - hand.dofs()[d].lower);
+    }
+    Pose X_ObjectHand = Pose::Identity();
+    X_ObjectHand.linear() =
+        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
+            .normalized()
+            .toRotationMatrix();
+    // Around the box's foot, where links reach into the table.
+    X_ObjectHand.translation() =
+        Vector3(0.2 * (unit(random) - 0.5), 0.2 * (unit(random) - 0.5), 0.12 * unit(random) - 0.02);
+    ASSERT_TRUE(hand.forward_kinematics(dofs, X_ObjectHand, X_ObjectLink));
+    for (std::size_t link = 0; link < hand.link_count(); ++link) {
+      const LinkMask mask = LinkMask{1} << link;
+      const bool any_contact = world.contacts(X_ObjectLink, mask, contacts) > 0;
+      EXPECT_EQ(world.hand_collides(X_ObjectLink, mask), any_contact)
+          << "trial " << trial << " link " << hand.links()[link].name;
+      colliding += any_contact ? 1 : 0;
+    }
+  }
+  EXPECT_GT(colliding, 200u);  // many of the postures do collide
 }
 
 TEST_F(BarrettOverBox, QueriesAllocateNothingAfterWarmUp) {

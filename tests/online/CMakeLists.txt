@@ -35,3 +35,9 @@ target_link_libraries(closing_diagnostic PRIVATE planner_online hand_warnings)
 add_executable(thin_part_planner_diagnostic thin_part_planner_diagnostic.cpp)
 set_target_properties(thin_part_planner_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(thin_part_planner_diagnostic PRIVATE planner_online hand_test_support hand_warnings)
+
+# Issue-15 tool (not a test): the validity check's rejections on the
+# built-in objects against containment and the obstacles' exact depth.
+add_executable(validity_diagnostic validity_diagnostic.cpp)
+set_target_properties(validity_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(validity_diagnostic PRIVATE planner_online hand_warnings)

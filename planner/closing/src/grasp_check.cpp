@@ -11,7 +11,7 @@ GraspCheck::GraspCheck(const models::HandModel& hand, const models::ObjectModel&
     : config_(config),
       world_(hand, object),
       closer_(hand, clearance, samples, world_, config.closing, clock),
-      validity_(hand, clearance, config.validity_resolution_m),
+      validity_(hand, clearance, config.validity_resolution_m, 200'000, &object.mesh),
       contact_model_(hand, config.contacts),
       evaluator_(config.max_quality_contacts, quality::kDefaultFrictionEdges,
                  quality::kSoftEllipsoidEdges, config.max_facets),

@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include "planner/models/mesh_distance.hpp"
+
 namespace planner::closing {
 
 namespace {
@@ -22,8 +24,15 @@ constexpr std::size_t kStackCells = 128;
 }  // namespace
 
 PostureValidity::PostureValidity(const models::HandModel& hand, const ClearanceField& field,
-                                 double resolution_m, std::size_t max_lookups)
-    : field_(field), resolution_m_(resolution_m), max_lookups_(max_lookups) {
+                                 double resolution_m, std::size_t max_lookups,
+                                 const models::TriangleMesh* confirm_mesh, double confirm_above_m,
+                                 std::size_t max_confirmations)
+    : field_(field),
+      resolution_m_(resolution_m),
+      max_lookups_(max_lookups),
+      confirm_mesh_(confirm_mesh),
+      confirm_above_m_(confirm_above_m),
+      max_confirmations_(max_confirmations) {
   using Type = models::CollisionShape::Type;
   for (std::size_t link = 0; link < hand.link_count(); ++link) {
     for (const models::CollisionShape& from : hand.links()[link].shapes) {
@@ -121,8 +130,19 @@ LinkPenetration PostureValidity::deepest(std::span<const Pose> X_ObjectLink,
       }
       if (radius_m <= resolution_m_) {
         if (depth_at_center > result.depth_m && inside_shape(shape, cell.center_Shape)) {
-          result.depth_m = depth_at_center;
-          result.link = shape.link;
+          double depth_m = depth_at_center;
+          if (confirm_mesh_ != nullptr && depth_m > confirm_above_m_ &&
+              result.confirmations < max_confirmations_) {
+            ++result.confirmations;
+            const Vector3 p_Object = X_ObjectShape * cell.center_Shape;
+            depth_m =
+                -std::min(models::exact_signed_distance(*confirm_mesh_, p_Object).signed_distance_m,
+                          field_.obstacle_distance(p_Object));
+          }
+          if (depth_m > result.depth_m) {
+            result.depth_m = depth_m;
+            result.link = shape.link;
+          }
         }
         continue;
       }

@@ -12,6 +12,10 @@
 namespace planner::models {
 namespace {
 
+// The contact count in dCollide's flags (ODE's NUMC_MASK, in an internal
+// header).
+constexpr int kContactCountMask = 0xffff;
+
 // Trimesh data must outlive its geoms; ODE keeps pointers into these arrays.
 struct TriMeshStore {
   std::vector<dReal> vertices;
@@ -111,10 +115,19 @@ struct CollisionWorld::Impl {
       if (!aabbs_overlap(geom, other)) {
         continue;
       }
+      // ODE 0.16's box-box and capsule-box colliders return no contact for
+      // many deeply penetrating poses when asked with CONTACTS_UNIMPORTANT
+      // (a box sunk 1-15 mm into the table: 440 of 648 orientations missed;
+      // tests/models/collision_world_test, HandCollidesAgreesWithContacts),
+      // so the flag is kept only where a trimesh is involved, whose colliders
+      // honour it (it lets them stop at the first triangle).
+      const bool trimesh_pair =
+          dGeomGetClass(geom) == dTriMeshClass || dGeomGetClass(other) == dTriMeshClass;
+      const int pair_flags = trimesh_pair ? flags : (flags & kContactCountMask);
       int count = 0;
       {
         const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
-        count = dCollide(geom, other, flags, buffer.data(), sizeof(dContactGeom));
+        count = dCollide(geom, other, pair_flags, buffer.data(), sizeof(dContactGeom));
       }
       for (int c = 0; c < count; ++c) {
         if (!sink(buffer[static_cast<std::size_t>(c)])) {

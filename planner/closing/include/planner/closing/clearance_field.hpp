@@ -35,6 +35,9 @@ class ClearanceField {
   // The same distance measured exactly (the object's closest triangles and
   // the obstacles' analytic distances, no interpolation), for checks that
   // must not inherit the grid's error (posture_validity.hpp).
+  double obstacle_distance(const Vector3& p_Object) const noexcept {
+    return obstacles_.signed_distance(p_Object);
+  }
   double exact_distance(const Vector3& p_Object) const noexcept {
     return std::min(exact_.distance(p_Object), obstacles_.signed_distance(p_Object));
   }

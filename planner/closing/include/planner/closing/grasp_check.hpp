@@ -70,6 +70,8 @@ struct GraspCheckResult {
 
 class GraspCheck {
  public:
+  // hand, object, clearance and samples must outlive the check (the validity
+  // check re-measures near-violations on object.mesh).
   GraspCheck(const models::HandModel& hand, const models::ObjectModel& object,
              const ClearanceField& clearance, const LinkSurfaceSamples& samples,
              const GraspCheckConfig& config, const MonotonicClock* clock);

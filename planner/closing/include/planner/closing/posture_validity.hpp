@@ -31,7 +31,8 @@ struct LinkPenetration {
   double depth_m = 0.0;  // >= 0: deepest link point inside anything, 0 if none
   int link = -1;         // the link holding it, -1 if none
   std::size_t lookups = 0;
-  bool capped = false;  // the lookup cap stopped the search (then depth is a lower bound)
+  std::size_t confirmations = 0;  // brute-force re-measurements
+  bool capped = false;            // the lookup cap stopped the search (then depth is a lower bound)
 };
 
 class PostureValidity {
@@ -39,8 +40,18 @@ class PostureValidity {
   // `field` supplies the exact object + obstacle distance and must outlive
   // this object. Mesh shapes are checked at their vertices only (a convex
   // piece inside a thin part between vertices is missed: documented).
+  //
+  // With `confirm_mesh` (the object's mesh, outliving this object), a point
+  // the field puts deeper than confirm_above_m is measured again by brute
+  // force (closest triangle, winding-number sign: mesh_distance.hpp), at
+  // most max_confirmations per call: the field's closest-triangle cache can
+  // pick the far face of a wall thinner than its cell (the glass's 2.5 mm
+  // wall: a fingertip touching it read 0.76 mm deep, 0.05 mm by
+  // containment), which would reject a valid grasp.
   PostureValidity(const models::HandModel& hand, const ClearanceField& field,
-                  double resolution_m = 2.5e-4, std::size_t max_lookups = 200'000);
+                  double resolution_m = 2.5e-4, std::size_t max_lookups = 200'000,
+                  const models::TriangleMesh* confirm_mesh = nullptr, double confirm_above_m = 5e-4,
+                  std::size_t max_confirmations = 32);
 
   // Deepest penetration over every link at these poses (object frame).
   // Stops as soon as a point deeper than stop_above_m is found (a check
@@ -66,6 +77,9 @@ class PostureValidity {
   const ClearanceField& field_;
   double resolution_m_;
   std::size_t max_lookups_;
+  const models::TriangleMesh* confirm_mesh_;
+  double confirm_above_m_;
+  std::size_t max_confirmations_;
   std::vector<Shape> shapes_;
 };
 

@@ -63,7 +63,9 @@ class CollisionWorld {
 
   // True if any link in `links` touches the object, an obstacle or (with
   // self-collision on) another hand link. Stops at the first contact
-  // (ODE asked for one contact, CONTACTS_UNIMPORTANT).
+  // (ODE asked for one contact; CONTACTS_UNIMPORTANT only for trimesh
+  // pairs: ODE 0.16's box-box and capsule-box colliders miss deep
+  // penetrations with it).
   bool hand_collides(std::span<const Pose> X_ObjectLink, LinkMask links = kAllLinks) noexcept;
 
   // Fills `out` with up to out.size() contacts of the links in `links`;

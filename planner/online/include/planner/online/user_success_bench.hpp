@@ -49,7 +49,9 @@ struct UserSuccessOptions {
   double roll_max_rad = 1.5707963267948966;
   double standoff_min_m = 0.05;
   double standoff_max_m = 0.15;
-  double max_elevation_deg = 75.0;  // directions from level to this, uniform in angle
+  // Directions from level to straight above, uniform in angle: users reach
+  // low, flat objects (the book, the torus on the table) from above.
+  double max_elevation_deg = 90.0;
   double max_link_depth_m = 0.001;  // validity bound
   double check_spacing_m = 0.0015;  // the containment check's sample grid
   bool run_lift_tests = true;
