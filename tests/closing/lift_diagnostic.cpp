@@ -5,12 +5,16 @@
 // and a summary per epsilon threshold, so a change to the lift model or to
 // acceptance is judged on data. Not a test: a tool for the issue-6 work.
 //
-// usage: lift_diagnostic [candidates_per_object] [joint_torque_nm]
+// usage: lift_diagnostic [--hand NAME] [candidates_per_object] [joint_torque_nm]
 //   [time_step_s] [gravity_m_per_s2] [self_locking 0|1]
 //   [stop_when_decided 0|1] [velocity_motor 0|1] [contact_erp]
 //   [contact_cfm] [solver_iterations] [soft_spin_friction 0|1]
 //   [contact_surface_layer_m] [rest_window_s] [rest_drift_m]
 //   [rest_drift_deg] [rest_limit_fraction] [--quiet]
+// --hand: any hand load_hand() takes (default barrett). Each grasp's line
+// starts with "grasp OBJECT INDEX" (INDEX: its stage-1 candidate's place in
+// collect_pregrasps' list), so two builds' outputs can be joined grasp by
+// grasp; the last column is that lift test's thread CPU.
 #include <time.h>
 
 #include <algorithm>
@@ -40,6 +44,8 @@ double thread_cpu_s() {
 
 struct Row {
   std::string object;
+  std::size_t candidate = 0;  // index in collect_pregrasps' list
+  double cpu_s = 0.0;         // thread CPU of this lift test
   double epsilon = 0.0;
   bool accepted = false;
   std::size_t check_fingers = 0;  // distinct fingers among the quality contacts
@@ -69,10 +75,15 @@ int main(int argc, char** argv) {
   planner::online::Stage2BenchOptions options;
   planner::closing::LiftTestConfig lift_config;
   bool quiet = false;
+  std::string hand_name = "barrett";
   int positional = 0;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quiet") == 0) {
       quiet = true;
+      continue;
+    }
+    if (std::strcmp(argv[i], "--hand") == 0 && i + 1 < argc) {
+      hand_name = argv[++i];
       continue;
     }
     const double value = std::atof(argv[i]);
@@ -130,7 +141,7 @@ int main(int argc, char** argv) {
     }
   }
   const planner::models::OdeThreadScope ode;
-  const planner::models::HandModel hand = planner::models::load_hand("barrett");
+  const planner::models::HandModel hand = planner::models::load_hand(hand_name);
   const planner::closing::GraspCheckConfig check_config;
   std::vector<Row> rows;
   double lift_cpu_s = 0.0;
@@ -141,8 +152,10 @@ int main(int argc, char** argv) {
     const planner::closing::LinkSurfaceSamples samples(hand, check_config.closing.sample_spacing_m);
     planner::closing::GraspCheck check(hand, object, clearance, samples, check_config, nullptr);
     const planner::closing::LiftTest lift(hand, object, lift_config);
-    for (const planner::online::PreGrasp& pregrasp :
-         planner::online::collect_pregrasps(hand, object, field, options)) {
+    const std::vector<planner::online::PreGrasp> pregrasps =
+        planner::online::collect_pregrasps(hand, object, field, options);
+    for (std::size_t candidate = 0; candidate < pregrasps.size(); ++candidate) {
+      const planner::online::PreGrasp& pregrasp = pregrasps[candidate];
       const planner::closing::GraspCheckResult& checked =
           check.check(pregrasp.X_ObjectHand, pregrasp.dofs_rad);
       if (!checked.force_closure) {
@@ -150,6 +163,7 @@ int main(int argc, char** argv) {
       }
       Row row;
       row.object = info.name;
+      row.candidate = candidate;
       row.epsilon = checked.quality.epsilon;
       row.accepted = checked.accepted;
       row.check_fingers = fingers_touching(hand, check.contacts());
@@ -157,24 +171,25 @@ int main(int argc, char** argv) {
       const double start_s = thread_cpu_s();
       row.lift = lift.run(closed.X_ObjectHand, std::span(closed.dofs.data(), closed.dof_count),
                           std::span(closed.breakaway_at.data(), closed.dof_count));
-      lift_cpu_s += thread_cpu_s() - start_s;
+      row.cpu_s = thread_cpu_s() - start_s;
+      lift_cpu_s += row.cpu_s;
       rows.push_back(row);
     }
   }
   if (!quiet) {
     std::printf(
-        "object eps acc fingers(check,lift) links pen_mm held | disp_mm rot_deg +x -x +y -y "
-        "+z -z\n");
+        "grasp object candidate eps acc fingers(check,lift) links pen_mm held | disp_mm/rot_deg "
+        "+x -x +y -y +z -z | simulated_s cpu_ms\n");
     for (const Row& row : rows) {
-      std::printf("%-9s %.3f %d %zu,%zu %zu %.2f %d |", row.object.c_str(), row.epsilon,
-                  row.accepted ? 1 : 0, row.check_fingers, row.lift.initial_contact_fingers,
-                  row.lift.initial_contact_links, 1e3 * row.lift.initial_penetration_m,
-                  row.lift.held ? 1 : 0);
+      std::printf("grasp %-9s %2zu %.3f %d %zu,%zu %zu %.2f %d |", row.object.c_str(),
+                  row.candidate, row.epsilon, row.accepted ? 1 : 0, row.check_fingers,
+                  row.lift.initial_contact_fingers, row.lift.initial_contact_links,
+                  1e3 * row.lift.initial_penetration_m, row.lift.held ? 1 : 0);
       for (std::size_t d = 0; d < 6; ++d) {
         std::printf(" %5.1f/%4.1f", 1e3 * row.lift.displacement_per_direction_m[d],
                     row.lift.rotation_per_direction_rad[d] * 57.29577951308232);
       }
-      std::printf(" | %.3f s\n", row.lift.simulated_s);
+      std::printf(" | %.3f s %.1f ms\n", row.lift.simulated_s, 1e3 * row.cpu_s);
     }
   }
   double simulated_s = 0.0;
@@ -182,12 +197,20 @@ int main(int argc, char** argv) {
     simulated_s += row.lift.simulated_s;
   }
   const double tests = std::max<double>(1.0, static_cast<double>(rows.size()));
+  std::vector<double> cpu_s;
+  for (const Row& row : rows) {
+    cpu_s.push_back(row.cpu_s);
+  }
+  std::sort(cpu_s.begin(), cpu_s.end());
+  const double median_cpu_s = cpu_s.empty() ? 0.0 : cpu_s[cpu_s.size() / 2];
   std::printf(
-      "lift tests %zu, lift CPU %.2f ms and %.3f s simulated per grasp (torque %.3f N m, step "
-      "%.4f s, self-locking %d, stop when decided %d, velocity motor %d)\n",
-      rows.size(), 1e3 * lift_cpu_s / tests, simulated_s / tests, lift_config.joint_torque_nm,
-      lift_config.time_step_s, lift_config.self_locking_fingers ? 1 : 0,
-      lift_config.stop_when_decided ? 1 : 0, lift_config.velocity_motor ? 1 : 0);
+      "hand %s: lift tests %zu, lift CPU %.2f ms mean, %.2f ms median and %.3f s simulated per "
+      "grasp (torque %.3f N m, step %.4f s, self-locking %d, stop when decided %d, velocity motor "
+      "%d)\n",
+      hand.name().c_str(), rows.size(), 1e3 * lift_cpu_s / tests, 1e3 * median_cpu_s,
+      simulated_s / tests, lift_config.joint_torque_nm, lift_config.time_step_s,
+      lift_config.self_locking_fingers ? 1 : 0, lift_config.stop_when_decided ? 1 : 0,
+      lift_config.velocity_motor ? 1 : 0);
   // Acceptance sweep: force closure and epsilon above the threshold.
   for (const double threshold : {0.0, 0.02, 0.05, 0.08, 0.1, 0.15, 0.2}) {
     std::size_t accepted = 0;
