@@ -11,6 +11,7 @@ hand_add_gtest(models_tests
     other_hands_test.cpp
     other_hands_kinematics_test.cpp
     bad_input_test.cpp
+    finger_drive_test.cpp
     models_directory_test.cpp
     ode_global_lock_test.cpp
   LIBRARIES planner_models)

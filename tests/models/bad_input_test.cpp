@@ -97,6 +97,55 @@ TEST_F(BadInput, UnknownJointInACoupling) {
   expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "unknown joint 'f9_spread'"});
 }
 
+TEST_F(BadInput, UnknownFingerDriveType) {
+  const std::string path =
+      barrett_yaml("finger_drive: {type: self_locking,", "finger_drive: {type: worm_gear,");
+  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "finger_drive.type",
+                                          "'self_locking' or 'backdrivable'", "worm_gear"});
+}
+
+TEST_F(BadInput, NonPositiveFingerDriveTorque) {
+  const std::string path = barrett_yaml("joint_torque_nm: 0.5}", "joint_torque_nm: -0.5}");
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml:", "finger_drive.joint_torque_nm must be > 0", "-0.5"});
+}
+
+TEST_F(BadInput, FingerDriveTorqueThatIsNotANumber) {
+  const std::string path = barrett_yaml("joint_torque_nm: 0.5}", "joint_torque_nm: strong}");
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml:", "finger_drive.joint_torque_nm", "expected a number"});
+}
+
+TEST_F(BadInput, UnknownFingerDriveKey) {
+  const std::string path = barrett_yaml("joint_torque_nm: 0.5}", "torque: 0.5}");
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml:", "finger_drive: unknown key 'torque'"});
+}
+
+TEST_F(BadInput, FingerDriveWithoutType) {
+  const std::string path = barrett_yaml("finger_drive: {type: self_locking, joint_torque_nm: 0.5}",
+                                        "finger_drive: {joint_torque_nm: 0.5}");
+  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "missing key 'type'"});
+}
+
+TEST_F(BadInput, ClosingJointWithoutATorqueNamesTheJoint) {
+  // No hand-wide torque, and the URDF's effort limits are 0.
+  const std::string path = barrett_yaml("finger_drive: {type: self_locking, joint_torque_nm: 0.5}",
+                                        "finger_drive: {type: backdrivable}");
+  std::ifstream in(folder / "barrett.urdf");
+  std::stringstream urdf;
+  urdf << in.rdbuf();
+  std::string text = urdf.str();
+  for (auto at = text.find("effort=\"2\""); at != std::string::npos;
+       at = text.find("effort=\"2\"", at)) {
+    text.replace(at, 10, "effort=\"0\"");
+  }
+  write("barrett.urdf", text);
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml", "joint 'f1_proximal'", "DOF 'f1'", "no positive URDF effort",
+                "finger_drive.joint_torque_nm"});
+}
+
 TEST_F(BadInput, MimicCycle) {
   write("cycle.urdf",
         "<robot name=\"cycle\"><link name=\"base\"/><link name=\"a\"/><link name=\"b\"/>"

@@ -93,6 +93,17 @@ palm:
 # rubber-like (friction 1.0 in the fingertip virtual contacts).
 fingertip_material: rubber
 
+# Finger drive (lift test): each finger joint is driven through a worm into
+# a worm gear (devices.md section B), which self-locks: the finger closes
+# further under its torque, but the object cannot push it back open (the
+# finger pucks run with HOLD = 0 and a closed hand still holds). Closing
+# torque 0.5 N m per joint: a proximal link cannot press harder than the
+# TorqueSwitch breakaway torque (breakAwayTorque 0.5, devices.md), and
+# 0.5 N m at the fingertip joint is inside the strain gauge's +-1 N m and
+# below the 1.14 N m at which the firmware relieves the load. (The URDF's
+# effort of 2 N m is not used.)
+finger_drive: {type: self_locking, joint_torque_nm: 0.5}
+
 # DH fingertip point: A3 along the distal link (centre of the rounding).
 fingertips:
   - {link: f1_distal, point: [0.05, 0, 0]}

@@ -10,7 +10,7 @@
     <parent link="palm"/><child link="f1_base"/>
     <origin xyz="0.027 0.105 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.3" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="0.3" effort="3.3" velocity="2"/>
   </joint>
   <link name="f1_prox">
     <collision><origin xyz="0 0.0275 0" rpy="0 0 0"/><geometry><box size="0.017 0.053 0.016"/></geometry></collision>
@@ -19,7 +19,7 @@
     <parent link="f1_base"/><child link="f1_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="3.3" velocity="2"/>
   </joint>
   <link name="f1_mid">
     <collision><origin xyz="0 0.015 0" rpy="0 0 0"/><geometry><box size="0.017 0.028 0.016"/></geometry></collision>
@@ -28,7 +28,7 @@
     <parent link="f1_prox"/><child link="f1_mid"/>
     <origin xyz="0 0.055 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="1.65" velocity="2"/>
   </joint>
   <link name="f1_dist">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -37,7 +37,7 @@
     <parent link="f1_mid"/><child link="f1_dist"/>
     <origin xyz="0 0.03 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.75" velocity="2"/>
     <mimic joint="f1_j2" multiplier="1" offset="0"/>
   </joint>
   <link name="f2_base">
@@ -46,7 +46,7 @@
     <parent link="palm"/><child link="f2_base"/>
     <origin xyz="0 0.11 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.3" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="0.3" effort="3.3" velocity="2"/>
   </joint>
   <link name="f2_prox">
     <collision><origin xyz="0 0.0275 0" rpy="0 0 0"/><geometry><box size="0.017 0.053 0.016"/></geometry></collision>
@@ -55,7 +55,7 @@
     <parent link="f2_base"/><child link="f2_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="3.3" velocity="2"/>
   </joint>
   <link name="f2_mid">
     <collision><origin xyz="0 0.015 0" rpy="0 0 0"/><geometry><box size="0.017 0.028 0.016"/></geometry></collision>
@@ -64,7 +64,7 @@
     <parent link="f2_prox"/><child link="f2_mid"/>
     <origin xyz="0 0.055 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="1.65" velocity="2"/>
   </joint>
   <link name="f2_dist">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -73,7 +73,7 @@
     <parent link="f2_mid"/><child link="f2_dist"/>
     <origin xyz="0 0.03 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.75" velocity="2"/>
     <mimic joint="f2_j2" multiplier="1" offset="0"/>
   </joint>
   <link name="f3_base">
@@ -82,7 +82,7 @@
     <parent link="palm"/><child link="f3_base"/>
     <origin xyz="-0.027 0.105 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.3" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="0.3" effort="3.3" velocity="2"/>
   </joint>
   <link name="f3_prox">
     <collision><origin xyz="0 0.0275 0" rpy="0 0 0"/><geometry><box size="0.017 0.053 0.016"/></geometry></collision>
@@ -91,7 +91,7 @@
     <parent link="f3_base"/><child link="f3_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="3.3" velocity="2"/>
   </joint>
   <link name="f3_mid">
     <collision><origin xyz="0 0.015 0" rpy="0 0 0"/><geometry><box size="0.017 0.028 0.016"/></geometry></collision>
@@ -100,7 +100,7 @@
     <parent link="f3_prox"/><child link="f3_mid"/>
     <origin xyz="0 0.055 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="1.65" velocity="2"/>
   </joint>
   <link name="f3_dist">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -109,7 +109,7 @@
     <parent link="f3_mid"/><child link="f3_dist"/>
     <origin xyz="0 0.03 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.75" velocity="2"/>
     <mimic joint="f3_j2" multiplier="1" offset="0"/>
   </joint>
   <link name="thumb_base">
@@ -118,7 +118,7 @@
     <parent link="palm"/><child link="thumb_base"/>
     <origin xyz="0.045 0.035 0" rpy="0 0 -1.1"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.3" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="0.3" effort="3.3" velocity="2"/>
   </joint>
   <link name="thumb_prox">
     <collision><origin xyz="0 0.0275 0" rpy="0 0 0"/><geometry><box size="0.017 0.053 0.016"/></geometry></collision>
@@ -127,7 +127,7 @@
     <parent link="thumb_base"/><child link="thumb_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="3.3" velocity="2"/>
   </joint>
   <link name="thumb_mid">
     <collision><origin xyz="0 0.015 0" rpy="0 0 0"/><geometry><box size="0.017 0.028 0.016"/></geometry></collision>
@@ -136,7 +136,7 @@
     <parent link="thumb_prox"/><child link="thumb_mid"/>
     <origin xyz="0 0.055 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="1.65" velocity="2"/>
   </joint>
   <link name="thumb_dist">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -145,7 +145,7 @@
     <parent link="thumb_mid"/><child link="thumb_dist"/>
     <origin xyz="0 0.03 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.75" velocity="2"/>
     <mimic joint="thumb_j2" multiplier="1" offset="0"/>
   </joint>
 </robot>

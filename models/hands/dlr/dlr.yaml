@@ -102,6 +102,13 @@ palm:
   approach: {xyz: [0, 0.05, 0.015], rpy: [0, 0, 0]}
   material: rubber
 fingertip_material: rubber
+# Finger drive (lift test): backdrivable, a load above a joint's closing
+# torque pushes the finger back open. DLR Hand II: motors, harmonic drives
+# and belts, backdrivable; 30 N is the fingertip force DLR gives for it
+# (Butterfass et al. 2001; not in reference/).
+# Closing torques: each joint's URDF effort limit, 30 N at the straight
+# finger's tip times the joint's distance to it (make_hands.py).
+finger_drive: {type: backdrivable}
 fingertips:
   - {link: f1_dist, point: [0, 0.025, 0]}
   - {link: f2_dist, point: [0, 0.025, 0]}

@@ -10,7 +10,7 @@
     <parent link="palm"/><child link="index_base"/>
     <origin xyz="0.031 0.09 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.35" upper="0.35" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="0.35" effort="1.62" velocity="2"/>
   </joint>
   <link name="index_prox">
     <collision><origin xyz="0 0.02 0" rpy="0 0 0"/><geometry><box size="0.017 0.038 0.016"/></geometry></collision>
@@ -19,7 +19,7 @@
     <parent link="index_base"/><child link="index_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.35" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="1.57" effort="1.62" velocity="2"/>
   </joint>
   <link name="index_mid">
     <collision><origin xyz="0 0.0115 0" rpy="0 0 0"/><geometry><box size="0.017 0.021 0.016"/></geometry></collision>
@@ -28,7 +28,7 @@
     <parent link="index_prox"/><child link="index_mid"/>
     <origin xyz="0 0.04 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.92" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.92" effort="0.82" velocity="2"/>
   </joint>
   <link name="index_dist">
     <collision><origin xyz="0 0.009 0" rpy="0 0 0"/><geometry><box size="0.017 0.016 0.016"/></geometry></collision>
@@ -37,7 +37,7 @@
     <parent link="index_mid"/><child link="index_dist"/>
     <origin xyz="0 0.023 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.4" effort="0.36" velocity="2"/>
   </joint>
   <link name="middle_base">
   </link>
@@ -45,7 +45,7 @@
     <parent link="palm"/><child link="middle_base"/>
     <origin xyz="0.01 0.09 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.35" upper="0.35" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="0.35" effort="1.84" velocity="2"/>
   </joint>
   <link name="middle_prox">
     <collision><origin xyz="0 0.0225 0" rpy="0 0 0"/><geometry><box size="0.017 0.043 0.016"/></geometry></collision>
@@ -54,7 +54,7 @@
     <parent link="middle_base"/><child link="middle_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.35" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="1.57" effort="1.84" velocity="2"/>
   </joint>
   <link name="middle_mid">
     <collision><origin xyz="0 0.014 0" rpy="0 0 0"/><geometry><box size="0.017 0.026 0.016"/></geometry></collision>
@@ -63,7 +63,7 @@
     <parent link="middle_prox"/><child link="middle_mid"/>
     <origin xyz="0 0.045 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.92" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.92" effort="0.94" velocity="2"/>
   </joint>
   <link name="middle_dist">
     <collision><origin xyz="0 0.0095 0" rpy="0 0 0"/><geometry><box size="0.017 0.017 0.016"/></geometry></collision>
@@ -72,7 +72,7 @@
     <parent link="middle_mid"/><child link="middle_dist"/>
     <origin xyz="0 0.028 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.4" effort="0.38" velocity="2"/>
   </joint>
   <link name="ring_base">
   </link>
@@ -80,7 +80,7 @@
     <parent link="palm"/><child link="ring_base"/>
     <origin xyz="-0.011 0.09 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.35" upper="0.35" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="0.35" effort="1.76" velocity="2"/>
   </joint>
   <link name="ring_prox">
     <collision><origin xyz="0 0.021 0" rpy="0 0 0"/><geometry><box size="0.017 0.04 0.016"/></geometry></collision>
@@ -89,7 +89,7 @@
     <parent link="ring_base"/><child link="ring_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.35" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="1.57" effort="1.76" velocity="2"/>
   </joint>
   <link name="ring_mid">
     <collision><origin xyz="0 0.0135 0" rpy="0 0 0"/><geometry><box size="0.017 0.025 0.016"/></geometry></collision>
@@ -98,7 +98,7 @@
     <parent link="ring_prox"/><child link="ring_mid"/>
     <origin xyz="0 0.042 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.92" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.92" effort="0.92" velocity="2"/>
   </joint>
   <link name="ring_dist">
     <collision><origin xyz="0 0.0095 0" rpy="0 0 0"/><geometry><box size="0.017 0.017 0.016"/></geometry></collision>
@@ -107,7 +107,7 @@
     <parent link="ring_mid"/><child link="ring_dist"/>
     <origin xyz="0 0.027 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.4" effort="0.38" velocity="2"/>
   </joint>
   <link name="little_base">
   </link>
@@ -115,7 +115,7 @@
     <parent link="palm"/><child link="little_base"/>
     <origin xyz="-0.031 0.09 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.35" upper="0.35" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="0.35" effort="1.38" velocity="2"/>
   </joint>
   <link name="little_prox">
     <collision><origin xyz="0 0.0165 0" rpy="0 0 0"/><geometry><box size="0.017 0.031 0.016"/></geometry></collision>
@@ -124,7 +124,7 @@
     <parent link="little_base"/><child link="little_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.35" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.35" upper="1.57" effort="1.38" velocity="2"/>
   </joint>
   <link name="little_mid">
     <collision><origin xyz="0 0.0095 0" rpy="0 0 0"/><geometry><box size="0.017 0.017 0.016"/></geometry></collision>
@@ -133,7 +133,7 @@
     <parent link="little_prox"/><child link="little_mid"/>
     <origin xyz="0 0.033 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.92" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.92" effort="0.72" velocity="2"/>
   </joint>
   <link name="little_dist">
     <collision><origin xyz="0 0.0085 0" rpy="0 0 0"/><geometry><box size="0.017 0.015 0.016"/></geometry></collision>
@@ -142,7 +142,7 @@
     <parent link="little_mid"/><child link="little_dist"/>
     <origin xyz="0 0.019 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.4" effort="0.34" velocity="2"/>
   </joint>
   <link name="thumb_base">
   </link>
@@ -150,7 +150,7 @@
     <parent link="palm"/><child link="thumb_base"/>
     <origin xyz="0.028 0.018 -0.004" rpy="0 0 -0.785398"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.6" upper="1" effort="5" velocity="2"/>
+    <limit lower="-0.6" upper="1" effort="2.1" velocity="2"/>
   </joint>
   <link name="thumb_meta">
     <collision><origin xyz="0 0.0225 0" rpy="0 0 0"/><geometry><box size="0.02 0.043 0.02"/></geometry></collision>
@@ -159,7 +159,7 @@
     <parent link="thumb_base"/><child link="thumb_meta"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.4" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-1.4" upper="0.3" effort="2.1" velocity="2"/>
   </joint>
   <link name="thumb_prox">
     <collision><origin xyz="0 0.0165 0" rpy="0 0 0"/><geometry><box size="0.017 0.031 0.016"/></geometry></collision>
@@ -168,7 +168,7 @@
     <parent link="thumb_meta"/><child link="thumb_prox"/>
     <origin xyz="0 0.045 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.2" upper="1.3" effort="5" velocity="2"/>
+    <limit lower="-0.2" upper="1.3" effort="1.2" velocity="2"/>
   </joint>
   <link name="thumb_dist">
     <collision><origin xyz="0 0.0135 0" rpy="0 0 0"/><geometry><box size="0.017 0.025 0.016"/></geometry></collision>
@@ -177,6 +177,6 @@
     <parent link="thumb_prox"/><child link="thumb_dist"/>
     <origin xyz="0 0.033 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.2" upper="1.5" effort="5" velocity="2"/>
+    <limit lower="-0.2" upper="1.5" effort="0.54" velocity="2"/>
   </joint>
 </robot>

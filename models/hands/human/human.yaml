@@ -157,6 +157,12 @@ palm:
   approach: {xyz: [0, 0.05, 0.013], rpy: [0, 0, 0]}
   material: rubber
 fingertip_material: rubber
+# Finger drive (lift test): backdrivable, a load above a joint's closing
+# torque pushes the finger back open. Tendons and muscles: backdrivable.
+# 20 N is our assumption (a firm grip, under an adult's 40-50 N maximum).
+# Closing torques: each joint's URDF effort limit, 20 N at the straight
+# finger's tip times the joint's distance to it (make_hands.py).
+finger_drive: {type: backdrivable}
 fingertips:
   - {link: index_dist, point: [0, 0.018, 0]}
   - {link: middle_dist, point: [0, 0.019, 0]}

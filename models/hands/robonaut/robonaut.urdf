@@ -36,7 +36,7 @@
     <parent link="palm"/><child link="index_base"/>
     <origin xyz="0.028 0.095 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.3" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="0.3" effort="1.9" velocity="2"/>
   </joint>
   <link name="index_prox">
     <collision><origin xyz="0 0.0225 0" rpy="0 0 0"/><geometry><box size="0.017 0.043 0.016"/></geometry></collision>
@@ -45,7 +45,7 @@
     <parent link="index_base"/><child link="index_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="1.9" velocity="2"/>
   </joint>
   <link name="index_mid">
     <collision><origin xyz="0 0.014 0" rpy="0 0 0"/><geometry><box size="0.017 0.026 0.016"/></geometry></collision>
@@ -54,7 +54,7 @@
     <parent link="index_prox"/><child link="index_mid"/>
     <origin xyz="0 0.045 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="1" velocity="2"/>
   </joint>
   <link name="index_dist">
     <collision><origin xyz="0 0.011 0" rpy="0 0 0"/><geometry><box size="0.017 0.02 0.016"/></geometry></collision>
@@ -63,7 +63,7 @@
     <parent link="index_mid"/><child link="index_dist"/>
     <origin xyz="0 0.028 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.44" velocity="2"/>
     <mimic joint="index_j2" multiplier="1" offset="0"/>
   </joint>
   <link name="middle_base">
@@ -72,7 +72,7 @@
     <parent link="palm"/><child link="middle_base"/>
     <origin xyz="0.005 0.095 0" rpy="0 0 0"/>
     <axis xyz="0 0 -1"/>
-    <limit lower="-0.3" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="0.3" effort="1.9" velocity="2"/>
   </joint>
   <link name="middle_prox">
     <collision><origin xyz="0 0.0225 0" rpy="0 0 0"/><geometry><box size="0.017 0.043 0.016"/></geometry></collision>
@@ -81,7 +81,7 @@
     <parent link="middle_base"/><child link="middle_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="1.9" velocity="2"/>
   </joint>
   <link name="middle_mid">
     <collision><origin xyz="0 0.014 0" rpy="0 0 0"/><geometry><box size="0.017 0.026 0.016"/></geometry></collision>
@@ -90,7 +90,7 @@
     <parent link="middle_prox"/><child link="middle_mid"/>
     <origin xyz="0 0.045 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="1" velocity="2"/>
   </joint>
   <link name="middle_dist">
     <collision><origin xyz="0 0.011 0" rpy="0 0 0"/><geometry><box size="0.017 0.02 0.016"/></geometry></collision>
@@ -99,7 +99,7 @@
     <parent link="middle_mid"/><child link="middle_dist"/>
     <origin xyz="0 0.028 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.44" velocity="2"/>
     <mimic joint="middle_j2" multiplier="1" offset="0"/>
   </joint>
   <link name="ring_prox">
@@ -109,7 +109,7 @@
     <parent link="cup_link"/><child link="ring_prox"/>
     <origin xyz="0.012 0.05 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="1.7" velocity="2"/>
   </joint>
   <link name="ring_mid">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -118,7 +118,7 @@
     <parent link="ring_prox"/><child link="ring_mid"/>
     <origin xyz="0 0.04 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.9" velocity="2"/>
   </joint>
   <link name="ring_dist">
     <collision><origin xyz="0 0.01 0" rpy="0 0 0"/><geometry><box size="0.017 0.018 0.016"/></geometry></collision>
@@ -127,7 +127,7 @@
     <parent link="ring_mid"/><child link="ring_dist"/>
     <origin xyz="0 0.025 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.4" velocity="2"/>
   </joint>
   <link name="little_prox">
     <collision><origin xyz="0 0.02 0" rpy="0 0 0"/><geometry><box size="0.017 0.038 0.016"/></geometry></collision>
@@ -136,7 +136,7 @@
     <parent link="cup_link"/><child link="little_prox"/>
     <origin xyz="-0.01 0.045 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="-0.1" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="-0.1" upper="1.57" effort="1.7" velocity="2"/>
   </joint>
   <link name="little_mid">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -145,7 +145,7 @@
     <parent link="little_prox"/><child link="little_mid"/>
     <origin xyz="0 0.04 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.9" velocity="2"/>
   </joint>
   <link name="little_dist">
     <collision><origin xyz="0 0.01 0" rpy="0 0 0"/><geometry><box size="0.017 0.018 0.016"/></geometry></collision>
@@ -154,7 +154,7 @@
     <parent link="little_mid"/><child link="little_dist"/>
     <origin xyz="0 0.025 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.57" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.57" effort="0.4" velocity="2"/>
   </joint>
   <link name="thumb_base">
   </link>
@@ -162,7 +162,7 @@
     <parent link="palm"/><child link="thumb_base"/>
     <origin xyz="0.035 0.02 -0.005" rpy="0 0 -0.785398"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.3" upper="1.2" effort="5" velocity="2"/>
+    <limit lower="-0.3" upper="1.2" effort="2" velocity="2"/>
   </joint>
   <link name="thumb_prox">
     <collision><origin xyz="0 0.0225 0" rpy="0 0 0"/><geometry><box size="0.02 0.043 0.02"/></geometry></collision>
@@ -171,7 +171,7 @@
     <parent link="thumb_base"/><child link="thumb_prox"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.2" upper="0.3" effort="5" velocity="2"/>
+    <limit lower="-1.2" upper="0.3" effort="2" velocity="2"/>
   </joint>
   <link name="thumb_mid">
     <collision><origin xyz="0 0.015 0" rpy="0 0 0"/><geometry><box size="0.017 0.028 0.016"/></geometry></collision>
@@ -180,7 +180,7 @@
     <parent link="thumb_prox"/><child link="thumb_mid"/>
     <origin xyz="0 0.045 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.4" effort="1.1" velocity="2"/>
   </joint>
   <link name="thumb_dist">
     <collision><origin xyz="0 0.0125 0" rpy="0 0 0"/><geometry><box size="0.017 0.023 0.016"/></geometry></collision>
@@ -189,7 +189,7 @@
     <parent link="thumb_mid"/><child link="thumb_dist"/>
     <origin xyz="0 0.03 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
-    <limit lower="0" upper="1.4" effort="5" velocity="2"/>
+    <limit lower="0" upper="1.4" effort="0.5" velocity="2"/>
     <mimic joint="thumb_mcp" multiplier="1" offset="0"/>
   </joint>
 </robot>

@@ -115,6 +115,13 @@ palm:
   approach: {xyz: [0, 0.05, 0.015], rpy: [0, 0, 0]}
   material: rubber
 fingertip_material: rubber
+# Finger drive (lift test): backdrivable, a load above a joint's closing
+# torque pushes the finger back open. Robonaut: treated as backdrivable
+# (its lead-screw drives may in fact self-lock; reference/ does not say);
+# 20 N is our assumption.
+# Closing torques: each joint's URDF effort limit, 20 N at the straight
+# finger's tip times the joint's distance to it (make_hands.py).
+finger_drive: {type: backdrivable}
 fingertips:
   - {link: index_dist, point: [0, 0.022, 0]}
   - {link: middle_dist, point: [0, 0.022, 0]}

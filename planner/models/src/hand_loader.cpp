@@ -109,6 +109,14 @@ UrdfHand read_urdf(const std::string& path, const PackagePath& packages) {
           joint.lower = parent_joint->limits->lower;
           joint.upper = parent_joint->limits->upper;
         }
+        if (parent_joint->limits) {
+          joint.effort = parent_joint->limits->effort;
+          check_finite(path, "effort limit of joint '" + joint.name + "'", joint.effort);
+          if (joint.effort < 0.0) {
+            throw std::runtime_error(path + ": joint '" + joint.name +
+                                     "' has a negative effort limit");
+          }
+        }
         check_finite(path, "limit of joint '" + joint.name + "'", joint.lower);
         check_finite(path, "limit of joint '" + joint.name + "'", joint.upper);
         if (parent_joint->mimic) {
@@ -431,6 +439,39 @@ void read_eigengrasps(const YamlContext& yaml, const YAML::Node& node, HandDescr
   }
 }
 
+// finger_drive: {type: self_locking | backdrivable, joint_torque_nm: N m}.
+// Without the key: backdrivable, each joint's URDF effort (the conservative
+// reading of a hand whose drive nobody described).
+void read_finger_drive(const YamlContext& yaml, const YAML::Node& node, HandDescription& d) {
+  if (!node.IsMap()) {
+    yaml.fail(node, "finger_drive: expected a map with 'type' and optionally 'joint_torque_nm'");
+  }
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (key != "type" && key != "joint_torque_nm") {
+      yaml.fail(entry.first,
+                "finger_drive: unknown key '" + key + "' (known: type, joint_torque_nm)");
+    }
+  }
+  const YAML::Node type_node = yaml.require(node, "type");
+  const std::string type = yaml.text(type_node, "finger_drive.type");
+  if (type == "self_locking") {
+    d.finger_drive.type = FingerDrive::Type::self_locking;
+  } else if (type == "backdrivable") {
+    d.finger_drive.type = FingerDrive::Type::backdrivable;
+  } else {
+    yaml.fail(type_node,
+              "finger_drive.type must be 'self_locking' or 'backdrivable', not '" + type + "'");
+  }
+  if (const YAML::Node torque = node["joint_torque_nm"]) {
+    const double value = yaml.number(torque, "finger_drive.joint_torque_nm");
+    if (!(value > 0.0)) {
+      yaml.fail(torque, "finger_drive.joint_torque_nm must be > 0 N m, not " + torque.Scalar());
+    }
+    d.finger_drive.joint_torque_nm = value;
+  }
+}
+
 void read_virtual_contacts(const YamlContext& yaml, const YAML::Node& list, HandDescription& d) {
   if (!list.IsSequence()) {
     yaml.fail(list, "virtual_contacts: expected a list");
@@ -494,6 +535,9 @@ HandDescription description_from_yaml(const std::string& yaml_path, const Packag
     }
     if (const auto material = root["fingertip_material"]) {
       d.fingertip_material = yaml.text(material, "fingertip_material");
+    }
+    if (const auto drive = root["finger_drive"]) {
+      read_finger_drive(yaml, drive, d);
     }
     if (const auto tips = root["fingertips"]) {
       for (const auto& tip : tips) {

@@ -83,6 +83,24 @@ HandModel::HandModel(HandDescription description) : d_(std::move(description)) {
   for (std::size_t j = 0; j < d_.joints.size(); ++j) {
     visit(visit, static_cast<int>(j));
   }
+  // Every joint a DOF closes needs a closing torque for the lift test.
+  if (const auto& torque = d_.finger_drive.joint_torque_nm;
+      torque && !(std::isfinite(*torque) && *torque > 0.0)) {
+    fail(d_, "finger_drive.joint_torque_nm must be a positive number of N m");
+  }
+  for (const Dof& dof : d_.dofs) {
+    if (dof.closing_velocity_per_s == 0.0 || d_.finger_drive.joint_torque_nm) {
+      continue;
+    }
+    for (const JointCoupling& coupling : dof.joints) {
+      const Joint& joint = d_.joints[static_cast<std::size_t>(coupling.joint)];
+      if (!(std::isfinite(joint.effort) && joint.effort > 0.0)) {
+        fail(d_, "joint '" + joint.name + "' (closed by DOF '" + dof.name +
+                     "') has no positive URDF effort limit to close with; give one in the URDF "
+                     "or set finger_drive.joint_torque_nm");
+      }
+    }
+  }
   // Eigengrasps.
   const std::size_t n = d_.dofs.size();
   const auto& set = d_.eigengrasps;

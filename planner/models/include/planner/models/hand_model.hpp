@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -52,6 +53,9 @@ struct Joint {
   int mimic_of = -1;
   double mimic_multiplier = 1.0;
   double mimic_offset = 0.0;
+  // URDF <limit effort>: the joint's torque (N m) or force (N) limit; 0 when
+  // the URDF gives none.
+  double effort = 0.0;
 };
 
 struct JointCoupling {
@@ -107,6 +111,23 @@ struct Fingertip {
   Vector3 point_m = Vector3::Zero();  // link frame
 };
 
+// How the finger joints are driven, for the lift test (DESIGN.md section 7:
+// "the hand's own drive model and torque limits"). YAML key finger_drive.
+struct FingerDrive {
+  enum class Type {
+    // Worm or lead-screw drive (the Barrett): a finger closes further under
+    // its torque, but no load on the object can push it back open.
+    self_locking,
+    // Tendons, belts, spur gears: a load above the closing torque pushes the
+    // finger back open.
+    backdrivable,
+  };
+  Type type = Type::backdrivable;
+  // One closing-torque limit (N m) for every driven finger joint; unset: each
+  // joint's URDF effort limit (Joint::effort).
+  std::optional<double> joint_torque_nm;
+};
+
 // Everything a hand file says; filled by the loader, checked by HandModel.
 struct HandDescription {
   std::string name;
@@ -125,12 +146,14 @@ struct HandDescription {
   std::string fingertip_material = "rubber";
   // Link pairs that can touch each other (hand self-collision checks).
   std::vector<std::pair<int, int>> self_collision_pairs;
+  FingerDrive finger_drive;
 };
 
 class HandModel {
  public:
   // Throws std::runtime_error naming description.source on inconsistent data
-  // (sizes, indices, mimic cycles, undriven joints, limits, eigengrasps).
+  // (sizes, indices, mimic cycles, undriven joints, limits, eigengrasps, a
+  // closing joint without a positive finite closing torque).
   explicit HandModel(HandDescription description);
 
   const std::string& name() const noexcept { return d_.name; }
@@ -151,6 +174,13 @@ class HandModel {
     return d_.self_collision_pairs;
   }
   int palm_link() const noexcept { return d_.palm_link; }
+  const FingerDrive& finger_drive() const noexcept { return d_.finger_drive; }
+  // The torque (N m) with which the drive closes joint j: finger_drive's
+  // joint_torque_nm, else the joint's URDF effort limit.
+  double joint_closing_torque_nm(std::size_t joint) const noexcept {
+    return d_.finger_drive.joint_torque_nm ? *d_.finger_drive.joint_torque_nm
+                                           : d_.joints[joint].effort;
+  }
   const Pose& X_HandApproach() const noexcept { return d_.X_HandApproach; }
 
   // -1 when absent. Not for inner loops (string compares).
