@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/models/primitives.hpp"
+
 namespace planner::models {
 namespace {
 
@@ -34,6 +36,34 @@ TEST(ObjectSet, EveryObjectHasVolumeASupportAndRestsOnIt) {
     EXPECT_NEAR(top, 0.0, 1e-9) << info.name;
     EXPECT_GE(object.X_WorldObject.translation().z(), kTableTopHeight_m) << info.name;
   }
+}
+
+// Mass = density x mesh volume, each built-in weighing about what the real
+// object does (object_set.cpp's densities); primitives at the default.
+TEST(ObjectSet, BuiltinMassesAreEverydayMasses) {
+  struct Expected {
+    const char* name;
+    double min_kg;
+    double max_kg;
+  };
+  for (const Expected& expected : {Expected{"flask", 0.3, 0.6}, Expected{"mug", 0.25, 0.4},
+                                   Expected{"book", 0.5, 1.0}, Expected{"bottle", 0.5, 1.0},
+                                   Expected{"airplane", 0.1, 0.3}, Expected{"glass", 0.15, 0.3}}) {
+    const ObjectModel object = make_builtin_object(expected.name);
+    EXPECT_GE(object.mass_kg(), expected.min_kg) << expected.name;
+    EXPECT_LE(object.mass_kg(), expected.max_kg) << expected.name;
+    EXPECT_DOUBLE_EQ(object.mass_kg(), object.density_kg_per_m3 * object.mass.volume_m3);
+  }
+  const ObjectModel cylinder = make_builtin_object("cylinder");
+  EXPECT_DOUBLE_EQ(cylinder.density_kg_per_m3, kDefaultObjectDensity_kg_per_m3);
+  // 35 mm x 150 mm of water, 577 g (the faceted mesh a little less).
+  EXPECT_NEAR(cylinder.mass_kg(), 0.577, 0.01);
+}
+
+TEST(ObjectSet, MeshObjectsGetTheDefaultDensity) {
+  const ObjectModel object = make_object("cube", make_box(Vector3(0.1, 0.1, 0.1)));
+  EXPECT_DOUBLE_EQ(object.density_kg_per_m3, kDefaultObjectDensity_kg_per_m3);
+  EXPECT_NEAR(object.mass_kg(), 1.0, 1e-9);  // a litre of water
 }
 
 TEST(ObjectSet, SingleShellObjectsAreWatertight) {

@@ -1,6 +1,10 @@
 // Built-in objects. Dimensions are everyday sizes chosen by us (the paper
 // shows the objects only in photographs); the object frame has its origin at
 // the centre of the object's footprint with z up, so supports sit at z <= 0.
+// Densities (kg/m^3, over the mesh's volume) make each weigh what the real
+// object does: solid envelopes of containers as filled with water, walls as
+// their material; the primitives keep the default (water). The masses these
+// give are in object_set_test.
 #include "planner/models/object_set.hpp"
 
 #include <filesystem>
@@ -22,8 +26,10 @@ Obstacle table_below(double top_z_m) {
   return table;
 }
 
-ObjectModel on_table(std::string name, TriangleMesh mesh) {
+ObjectModel on_table(std::string name, TriangleMesh mesh,
+                     double density_kg_per_m3 = kDefaultObjectDensity_kg_per_m3) {
   ObjectModel object = make_object(std::move(name), std::move(mesh));
+  object.density_kg_per_m3 = density_kg_per_m3;
   object.X_WorldObject = Pose(Eigen::Translation3d(0.0, 0.0, kTableTopHeight_m));
   object.obstacles.push_back(table_below(0.0));
   return object;
@@ -37,8 +43,9 @@ TriangleMesh resting(TriangleMesh mesh) {
 }
 
 ObjectModel on_stand(std::string name, TriangleMesh mesh, double stand_radius_m,
-                     double stand_height_m) {
+                     double stand_height_m, double density_kg_per_m3) {
   ObjectModel object = make_object(std::move(name), std::move(mesh));
+  object.density_kg_per_m3 = density_kg_per_m3;
   object.X_WorldObject = Pose(Eigen::Translation3d(0.0, 0.0, kTableTopHeight_m + stand_height_m));
   Obstacle stand;
   stand.name = "stand";
@@ -116,17 +123,23 @@ struct Builtin {
 const std::vector<Builtin>& builtins() {
   static const std::vector<Builtin> table = {
       {"flask", "Erlenmeyer-like flask (17 cm) on a narrow 2 cm stand 15 cm high",
-       [] { return on_stand("flask", flask_mesh(), 0.02, 0.15); }},
+       // Solid envelope: a glass flask filled with water.
+       [] { return on_stand("flask", flask_mesh(), 0.02, 0.15, 1000.0); }},
       {"mug", "mug, 8 cm wide, 9.5 cm high, with a handle, on a table",
-       [] { return on_table("mug", mug_mesh()); }},
+       // Its 4 mm walls and handle in stoneware.
+       [] { return on_table("mug", mug_mesh(), 2400.0); }},
       {"book", "closed book 16 x 23 x 3.5 cm lying on a table",
-       [] { return on_table("book", resting(make_box(Vector3(0.16, 0.23, 0.035)))); }},
+       // Paper and board.
+       [] { return on_table("book", resting(make_box(Vector3(0.16, 0.23, 0.035))), 600.0); }},
       {"bottle", "bottle 7 cm wide, 25 cm high, on a table",
-       [] { return on_table("bottle", bottle_mesh()); }},
+       // Solid envelope: full of water.
+       [] { return on_table("bottle", bottle_mesh(), 1000.0); }},
       {"airplane", "model airplane (29 cm long, 34 cm span) on a 1.5 cm stand 12 cm high",
-       [] { return on_stand("airplane", airplane_mesh(), 0.015, 0.12); }},
+       // A hollow plastic desk model.
+       [] { return on_stand("airplane", airplane_mesh(), 0.015, 0.12, 400.0); }},
       {"glass", "drinking glass 7 cm wide, 12 cm high, on a table",
-       [] { return on_table("glass", glass_mesh()); }},
+       // Its 2.5 mm walls and 8 mm base in soda-lime glass.
+       [] { return on_table("glass", glass_mesh(), 2500.0); }},
       {"box", "box 6 x 8 x 12 cm on a table",
        [] { return on_table("box", resting(make_box(Vector3(0.06, 0.08, 0.12)))); }},
       {"cylinder", "cylinder 7 cm wide, 15 cm high, on a table",

@@ -11,6 +11,11 @@
 
 namespace planner::models {
 
+// Density of an object nobody gave one (mesh files, primitives): water,
+// i.e. a full drinks container or a solid plastic part (900-1200). The old
+// lift test's fixed 100 g is a 35 mm x 150 mm cylinder at 173 kg/m^3.
+inline constexpr double kDefaultObjectDensity_kg_per_m3 = 1000.0;
+
 // A static obstacle near the object (table, stand), in the object frame.
 struct Obstacle {
   enum class Shape { box, cylinder };
@@ -27,11 +32,16 @@ struct ObjectModel {
   TriangleMesh mesh;  // object frame, metres
   MassProperties mass;
   double max_radius_m = 0.0;  // from mass.center_of_mass_m
+  // Uniform over the mesh's volume; the lift test's mass is
+  // density_kg_per_m3 * mass.volume_m3 (mass_kg()).
+  double density_kg_per_m3 = kDefaultObjectDensity_kg_per_m3;
   Pose X_WorldObject = Pose::Identity();
   std::vector<Obstacle> obstacles;
   // Load-time remarks (for example "not watertight: mass properties are a
   // best effort"); empty for a clean mesh.
   std::vector<std::string> warnings;
+
+  double mass_kg() const noexcept { return density_kg_per_m3 * mass.volume_m3; }
 };
 
 // Validates the mesh (throws naming `name`), computes mass properties and
