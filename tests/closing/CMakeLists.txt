@@ -4,6 +4,7 @@ hand_add_gtest(closing_tests
   TIMEOUT 300)
 hand_add_gtest(lift_tests
   SOURCES lift_test_test.cpp lift_test_early_stop_test.cpp lift_contact_surface_test.cpp
+    lift_drive_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
 

@@ -11,7 +11,11 @@
 //   [contact_cfm] [solver_iterations] [soft_spin_friction 0|1]
 //   [contact_surface_layer_m] [rest_window_s] [rest_drift_m]
 //   [rest_drift_deg] [rest_limit_fraction] [--quiet]
-// --hand: any hand load_hand() takes (default barrett). Each grasp's line
+// --hand: any hand load_hand() takes (default barrett). --mass-kg M gives
+// every object mass M (the lift test before issue 15: 0.1), --density D every
+// object density D; --settle-s, --max-displacement-m, --torque-nm and
+// --self-locking 0|1 set those LiftTestConfig fields (unset: the defaults,
+// the hand's own drive). Each grasp's line
 // starts with "grasp OBJECT INDEX" (INDEX: its stage-1 candidate's place in
 // collect_pregrasps' list), so two builds' outputs can be joined grasp by
 // grasp; the last column is that lift test's thread CPU.
@@ -76,6 +80,7 @@ int main(int argc, char** argv) {
   planner::closing::LiftTestConfig lift_config;
   bool quiet = false;
   std::string hand_name = "barrett";
+  double mass_kg = 0.0;  // > 0: every object this mass
   int positional = 0;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quiet") == 0) {
@@ -84,6 +89,27 @@ int main(int argc, char** argv) {
     }
     if (std::strcmp(argv[i], "--hand") == 0 && i + 1 < argc) {
       hand_name = argv[++i];
+      continue;
+    }
+    if (i + 1 < argc && std::strncmp(argv[i], "--", 2) == 0) {
+      const std::string flag = argv[i];
+      const double number = std::atof(argv[++i]);
+      if (flag == "--mass-kg") {
+        mass_kg = number;
+      } else if (flag == "--density") {
+        lift_config.object_density_kg_per_m3 = number;
+      } else if (flag == "--settle-s") {
+        lift_config.settle_s = number;
+      } else if (flag == "--max-displacement-m") {
+        lift_config.max_displacement_m = number;
+      } else if (flag == "--torque-nm") {
+        lift_config.joint_torque_nm = number;
+      } else if (flag == "--self-locking") {
+        lift_config.self_locking_fingers = number != 0.0;
+      } else {
+        std::fprintf(stderr, "lift_diagnostic: unknown option %s\n", flag.c_str());
+        return 2;
+      }
       continue;
     }
     const double value = std::atof(argv[i]);
@@ -151,7 +177,15 @@ int main(int argc, char** argv) {
     const planner::closing::ClearanceField clearance(object, field);
     const planner::closing::LinkSurfaceSamples samples(hand, check_config.closing.sample_spacing_m);
     planner::closing::GraspCheck check(hand, object, clearance, samples, check_config, nullptr);
-    const planner::closing::LiftTest lift(hand, object, lift_config);
+    planner::closing::LiftTestConfig object_lift_config = lift_config;
+    if (mass_kg > 0.0) {
+      object_lift_config.object_density_kg_per_m3 = mass_kg / object.mass.volume_m3;
+    }
+    const planner::closing::LiftTest lift(hand, object, object_lift_config);
+    if (!quiet) {
+      std::printf("object %s: volume %.1f cm^3, mass %.3f kg\n", info.name.c_str(),
+                  1e6 * object.mass.volume_m3, lift.object_mass_kg());
+    }
     const std::vector<planner::online::PreGrasp> pregrasps =
         planner::online::collect_pregrasps(hand, object, field, options);
     for (std::size_t candidate = 0; candidate < pregrasps.size(); ++candidate) {
@@ -205,12 +239,15 @@ int main(int argc, char** argv) {
   const double median_cpu_s = cpu_s.empty() ? 0.0 : cpu_s[cpu_s.size() / 2];
   std::printf(
       "hand %s: lift tests %zu, lift CPU %.2f ms mean, %.2f ms median and %.3f s simulated per "
-      "grasp (torque %.3f N m, step %.4f s, self-locking %d, stop when decided %d, velocity motor "
-      "%d)\n",
+      "grasp (torque %s N m, step %.4f s, self-locking %s, settle %.3f s, limit %.1f mm, stop "
+      "when decided %d, velocity motor %d)\n",
       hand.name().c_str(), rows.size(), 1e3 * lift_cpu_s / tests, 1e3 * median_cpu_s,
-      simulated_s / tests, lift_config.joint_torque_nm, lift_config.time_step_s,
-      lift_config.self_locking_fingers ? 1 : 0, lift_config.stop_when_decided ? 1 : 0,
-      lift_config.velocity_motor ? 1 : 0);
+      simulated_s / tests,
+      lift_config.joint_torque_nm ? std::to_string(*lift_config.joint_torque_nm).c_str() : "hand's",
+      lift_config.time_step_s,
+      lift_config.self_locking_fingers ? (*lift_config.self_locking_fingers ? "1" : "0") : "hand's",
+      lift_config.settle_s, 1e3 * lift_config.max_displacement_m,
+      lift_config.stop_when_decided ? 1 : 0, lift_config.velocity_motor ? 1 : 0);
   // Acceptance sweep: force closure and epsilon above the threshold.
   for (const double threshold : {0.0, 0.02, 0.05, 0.08, 0.1, 0.15, 0.2}) {
     std::size_t accepted = 0;

@@ -1,7 +1,7 @@
 // The lift test's early stop changes the cost, not the verdict: a held and a
 // dropped grasp get the same verdict per direction with stop_when_decided as
-// from the full 1 s per direction, and the held one stops early because its
-// object comes to rest.
+// from the full run (the squeeze and 1 s of gravity per direction), and the
+// held one stops early because its object comes to rest.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -30,7 +30,9 @@ TEST(LiftTestEarlyStop, HeldGraspStopsEarlyWithTheFullRunsVerdict) {
   ASSERT_TRUE(full.held);
   EXPECT_TRUE(early.held);
   EXPECT_EQ(early.held_per_direction, full.held_per_direction);
-  EXPECT_NEAR(full.simulated_s, 6.0, 1e-9);
+  const LiftTestConfig defaults;
+  EXPECT_NEAR(full.simulated_s, 6.0 * (defaults.settle_s + defaults.duration_per_direction_s),
+              1e-9);
   // Every direction comes to rest well before its second is up.
   EXPECT_LT(early.simulated_s, 0.5 * full.simulated_s);
   for (std::size_t d = 0; d < 6; ++d) {

@@ -46,9 +46,9 @@ TEST(LiftTest, EnvelopingCylinderGraspHoldsInAllSixDirections) {
   EXPECT_LT(result.max_rotation_rad, config.max_rotation_rad);
   EXPECT_LT(result.initial_penetration_m, config.max_initial_penetration_m);
   EXPECT_EQ(result.initial_contact_fingers, 3u);
-  // The criteria are the issue's: 100 g, 2 cm, 15 degrees, 1 mm.
-  EXPECT_DOUBLE_EQ(config.object_mass_kg, 0.100);
-  EXPECT_DOUBLE_EQ(config.max_displacement_m, 0.02);
+  // The criteria are issue 15's: 10 mm, 15 degrees, 1 mm, after a squeeze.
+  EXPECT_DOUBLE_EQ(config.max_displacement_m, 0.010);
+  EXPECT_GT(config.settle_s, 0.0);
   EXPECT_NEAR(config.max_rotation_rad * 180.0 / std::numbers::pi, 15.0, 1e-12);
   EXPECT_DOUBLE_EQ(config.max_initial_penetration_m, 0.001);
 }

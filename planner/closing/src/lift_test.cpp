@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "planner/closing/lift_contact_surface.hpp"
@@ -102,7 +103,14 @@ Eigen::Vector3d unit_direction(int index) {
 
 LiftTest::LiftTest(const models::HandModel& hand, const models::ObjectModel& object,
                    const LiftTestConfig& config)
-    : hand_(hand), object_(object), config_(config), contact_model_(hand, config.contacts) {}
+    : hand_(hand),
+      object_(object),
+      config_(config),
+      contact_model_(hand, config.contacts),
+      object_mass_kg_(config.object_density_kg_per_m3.value_or(object.density_kg_per_m3) *
+                      std::max(object.mass.volume_m3, 1e-9)),
+      self_locking_(config.self_locking_fingers.value_or(
+          hand.finger_drive().type == models::FingerDrive::Type::self_locking)) {}
 
 LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> closed_dofs,
                              std::span<const double> breakaway_at) const {
@@ -113,9 +121,16 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       !hand_.forward_kinematics_joints(joints, X_ObjectHand, X_ObjectLink)) {
     return result;
   }
-  // Per joint: closing direction of its torque (0: locked) and closing speed.
+  result.object_mass_kg = object_mass_kg_;
+  result.self_locking = self_locking_;
+  // Per joint: closing direction of its torque (0: locked), closing speed
+  // and closing torque.
   std::vector<double> torque_sign(hand_.joint_count(), 0.0);
   std::vector<double> closing_speed(hand_.joint_count(), 0.0);
+  std::vector<double> closing_torque_nm(hand_.joint_count(), 0.0);
+  for (std::size_t j = 0; j < hand_.joint_count(); ++j) {
+    closing_torque_nm[j] = config_.joint_torque_nm.value_or(hand_.joint_closing_torque_nm(j));
+  }
   for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
     const models::Dof& dof = hand_.dofs()[d];
     const bool broken = dof.type == models::Dof::Type::breakaway && d < breakaway_at.size() &&
@@ -156,7 +171,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       indices.push_back(static_cast<dTriIndex>(index));
     }
   }
-  const double density = config_.object_mass_kg / std::max(object_.mass.volume_m3, 1e-9);
+  const double density = object_mass_kg_ / std::max(object_.mass.volume_m3, 1e-9);
   const Matrix3 inertia = object_.mass.inertia_per_density_m5 * density;
   const GeomTag object_tag{-1};
   std::vector<GeomTag> link_tags(hand_.link_count());
@@ -176,7 +191,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     const dSpaceID space = dSimpleSpaceCreate(nullptr);
     const dJointGroupID contact_group = dJointGroupCreate(0);
     const Vector3 gravity = config_.gravity_m_per_s2 * unit_direction(direction);
-    dWorldSetGravity(world, gravity.x(), gravity.y(), gravity.z());
+    dWorldSetGravity(world, 0.0, 0.0, 0.0);  // the squeeze first
     dWorldSetERP(world, config_.joint_erp);
     dWorldSetCFM(world, config_.joint_cfm);
     dWorldSetQuickStepNumIterations(world, config_.solver_iterations);
@@ -184,7 +199,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
 
     const dBodyID object_body = dBodyCreate(world);
     dMass object_mass;
-    dMassSetParameters(&object_mass, config_.object_mass_kg, 0, 0, 0, inertia(0, 0), inertia(1, 1),
+    dMassSetParameters(&object_mass, object_mass_kg_, 0, 0, 0, inertia(0, 0), inertia(1, 1),
                        inertia(2, 2), inertia(0, 1), inertia(0, 2), inertia(1, 2));
     dBodySetMass(object_body, &object_mass);
     dBodySetPosition(object_body, center_Object.x(), center_Object.y(), center_Object.z());
@@ -197,7 +212,12 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     dGeomSetData(object_geom, const_cast<GeomTag*>(&object_tag));
 
     std::vector<dBodyID> link_bodies(hand_.link_count(), nullptr);
-    std::vector<std::pair<dJointID, double>> driven;  // hinge, torque sign
+    struct DrivenHinge {
+      dJointID hinge;
+      double sign;  // closing direction
+      double torque_nm;
+    };
+    std::vector<DrivenHinge> driven;
     for (std::size_t link = 0; link < hand_.link_count(); ++link) {
       const models::Link& description = hand_.links()[link];
       const Pose& X_ObjectThis = X_ObjectLink[link];
@@ -230,7 +250,8 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
                                    ? link_bodies[static_cast<std::size_t>(description.parent_link)]
                                    : nullptr;
         dJointAttach(hinge, link_bodies[link], parent);
-        const models::Joint& joint = hand_.joints()[static_cast<std::size_t>(description.joint)];
+        const auto joint_index = static_cast<std::size_t>(description.joint);
+        const models::Joint& joint = hand_.joints()[joint_index];
         const Vector3 axis_Object = X_ObjectThis.linear() * joint.axis;
         dJointSetHingeAnchor(hinge, X_ObjectThis.translation().x(), X_ObjectThis.translation().y(),
                              X_ObjectThis.translation().z());
@@ -250,9 +271,9 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
             // large explicit torque.
             dJointSetHingeParam(hinge, dParamVel,
                                 sign * closing_speed[static_cast<std::size_t>(description.joint)]);
-            dJointSetHingeParam(hinge, dParamFMax, config_.joint_torque_nm);
+            dJointSetHingeParam(hinge, dParamFMax, closing_torque_nm[joint_index]);
           }
-          driven.emplace_back(hinge, sign);
+          driven.push_back({hinge, sign, closing_torque_nm[joint_index]});
         }
       }
       for (const models::CollisionShape& shape : description.shapes) {
@@ -321,6 +342,8 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       }
       result.initial_contact_fingers = fingers.size();
     }
+    const auto settle_steps =
+        static_cast<int>(std::lround(std::max(0.0, config_.settle_s) / config_.time_step_s));
     const auto steps =
         static_cast<int>(std::lround(config_.duration_per_direction_s / config_.time_step_s));
     // At least one step: a window under half a step must not call every
@@ -329,29 +352,22 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
         std::max(1, static_cast<int>(std::lround(config_.rest_window_s / config_.time_step_s)));
     const bool decided_before = config_.stop_when_decided &&
                                 result.initial_penetration_m > config_.max_initial_penetration_m;
-    double displacement_m = 0.0;  // worst over the direction's run
-    double rotation_rad = 0.0;
-    bool finite = true;
-    int rest_steps = 0;
-    // The object's pose where the current rest window began.
-    Vector3 p_rest_anchor = center_Object;
-    Eigen::Quaterniond q_rest_anchor = Eigen::Quaterniond::Identity();
-    for (int step = 0; step < steps && !decided_before; ++step) {
-      for (const auto& [hinge, sign] : driven) {
+    auto step_world = [&] {
+      for (const DrivenHinge& drive : driven) {
         if (!config_.velocity_motor) {
-          dJointAddHingeTorque(hinge, sign * config_.joint_torque_nm);
+          dJointAddHingeTorque(drive.hinge, drive.sign * drive.torque_nm);
         }
-        if (config_.self_locking_fingers) {
+        if (self_locking_) {
           // Worm drive: the finger may close further but not be pushed back
           // open, so the stop on the opening side follows the joint.
           // (Kept inside the other stop: ODE needs lo <= hi.)
-          const double angle = dJointGetHingeAngle(hinge);
-          const double lo = dJointGetHingeParam(hinge, dParamLoStop);
-          const double hi = dJointGetHingeParam(hinge, dParamHiStop);
-          if (sign > 0.0) {
-            dJointSetHingeParam(hinge, dParamLoStop, std::clamp(angle, lo, hi));
+          const double angle = dJointGetHingeAngle(drive.hinge);
+          const double lo = dJointGetHingeParam(drive.hinge, dParamLoStop);
+          const double hi = dJointGetHingeParam(drive.hinge, dParamHiStop);
+          if (drive.sign > 0.0) {
+            dJointSetHingeParam(drive.hinge, dParamLoStop, std::clamp(angle, lo, hi));
           } else {
-            dJointSetHingeParam(hinge, dParamHiStop, std::clamp(angle, lo, hi));
+            dJointSetHingeParam(drive.hinge, dParamHiStop, std::clamp(angle, lo, hi));
           }
         }
       }
@@ -359,13 +375,52 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       dWorldQuickStep(world, config_.time_step_s);
       dJointGroupEmpty(contact_group);
       result.simulated_s += config_.time_step_s;
-
+    };
+    // The object's motion from a reference pose (position of its centre of
+    // mass, orientation).
+    auto motion_from = [&](const Vector3& p_reference, const Eigen::Quaterniond& q_reference) {
       const dReal* position = dBodyGetPosition(object_body);
       const dReal* quaternion = dBodyGetQuaternion(object_body);
-      const double now_displacement_m =
-          (Vector3(position[0], position[1], position[2]) - center_Object).norm();
-      const double now_rotation_rad =
-          2.0 * std::acos(std::clamp(std::abs(static_cast<double>(quaternion[0])), 0.0, 1.0));
+      const Vector3 p_now(position[0], position[1], position[2]);
+      const Eigen::Quaterniond q_now(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
+      return std::pair((p_now - p_reference).norm(), q_now.angularDistance(q_reference));
+    };
+
+    // Squeeze: no gravity, the fingers close onto the object under their
+    // torque; its motion counts from the planned pose.
+    double settle_displacement_m = 0.0;
+    double settle_rotation_rad = 0.0;
+    for (int step = 0; step < settle_steps && !decided_before; ++step) {
+      step_world();
+      const auto [moved_m, turned_rad] = motion_from(center_Object, Eigen::Quaterniond::Identity());
+      settle_displacement_m = std::max(settle_displacement_m, moved_m);
+      settle_rotation_rad = std::max(settle_rotation_rad, turned_rad);
+    }
+    if (direction == 0) {
+      result.settle_displacement_m = settle_displacement_m;
+      result.settle_rotation_rad = settle_rotation_rad;
+    }
+    bool finite = std::isfinite(settle_displacement_m) && std::isfinite(settle_rotation_rad);
+    const bool settled = finite && settle_displacement_m < config_.max_displacement_m &&
+                         settle_rotation_rad < config_.max_rotation_rad;
+    const bool skip_gravity = decided_before || (config_.stop_when_decided && !settled);
+
+    // Gravity: motion from where the squeeze left the object.
+    dWorldSetGravity(world, gravity.x(), gravity.y(), gravity.z());
+    const dReal* settled_position = dBodyGetPosition(object_body);
+    const dReal* settled_quaternion = dBodyGetQuaternion(object_body);
+    const Vector3 p_settled(settled_position[0], settled_position[1], settled_position[2]);
+    const Eigen::Quaterniond q_settled(settled_quaternion[0], settled_quaternion[1],
+                                       settled_quaternion[2], settled_quaternion[3]);
+    double displacement_m = 0.0;  // worst over the direction's gravity phase
+    double rotation_rad = 0.0;
+    int rest_steps = 0;
+    // The object's pose where the current rest window began.
+    Vector3 p_rest_anchor = p_settled;
+    Eigen::Quaterniond q_rest_anchor = q_settled;
+    for (int step = 0; step < steps && !skip_gravity; ++step) {
+      step_world();
+      const auto [now_displacement_m, now_rotation_rad] = motion_from(p_settled, q_settled);
       finite = std::isfinite(now_displacement_m) && std::isfinite(now_rotation_rad);
       displacement_m = std::max(displacement_m, now_displacement_m);
       rotation_rad = std::max(rotation_rad, now_rotation_rad);
@@ -381,13 +436,15 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       // contacts leave it vibrating at mm/s about a fixed pose) while its
       // worst motion is well inside the limits. The verdict concerns the
       // object only, so finger chatter does not keep the run going.
-      const Vector3 p_now(position[0], position[1], position[2]);
-      const Eigen::Quaterniond q_now(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
-      const bool inside_window = (p_now - p_rest_anchor).norm() < config_.rest_drift_m &&
-                                 q_now.angularDistance(q_rest_anchor) < config_.rest_drift_rad;
+      const auto [drift_m, drift_rad] = motion_from(p_rest_anchor, q_rest_anchor);
+      const bool inside_window =
+          drift_m < config_.rest_drift_m && drift_rad < config_.rest_drift_rad;
       if (!inside_window) {
-        p_rest_anchor = p_now;
-        q_rest_anchor = q_now;
+        const dReal* position = dBodyGetPosition(object_body);
+        const dReal* quaternion = dBodyGetQuaternion(object_body);
+        p_rest_anchor = Vector3(position[0], position[1], position[2]);
+        q_rest_anchor =
+            Eigen::Quaterniond(quaternion[0], quaternion[1], quaternion[2], quaternion[3]);
       }
       const bool resting =
           inside_window &&
@@ -398,6 +455,8 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
         break;
       }
     }
+    displacement_m = std::max(displacement_m, settle_displacement_m);
+    rotation_rad = std::max(rotation_rad, settle_rotation_rad);
     const bool held = !decided_before && finite && displacement_m < config_.max_displacement_m &&
                       rotation_rad < config_.max_rotation_rad;
     result.held_per_direction[static_cast<std::size_t>(direction)] = held;

@@ -1,21 +1,37 @@
-// The physics lift test (state-of-the-art.md §1): with ODE dynamics, hold the
-// hand fixed at the grasp, drive the closed fingers with joint torques, give
-// the object a mass and apply gravity along +-x, +-y, +-z (object frame) in
-// turn, each for a fixed time from the closed grasp. The grasp holds if the
-// object moves less than a distance and an angle in every direction and the
-// closed grasp starts with no penetration beyond a limit.
+// The physics lift test (state-of-the-art.md §1, DESIGN.md §7): with ODE
+// dynamics, hold the hand fixed at the grasp, drive the closed fingers with
+// the hand's own drive, give the object its mass and apply gravity along
+// +-x, +-y, +-z (object frame) in turn. The grasp holds if, in every
+// direction, the object stays within max_displacement_m (10 mm) and
+// max_rotation_rad (15 deg), and the closed grasp starts with no
+// penetration beyond a limit.
 //
-// Model: palm-side links are static geoms; every other link is a rigid body
-// hinged to its parent with its joint's axis, pushed closed by a constant
-// torque and, by default, unable to open (self-locking worm drive); a joint
-// frozen by breakaway is locked instead; finger bodies feel no gravity (the
-// hand holds itself). Friction per contact from the material
-// pair, as in the closing check. Deterministic: fixed steps, fresh world and
-// reseeded ODE random generator per direction (so one lift test at a time
-// per process). Call on a thread inside a models::OdeThreadScope.
+// What one direction simulates (fresh world each time, from the closed
+// posture): settle_s (0.1 s) of squeeze without gravity, the fingers closing
+// under their torque onto the object (the object's motion in it counts
+// against the same limits, from the planned pose); then gravity, for up to
+// duration_per_direction_s (1 s), the object's motion measured from where
+// the squeeze left it. With stop_when_decided (the default) the gravity phase
+// ends early once the verdict is known (see that field), and the first
+// direction that fails ends the test.
+//
+// Drive model, from the hand description (models::FingerDrive): every joint
+// a DOF closes is a velocity motor at the DOF's closing speed whose torque
+// is capped at the joint's closing torque (hand.joint_closing_torque_nm:
+// Barrett 0.5 N m, the others their URDF effort limits); self-locking
+// drives (the Barrett's worm gears) cannot be pushed back open, backdrivable
+// ones (human, DLR, Robonaut) give way to a load above that torque. A joint
+// frozen by breakaway is locked. Palm-side links are static geoms; finger
+// links are rigid bodies that feel no gravity (the hand holds itself).
+// Object mass: its mesh volume times its density (ObjectModel). Friction per
+// contact from the material pair, as in the closing check. Deterministic:
+// fixed steps, fresh world and reseeded ODE random generator per direction
+// (so one lift test at a time per process). Call on a thread inside a
+// models::OdeThreadScope.
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 
 #include "planner/closing/grasp_contacts.hpp"
@@ -26,18 +42,19 @@
 namespace planner::closing {
 
 struct LiftTestConfig {
-  double object_mass_kg = 0.100;
+  // Unset: the object's own density (ObjectModel::density_kg_per_m3); the
+  // mass is the density times the mesh volume either way.
+  std::optional<double> object_density_kg_per_m3;
   double gravity_m_per_s2 = 9.81;
   double duration_per_direction_s = 1.0;
+  // Squeeze before gravity: the fingers close under their torque with no
+  // gravity, as a real hand's grip builds up before the lift.
+  double settle_s = 0.1;
   double time_step_s = 0.001;
-  // Constant closing torque on every driven finger joint, from the Barrett
-  // facts (devices.md): a proximal link cannot press harder than the
-  // TorqueSwitch breakaway torque (0.5; above it the proximal gear
-  // free-wheels and only the fingertip keeps closing), and 0.5 N m at the
-  // fingertip joint is inside the strain gauge's +-1 N m range and below the
-  // 1.14 N m at which the firmware relieves the load, so the real finger
-  // sustains it. (The earlier 0.3 was a guess.)
-  double joint_torque_nm = 0.5;
+  // Unset: each joint's closing torque from the hand description
+  // (HandModel::joint_closing_torque_nm); set: this torque on every driven
+  // joint (lift_diagnostic's sweeps).
+  std::optional<double> joint_torque_nm;
   // How the torque is applied. true: as the Barrett closes, a velocity
   // motor (the DOF's closing speed from the hand model) whose torque is
   // capped at joint_torque_nm, so a blocked finger presses with exactly that
@@ -46,12 +63,10 @@ struct LiftTestConfig {
   // therefore looks at the object only.)
   bool velocity_motor = true;
   double finger_link_mass_kg = 0.05;
-  // The finger joints are driven through worm gears (devices.md §B) and the
-  // finger pucks run with HOLD = 0, yet a closed Barrett holds its object:
-  // the worm drive is self-locking, so a finger can close further under its
-  // torque but the object cannot push it back open. false: free hinges
-  // (backdrivable), the model before issue 6.
-  bool self_locking_fingers = true;
+  // Unset: from the hand description (FingerDrive::Type::self_locking: a
+  // finger can close further under its torque but the object cannot push it
+  // back open; backdrivable: free hinges under the capped motor).
+  std::optional<bool> self_locking_fingers;
   // Contact and joint softness (ODE ERP/CFM) and QuickStep iterations.
   // Iterations: a convergence study with lift_diagnostic (36 force-closure
   // grasps, 1 ms steps, before the surface layer and the object-only rest
@@ -87,10 +102,11 @@ struct LiftTestConfig {
   double joint_erp = 0.2;
   double joint_cfm = 1e-6;
   int solver_iterations = 100;
-  double max_displacement_m = 0.02;
+  double max_displacement_m = 0.010;
   double max_rotation_rad = 0.2617993877991494;  // 15 degrees
   double max_initial_penetration_m = 0.001;
-  // Stop as soon as the verdict is known: a direction fails the moment the
+  // Stop as soon as the verdict is known (gravity phase only; the squeeze
+  // always runs its settle_s): a direction fails the moment the
   // object has moved beyond a limit (motion is the worst over the run, not
   // only at its end), the grasp when one direction failed (later ones are
   // not run), and a direction holds once the object has stayed within
@@ -102,8 +118,9 @@ struct LiftTestConfig {
   // On the 66 grasps it gives the full run's verdict on every one, at 1.49 s
   // instead of 6 s simulated per grasp (about 0.23 s CPU per grasp against
   // 0.63 s with the old speed test, which never fired); looser windows
-  // (0.5 mm, or 0.05 s) turned 2-3 of 42 failures into holds. false:
-  // simulate every direction for the whole duration.
+  // (0.5 mm, or 0.05 s) turned 2-3 of 42 failures into holds. (Those
+  // figures are from the 2 cm limit; with 10 mm the window asks for motion
+  // under 5 mm.) false: simulate every direction for the whole duration.
   bool stop_when_decided = true;
   double rest_window_s = 0.1;
   double rest_drift_m = 2e-4;
@@ -114,8 +131,15 @@ struct LiftTestConfig {
 
 struct LiftTestResult {
   bool held = false;
-  double max_displacement_m = 0.0;  // worst over the directions run
+  // Worst over the directions run, each the larger of the squeeze's motion
+  // (from the planned pose) and the gravity phase's (from the squeezed pose).
+  double max_displacement_m = 0.0;
   double max_rotation_rad = 0.0;
+  double object_mass_kg = 0.0;  // density x mesh volume
+  bool self_locking = false;    // the drive model used
+  // The squeeze's motion of the object (the same in every direction).
+  double settle_displacement_m = 0.0;
+  double settle_rotation_rad = 0.0;
   double initial_penetration_m = 0.0;
   std::array<bool, 6> held_per_direction{};  // +x, -x, +y, -y, +z, -z
   std::size_t directions_run = 0;            // fewer than 6 after an early failure
@@ -134,6 +158,9 @@ class LiftTest {
   LiftTest(const models::HandModel& hand, const models::ObjectModel& object,
            const LiftTestConfig& config);
 
+  double object_mass_kg() const noexcept { return object_mass_kg_; }
+  bool self_locking() const noexcept { return self_locking_; }
+
   // X_ObjectHand and the closed DOFs (with the breakaway values) of a grasp.
   LiftTestResult run(const Pose& X_ObjectHand, std::span<const double> closed_dofs,
                      std::span<const double> breakaway_at) const;
@@ -143,6 +170,8 @@ class LiftTest {
   const models::ObjectModel& object_;
   LiftTestConfig config_;
   GraspContactModel contact_model_;
+  double object_mass_kg_ = 0.0;
+  bool self_locking_ = false;
 };
 
 }  // namespace planner::closing
