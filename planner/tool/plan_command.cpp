@@ -1,6 +1,10 @@
 // grasp-tool plan: runs the on-line planner for a hand and an object with the
 // wrist held 15 cm from the object's centre along --approach-from, pointing
-// at it, for --time-limit seconds, and prints the solutions as JSON.
+// at it, for --time-limit seconds (threads) or a fixed amount of work
+// (--deterministic / --work: one thread, same output bytes for a seed), and
+// prints the solutions as JSON: per solution the closed DOFs, every URDF
+// joint's value after breakaway, each DOF's breakaway state and the link
+// poses, so an outside tool can rebuild the posture.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +29,12 @@ using planner::Pose;
 using planner::Vector3;
 
 constexpr double kWristDistance_m = 0.15;
+// Deterministic work per slice: handsim's lockstep work (scenario.hpp's
+// planner defaults), one slice per 0.2 s of simulated time.
+constexpr std::size_t kSliceStage1Steps = 2000;
+constexpr std::size_t kSliceTests = 6;
+constexpr double kSlice_s = 0.2;
+constexpr std::size_t kDefaultWorkSlices = 10;
 
 class SteadyClock final : public planner::MonotonicClock {
  public:
@@ -33,6 +43,17 @@ class SteadyClock final : public planner::MonotonicClock {
                std::chrono::steady_clock::now().time_since_epoch())
         .count();
   }
+};
+
+// Deterministic mode's clock: time moves only between slices, so no closing
+// hits its time budget and every figure depends on the seed alone.
+class SliceClock final : public planner::MonotonicClock {
+ public:
+  std::int64_t now_ns() const noexcept override { return now_ns_; }
+  void advance_ns(std::int64_t ns) noexcept { now_ns_ += ns; }
+
+ private:
+  std::int64_t now_ns_ = 0;
 };
 
 struct PlanOptions {
@@ -45,17 +66,28 @@ struct PlanOptions {
   std::size_t threads = planner::online::default_tester_count();
   bool lift_test = false;
   bool json = false;
+  // > 0: deterministic, this many slices of fixed work instead of the time
+  // limit.
+  std::size_t work_slices = 0;
+  bool time_limit_given = false;
+  double density_kg_per_m3 = 0.0;  // > 0: replaces the object's density
 };
 
 void print_plan_usage(std::FILE* stream) {
   std::fputs(
       "usage: grasp-tool plan --hand NAME --object PATH_OR_BUILTIN [--object-scale S]\n"
       "                       [--approach-from x,y,z] [--time-limit SECONDS] [--seed N]\n"
-      "                       [--threads N] [--lift-test] --json\n"
+      "                       [--threads N] [--deterministic] [--work SLICES]\n"
+      "                       [--lift-test] [--density KG_PER_M3] --json\n"
       "\n"
       "Runs the on-line planner with the wrist 15 cm from the object's centre along\n"
       "--approach-from (object frame, default 1,0,0), pointing at it.\n"
       "--threads: stage-2 tester threads (default: all cores but one).\n"
+      "--deterministic: fixed work instead of --time-limit, on this thread: 10 slices\n"
+      "  (--work SLICES) of 2000 stage-1 steps and 6 closings each, time counted as\n"
+      "  0.2 s per slice (a slice's solutions at its end); the output is the same\n"
+      "  bytes for the same arguments.\n"
+      "--density: the object's density for the lift test (mass = density x volume).\n"
       "\nhands:",
       stream);
   for (const std::string& name : planner::models::builtin_hand_names()) {
@@ -109,8 +141,24 @@ PlanOptions parse(std::span<char*> arguments) {
       options.approach_from = parse_direction(value());
     } else if (flag == "--time-limit") {
       options.time_limit_s = parse_number(flag, value());
+      options.time_limit_given = true;
       if (!(options.time_limit_s > 0.0) || options.time_limit_s > 3600.0) {
         throw std::invalid_argument("--time-limit: must be in (0, 3600] seconds");
+      }
+    } else if (flag == "--deterministic") {
+      if (options.work_slices == 0) {
+        options.work_slices = kDefaultWorkSlices;
+      }
+    } else if (flag == "--work") {
+      const double slices = parse_number(flag, value());
+      if (slices < 1.0 || slices > 100000.0 || slices != std::floor(slices)) {
+        throw std::invalid_argument("--work: a whole number of slices in [1, 100000]");
+      }
+      options.work_slices = static_cast<std::size_t>(slices);
+    } else if (flag == "--density") {
+      options.density_kg_per_m3 = parse_number(flag, value());
+      if (!(options.density_kg_per_m3 > 0.0)) {
+        throw std::invalid_argument("--density: must be > 0 kg/m^3");
       }
     } else if (flag == "--seed") {
       options.seed = static_cast<std::uint64_t>(parse_number(flag, value()));
@@ -130,6 +178,9 @@ PlanOptions parse(std::span<char*> arguments) {
   }
   if (options.hand.empty() || options.object.empty()) {
     throw std::invalid_argument("--hand and --object are required");
+  }
+  if (options.work_slices > 0 && options.time_limit_given) {
+    throw std::invalid_argument("--time-limit and --deterministic/--work exclude each other");
   }
   return options;
 }
@@ -154,7 +205,46 @@ Pose wrist_pose(const planner::models::HandModel& hand, const Vector3& center_Ob
   return X_ObjectHand;
 }
 
-nlohmann::json solution_json(const planner::online::TestedGrasp& grasp,
+// The posture after breakaway: every URDF joint's value by name, each DOF's
+// breakaway state and every link's pose in the object frame (row-major).
+void add_posture(const planner::models::HandModel& hand, const planner::online::TestedGrasp& grasp,
+                 nlohmann::json& solution) {
+  const std::size_t dofs = grasp.solution.dof_count;
+  const std::span<const double> closed(grasp.solution.closed_dofs_rad.data(), dofs);
+  const std::span<const double> breakaway_at(grasp.breakaway_at.data(), dofs);
+  std::vector<double> joints(hand.joint_count());
+  std::vector<Pose> X_ObjectLink(hand.link_count());
+  const Pose X_ObjectHand = planner::from_row_major(grasp.solution.X_ObjectHand);
+  if (!hand.dofs_to_joints(closed, breakaway_at, joints) ||
+      !hand.forward_kinematics_joints(joints, X_ObjectHand, X_ObjectLink)) {
+    throw std::runtime_error("solution's DOFs do not fit the hand model");
+  }
+  nlohmann::json joint_values = nlohmann::json::object();
+  for (std::size_t j = 0; j < hand.joint_count(); ++j) {
+    joint_values[hand.joints()[j].name] = joints[j];
+  }
+  solution["joints_rad"] = joint_values;
+  nlohmann::json dof_states = nlohmann::json::object();
+  for (std::size_t d = 0; d < dofs; ++d) {
+    const planner::models::Dof& dof = hand.dofs()[d];
+    const bool breakaway = dof.type == planner::models::Dof::Type::breakaway;
+    const bool broken = breakaway && std::isfinite(breakaway_at[d]);
+    dof_states[dof.name] = {
+        {"type", breakaway ? "breakaway" : "rigid"},
+        {"value_rad", closed[d]},
+        {"broken_away", broken},
+        {"breakaway_at_rad", broken ? nlohmann::json(breakaway_at[d]) : nlohmann::json(nullptr)}};
+  }
+  solution["dof_states"] = dof_states;
+  nlohmann::json links = nlohmann::json::object();
+  for (std::size_t l = 0; l < hand.link_count(); ++l) {
+    links[hand.links()[l].name] = planner::to_row_major(X_ObjectLink[l]);
+  }
+  solution["X_ObjectLink"] = links;
+}
+
+nlohmann::json solution_json(const planner::models::HandModel& hand,
+                             const planner::online::TestedGrasp& grasp,
                              const planner::closing::LiftTestResult* lift) {
   nlohmann::json solution;
   solution["epsilon"] = grasp.solution.epsilon;
@@ -167,6 +257,7 @@ nlohmann::json solution_json(const planner::online::TestedGrasp& grasp,
       std::vector<double>(grasp.solution.pregrasp_dofs_rad.begin(),
                           grasp.solution.pregrasp_dofs_rad.begin() + grasp.solution.dof_count);
   solution["X_ObjectHand"] = grasp.solution.X_ObjectHand;
+  add_posture(hand, grasp, solution);
   nlohmann::json contacts = nlohmann::json::array();
   for (std::uint32_t i = 0; i < grasp.contact_count; ++i) {
     const auto& contact = grasp.contacts[i];
@@ -180,6 +271,10 @@ nlohmann::json solution_json(const planner::online::TestedGrasp& grasp,
   solution["contacts"] = contacts;
   if (lift != nullptr) {
     solution["lift_test"] = {{"held", lift->held},
+                             {"object_mass_kg", lift->object_mass_kg},
+                             {"self_locking", lift->self_locking},
+                             {"settle_displacement_m", lift->settle_displacement_m},
+                             {"settle_rotation_rad", lift->settle_rotation_rad},
                              {"max_displacement_m", lift->max_displacement_m},
                              {"max_rotation_rad", lift->max_rotation_rad},
                              {"initial_penetration_m", lift->initial_penetration_m},
@@ -196,26 +291,44 @@ nlohmann::json solution_json(const planner::online::TestedGrasp& grasp,
 
 int run(const PlanOptions& options) {
   const planner::models::HandModel hand = planner::models::load_hand(options.hand);
-  const planner::models::ObjectModel object =
+  planner::models::ObjectModel object =
       planner::models::load_object_by_name_or_path(options.object, options.object_scale);
+  if (options.density_kg_per_m3 > 0.0) {
+    object.density_kg_per_m3 = options.density_kg_per_m3;
+  }
   const Vector3 center_Object = object.mass.center_of_mass_m;
   const Pose X_ObjectWrist = wrist_pose(hand, center_Object, options.approach_from);
 
-  SteadyClock clock;
+  const bool deterministic = options.work_slices > 0;
+  SteadyClock steady_clock;
+  SliceClock slice_clock;
+  const planner::MonotonicClock& clock =
+      deterministic ? static_cast<const planner::MonotonicClock&>(slice_clock) : steady_clock;
   planner::LatestValueBox<planner::online::WristPoseInput> wrist_box;
   planner::LatestValueBox<planner::online::SolutionSnapshot> snapshot_box;
   planner::online::OnlineGraspPlannerConfig config;
-  config.tester_count = options.threads;
+  config.tester_count = deterministic ? 1 : options.threads;
   config.seed = options.seed;
+  config.pipeline.deterministic_stage1_steps = kSliceStage1Steps;
+  config.pipeline.deterministic_tests = kSliceTests;
   planner::online::OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
                                               X_ObjectWrist);
-  grasp_tool::StdThreadExecutor executor;
-  if (!planner.start(executor)) {
+  if (deterministic) {
+    // On this thread; the planner's per-thread ODE state is set up by its
+    // first slice and torn down with it, also on this thread.
+    for (std::size_t slice = 0; slice < options.work_slices; ++slice) {
+      planner.run_deterministic_slice();
+      slice_clock.advance_ns(static_cast<std::int64_t>(std::llround(kSlice_s * 1e9)));
+    }
+  } else {
+    grasp_tool::StdThreadExecutor executor;
+    if (!planner.start(executor)) {
+      planner.stop();
+      throw std::runtime_error("could not start the planner threads");
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(options.time_limit_s));
     planner.stop();
-    throw std::runtime_error("could not start the planner threads");
   }
-  std::this_thread::sleep_for(std::chrono::duration<double>(options.time_limit_s));
-  planner.stop();
 
   const auto counters = planner.pipeline().counters();
   nlohmann::json report;
@@ -238,9 +351,9 @@ int run(const PlanOptions& options) {
                          std::span<const double>(grasp.solution.closed_dofs_rad.data(), dofs),
                          std::span<const double>(grasp.breakaway_at.data(), dofs));
       held += lift.held ? 1 : 0;
-      solutions.push_back(solution_json(grasp, &lift));
+      solutions.push_back(solution_json(hand, grasp, &lift));
     } else {
-      solutions.push_back(solution_json(grasp, nullptr));
+      solutions.push_back(solution_json(hand, grasp, nullptr));
     }
   }
   if (lift_test) {
@@ -250,10 +363,12 @@ int run(const PlanOptions& options) {
             : nlohmann::json(static_cast<double>(held) / static_cast<double>(solutions.size()));
   }
   report["solutions"] = solutions;
+  // Deterministic: simulated time, a slice's solutions counted at its end.
   report["time_to_first_solution_s"] =
       counters.first_solution_ns >= 0
-          ? nlohmann::json(1e-9 *
-                           static_cast<double>(counters.first_solution_ns - counters.started_ns))
+          ? nlohmann::json(
+                1e-9 * static_cast<double>(counters.first_solution_ns - counters.started_ns) +
+                (deterministic ? kSlice_s : 0.0))
           : nlohmann::json(nullptr);
   report["stage1_evals"] = planner.stage1_evaluations();
   report["stage1_steps"] = counters.stage1_steps;
@@ -265,7 +380,9 @@ int run(const PlanOptions& options) {
   report["stage2_no_force_closure"] = counters.stage2_no_force_closure;
   report["stage2_below_threshold"] = counters.stage2_below_threshold;
   report["candidates_dropped"] = counters.candidates_dropped;
-  report["tester_threads"] = options.threads;
+  report["tester_threads"] = deterministic ? 0 : options.threads;
+  report["deterministic_work_slices"] = options.work_slices;
+  report["object_mass_kg"] = object.mass_kg();
   report["X_ObjectWrist"] = planner::to_row_major(X_ObjectWrist);
   if (options.json) {
     std::printf("%s\n", report.dump(2).c_str());
