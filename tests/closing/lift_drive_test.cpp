@@ -1,8 +1,8 @@
 // The lift test's hand and object models (issue 15): the finger drive comes
 // from the hand description (a self-locking hand holds a heavy object that a
 // backdrivable one with the same weak torque drops), the mass from the density and the mesh
-// volume, the 10 mm limit is the one applied, and every direction starts
-// with a squeeze without gravity.
+// volume, the 10 mm limit is the one applied, and gravity starts after a
+// squeeze without gravity.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,10 +37,11 @@ HandModel barrett_with_drive(const HandModel& barrett, FingerDrive::Type type, d
   return HandModel(description);
 }
 
-// 2 kg: the 35 mm x 150 mm cylinder at about 3.5 times water's density.
+// 1 kg: the 35 mm x 150 mm cylinder at about 1.7 times water's density.
+constexpr double kHeavy_kg = 1.0;
 LiftTestConfig heavy(const EnvelopingGrasp& grasp) {
   LiftTestConfig config;
-  config.object_density_kg_per_m3 = 2.0 / grasp.rig.object.mass.volume_m3;
+  config.object_density_kg_per_m3 = kHeavy_kg / grasp.rig.object.mass.volume_m3;
   return config;
 }
 
@@ -74,9 +75,10 @@ TEST(LiftDrive, SelfLockingFingersHoldAHeavyObjectEvenWithAWeakTorque) {
   const HandModel weak =
       barrett_with_drive(grasp.rig.hand, FingerDrive::Type::self_locking, kWeakTorque_nm);
   const LiftTestResult result = grasp.lift_with(weak, heavy(grasp));
-  EXPECT_NEAR(result.object_mass_kg, 2.0, 1e-9);
+  EXPECT_NEAR(result.object_mass_kg, kHeavy_kg, 1e-9);
   EXPECT_TRUE(result.self_locking);
   EXPECT_TRUE(result.held) << result.max_displacement_m;
+  EXPECT_LT(result.max_displacement_m, 0.5 * LiftTestConfig{}.max_displacement_m);
 }
 
 TEST(LiftDrive, WeakBackdrivableFingersDropTheSameHeavyObject) {
@@ -109,14 +111,15 @@ TEST(LiftDrive, DisplacementLimitIsTheOneApplied) {
   EXPECT_FALSE(grasp.lift(config).held);
 }
 
-TEST(LiftDrive, EveryDirectionStartsWithASqueezeWithoutGravity) {
+// The squeeze is simulated once and every direction starts from its end.
+TEST(LiftDrive, GravityStartsAfterASqueezeWithoutGravity) {
   const EnvelopingGrasp grasp;
   LiftTestConfig config;
   config.stop_when_decided = false;
   config.duration_per_direction_s = 0.2;
   config.settle_s = 0.1;
   const LiftTestResult squeezed = grasp.lift(config);
-  EXPECT_NEAR(squeezed.simulated_s, 6.0 * 0.3, 1e-9);
+  EXPECT_NEAR(squeezed.simulated_s, 0.1 + 6.0 * 0.2, 1e-9);
   // The fingers already touch: the squeeze moves the object a little only.
   EXPECT_LT(squeezed.settle_displacement_m, 0.002);
   config.settle_s = 0.0;

@@ -31,8 +31,7 @@ TEST(LiftTestEarlyStop, HeldGraspStopsEarlyWithTheFullRunsVerdict) {
   EXPECT_TRUE(early.held);
   EXPECT_EQ(early.held_per_direction, full.held_per_direction);
   const LiftTestConfig defaults;
-  EXPECT_NEAR(full.simulated_s, 6.0 * (defaults.settle_s + defaults.duration_per_direction_s),
-              1e-9);
+  EXPECT_NEAR(full.simulated_s, defaults.settle_s + 6.0 * defaults.duration_per_direction_s, 1e-9);
   // Every direction comes to rest well before its second is up.
   EXPECT_LT(early.simulated_s, 0.5 * full.simulated_s);
   for (std::size_t d = 0; d < 6; ++d) {

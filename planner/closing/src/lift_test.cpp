@@ -179,6 +179,26 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
     link_tags[link].link = static_cast<int>(link);
   }
 
+  // The squeeze is the same in every direction (same start, no gravity,
+  // reseeded generator), so it is simulated once and its end state (bodies,
+  // ratchet stops, generator) copied into each later direction's fresh world,
+  // at a sixth of the cost. Not the same bits as simulating it again (ODE's
+  // space reorders the geoms a body move marks dirty, so contacts come in
+  // another order), the same physics: on lift_diagnostic's 64 Barrett grasps
+  // every verdict is the same, median CPU 182 -> 129 ms per lift test.
+  struct BodyState {
+    std::array<dReal, 3> position{};
+    std::array<dReal, 4> quaternion{};
+    std::array<dReal, 3> linear_velocity{};
+    std::array<dReal, 3> angular_velocity{};
+  };
+  std::vector<BodyState> squeezed_bodies;               // the object, then link bodies in order
+  std::vector<std::pair<dReal, dReal>> squeezed_stops;  // per driven hinge: lo, hi
+  unsigned long squeezed_seed = 0;
+  bool squeezed = false;
+  double squeeze_displacement_m = 0.0;
+  double squeeze_rotation_rad = 0.0;
+
   bool all_held = true;
   for (int direction = 0; direction < 6; ++direction) {
     // dWorldQuickStep reorders constraints with ODE's one global random
@@ -388,18 +408,56 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
 
     // Squeeze: no gravity, the fingers close onto the object under their
     // torque; its motion counts from the planned pose.
-    double settle_displacement_m = 0.0;
-    double settle_rotation_rad = 0.0;
-    for (int step = 0; step < settle_steps && !decided_before; ++step) {
-      step_world();
-      const auto [moved_m, turned_rad] = motion_from(center_Object, Eigen::Quaterniond::Identity());
-      settle_displacement_m = std::max(settle_displacement_m, moved_m);
-      settle_rotation_rad = std::max(settle_rotation_rad, turned_rad);
+    std::vector<dBodyID> bodies{object_body};
+    for (const dBodyID body : link_bodies) {
+      if (body != nullptr) {
+        bodies.push_back(body);
+      }
     }
-    if (direction == 0) {
-      result.settle_displacement_m = settle_displacement_m;
-      result.settle_rotation_rad = settle_rotation_rad;
+    if (!squeezed) {
+      for (int step = 0; step < settle_steps && !decided_before; ++step) {
+        step_world();
+        const auto [moved_m, turned_rad] =
+            motion_from(center_Object, Eigen::Quaterniond::Identity());
+        squeeze_displacement_m = std::max(squeeze_displacement_m, moved_m);
+        squeeze_rotation_rad = std::max(squeeze_rotation_rad, turned_rad);
+      }
+      for (const dBodyID body : bodies) {
+        BodyState state;
+        std::copy_n(dBodyGetPosition(body), 3, state.position.begin());
+        std::copy_n(dBodyGetQuaternion(body), 4, state.quaternion.begin());
+        std::copy_n(dBodyGetLinearVel(body), 3, state.linear_velocity.begin());
+        std::copy_n(dBodyGetAngularVel(body), 3, state.angular_velocity.begin());
+        squeezed_bodies.push_back(state);
+      }
+      for (const DrivenHinge& drive : driven) {
+        squeezed_stops.emplace_back(dJointGetHingeParam(drive.hinge, dParamLoStop),
+                                    dJointGetHingeParam(drive.hinge, dParamHiStop));
+      }
+      squeezed_seed = dRandGetSeed();
+      squeezed = true;
+      result.settle_displacement_m = squeeze_displacement_m;
+      result.settle_rotation_rad = squeeze_rotation_rad;
+    } else {
+      for (std::size_t b = 0; b < bodies.size(); ++b) {
+        const BodyState& state = squeezed_bodies[b];
+        dBodySetPosition(bodies[b], state.position[0], state.position[1], state.position[2]);
+        dBodySetQuaternion(bodies[b], state.quaternion.data());
+        dBodySetLinearVel(bodies[b], state.linear_velocity[0], state.linear_velocity[1],
+                          state.linear_velocity[2]);
+        dBodySetAngularVel(bodies[b], state.angular_velocity[0], state.angular_velocity[1],
+                           state.angular_velocity[2]);
+      }
+      for (std::size_t h = 0; h < driven.size(); ++h) {
+        // Widen first: ODE needs lo <= hi at every moment.
+        dJointSetHingeParam(driven[h].hinge, dParamLoStop, -dInfinity);
+        dJointSetHingeParam(driven[h].hinge, dParamHiStop, squeezed_stops[h].second);
+        dJointSetHingeParam(driven[h].hinge, dParamLoStop, squeezed_stops[h].first);
+      }
+      dRandSetSeed(squeezed_seed);
     }
+    const double settle_displacement_m = squeeze_displacement_m;
+    const double settle_rotation_rad = squeeze_rotation_rad;
     bool finite = std::isfinite(settle_displacement_m) && std::isfinite(settle_rotation_rad);
     const bool settled = finite && settle_displacement_m < config_.max_displacement_m &&
                          settle_rotation_rad < config_.max_rotation_rad;

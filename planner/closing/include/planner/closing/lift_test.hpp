@@ -9,9 +9,10 @@
 // What one direction simulates (fresh world each time, from the closed
 // posture): settle_s (0.1 s) of squeeze without gravity, the fingers closing
 // under their torque onto the object (the object's motion in it counts
-// against the same limits, from the planned pose); then gravity, for up to
-// duration_per_direction_s (1 s), the object's motion measured from where
-// the squeeze left it. With stop_when_decided (the default) the gravity phase
+// against the same limits, from the planned pose; simulated once, in the
+// first direction, and its end state copied into the others); then gravity,
+// for up to duration_per_direction_s (1 s), the object's motion measured
+// from where the squeeze left it. With stop_when_decided (the default) the gravity phase
 // ends early once the verdict is known (see that field), and the first
 // direction that fails ends the test.
 //
@@ -143,7 +144,7 @@ struct LiftTestResult {
   double initial_penetration_m = 0.0;
   std::array<bool, 6> held_per_direction{};  // +x, -x, +y, -y, +z, -z
   std::size_t directions_run = 0;            // fewer than 6 after an early failure
-  double simulated_s = 0.0;                  // simulated time over all directions
+  double simulated_s = 0.0;  // simulated time: the squeeze once, then every direction run
   // What each direction did, for diagnosing failures (same order).
   std::array<double, 6> displacement_per_direction_m{};
   std::array<double, 6> rotation_per_direction_rad{};
