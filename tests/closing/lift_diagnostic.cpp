@@ -13,12 +13,13 @@
 //   [rest_drift_deg] [rest_limit_fraction] [--quiet]
 // --hand: any hand load_hand() takes (default barrett). --mass-kg M gives
 // every object mass M (the lift test before issue 15: 0.1), --density D every
-// object density D; --settle-s, --max-displacement-m, --torque-nm and
-// --self-locking 0|1 set those LiftTestConfig fields (unset: the defaults,
-// the hand's own drive). Each grasp's line
-// starts with "grasp OBJECT INDEX" (INDEX: its stage-1 candidate's place in
-// collect_pregrasps' list), so two builds' outputs can be joined grasp by
-// grasp; the last column is that lift test's thread CPU.
+// object density D; --settle-s, --max-displacement-m, --torque-nm,
+// --self-locking 0|1, --time-step-s, --finger-link-mass-kg and
+// --link-mass-per-torque (kg per N m) set those
+// LiftTestConfig fields (unset: the defaults, the hand's own drive). Each
+// grasp's line starts with "grasp OBJECT INDEX" (INDEX: its stage-1
+// candidate's place in collect_pregrasps' list), so two builds' outputs can
+// be joined grasp by grasp; the last column is that lift test's thread CPU.
 #include <time.h>
 
 #include <algorithm>
@@ -106,6 +107,12 @@ int main(int argc, char** argv) {
         lift_config.joint_torque_nm = number;
       } else if (flag == "--self-locking") {
         lift_config.self_locking_fingers = number != 0.0;
+      } else if (flag == "--time-step-s") {
+        lift_config.time_step_s = number;
+      } else if (flag == "--finger-link-mass-kg") {
+        lift_config.finger_link_mass_kg = number;
+      } else if (flag == "--link-mass-per-torque") {
+        lift_config.finger_link_mass_per_torque_kg_per_nm = number;
       } else {
         std::fprintf(stderr, "lift_diagnostic: unknown option %s\n", flag.c_str());
         return 2;

@@ -251,12 +251,18 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       if (dynamic[link] != 0) {
         link_bodies[link] = dBodyCreate(world);
         dMass mass;
+        const double link_mass_kg =
+            std::max(config_.finger_link_mass_kg,
+                     description.joint >= 0
+                         ? config_.finger_link_mass_per_torque_kg_per_nm *
+                               closing_torque_nm[static_cast<std::size_t>(description.joint)]
+                         : 0.0);
         if (!description.shapes.empty() &&
             description.shapes.front().type == models::CollisionShape::Type::box) {
           const Vector3& size = description.shapes.front().box_size_m;
-          dMassSetBoxTotal(&mass, config_.finger_link_mass_kg, size.x(), size.y(), size.z());
+          dMassSetBoxTotal(&mass, link_mass_kg, size.x(), size.y(), size.z());
         } else {
-          dMassSetSphereTotal(&mass, config_.finger_link_mass_kg, 0.02);
+          dMassSetSphereTotal(&mass, link_mass_kg, 0.02);
         }
         dBodySetMass(link_bodies[link], &mass);
         const Vector3 p_ObjectBody = X_ObjectThis * p_LinkBody;

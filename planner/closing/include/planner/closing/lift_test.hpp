@@ -64,6 +64,14 @@ struct LiftTestConfig {
   // therefore looks at the object only.)
   bool velocity_motor = true;
   double finger_link_mass_kg = 0.05;
+  // A numerical choice, not a hand fact: a link is at least this heavy per
+  // N m of its joint's closing torque (Barrett 0.5 N m: 0.05 kg, unchanged;
+  // human MCP 1.6 N m: 0.16 kg; DLR MCP 3.3 N m: 0.33 kg). Finger links feel
+  // no gravity, so their mass only sets how stiff the motor-link-contact
+  // system is: with 50 g links, 1 ms steps let 1.6-3.3 N m motors knock
+  // objects loose (lift_diagnostic --hand human: 2 of 44 held at 1 ms, 11 at
+  // 0.25 ms, 10 with 0.2 kg links at 1 ms).
+  double finger_link_mass_per_torque_kg_per_nm = 0.1;
   // Unset: from the hand description (FingerDrive::Type::self_locking: a
   // finger can close further under its torque but the object cannot push it
   // back open; backdrivable: free hinges under the capped motor).
