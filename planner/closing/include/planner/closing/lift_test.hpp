@@ -9,9 +9,10 @@
 // What one direction simulates (fresh world each time, from the closed
 // posture): settle_s (0.1 s) of squeeze without gravity, the fingers closing
 // under their torque onto the object (the object's motion in it counts
-// against the same limits, from the planned pose); then gravity, for up to
-// duration_per_direction_s (1 s), the object's motion measured from where
-// the squeeze left it. With stop_when_decided (the default) the gravity phase
+// against the same limits, from the planned pose; simulated once, in the
+// first direction, and its end state copied into the others); then gravity,
+// for up to duration_per_direction_s (1 s), the object's motion measured
+// from where the squeeze left it. With stop_when_decided (the default) the gravity phase
 // ends early once the verdict is known (see that field), and the first
 // direction that fails ends the test.
 //
@@ -63,6 +64,14 @@ struct LiftTestConfig {
   // therefore looks at the object only.)
   bool velocity_motor = true;
   double finger_link_mass_kg = 0.05;
+  // A numerical choice, not a hand fact: a link is at least this heavy per
+  // N m of its joint's closing torque (Barrett 0.5 N m: 0.05 kg, unchanged;
+  // human MCP 1.6 N m: 0.16 kg; DLR MCP 3.3 N m: 0.33 kg). Finger links feel
+  // no gravity, so their mass only sets how stiff the motor-link-contact
+  // system is: with 50 g links, 1 ms steps let 1.6-3.3 N m motors knock
+  // objects loose (lift_diagnostic --hand human: 2 of 44 held at 1 ms, 11 at
+  // 0.25 ms, 10 with 0.2 kg links at 1 ms).
+  double finger_link_mass_per_torque_kg_per_nm = 0.1;
   // Unset: from the hand description (FingerDrive::Type::self_locking: a
   // finger can close further under its torque but the object cannot push it
   // back open; backdrivable: free hinges under the capped motor).
@@ -143,7 +152,7 @@ struct LiftTestResult {
   double initial_penetration_m = 0.0;
   std::array<bool, 6> held_per_direction{};  // +x, -x, +y, -y, +z, -z
   std::size_t directions_run = 0;            // fewer than 6 after an early failure
-  double simulated_s = 0.0;                  // simulated time over all directions
+  double simulated_s = 0.0;  // simulated time: the squeeze once, then every direction run
   // What each direction did, for diagnosing failures (same order).
   std::array<double, 6> displacement_per_direction_m{};
   std::array<double, 6> rotation_per_direction_rad{};
