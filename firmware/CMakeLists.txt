@@ -4,8 +4,10 @@ add_library(firmware STATIC
   src/barrett_hand_actuator.cpp
   src/config_parser.cpp
   src/control_loop.cpp
+  src/controller_assembly.cpp
   src/controller_config.cpp
   src/controller_planner.cpp
+  src/controller_report.cpp
   src/controller_session.cpp
   src/duration_histogram.cpp
   src/handctl_run.cpp
@@ -28,7 +30,8 @@ target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(firmware
   PUBLIC hal drivers planner_core planner_models planner_online Boost::headers Threads::Threads
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
+         nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp hand_warnings)
 
 add_executable(handctl
   src/handctl_main.cpp
@@ -36,5 +39,7 @@ add_executable(handctl
   src/tools/latency.cpp
   src/tools/tracker_echo.cpp)
 target_include_directories(handctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(handctl PRIVATE firmware hand_warnings)
+# The malloc-counting interposer (sim/allocation_counter): counting is
+# opt-in (handctl run --count-allocations), the interposition always linked.
+target_link_libraries(handctl PRIVATE firmware hand_allocation_counter hand_warnings)
 install(TARGETS handctl RUNTIME DESTINATION bin COMPONENT controller)

@@ -29,15 +29,18 @@ add_library(sim_runner STATIC
   src/simulated_motor_actuator.cpp
   src/simulated_motor_hand.cpp
   src/hand_object_physics.cpp
-  src/realtime_session_runner.cpp
   src/replay_writer.cpp
   src/scenario_loader.cpp
   src/scene_export.cpp
   src/scripted_user.cpp
+  src/session_config.cpp
   src/session_report.cpp
   src/session_runner.cpp
-  src/sim_controller_config.cpp)
+  src/session_time.cpp)
 target_include_directories(sim_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# handsim's default configuration: the shipped one of the source tree.
+target_compile_definitions(sim_runner PRIVATE
+  HAND_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
 target_link_libraries(sim_runner
   PUBLIC sim firmware drivers planner_online planner_closing planner_models
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

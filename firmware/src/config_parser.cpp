@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "firmware/key_names.hpp"
 
@@ -397,21 +399,101 @@ ControllerConfig parse_document(const YAML::Node& root) {
   return config;
 }
 
+// Mappings merge key by key; anything else in `over` replaces what `base` has.
+void merge_into(YAML::Node base, const YAML::Node& over) {
+  for (const auto& entry : over) {
+    const std::string name = entry.first.as<std::string>();
+    YAML::Node existing = base[name];
+    if (entry.second.IsMap() && existing && existing.IsMap()) {
+      merge_into(existing, entry.second);
+    } else {
+      base[name] = entry.second;
+    }
+  }
+}
+
+// Whether the dotted key ("hand.dofs[1].max_rad") is present in `node`.
+bool has_key(YAML::Node node, const std::string& key) {
+  std::size_t at = 0;
+  while (at < key.size()) {
+    if (!node || !node.IsDefined()) {
+      return false;
+    }
+    if (key[at] == '.') {
+      ++at;
+    } else if (key[at] == '[') {
+      const std::size_t close = key.find(']', at);
+      const std::size_t index = std::stoul(key.substr(at + 1, close - at - 1));
+      if (!node.IsSequence() || index >= node.size()) {
+        return false;
+      }
+      node = node[index];
+      at = close + 1;
+    } else {
+      const std::size_t end = std::min(key.find('.', at), key.find('[', at));
+      if (!node.IsMap()) {
+        return false;
+      }
+      node = node[key.substr(at, end - at)];
+      at = end == std::string::npos ? key.size() : end;
+    }
+  }
+  return node && node.IsDefined();
+}
+
+struct LoadedOverlay {
+  YAML::Node root;
+  const ConfigOverlay* overlay;
+};
+
 }  // namespace
 
-ConfigResult parse_config(std::string_view yaml_text, std::string_view source_name) {
+ConfigResult parse_config(std::string_view yaml_text, std::string_view source_name,
+                          std::span<const ConfigOverlay> overlays) {
   ConfigResult result;
   result.error.source = std::string(source_name);
+  std::vector<LoadedOverlay> loaded;
   try {
     const YAML::Node root = YAML::Load(std::string(yaml_text));
     if (!root || root.IsNull()) {
       result.error.problem = "the file is empty";
       return result;
     }
+    for (const ConfigOverlay& overlay : overlays) {
+      result.error.source = overlay.source;
+      YAML::Node over = YAML::Load(overlay.yaml_text);
+      if (!overlay.root_key.empty()) {
+        over = over[overlay.root_key];
+      }
+      if (!over || over.IsNull()) {
+        continue;
+      }
+      if (!over.IsMap()) {
+        fail(overlay.root_key, over, "must be a mapping of handctl configuration keys");
+      }
+      merge_into(root, over);
+      loaded.push_back({over, &overlay});
+    }
+    result.error.source = std::string(source_name);
     result.config = parse_document(root);
   } catch (const Failure& failure) {
-    result.error.key = failure.key;
+    // The newest overlay that set the key is where the problem is.
     result.error.line = failure.line;
+    for (auto it = loaded.rbegin(); it != loaded.rend(); ++it) {
+      if (!failure.key.empty() && has_key(it->root, failure.key)) {
+        result.error.source = it->overlay->source;
+        result.error.line = it->overlay->has_lines ? failure.line : 0;
+        break;
+      }
+    }
+    result.error.key = failure.key;
+    if (!result.error.key.empty() && result.error.source != source_name) {
+      for (const LoadedOverlay& entry : loaded) {
+        if (entry.overlay->source == result.error.source && !entry.overlay->root_key.empty()) {
+          result.error.key = entry.overlay->root_key + "." + failure.key;
+        }
+      }
+    }
     result.error.problem = failure.problem;
   } catch (const YAML::Exception& error) {
     result.error.line = error.mark.line >= 0 ? error.mark.line + 1 : 0;
@@ -420,7 +502,7 @@ ConfigResult parse_config(std::string_view yaml_text, std::string_view source_na
   return result;
 }
 
-ConfigResult load_config_file(const std::string& path) {
+ConfigResult load_config_file(const std::string& path, std::span<const ConfigOverlay> overlays) {
   std::ifstream file(path);
   if (!file) {
     ConfigResult result;
@@ -430,7 +512,7 @@ ConfigResult load_config_file(const std::string& path) {
   }
   std::ostringstream contents;
   contents << file.rdbuf();
-  return parse_config(contents.str(), path);
+  return parse_config(contents.str(), path, overlays);
 }
 
 }  // namespace firmware

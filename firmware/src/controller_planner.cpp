@@ -34,6 +34,24 @@ planner::Pose standoff_X_ObjectWrist(const planner::models::HandModel& hand,
 
 }  // namespace
 
+planner::online::OnlineGraspPlannerConfig planner_config_for(const ControllerConfig& config) {
+  planner::online::OnlineGraspPlannerConfig planner_config;
+  planner_config.tester_count = config.planner.tester_threads;
+  planner_config.seed = config.planner.seed;
+  planner_config.tester_idle_search = config.planner.tester_idle_search;
+  planner_config.pipeline.slice_period_ns =
+      static_cast<std::int64_t>(std::llround(config.planner.slice_s * 1e9));
+  planner_config.pipeline.X_WristHand = config.mounting.X_WristHand;
+  if (config.planner.lockstep) {
+    // One tester lane: the deterministic slice tests with the first one.
+    planner_config.tester_count = 1;
+    planner_config.pipeline.deterministic_stage1_steps =
+        config.planner.lockstep->stage1_steps_per_slice;
+    planner_config.pipeline.deterministic_tests = config.planner.lockstep->tests_per_slice;
+  }
+  return planner_config;
+}
+
 ControllerPlanner::ControllerPlanner(const hal::Clock& clock)
     : clock_(clock),
       wrist_box_(std::make_unique<WristPoseBox>()),
@@ -45,8 +63,13 @@ ControllerPlanner::~ControllerPlanner() {
 
 std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConfig& config,
                                                             const hal::Clock& clock,
-                                                            std::string& error) {
+                                                            std::string& error,
+                                                            SnapshotRouting routing) {
   std::unique_ptr<ControllerPlanner> built(new ControllerPlanner(clock));
+  if (routing == SnapshotRouting::relayed) {
+    built->loop_box_ = std::make_unique<SnapshotBox>();
+  }
+  built->lockstep_ = config.planner.lockstep.has_value();
   try {
     built->hand_ = std::make_unique<planner::models::HandModel>(planner::models::load_hand(
         config.hand_model, planner::models::PackagePath::default_path(config.models_dir)));
@@ -76,13 +99,7 @@ std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConf
     return nullptr;
   }
 
-  planner::online::OnlineGraspPlannerConfig planner_config;
-  planner_config.tester_count = config.planner.tester_threads;
-  planner_config.seed = config.planner.seed;
-  planner_config.tester_idle_search = config.planner.tester_idle_search;
-  planner_config.pipeline.slice_period_ns =
-      static_cast<std::int64_t>(std::llround(config.planner.slice_s * 1e9));
-  planner_config.pipeline.X_WristHand = config.mounting.X_WristHand;
+  const planner::online::OnlineGraspPlannerConfig planner_config = planner_config_for(config);
   try {
     built->planner_ = std::make_unique<planner::online::OnlineGraspPlanner>(
         *built->hand_, *built->object_, planner_config, built->clock_, *built->wrist_box_,
@@ -98,6 +115,9 @@ std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConf
 }
 
 bool ControllerPlanner::start(planner::online::Executor& executor) {
+  if (lockstep_) {
+    return true;
+  }
   if (planner_->start(executor)) {
     return true;
   }
@@ -109,6 +129,20 @@ void ControllerPlanner::stop() noexcept {
   if (planner_) {
     planner_->stop();
   }
+}
+
+void ControllerPlanner::run_deterministic_slice() noexcept {
+  planner_->run_deterministic_slice();
+}
+
+bool ControllerPlanner::relay_newest(planner::online::SolutionSnapshot& seen) noexcept {
+  const planner::online::SolutionSnapshot* fresh = snapshot_box_->read();
+  if (loop_box_ == nullptr || fresh == nullptr || fresh->sequence == seen.sequence) {
+    return false;
+  }
+  seen = *fresh;
+  loop_box_->write(seen);
+  return true;
 }
 
 bool ControllerPlanner::running() const noexcept {

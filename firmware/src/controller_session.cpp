@@ -5,7 +5,8 @@ namespace firmware {
 
 ControllerSession::ControllerSession(const ControllerConfig& config,
                                      const ControllerDevices& devices, PlannerService& planner,
-                                     hal::Clock& clock, Lifecycle& lifecycle, LogRing& log)
+                                     hal::Clock& clock, Lifecycle& lifecycle, LogRing& log,
+                                     const CycleMeasurement& measurement)
     : config_(config),
       planner_(planner),
       clock_(clock),
@@ -16,7 +17,7 @@ ControllerSession::ControllerSession(const ControllerConfig& config,
       ControlLoopPorts{devices.actuator, devices.tracker, devices.commands, planner.wrist_box(),
                        planner.snapshot_box(), *telemetry_box_, lifecycle, log});
   driver_ = std::make_unique<PeriodicDriver>(clock, *loop_, lifecycle, log, config.rate_hz,
-                                             config.watchdogs.max_overruns_per_s);
+                                             config.watchdogs.max_overruns_per_s, measurement);
   lifecycle_.configure(clock_.now_ns());
 }
 

@@ -6,10 +6,16 @@
 #include <string_view>
 #include <vector>
 
+#include "allocation_counter/allocation_counter.hpp"
 #include "firmware/handctl_run.hpp"
 #include "tools/tools.hpp"
 
 namespace {
+
+// handctl links the malloc-counting interposer; --count-allocations reads it.
+int run_controller(std::span<const std::string_view> arguments) {
+  return firmware::handctl_run(arguments, &allocation_counter::thread_allocation_count);
+}
 
 struct Subcommand {
   std::string_view name;
@@ -18,7 +24,7 @@ struct Subcommand {
 };
 
 constexpr std::array<Subcommand, 5> kSubcommands{{
-    {"run", "--config FILE.yaml [--best-effort]   the real controller", firmware::handctl_run},
+    {"run", "--config FILE.yaml [--best-effort]   the real controller", run_controller},
     {"tracker-echo", "--port DEVICE ...                   print Flock of Birds records",
      tools::tracker_echo},
     {"can-probe", "--can IFACE                         wake and list the pucks", tools::can_probe},

@@ -7,18 +7,23 @@
 namespace firmware {
 
 PeriodicDriver::PeriodicDriver(hal::Clock& clock, ControlLoop& loop, Lifecycle& lifecycle,
-                               LogRing& log, double rate_hz,
-                               std::uint32_t max_overruns_per_s) noexcept
+                               LogRing& log, double rate_hz, std::uint32_t max_overruns_per_s,
+                               const CycleMeasurement& measurement) noexcept
     : clock_(clock),
       loop_(loop),
       lifecycle_(lifecycle),
       log_(log),
       period_ns_(static_cast<hal::TimeNs>(std::llround(1e9 / rate_hz))),
       max_overruns_per_s_(max_overruns_per_s),
+      measurement_(measurement),
       cycles_per_window_(std::max<std::uint64_t>(1, static_cast<std::uint64_t>(rate_hz))) {}
 
 void PeriodicDriver::start() noexcept {
   next_release_ns_ = clock_.now_ns() + period_ns_;
+  if (measurement_.thread_allocations != nullptr) {
+    allocations_at_start_ = measurement_.thread_allocations();
+    stats_.allocations_counted = true;
+  }
 }
 
 bool PeriodicDriver::step() noexcept {
@@ -26,10 +31,19 @@ bool PeriodicDriver::step() noexcept {
     return false;
   }
   const hal::TimeNs woke_ns = clock_.now_ns();
+  const hal::Clock& compute_clock =
+      measurement_.compute_clock != nullptr ? *measurement_.compute_clock : clock_;
+  const hal::TimeNs compute_start_ns = compute_clock.now_ns();
   loop_.run_cycle(woke_ns);
+  const hal::TimeNs compute_ns = compute_clock.now_ns() - compute_start_ns;
   const hal::TimeNs done_ns = clock_.now_ns();
+  if (measurement_.thread_allocations != nullptr) {
+    stats_.allocations_after_arm = measurement_.thread_allocations() - allocations_at_start_;
+  }
+  if (compute_ns > period_ns_) {
+    ++stats_.compute_over_period;
+  }
 
-  const hal::TimeNs compute_ns = done_ns - woke_ns;
   stats_.wake_latency.record(woke_ns - next_release_ns_);
   stats_.compute.record(compute_ns);
   ++stats_.cycles;

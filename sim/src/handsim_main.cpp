@@ -23,17 +23,20 @@ constexpr int kExitUsage = 2;   // bad command line or scenario file
 
 void print_usage(std::FILE* stream) {
   std::fputs(
-      "usage: handsim run [SCENARIO.yaml] [--object PATH_OR_BUILTIN] [--approach-from x,y,z]\n"
-      "                   [--seed N] [--report FILE.json] [--replay FILE.jsonl]\n"
-      "                   [--export-scene FILE.obj] [--realtime] [--quiet]\n"
+      "usage: handsim run [SCENARIO.yaml] [--config FILE.yaml] [--object PATH_OR_BUILTIN]\n"
+      "                   [--approach-from x,y,z] [--seed N] [--report FILE.json]\n"
+      "                   [--replay FILE.jsonl] [--export-scene FILE.obj] [--realtime] [--quiet]\n"
       "\n"
       "Runs a simulated interactive grasping session: the real firmware (RT loop,\n"
       "interaction state machine, safety envelope, Barrett and Flock drivers) and the\n"
       "real on-line planner against the simulated hand, tracker and user, in lockstep\n"
       "on simulated time (deterministic for a seed), or with --realtime on the real\n"
       "monotonic clock (RT loop and planner on their own threads, best effort; results\n"
-      "vary with thread timing). No scenario: the default one\n"
-      "(Barrett hand, built-in cylinder). --object / --approach-from replace the scenario's\n"
+      "vary with thread timing). The controller is configured by handctl's file\n"
+      "(--config; default firmware/config/handctl.yaml of the source tree, else\n"
+      "/etc/handctl/handctl.yaml) with the scenario's keys laid over it. No scenario: the\n"
+      "default one (Barrett hand, built-in cylinder). --object / --approach-from replace the "
+      "scenario's\n"
       "object and first approach direction (object frame, from the object toward the\n"
       "hand). Exit 0 when the scenario's expectations hold, 1 when not, 2 on bad input.\n",
       stream);
@@ -41,6 +44,7 @@ void print_usage(std::FILE* stream) {
 
 struct RunArguments {
   std::string scenario_path;
+  std::string config_path;
   std::string object;
   std::optional<std::array<double, 3>> approach_from;
   std::optional<std::uint64_t> seed;
@@ -80,6 +84,8 @@ RunArguments parse_run(std::span<char*> arguments) {
     };
     if (flag == "--object") {
       run.object = value();
+    } else if (flag == "--config") {
+      run.config_path = value();
     } else if (flag == "--approach-from") {
       run.approach_from = parse_direction(value());
     } else if (flag == "--seed") {
@@ -140,6 +146,7 @@ int run_command(std::span<char*> arguments) {
 
   sim::SessionOptions options;
   options.scenario = scenario;
+  options.config_path = run.config_path;
   options.thread_allocations = &allocation_counter::thread_allocation_count;
   options.replay_path = run.replay_path;
   options.export_scene_path = run.export_scene_path;

@@ -33,11 +33,9 @@ class MotorHandRig final : public SimulatedHandRig {
         motors_(hand, physics_, link_, tracking_speed_rad_per_s, open_posture(hand)),
         actuator_(link_, hand.dof_count()) {}
 
-  // The motors need no bring-up: one step publishes the first feedback.
-  void bring_up(hal::Clock& clock) override { (void)clock.sleep_until_ns(clock.now_ns()); }
   SteppedDevice& device() noexcept override { return motors_; }
   bool has_can() const noexcept override { return false; }
-  firmware::HandActuator& actuator() noexcept override { return actuator_; }
+  firmware::HandActuator* own_actuator() noexcept override { return &actuator_; }
 
   void set_hand_pose(const planner::Pose& X_ObjectHand) noexcept override {
     physics_.set_hand_pose(X_ObjectHand);

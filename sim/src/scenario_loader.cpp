@@ -292,7 +292,7 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source_na
   }
   r.only_keys(root, "",
               {"name", "hand", "object", "approaches_from", "seed", "duration_s", "rate_hz", "user",
-               "planner", "tracker", "can", "expect"});
+               "planner", "tracker", "can", "expect", "controller"});
   Scenario scenario;
   scenario.source = source_name;
   if (root["name"]) {
@@ -337,6 +337,12 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source_na
   }
   if (root["expect"]) {
     read_expect(r, root["expect"], scenario.expect);
+  }
+  if (const YAML::Node controller = root["controller"]) {
+    if (!controller.IsMap()) {
+      r.fail("controller", "expected a mapping of handctl configuration keys");
+    }
+    scenario.controller_overlay_text = std::string(yaml_text);
   }
   return scenario;
 }

@@ -1,16 +1,15 @@
 // The simulated devices of a handsim session (hand rig, Flock of Birds
-// simulator, scripted user and command input) and the real drivers that
-// bring them up, wired the same way for the lockstep and the realtime
-// runner; only the clocks differ. Internal to sim_runner.
+// simulator on a serial pipe, scripted user and command input), wired the
+// same way for lockstep and realtime; the controller assembly gets their
+// host ends (devices()). Internal to sim_runner.
 #pragma once
 
 #include <array>
 #include <memory>
 #include <string>
 
-#include "drivers/flock/flock_tracker.hpp"
+#include "firmware/controller_assembly.hpp"
 #include "firmware/controller_config.hpp"
-#include "firmware/flock_wrist_tracker.hpp"
 #include "hal/clock.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
@@ -27,29 +26,23 @@ namespace sim::detail {
 
 class SessionDevices {
  public:
-  // rt_clock: what the RT side reads (the rig's actuator, the command
-  // input). device_clock: whose sleeps step the devices, for the drivers'
-  // blocking bring-up. Both, and hand and object, must outlive this. Throws
-  // std::runtime_error when the scenario's faults do not fit the hand.
+  // rt_clock: what the RT side reads (the command input's event times).
+  // It, hand and object must outlive this. Throws std::runtime_error when
+  // the scenario's faults do not fit the hand.
   SessionDevices(const Scenario& scenario, const planner::models::HandModel& hand,
                  const planner::models::ObjectModel& object, const UserWorld& world,
-                 const firmware::ControllerConfig& config, const hal::Clock& rt_clock,
-                 hal::Clock& device_clock);
+                 const firmware::ControllerConfig& config, const hal::Clock& rt_clock);
   SessionDevices(const SessionDevices&) = delete;
   SessionDevices& operator=(const SessionDevices&) = delete;
 
-  // What the device clock must step (its add_device), before bring_up().
+  // What the device clock must step (its add_device), before bring-up.
   std::array<SteppedDevice*, 2> stepped_devices() noexcept;
 
-  // Configuration time: the real drivers bring the devices up while the
-  // device clock's sleeps step them. Throws std::runtime_error when the
-  // Flock does not start or bring-up runs past the fixed arming time.
-  void bring_up();
+  // The host ends for the controller assembly.
+  firmware::AssemblyDevices devices() noexcept;
 
   SimulatedHandRig& rig() noexcept { return *rig_; }
   ScriptedUser& user() noexcept { return user_; }
-  ScriptedCommandInput& commands() noexcept { return commands_; }
-  firmware::FlockWristTracker& wrist_tracker() noexcept { return wrist_tracker_; }
 
   // The devices' and the user's measurements after run_s of armed time.
   void finish(SessionResult& result, double run_s);
@@ -61,14 +54,11 @@ class SessionDevices {
  private:
   const planner::models::HandModel& hand_;
   const planner::models::ObjectModel& object_;
-  hal::Clock& device_clock_;
   std::unique_ptr<SimulatedHandRig> rig_;
   ScriptedCommandInput commands_;
   ScriptedUser user_;
   SerialPipe pipe_;
   FlockTrackerSimulator tracker_simulator_;
-  drivers::flock::FlockTracker flock_;
-  firmware::FlockWristTracker wrist_tracker_;
 };
 
 }  // namespace sim::detail

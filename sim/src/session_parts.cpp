@@ -14,36 +14,50 @@ constexpr double kTrackerOffset_m = 0.45;
 
 }  // namespace
 
-SessionResult start_result(const Scenario& scenario, const char* mode) {
+SessionResult start_result(const Scenario& scenario, const firmware::ControllerConfig& config,
+                           const char* mode) {
   SessionResult result;
   result.scenario = scenario.name;
-  result.hand = scenario.hand;
-  result.object = scenario.object;
+  result.hand = config.hand_model;
+  result.object = config.object_mesh;
   result.mode = mode;
-  result.rate_hz = scenario.rate_hz;
+  result.rate_hz = config.rate_hz;
   result.seed = scenario.seed;
   return result;
 }
 
-void record_controller_and_planner(SessionResult& result, const firmware::Lifecycle& lifecycle,
-                                   firmware::InteractionState interaction,
-                                   const firmware::ControlTelemetry& telemetry,
-                                   const planner::online::PlannerCountersSnapshot& counters) {
-  result.lifecycle = std::string(firmware::to_string(lifecycle.state()));
-  if (lifecycle.state() == firmware::LifecycleState::fault) {
-    result.fault_reason = std::string(firmware::to_string(lifecycle.fault_reason()));
+void record_controller(SessionResult& result, const firmware::ControllerReport& report) {
+  result.controller = report;
+  result.cycles = report.cycles;
+  result.overruns = report.overruns;
+  result.missed_releases = report.missed_releases;
+  result.wall_cycles_over_period = report.compute_over_period;
+  result.compute_us_p999 = static_cast<double>(report.compute_p999_ns) * 1e-3;
+  result.compute_us_max = static_cast<double>(report.compute.max_ns) * 1e-3;
+  result.latency_us_p99 = static_cast<double>(report.wake_latency_p99_ns) * 1e-3;
+  result.latency_us_max = static_cast<double>(report.wake_latency.max_ns) * 1e-3;
+  result.allocations_after_arm = report.allocations_after_arm;
+  result.lifecycle = report.lifecycle;
+  result.fault_reason = report.fault_reason;
+  result.interaction = report.interaction;
+  result.close_refused = report.close_refused;
+  result.close_commands = report.close_commands;
+  result.planner_slices = report.planner.pipeline.slices;
+  result.stage1_steps = report.planner.pipeline.stage1_steps;
+  result.stage2_closings = report.planner.pipeline.stage2_closings;
+  result.stage2_accepted = report.planner.pipeline.stage2_accepted;
+  result.tracker_records = report.tracker_samples;
+  result.tracker_resyncs = report.tracker_resyncs;
+  result.tracker_rejected_bytes = report.tracker_rejected_bytes;
+  if (report.has_can) {
+    result.can_frames_tx = report.can.frames_tx;
+    result.can_frames_rx = report.can.frames_rx;
   }
-  result.interaction = std::string(firmware::to_string(interaction));
-  result.close_refused = telemetry.close_refused;
-  result.close_commands = telemetry.close_commands;
-  result.planner_slices = counters.slices;
-  result.stage1_steps = counters.stage1_steps;
-  result.stage2_closings = counters.stage2_closings;
-  result.stage2_accepted = counters.stage2_accepted;
 }
 
 UserWorld make_world(const planner::models::HandModel& hand,
-                     const planner::models::ObjectModel& object) {
+                     const planner::models::ObjectModel& object,
+                     const firmware::ControllerConfig& config) {
   UserWorld world;
   world.X_WorldObject = object.X_WorldObject;
   world.center_Object = object.mass.center_of_mass_m;
@@ -51,6 +65,8 @@ UserWorld make_world(const planner::models::HandModel& hand,
   world.X_WorldTracker = planner::Pose::Identity();
   world.X_WorldTracker.translation() =
       object.X_WorldObject * world.center_Object - planner::Vector3(kTrackerOffset_m, 0.0, 0.0);
+  world.X_SensorWrist = config.mounting.X_SensorWrist;
+  world.X_WristHand = config.mounting.X_WristHand;
   return world;
 }
 

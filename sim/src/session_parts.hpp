@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "firmware/controller_config.hpp"
+#include "firmware/controller_report.hpp"
 #include "firmware/interaction.hpp"
 #include "firmware/lifecycle.hpp"
 #include "firmware/telemetry.hpp"
@@ -40,19 +41,19 @@ inline double to_s(hal::TimeNs ns) {
   return static_cast<double>(ns) * 1e-9;
 }
 
-// A report with the scenario's name, hand, object, seed and rate filled in.
-SessionResult start_result(const Scenario& scenario, const char* mode);
+// A report with the scenario's name, the hand, object, seed and rate filled in.
+SessionResult start_result(const Scenario& scenario, const firmware::ControllerConfig& config,
+                           const char* mode);
 
-// Where the controller ended (lifecycle, interaction, close commands) and
-// what the planner did.
-void record_controller_and_planner(SessionResult& result, const firmware::Lifecycle& lifecycle,
-                                   firmware::InteractionState interaction,
-                                   const firmware::ControlTelemetry& telemetry,
-                                   const planner::online::PlannerCountersSnapshot& counters);
+// The controller's report (RT figures, where the controller ended, what the
+// planner did, CAN and tracker counters) into the session's result.
+void record_controller(SessionResult& result, const firmware::ControllerReport& report);
 
-// The object where its model puts it, the transmitter beside it.
+// The object where its model puts it, the transmitter beside it, the sensor
+// and the hand mounted on the wrist as the configuration says.
 UserWorld make_world(const planner::models::HandModel& hand,
-                     const planner::models::ObjectModel& object);
+                     const planner::models::ObjectModel& object,
+                     const firmware::ControllerConfig& config);
 
 FlockTrackerConfig tracker_config_for(const Scenario& scenario);
 

@@ -93,7 +93,28 @@ bool check_expectations(const Expectations& expect, SessionResult& result) {
 }
 
 std::string report_json(const SessionResult& r) {
-  nlohmann::json report;
+  // The controller's keys come from firmware's writer (handctl run's too);
+  // the session's are added around them.
+  nlohmann::json report = firmware::controller_report_json(r.controller);
+  report["rt"]["setup_failures"] = r.rt_setup_failures;
+  report["rt"]["measured_rate_hz"] = r.measured_rate_hz;
+  const bool lockstep = r.mode == "lockstep";
+  report["rt"]["clock"] = lockstep
+                              ? "simulated: the PeriodicDriver sleeps on the simulated clock, so "
+                                "wake-up latency and overruns are 0 by construction; compute "
+                                "times are on the host's clock"
+                              : "real: CLOCK_MONOTONIC (PosixClock), PeriodicDriver on its own "
+                                "thread, best effort";
+  if (!lockstep) {
+    report["rt"]["device_step_late_us_p99"] = r.device_step_late_us_p99;
+    report["rt"]["device_step_late_us_max"] = r.device_step_late_us_max;
+    report["rt"]["device_step_us_p99"] = r.device_step_us_p99;
+    report["rt"]["device_step_us_max"] = r.device_step_us_max;
+  }
+  if (r.has_can) {
+    report["can"]["bus_load"] = r.can_bus_load;
+  }
+  report["controller"]["motors_stopped"] = r.motors_stopped;
   report["grasp_held"] = r.grasp_held;
   report["time_to_first_preshape_s"] = optional_json(r.time_to_first_preshape_s);
   report["time_to_close_s"] = optional_json(r.time_to_close_s);
@@ -121,61 +142,11 @@ std::string report_json(const SessionResult& r) {
       {"dofs_stopped_on_object", optional_json(r.dofs_stopped_on_object)},
       {"planned_lift_held",
        r.planned_lift_test ? nlohmann::json(r.planned_lift_test->held) : nlohmann::json(nullptr)}};
-  const bool lockstep = r.mode == "lockstep";
-  report["rt"] = {
-      {"cycles", r.cycles},
-      {"rate_hz", r.rate_hz},
-      {"measured_rate_hz", r.measured_rate_hz},
-      {"overruns", r.overruns},
-      {"missed_releases", r.missed_releases},
-      {"compute_us_p999", r.compute_us_p999},
-      {"latency_us_p99", r.latency_us_p99},
-      {"latency_us_max", r.latency_us_max},
-      {"compute_us_max", r.compute_us_max},
-      {"wall_cycles_over_period",
-       lockstep ? nlohmann::json(r.wall_cycles_over_period) : nlohmann::json(nullptr)},
-      {"setup_failures", r.rt_setup_failures},
-      {"device_step_late_us_p99",
-       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_late_us_p99)},
-      {"device_step_late_us_max",
-       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_late_us_max)},
-      {"device_step_us_p99",
-       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_us_p99)},
-      {"device_step_us_max",
-       lockstep ? nlohmann::json(nullptr) : nlohmann::json(r.device_step_us_max)},
-      {"clock", lockstep ? "simulated: overruns and latency are on the simulated clock (0 by "
-                           "construction in lockstep); compute times are wall-clock"
-                         : "real: CLOCK_MONOTONIC (PosixClock), PeriodicDriver on its own "
-                           "thread, best effort"}};
-  report["allocations_after_arm"] = optional_json(r.allocations_after_arm);
-  if (r.has_can) {
-    report["can"] = {{"frames_tx", r.can_frames_tx},
-                     {"frames_rx", r.can_frames_rx},
-                     {"bus_load", r.can_bus_load}};
-  } else {
-    report["can"] = nullptr;
-  }
-  report["tracker"] = {{"records", r.tracker_records},
-                       {"resyncs", r.tracker_resyncs},
-                       {"rejected_bytes", r.tracker_rejected_bytes}};
   report["scenario"] = r.scenario;
-  report["hand"] = r.hand;
-  report["object"] = r.object;
   report["mode"] = r.mode;
   report["seed"] = r.seed;
   report["grasps_executed"] = r.grasps_executed;
   report["grasps_held"] = r.grasps_held;
-  report["controller"] = {{"lifecycle", r.lifecycle},
-                          {"fault_reason", r.fault_reason.empty() ? nlohmann::json(nullptr)
-                                                                  : nlohmann::json(r.fault_reason)},
-                          {"interaction", r.interaction},
-                          {"close_commands", r.close_commands},
-                          {"close_refused", r.close_refused},
-                          {"motors_stopped", r.motors_stopped}};
-  report["planner"] = {{"slices", r.planner_slices},
-                       {"stage1_steps", r.stage1_steps},
-                       {"stage2_closings", r.stage2_closings},
-                       {"stage2_accepted", r.stage2_accepted}};
   report["simulated_s"] = r.simulated_s;
   report["wall_s"] = r.wall_s;
   report["expectations_failed"] = r.failed_expectations;

@@ -1,4 +1,6 @@
-// Lockstep composition and main loop of a handsim session; see the header.
+// The one runner of a handsim session, lockstep or realtime: the controller
+// assembly (the same as handctl's) over the simulated devices, the scripted
+// user, and the loop of session_time.hpp; see session_runner.hpp.
 #include "sim/session_runner.hpp"
 
 #include <algorithm>
@@ -6,245 +8,291 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
-#include "firmware/control_loop.hpp"
-#include "firmware/controller_planner.hpp"
-#include "firmware/duration_histogram.hpp"
+#include "firmware/controller_assembly.hpp"
 #include "planner/closing/lift_test.hpp"
-#include "planner/models/hand_loader.hpp"
-#include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
-#include "planner/online/online_grasp_planner.hpp"
+#include "session_config.hpp"
 #include "session_devices.hpp"
 #include "session_parts.hpp"
-#include "sim/device_stepping_clock.hpp"
+#include "session_time.hpp"
 #include "sim/replay_writer.hpp"
 #include "sim/scripted_user.hpp"
-#include "sim/sim_controller_config.hpp"
-#include "sim/simulated_clock.hpp"
 #include "sim/simulated_hand_rig.hpp"
 
 namespace sim {
+
+namespace {
 
 using detail::kArmTimeNs;
 using detail::kNsPerS;
 using detail::to_ns;
 using detail::to_s;
 
-SessionResult run_lockstep_session(const SessionOptions& options) {
+constexpr hal::TimeNs kReplayPeriodNs = 20'000'000;
+
+// A lift the user finished: tested after the run, so the world thread never
+// stops stepping the devices for the ODE lift test.
+struct PendingLift {
+  planner::Pose grasp_X_ObjectHand;
+  HandPosture posture;
+  bool controller_holding = false;
+  std::optional<std::uint32_t> dofs_stopped_on_object;
+};
+
+// The world thread's side of a session between two RT cycles.
+class SessionWorld {
+ public:
+  SessionWorld(const SessionOptions& options, firmware::ControllerAssembly& assembly,
+               detail::SessionDevices& devices, SessionResult& result)
+      : options_(options),
+        scenario_(options.scenario),
+        assembly_(assembly),
+        planner_(assembly.planner()),
+        rig_(devices.rig()),
+        user_(devices.user()),
+        result_(result),
+        replay_(options.replay_path),
+        slice_ns_(to_ns(assembly.config().planner.slice_s)) {
+    lifts_.reserve(scenario_.user.cycles + 1);
+  }
+
+  // After the loop's cycle at now_ns: the user sees what the controller
+  // shows and reacts; the planner does its lockstep work.
+  void after_cycle(hal::TimeNs now_ns);
+  // Before the loop's next cycle: the wrist as the user holds it, then (after
+  // the devices stepped) the scenario's faults and the planner's newest
+  // snapshot relayed to the loop.
+  void before_devices_step() noexcept { rig_.set_hand_pose(user_.X_ObjectHand()); }
+  void after_devices_step(hal::TimeNs now_ns) noexcept;
+  bool user_done() const noexcept { return user_.phase() == UserPhase::done; }
+
+  // After the loop stopped: the lift tests of the grasps the user lifted.
+  void run_lift_tests(const planner::models::HandModel& hand,
+                      const planner::models::ObjectModel& object);
+
+ private:
+  void progress(hal::TimeNs now_ns, const HandPosture& hand_now);
+
+  const SessionOptions& options_;
+  const Scenario& scenario_;
+  firmware::ControllerAssembly& assembly_;
+  firmware::ControllerPlanner& planner_;
+  SimulatedHandRig& rig_;
+  ScriptedUser& user_;
+  SessionResult& result_;
+  ReplayWriter replay_;
+  hal::TimeNs slice_ns_;
+  hal::TimeNs next_slice_ns_ = kArmTimeNs;
+  hal::TimeNs results_visible_ns_ = kArmTimeNs;
+  hal::TimeNs next_progress_ns_ = kArmTimeNs + kNsPerS;
+  hal::TimeNs next_replay_ns_ = kArmTimeNs + kReplayPeriodNs;
+  firmware::ControlTelemetry telemetry_{};
+  planner::online::SolutionSnapshot snapshot_seen_{};  // the relay's copy, the user's "screen"
+  planner::online::GraspSolution executed_{};          // the grasp the user closed on first
+  std::vector<PendingLift> lifts_;
+  bool puck_silenced_ = false;
+  bool bus_off_injected_ = false;
+  std::array<firmware::LogRecord, 64> drained_{};
+};
+
+void SessionWorld::after_cycle(hal::TimeNs now_ns) {
+  if (const firmware::ControlTelemetry* fresh = assembly_.session().telemetry_box().read();
+      fresh != nullptr) {
+    telemetry_ = *fresh;
+  }
+  if (!result_.time_to_first_preshape_s &&
+      telemetry_.interaction == firmware::InteractionState::preshape) {
+    result_.time_to_first_preshape_s = to_s(now_ns - kArmTimeNs);
+  }
+  UserView view;
+  view.state = telemetry_.interaction;
+  view.selected = telemetry_.has_selection
+                      ? detail::find_solution(snapshot_seen_, telemetry_.selected_solution_id)
+                      : nullptr;
+  const HandPosture hand_now = rig_.posture();
+  view.hand_dofs_rad = hand_now.dofs();
+  const UserEvents events = user_.update(now_ns, view);
+  if (events.close_pressed) {
+    detail::record_close(result_, now_ns, user_, executed_);
+  }
+  if (events.lift_done && lifts_.size() < lifts_.capacity()) {
+    const bool holding = telemetry_.interaction == firmware::InteractionState::holding &&
+                         assembly_.lifecycle().state() == firmware::LifecycleState::armed;
+    lifts_.push_back(
+        {user_.grasp_X_ObjectHand(), hand_now, holding, rig_.dofs_stopped_on_object()});
+  }
+  // Lockstep: the planner's fixed work for this slice of simulated time.
+  if (planner_.lockstep() && now_ns >= next_slice_ns_) {
+    planner_.run_deterministic_slice();
+    results_visible_ns_ = now_ns + slice_ns_;
+    next_slice_ns_ += slice_ns_;
+  }
+  assembly_.log().drain(drained_);
+  if (replay_.is_open() && now_ns >= next_replay_ns_) {
+    next_replay_ns_ += kReplayPeriodNs;
+    replay_.write(to_s(now_ns - kArmTimeNs), user_.X_ObjectHand(), hand_now.dofs(), telemetry_,
+                  assembly_.lifecycle().state(), view.selected);
+  }
+  if (options_.progress && now_ns >= next_progress_ns_) {
+    next_progress_ns_ += kNsPerS;
+    progress(now_ns, hand_now);
+  }
+}
+
+void SessionWorld::progress(hal::TimeNs now_ns, const HandPosture& hand_now) {
+  // How far the fingers are from the pre-shape the user is going for.
+  double preshape_error_rad = 0.0;
+  if (const planner::online::GraspSolution* shown = user_.shown_grasp()) {
+    for (std::uint32_t dof = 0; dof < shown->dof_count && dof < hand_now.dof_count; ++dof) {
+      preshape_error_rad = std::max(
+          preshape_error_rad, std::abs(hand_now.dofs_rad[dof] - shown->pregrasp_dofs_rad[dof]));
+    }
+  }
+  char line[240];
+  std::snprintf(
+      line, sizeof line,
+      "t=%5.1f s  hand %-9s solutions %2u  to grasp %.3f m  pre-shape error %.3f rad  user %s",
+      to_s(now_ns - kArmTimeNs), std::string(firmware::to_string(telemetry_.interaction)).c_str(),
+      telemetry_.solution_count, telemetry_.selected_translation_m, preshape_error_rad,
+      to_string(user_.phase()));
+  options_.progress(line);
+}
+
+void SessionWorld::after_devices_step(hal::TimeNs now_ns) noexcept {
+  if (scenario_.can.puck_silent_at_s && !puck_silenced_ &&
+      now_ns >= kArmTimeNs + to_ns(*scenario_.can.puck_silent_at_s)) {
+    puck_silenced_ = rig_.silence_puck(scenario_.can.silent_puck);
+  }
+  if (scenario_.can.bus_off_at_s && !bus_off_injected_ &&
+      now_ns >= kArmTimeNs + to_ns(*scenario_.can.bus_off_at_s)) {
+    bus_off_injected_ = rig_.inject_bus_off();
+  }
+  // Lockstep: a slice's results become visible one slice after it started,
+  // as if the planner needed the slice's time for the work.
+  if (!planner_.lockstep() || now_ns >= results_visible_ns_) {
+    (void)planner_.relay_newest(snapshot_seen_);
+  }
+}
+
+void SessionWorld::run_lift_tests(const planner::models::HandModel& hand,
+                                  const planner::models::ObjectModel& object) {
+  const planner::closing::LiftTest lift_test(hand, object, planner::closing::LiftTestConfig{});
+  for (const PendingLift& lift : lifts_) {
+    detail::record_lift(result_, lift_test, hand, lift.grasp_X_ObjectHand, lift.posture,
+                        lift.controller_holding, executed_, lift.dofs_stopped_on_object);
+  }
+}
+
+// The controller for the session's devices; throws ConfigurationError for
+// a bad configuration or model, std::runtime_error when bring-up fails.
+std::unique_ptr<firmware::ControllerAssembly> make_assembly(
+    const SessionOptions& options, const firmware::ControllerConfig& config,
+    detail::SessionTime& time) {
+  firmware::AssemblyOptions assembly_options;
+  assembly_options.routing = firmware::SnapshotRouting::relayed;
+  assembly_options.measurement = time.measurement();
+  assembly_options.measurement.thread_allocations = options.thread_allocations;
+  std::string error;
+  auto assembly =
+      firmware::ControllerAssembly::create(config, time.rt_clock(), assembly_options, error);
+  if (!assembly) {
+    throw detail::ConfigurationError(error);
+  }
+  return assembly;
+}
+
+SessionResult run_session(const SessionOptions& options, bool lockstep) {
   const Scenario& scenario = options.scenario;
   const auto wall_start = std::chrono::steady_clock::now();
-  SessionResult result = detail::start_result(scenario, "lockstep");
+  firmware::ControllerConfig config =
+      detail::session_config(scenario, options.config_path, lockstep);
+  std::unique_ptr<detail::SessionTime> time =
+      lockstep ? detail::make_lockstep_time() : detail::make_realtime_time();
+  SessionResult result = detail::start_result(scenario, config, time->mode());
+  std::unique_ptr<firmware::ControllerAssembly> assembly = make_assembly(options, config, *time);
+  const planner::models::HandModel& hand = assembly->planner().hand();
+  const planner::models::ObjectModel& object = assembly->planner().object();
+  // The simulated world decides where the object and the transmitter stand.
+  const UserWorld world = detail::make_world(hand, object, config);
+  config.mounting.X_WorldObject = world.X_WorldObject;
+  config.mounting.X_WorldTracker = world.X_WorldTracker;
 
-  const planner::models::HandModel hand = planner::models::load_hand(scenario.hand);
-  const planner::models::ObjectModel object =
-      planner::models::load_object_by_name_or_path(scenario.object);
-  const UserWorld world = detail::make_world(hand, object);
-  const firmware::ControllerConfig config = controller_config_for(hand, world, scenario.rate_hz);
-
-  // Time and devices.
-  SimulatedClock time(0);
-  DeviceSteppingClock clock(time);
   planner::models::OdeThreadScope ode;
-  detail::SessionDevices devices(scenario, hand, object, world, config, clock, clock);
+  detail::SessionDevices devices(scenario, hand, object, world, config, time->rt_clock());
   for (SteppedDevice* device : devices.stepped_devices()) {
-    clock.add_device(*device);
+    time->add_device(*device);
   }
-  SimulatedHandRig& rig = devices.rig();
-  ScriptedUser& user = devices.user();
+  std::string error;
+  if (!assembly->bring_up(devices.devices(), time->bring_up_clock(), error)) {
+    throw std::runtime_error("simulated devices: " + error);
+  }
+  if (time->bring_up_clock().now_ns() >= kArmTimeNs) {
+    throw std::runtime_error("device bring-up took longer than the fixed arming time");
+  }
+  SessionWorld world_side(options, *assembly, devices, result);
 
-  // Configuration time: the real drivers bring the devices up.
-  devices.bring_up();
-
-  // The controller.
-  firmware::WristPoseBox wrist_box;
-  firmware::SnapshotBox planner_box;   // planner -> relay
-  firmware::SnapshotBox firmware_box;  // relay -> RT loop
-  firmware::TelemetryBox telemetry_box;
-  auto log = std::make_unique<firmware::LogRing>();
-  firmware::Lifecycle lifecycle(*log);
-  firmware::ControlLoop loop(
-      config,
-      firmware::ControlLoopPorts{rig.actuator(), devices.wrist_tracker(), devices.commands(),
-                                 wrist_box, firmware_box, telemetry_box, lifecycle, *log});
-
-  // The planner, deterministic: fixed work per slice of simulated time.
-  firmware::HalMonotonicClock planner_clock(clock);
-  planner::online::OnlineGraspPlannerConfig planner_config;
-  planner_config.tester_count = 1;
-  planner_config.seed = scenario.seed;
-  planner_config.pipeline.X_WristHand = config.mounting.X_WristHand;
-  planner_config.pipeline.deterministic_stage1_steps = scenario.planner.stage1_steps_per_slice;
-  planner_config.pipeline.deterministic_tests = scenario.planner.tests_per_slice;
-  planner::online::OnlineGraspPlanner planner(hand, object, planner_config, planner_clock,
-                                              wrist_box, planner_box, user.X_ObjectHand());
-  planner::closing::LiftTest lift_test(hand, object, planner::closing::LiftTestConfig{});
-
-  ReplayWriter replay(options.replay_path);
-
-  // Arm.
-  clock.sleep_until_ns(kArmTimeNs);
-  lifecycle.configure(clock.now_ns());
-  lifecycle.arm(clock.now_ns());
-  rig.mark_arm_time();
-  const hal::TimeNs period_ns = to_ns(1.0 / scenario.rate_hz);
-  const hal::TimeNs slice_ns = to_ns(scenario.planner.slice_s);
+  // Arm at a fixed point of the time line, so scenario times count from it.
+  // Memory is not locked: a simulator need not pin gigabytes.
+  time->run_devices_until(kArmTimeNs);
+  devices.rig().mark_arm_time();  // before the RT thread starts sending
+  firmware::RtSetupReport rt_report;
+  if (!assembly->arm(/*best_effort=*/true, rt_report)) {
+    std::string why;
+    for (const std::string& failure : rt_report.failures) {
+      why += (why.empty() ? "" : "; ") + failure;
+    }
+    throw std::runtime_error("the controller could not arm: " + why);
+  }
+  result.rt_setup_failures = rt_report.failures;
+  time->after_arm(config.threads, result.rt_setup_failures);
+  const hal::TimeNs armed_ns = time->rt_clock().now_ns();
   const hal::TimeNs end_ns = kArmTimeNs + to_ns(scenario.duration_s);
-  hal::TimeNs next_release_ns = kArmTimeNs + period_ns;
-  hal::TimeNs next_slice_ns = kArmTimeNs;
-  hal::TimeNs planner_results_visible_ns = kArmTimeNs;
-  hal::TimeNs next_progress_ns = kArmTimeNs + kNsPerS;
-  firmware::DurationHistogram compute_wall(100);  // 0.1 us bins
-  firmware::DurationHistogram wake_latency(1'000);
-  std::uint64_t allocations = 0;
-  std::uint64_t overruns = 0;
-  std::uint64_t wall_over_period = 0;
-  planner::online::SolutionSnapshot snapshot_seen{};  // the relay's copy, for the user
-  bool puck_silenced = false;
-  bool bus_off_injected = false;
-  planner::online::GraspSolution executed{};  // the grasp the user closed on first
-  std::array<firmware::LogRecord, 64> drained{};
 
-  while (clock.now_ns() < end_ns) {
-    // The wrist holds still within a cycle; the physics sees it before the
-    // devices step.
-    rig.set_hand_pose(user.X_ObjectHand());
-    clock.sleep_until_ns(next_release_ns);
-    const hal::TimeNs now_ns = clock.now_ns();
-    wake_latency.record(now_ns - next_release_ns);
-    next_release_ns += period_ns;
-
-    // Faults scheduled by the scenario.
-    if (scenario.can.puck_silent_at_s && !puck_silenced &&
-        now_ns >= kArmTimeNs + to_ns(*scenario.can.puck_silent_at_s)) {
-      puck_silenced = rig.silence_puck(scenario.can.silent_puck);
+  bool first = true;
+  hal::TimeNs now_ns = armed_ns;
+  for (;;) {
+    now_ns = time->wait_for_world_turn();
+    if (!first) {
+      world_side.after_cycle(now_ns);
     }
-    if (scenario.can.bus_off_at_s && !bus_off_injected &&
-        now_ns >= kArmTimeNs + to_ns(*scenario.can.bus_off_at_s)) {
-      bus_off_injected = rig.inject_bus_off();
-    }
-
-    // Relay the newest planner snapshot to the loop, keeping a copy for the
-    // user's "screen".
-    // A slice's results become visible one slice after it started: the
-    // planner needs that much time for the work, so lockstep does not show
-    // solutions earlier than a real planner would.
-    const planner::online::SolutionSnapshot* fresh =
-        now_ns >= planner_results_visible_ns ? planner_box.read() : nullptr;
-    if (fresh != nullptr) {
-      if (fresh->sequence != snapshot_seen.sequence) {
-        snapshot_seen = *fresh;
-        firmware_box.write(snapshot_seen);
-      }
-    }
-
-    // The RT cycle, measured.
-    const std::uint64_t allocations_before =
-        options.thread_allocations != nullptr ? options.thread_allocations() : 0;
-    const auto cycle_start = std::chrono::steady_clock::now();
-    loop.run_cycle(now_ns);
-    const auto cycle_end = std::chrono::steady_clock::now();
-    if (options.thread_allocations != nullptr) {
-      allocations += options.thread_allocations() - allocations_before;
-    }
-    const std::int64_t compute_ns =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(cycle_end - cycle_start).count();
-    compute_wall.record(compute_ns);
-    // On the loop's (simulated) clock a cycle takes no time, so it never
-    // overruns; a cycle whose wall-clock compute exceeded the period would
-    // have overrun on the real clock (or the host preempted us): counted apart.
-    const hal::TimeNs cycle_end_sim_ns = clock.now_ns();
-    if (cycle_end_sim_ns > next_release_ns) {
-      ++overruns;
-    }
-    if (compute_ns > period_ns) {
-      ++wall_over_period;
-    }
-    loop.set_cycle_measurements(overruns, compute_ns, compute_wall.max_ns());
-    ++result.cycles;
-
-    const firmware::ControlTelemetry& telemetry = loop.telemetry();
-    if (!result.time_to_first_preshape_s &&
-        telemetry.interaction == firmware::InteractionState::preshape) {
-      result.time_to_first_preshape_s = to_s(now_ns - kArmTimeNs);
-    }
-
-    // The user reacts to what the controller shows.
-    UserView view;
-    view.state = telemetry.interaction;
-    view.selected = telemetry.has_selection
-                        ? detail::find_solution(snapshot_seen, telemetry.selected_solution_id)
-                        : nullptr;
-    const HandPosture hand_now = rig.posture();
-    view.hand_dofs_rad = hand_now.dofs();
-    const UserEvents events = user.update(now_ns, view);
-    if (events.close_pressed) {
-      detail::record_close(result, now_ns, user, executed);
-    }
-    if (events.lift_done) {
-      const bool hand_held = loop.interaction_state() == firmware::InteractionState::holding &&
-                             lifecycle.state() == firmware::LifecycleState::armed;
-      detail::record_lift(result, lift_test, hand, user.grasp_X_ObjectHand(), hand_now, hand_held,
-                          executed, rig.dofs_stopped_on_object());
-    }
-
-    // The planner's fixed work for this slice of simulated time.
-    if (now_ns >= next_slice_ns) {
-      planner.run_deterministic_slice();
-      planner_results_visible_ns = now_ns + slice_ns;
-      next_slice_ns += slice_ns;
-    }
-    log->drain(drained);
-
-    if (replay.is_open() && result.cycles % 10 == 0) {
-      replay.write(to_s(now_ns - kArmTimeNs), user.X_ObjectHand(), hand_now.dofs(), telemetry,
-                   lifecycle.state(), view.selected);
-    }
-    if (options.progress && now_ns >= next_progress_ns) {
-      next_progress_ns += kNsPerS;
-      // How far the fingers are from the pre-shape the user is going for.
-      double preshape_error_rad = 0.0;
-      if (const planner::online::GraspSolution* shown = user.shown_grasp()) {
-        for (std::uint32_t dof = 0; dof < shown->dof_count && dof < hand_now.dof_count; ++dof) {
-          preshape_error_rad = std::max(
-              preshape_error_rad, std::abs(hand_now.dofs_rad[dof] - shown->pregrasp_dofs_rad[dof]));
-        }
-      }
-      char line[240];
-      std::snprintf(
-          line, sizeof line,
-          "t=%5.1f s  hand %-9s solutions %2u  to grasp %.3f m  pre-shape error %.3f rad  user %s",
-          to_s(now_ns - kArmTimeNs),
-          std::string(firmware::to_string(telemetry.interaction)).c_str(), telemetry.solution_count,
-          telemetry.selected_translation_m, preshape_error_rad, to_string(user.phase()));
-      options.progress(line);
-    }
-    if (user.phase() == UserPhase::done) {
+    first = false;
+    if (world_side.user_done() || now_ns >= end_ns) {
       break;
     }
+    world_side.before_devices_step();
+    time->step_devices();
+    world_side.after_devices_step(time->bring_up_clock().now_ns());
+    time->release_loop();
   }
+  time->stop_loop();
+  assembly->stop();  // RT thread first (motors then idled), then the planner
+  world_side.run_lift_tests(hand, object);
 
-  // Measurements.
-  const firmware::ControlTelemetry& telemetry = loop.telemetry();
-  result.overruns = overruns;
-  result.wall_cycles_over_period = wall_over_period;
-  result.compute_us_p999 = static_cast<double>(compute_wall.percentile_ns(0.999)) * 1e-3;
-  result.compute_us_max = static_cast<double>(compute_wall.max_ns()) * 1e-3;
-  result.latency_us_p99 = static_cast<double>(wake_latency.percentile_ns(0.99)) * 1e-3;
-  if (options.thread_allocations != nullptr) {
-    result.allocations_after_arm = allocations;
-  }
-  const double run_s = to_s(clock.now_ns() - kArmTimeNs);
+  const double run_s = to_s(now_ns - kArmTimeNs);
   devices.finish(result, run_s);
-  detail::record_controller_and_planner(result, lifecycle, loop.interaction_state(), telemetry,
-                                        planner.pipeline().counters());
+  time->finish(result);
+  detail::record_controller(result, assembly->report());
   result.simulated_s = run_s;
-  result.measured_rate_hz = run_s > 0.0 ? static_cast<double>(result.cycles) / run_s : 0.0;
-
+  const double armed_s = to_s(now_ns - armed_ns);
+  result.measured_rate_hz = armed_s > 0.0 ? static_cast<double>(result.cycles) / armed_s : 0.0;
   devices.export_final_scene(options.export_scene_path);
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
+}
+
+}  // namespace
+
+SessionResult run_lockstep_session(const SessionOptions& options) {
+  return run_session(options, /*lockstep=*/true);
+}
+
+SessionResult run_realtime_session(const SessionOptions& options) {
+  return run_session(options, /*lockstep=*/false);
 }
 
 }  // namespace sim

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <span>
 #include <string>
 
 namespace {
@@ -224,6 +225,62 @@ TEST(ConfigParser, MissingFileIsReported) {
 
 TEST(ConfigParser, EmptyFileIsReported) {
   EXPECT_EQ(error_of("").problem, "the file is empty");
+}
+
+// Overlays (handsim's scenarios): keys laid over the file before validation.
+
+TEST(ConfigOverlay, MappingsMergeKeyByKeyAndOtherValuesReplace) {
+  const firmware::ConfigOverlay overlay{"hand: {close_torque_nm: 0.5}\nrt: {rate_hz: 250}\n",
+                                        "scenario.yaml", ""};
+  const firmware::ConfigResult result =
+      firmware::parse_config(minimal(), "handctl.yaml", std::span(&overlay, 1));
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  EXPECT_DOUBLE_EQ(result.config->close_torque_nm, 0.5);
+  EXPECT_DOUBLE_EQ(result.config->max_close_torque_nm, 0.6);  // kept from the file
+  EXPECT_EQ(result.config->hand_model, "barrett");
+  ASSERT_EQ(result.config->dofs.size(), 1U);
+  EXPECT_DOUBLE_EQ(result.config->rate_hz, 250.0);
+}
+
+TEST(ConfigOverlay, AnOverlayUnderARootKeyIsThatKeysValue) {
+  const firmware::ConfigOverlay overlay{"name: x\ncontroller:\n  object: {mesh: flask}\n",
+                                        "scenario.yaml", "controller"};
+  const firmware::ConfigResult result =
+      firmware::parse_config(minimal(), "handctl.yaml", std::span(&overlay, 1));
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  EXPECT_EQ(result.config->object_mesh, "flask");
+}
+
+TEST(ConfigOverlay, AnErrorInAnOverlaidKeyNamesTheOverlayItsKeyAndLine) {
+  const firmware::ConfigOverlay overlay{"name: x\ncontroller:\n  hand:\n    close_torque_nm: 0.9\n",
+                                        "scenario.yaml", "controller"};
+  const firmware::ConfigResult result =
+      firmware::parse_config(minimal(), "handctl.yaml", std::span(&overlay, 1));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.source, "scenario.yaml");
+  EXPECT_EQ(result.error.key, "controller.hand.close_torque_nm");
+  EXPECT_EQ(result.error.line, 4);
+  EXPECT_NE(result.error.problem.find("must not exceed hand.max_close_torque_nm"),
+            std::string::npos);
+}
+
+TEST(ConfigOverlay, AnUnknownOverlaidKeyIsRejectedAsInTheFile) {
+  const firmware::ConfigOverlay overlay{"watchdogs: {tracker_silnt_s: 1}\n", "scenario.yaml", ""};
+  const firmware::ConfigResult result =
+      firmware::parse_config(minimal(), "handctl.yaml", std::span(&overlay, 1));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.source, "scenario.yaml");
+  EXPECT_EQ(result.error.key, "watchdogs.tracker_silnt_s");
+  EXPECT_NE(result.error.problem.find("unknown key"), std::string::npos);
+}
+
+TEST(ConfigOverlay, AnErrorInTheFileItselfStillNamesTheFile) {
+  const firmware::ConfigOverlay overlay{"rt: {rate_hz: 250}\n", "scenario.yaml", ""};
+  const firmware::ConfigResult result =
+      firmware::parse_config(minimal("", "", "0.7"), "handctl.yaml", std::span(&overlay, 1));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.source, "handctl.yaml");
+  EXPECT_EQ(result.error.key, "hand.close_torque_nm");
 }
 
 }  // namespace

@@ -8,6 +8,13 @@ hand_add_gtest(simulated_motor_hand_tests
   SOURCES simulated_motor_hand_test.cpp
   LIBRARIES sim_runner)
 
+# handctl.yaml plus the scenario's overlay (short sessions, a few seconds).
+hand_add_gtest(session_config_tests
+  SOURCES session_config_test.cpp
+  LIBRARIES sim_runner
+  LABELS integration
+  TIMEOUT 120)
+
 hand_add_gtest(scenario_tests
   SOURCES default_scenario_test.cpp scenario_files_test.cpp
   LIBRARIES sim_runner

@@ -1,7 +1,10 @@
 // The default handsim session (Barrett on the cylinder from above) in
 // lockstep: it grasps and holds, the RT cycles allocate nothing after arming,
-// and the run is deterministic for a seed.
+// and the run is deterministic for a seed: two runs write the same report
+// apart from what is measured on the host's clock.
 #include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
 
 #include "sim/scenario_loader.hpp"
 #include "sim/session_report.hpp"
@@ -56,6 +59,29 @@ TEST(DefaultScenario, SameSeedGivesTheSameSession) {
   EXPECT_EQ(first.can_frames_tx, second.can_frames_tx);
   EXPECT_EQ(first.executed_dofs_rad, second.executed_dofs_rad);
   EXPECT_EQ(first.stage1_steps, second.stage1_steps);
+}
+
+// What is measured on the host's clock: wall time and the cycles' compute.
+nlohmann::json without_host_times(const sim::SessionResult& result) {
+  nlohmann::json report = nlohmann::json::parse(sim::report_json(result));
+  report.erase("wall_s");
+  report["rt"].erase("compute_ns");
+  report["rt"].erase("compute_over_period");
+  return report;
+}
+
+TEST(DefaultScenario, TwoLockstepRunsWriteTheSameReportApartFromHostTimes) {
+  const sim::Scenario scenario = sim::default_scenario();
+  const sim::SessionResult first = run(scenario);
+  const sim::SessionResult second = run(scenario);
+  const nlohmann::json first_report = without_host_times(first);
+  const nlohmann::json second_report = without_host_times(second);
+  EXPECT_EQ(first_report, second_report) << nlohmann::json::diff(first_report, second_report);
+  // The RT loop ran on the real PeriodicDriver, on the simulated clock.
+  EXPECT_GT(first.cycles, 1000U);
+  EXPECT_EQ(first_report["rt"]["wake_latency_ns"]["max"], 0);
+  EXPECT_EQ(first_report["planner"]["mode"], "lockstep");
+  EXPECT_TRUE(first.grasp_held);
 }
 
 }  // namespace

@@ -30,11 +30,11 @@ TEST(RealtimeSession, CyclesAtTheConfiguredRateOnTheRealClockAndStopsCleanly) {
   EXPECT_LT(result.simulated_s, options.scenario.duration_s + 0.1) << summary;
   // Best effort on a shared machine: a few late cycles are skipped, not made
   // up, so the rate may sag a little but never exceed the configured one.
-  EXPECT_GT(result.measured_rate_hz, 0.9 * options.scenario.rate_hz) << summary;
-  EXPECT_LT(result.measured_rate_hz, 1.01 * options.scenario.rate_hz) << summary;
+  EXPECT_GT(result.measured_rate_hz, 0.9 * result.rate_hz) << summary;
+  EXPECT_LT(result.measured_rate_hz, 1.01 * result.rate_hz) << summary;
   // Every release point of the armed time was run or counted as missed.
   EXPECT_GE(result.cycles + result.missed_releases,
-            static_cast<std::uint64_t>(0.98 * options.scenario.rate_hz * result.simulated_s))
+            static_cast<std::uint64_t>(0.98 * result.rate_hz * result.simulated_s))
       << summary;
   EXPECT_GT(result.latency_us_p99, 0.0) << "wake-up latency is measured on the real clock";
   // The simulated devices ran beside the loop: tracker records and CAN replies arrived.

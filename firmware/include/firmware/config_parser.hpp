@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -28,8 +29,20 @@ struct ConfigResult {
   bool ok() const noexcept { return config.has_value(); }
 };
 
-ConfigResult parse_config(std::string_view yaml_text, std::string_view source_name);
+// Keys laid over the configuration before it is validated (handsim's
+// scenarios): mappings merge key by key, anything else replaces. An error in
+// a key the overlay set names the overlay's source and line.
+struct ConfigOverlay {
+  std::string yaml_text;
+  std::string source;     // file name, for messages
+  std::string root_key;   // the overlay is this top-level key's value; "" = the whole text
+  bool has_lines = true;  // false: generated text, its line numbers mean nothing
+};
 
-ConfigResult load_config_file(const std::string& path);
+ConfigResult parse_config(std::string_view yaml_text, std::string_view source_name,
+                          std::span<const ConfigOverlay> overlays = {});
+
+ConfigResult load_config_file(const std::string& path,
+                              std::span<const ConfigOverlay> overlays = {});
 
 }  // namespace firmware

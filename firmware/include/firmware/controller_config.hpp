@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,23 @@ struct PlannerSettings {
   // searches; on their own cores it turns the testers' waiting into search.
   bool tester_idle_search = true;
   double object_scale = 1.0;  // applied to a mesh file (not to a built-in object)
+  // Not a configuration key: set by the simulator for lockstep runs. The
+  // planner then starts no threads and runs one slice of this fixed work per
+  // ControllerPlanner::run_deterministic_slice() (results depend only on
+  // the seed, never on machine load).
+  struct LockstepWork {
+    std::uint32_t stage1_steps_per_slice = 0;
+    std::uint32_t tests_per_slice = 0;
+  };
+  std::optional<LockstepWork> lockstep;
+};
+
+// Fault recovery (recovery.*): holding "open" this long while the lifecycle
+// is in fault asks for a recovery; it succeeds only when the device that
+// caused the fault answers again (README "Recovering from a fault").
+struct RecoveryConfig {
+  bool enabled = true;
+  double hold_open_s = 3.0;
 };
 
 struct ControllerConfig {
@@ -69,6 +87,7 @@ struct ControllerConfig {
   MountingTransforms mounting;
   double rate_hz = 500.0;
   WatchdogConfig watchdogs;
+  RecoveryConfig recovery;
   InteractionParams interaction;  // dof-dependent fields filled from dofs
   ThreadTable threads = kDefaultThreadTable;
 

@@ -5,6 +5,8 @@
 // OnlineGraspPlanner, wired to the two latest-value boxes the RT loop uses.
 // The planner starts no threads: start() hands it an executor (the firmware's
 // thread table). Configuration time only, except the counters.
+// planner_config_for() is the one mapping of the configuration into
+// planner/online's configuration (handctl and handsim both build through it).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +37,15 @@ class HalMonotonicClock final : public planner::MonotonicClock {
   const hal::Clock& clock_;
 };
 
+// Where the RT loop reads the planner's snapshots: straight from the
+// planner's box, or (relayed) from a second box that relay_newest() fills
+// from the planner's, so a simulator's user sees exactly the snapshot the
+// loop selects from, and lockstep can delay a slice's results.
+enum class SnapshotRouting : std::uint8_t { direct, relayed };
+
+// The on-line planner's configuration from the controller's.
+planner::online::OnlineGraspPlannerConfig planner_config_for(const ControllerConfig& config);
+
 struct PlannerCounters {
   std::uint64_t stage1_evaluations = 0;  // hand placements checked by the annealing
   planner::online::PlannerCountersSnapshot pipeline;
@@ -44,17 +55,28 @@ class ControllerPlanner final : public PlannerService {
  public:
   // Loads the models and allocates the planner (about a second: distance
   // fields). nullptr with `error` naming the key and the problem.
-  static std::unique_ptr<ControllerPlanner> build(const ControllerConfig& config,
-                                                  const hal::Clock& clock, std::string& error);
+  static std::unique_ptr<ControllerPlanner> build(
+      const ControllerConfig& config, const hal::Clock& clock, std::string& error,
+      SnapshotRouting routing = SnapshotRouting::direct);
   ~ControllerPlanner() override;
   ControllerPlanner(const ControllerPlanner&) = delete;
   ControllerPlanner& operator=(const ControllerPlanner&) = delete;
 
   WristPoseBox& wrist_box() noexcept override { return *wrist_box_; }
-  SnapshotBox& snapshot_box() noexcept override { return *snapshot_box_; }
+  // What the RT loop reads (the relay's box when relayed).
+  SnapshotBox& snapshot_box() noexcept override { return loop_box_ ? *loop_box_ : *snapshot_box_; }
   // Stage 1 and the testers on `executor`; stop() returns within one stage-1
-  // batch plus one closing check.
+  // batch plus one closing check. Lockstep (planner.lockstep set): starts
+  // nothing, the caller runs run_deterministic_slice().
   bool start(planner::online::Executor& executor) override;
+
+  // Lockstep only: one slice of fixed work on the calling thread.
+  void run_deterministic_slice() noexcept;
+  bool lockstep() const noexcept { return lockstep_; }
+  // Relayed only, one thread: copies the planner's newest snapshot into
+  // `seen` and the loop's box if it is newer than `seen`; true if it was.
+  // \note real-time safe
+  bool relay_newest(planner::online::SolutionSnapshot& seen) noexcept;
   void stop() noexcept override;
   bool running() const noexcept;
 
@@ -69,7 +91,9 @@ class ControllerPlanner final : public PlannerService {
 
   HalMonotonicClock clock_;
   std::unique_ptr<WristPoseBox> wrist_box_;
-  std::unique_ptr<SnapshotBox> snapshot_box_;
+  std::unique_ptr<SnapshotBox> snapshot_box_;  // the planner writes
+  std::unique_ptr<SnapshotBox> loop_box_;      // relayed: the loop reads
+  bool lockstep_ = false;
   std::unique_ptr<planner::models::HandModel> hand_;
   std::unique_ptr<planner::models::ObjectModel> object_;
   std::unique_ptr<planner::online::OnlineGraspPlanner> planner_;

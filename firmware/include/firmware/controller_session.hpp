@@ -32,7 +32,8 @@ class ControllerSession {
   // Configuration time; every reference must outlive the session. Moves the
   // lifecycle to configured.
   ControllerSession(const ControllerConfig& config, const ControllerDevices& devices,
-                    PlannerService& planner, hal::Clock& clock, Lifecycle& lifecycle, LogRing& log);
+                    PlannerService& planner, hal::Clock& clock, Lifecycle& lifecycle, LogRing& log,
+                    const CycleMeasurement& measurement = {});
   ~ControllerSession();
   ControllerSession(const ControllerSession&) = delete;
   ControllerSession& operator=(const ControllerSession&) = delete;

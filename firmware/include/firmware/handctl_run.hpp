@@ -8,10 +8,15 @@
 #include <span>
 #include <string_view>
 
+#include "firmware/periodic_driver.hpp"
+
 namespace firmware {
 
 // Returns the process exit code: 0 after a normal stop, 1 when a device or the
 // real-time set-up failed, 2 for a bad command line or configuration.
-int handctl_run(std::span<const std::string_view> arguments);
+// thread_allocations: the executable's interposed malloc counter, used with
+// --count-allocations (nullptr: the option is refused).
+int handctl_run(std::span<const std::string_view> arguments,
+                ThreadAllocationCounter thread_allocations = nullptr);
 
 }  // namespace firmware

@@ -36,8 +36,9 @@ struct UserBehaviour {
 };
 
 struct PlannerWork {
-  // Lockstep: one deterministic planner slice every slice_s of simulated time.
-  double slice_s = 0.2;
+  // Lockstep: one deterministic planner slice every slice_s of simulated time
+  // (unset: the configuration's planner.slice_s).
+  std::optional<double> slice_s;
   std::uint32_t stage1_steps_per_slice = 2000;
   std::uint32_t tests_per_slice = 6;
 };
@@ -71,15 +72,23 @@ struct Expectations {
   std::optional<std::uint32_t> min_dofs_stopped_on_object;
 };
 
+// The controller itself comes from handctl's configuration file
+// (firmware/config/handctl.yaml unless --config); a scenario only overrides
+// keys of it: hand, object and rate_hz are short for hand.model, object.mesh
+// and rt.rate_hz, seed sets planner.seed, and `controller:` holds any other
+// keys in the configuration's own layout (validated by the same parser).
 struct Scenario {
   std::string name = "default";
   std::string source = "(built in)";  // file it came from, for messages
-  std::string hand = "barrett";
-  std::string object = "mug";
+  std::string hand;                   // empty: the configuration's hand.model
+  std::string object;                 // empty: the configuration's object.mesh
   std::vector<std::array<double, 3>> approaches_from{{0.0, 0.0, 1.0}};
   std::uint64_t seed = 1;
-  double duration_s = 40.0;  // simulated time limit
-  double rate_hz = 500.0;
+  double duration_s = 40.0;       // simulated time limit
+  std::optional<double> rate_hz;  // unset: the configuration's rt.rate_hz
+  // The file's text when it has a `controller:` overlay (parsed again by
+  // the configuration parser, so its errors name this file and line).
+  std::string controller_overlay_text;
   UserBehaviour user;
   PlannerWork planner;
   TrackerFaults tracker;

@@ -1,6 +1,7 @@
-// The outputs of a session: the JSON report (issue 9's keys, plus a few
-// labelled extras), the readable summary, and the check of the scenario's
-// expectations that decides handsim's exit status.
+// The outputs of a session: the JSON report (the controller's keys from
+// firmware::controller_report_json, as handctl run writes them, plus the
+// session's: grasp, lift test, user, scenario), the readable summary, and
+// the check of the scenario's expectations that decides handsim's exit status.
 #pragma once
 
 #include <string>

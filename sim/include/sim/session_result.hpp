@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "firmware/controller_report.hpp"
+
 namespace sim {
 
 struct LiftOutcome {
@@ -93,6 +95,9 @@ struct SessionResult {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   bool user_gave_up = false;
+
+  // The controller's own report (the schema handctl run writes too).
+  firmware::ControllerReport controller;
 
   // Expectations of the scenario that failed, one line each; empty: all held.
   std::vector<std::string> failed_expectations;

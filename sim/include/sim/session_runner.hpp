@@ -1,16 +1,19 @@
-// The simulation composition root behind `handsim run`: wires the real
-// firmware (ControlLoop, interaction state machine, safety envelope,
-// BarrettHandActuator over the real Barrett driver, FlockWristTracker over
-// the real Flock driver) and the real on-line planner to the simulated
-// devices (puck emulator on the virtual CAN bus with the hand/object physics,
-// Flock simulator on a serial pipe, scripted user and command input), runs
-// the scenario and measures it.
+// The simulation composition root behind `handsim run`: the controller
+// configuration (handctl.yaml plus the scenario's overlay), the same
+// firmware::ControllerAssembly handctl runs (planner, Barrett and Flock
+// drivers, ControllerSession with the PeriodicDriver on the rt_loop thread)
+// over the simulated devices (puck emulator on the virtual CAN bus with the
+// hand/object physics, or simulated motors; Flock simulator on a serial
+// pipe; scripted user and command input). One runner loop for both modes
+// (session_time.hpp); they differ only in the clock.
 //
-// Lockstep (default): one thread; simulated time; the planner runs in its
-// deterministic single-thread mode, one slice of fixed work
-// (planner.stage1_steps_per_slice annealing steps, planner.tests_per_slice
-// closing checks) every planner.slice_s of simulated time, so the result
-// depends only on the scenario and the seed, never on machine load.
+// Lockstep (default): simulated time. The RT loop's PeriodicDriver sleeps on
+// a threaded SimulatedClock that this thread moves only after the devices
+// stepped (PX4's lockstep), so the loop and the world take turns; the
+// planner runs in its deterministic mode on this thread, one slice of fixed
+// work (planner.stage1_steps_per_slice annealing steps,
+// planner.tests_per_slice closing checks) every planner.slice_s, so the
+// result depends only on the scenario and the seed, never on machine load.
 //
 // Realtime (--realtime): see run_realtime_session.
 #pragma once
@@ -26,9 +29,12 @@ namespace sim {
 
 struct SessionOptions {
   Scenario scenario;
-  // The calling thread's malloc count (handsim's interposed counter, or the
-  // tests' test_support one); empty: allocations are not measured (null in
-  // the report). Must itself not allocate.
+  // handctl's configuration file; empty: the source tree's
+  // firmware/config/handctl.yaml, else /etc/handctl/handctl.yaml.
+  std::string config_path;
+  // A thread's own malloc count (handsim's interposed counter, or the tests'
+  // test_support one), read on the RT thread; empty: allocations are not
+  // measured (null in the report). Must itself not allocate.
   std::uint64_t (*thread_allocations)() noexcept = nullptr;
   std::string replay_path;        // JSON lines; empty: none
   std::string export_scene_path;  // OBJ of the final scene; empty: none
@@ -36,8 +42,9 @@ struct SessionOptions {
   std::function<void(const std::string&)> progress;
 };
 
-// Throws std::runtime_error (with the file and problem) when the hand or
-// object cannot be loaded or the simulated hand cannot be brought up.
+// Throws std::invalid_argument (with the file, key and problem) for a bad
+// configuration, hand or object, std::runtime_error when the simulated
+// devices cannot be brought up.
 SessionResult run_lockstep_session(const SessionOptions& options);
 
 // The same session on the real monotonic clock, in real time: the RT loop in
@@ -48,8 +55,8 @@ SessionResult run_lockstep_session(const SessionOptions& options);
 // wall time. Results vary from run to run (thread timing); the RT figures are
 // real: wake-up latency, compute time and overruns on CLOCK_MONOTONIC.
 // Allocations are counted on the RT thread when thread_allocations is set.
-// Lift tests run after the loop stopped. Throws as run_lockstep_session, and
-// when the controller cannot arm.
+// Lift tests run after the loop stopped (in both modes). Throws as
+// run_lockstep_session, and when the controller cannot arm.
 SessionResult run_realtime_session(const SessionOptions& options);
 
 }  // namespace sim

@@ -1,9 +1,10 @@
 // The hand side of a handsim session, whichever hand it is: the simulated
-// device(s) with their contact physics, and the firmware's HandActuator port
-// over them. Two rigs: the Barrett (the real Barrett driver on the virtual
-// CAN bus, puck emulator) and the simulated motors of hands without a CAN
-// model (human, DLR, Robonaut). The runner sets the wrist pose, steps
-// device() on the device thread and hands actuator() to the RT loop.
+// device(s) with their contact physics. Two rigs: the Barrett (puck emulator
+// on the virtual CAN bus, whose host end, can_bus(), the controller assembly
+// brings up with the real Barrett driver) and the simulated motors of hands
+// without a CAN model (human, DLR, Robonaut), which come with their own
+// HandActuator (own_actuator()). The runner sets the wrist pose and steps
+// device() on the device thread.
 #pragma once
 
 #include <array>
@@ -15,7 +16,7 @@
 
 #include "firmware/hand_limits.hpp"
 #include "firmware/ports/hand_actuator.hpp"
-#include "hal/clock.hpp"
+#include "hal/can_bus.hpp"
 #include "planner/core/pose.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
@@ -40,14 +41,13 @@ class SimulatedHandRig {
  public:
   virtual ~SimulatedHandRig() = default;
 
-  // Configuration time: brings the device up through the firmware's drivers
-  // with `clock` stepping the devices while it waits. Throws
-  // std::runtime_error naming the problem.
-  virtual void bring_up(hal::Clock& clock) = 0;
   virtual SteppedDevice& device() noexcept = 0;
   // The Barrett's CAN bus; false for simulated motors.
   virtual bool has_can() const noexcept = 0;
-  virtual firmware::HandActuator& actuator() noexcept = 0;
+  // The host end of the hand's CAN bus (nullptr: no CAN model).
+  virtual hal::CanBus* can_bus() noexcept { return nullptr; }
+  // The actuator of a hand without a CAN model (nullptr for the Barrett).
+  virtual firmware::HandActuator* own_actuator() noexcept { return nullptr; }
 
   // Device thread, before the devices step.
   virtual void set_hand_pose(const planner::Pose& X_ObjectHand) noexcept = 0;
@@ -70,20 +70,17 @@ class SimulatedHandRig {
 };
 
 std::unique_ptr<SimulatedHandRig> make_barrett_hand_rig(const planner::models::HandModel& hand,
-                                                        const planner::models::ObjectModel& object,
-                                                        const hal::Clock& rt_clock);
+                                                        const planner::models::ObjectModel& object);
 std::unique_ptr<SimulatedHandRig> make_motor_hand_rig(
     const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
     std::span<const double> tracking_speed_rad_per_s);
 
 // The rig for `hand`: the Barrett CAN hand for the 4-DOF "barrett" model,
-// simulated motors for any other. rt_clock: what the RT loop's driver
-// objects read time from (the Barrett HandLink's deadlines).
-// tracking_speed_rad_per_s: the simulated motors' speed per DOF.
+// simulated motors for any other. tracking_speed_rad_per_s: the simulated
+// motors' speed per DOF.
 // Construct inside a models::OdeThreadScope on the device thread.
 std::unique_ptr<SimulatedHandRig> make_hand_rig(const planner::models::HandModel& hand,
                                                 const planner::models::ObjectModel& object,
-                                                const hal::Clock& rt_clock,
                                                 std::span<const double> tracking_speed_rad_per_s);
 
 }  // namespace sim
