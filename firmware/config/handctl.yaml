@@ -83,6 +83,15 @@ watchdogs:
   planner_stall_s: 1.0      # older planner heartbeat: keep the last solution, report
   max_overruns_per_s: 5     # more RT overruns within one second: fault
 
+# After a latched fault (a puck or the bus lost): pressing "open" this many
+# times within within_s clears the fault and re-arms, but only once the hand
+# answers again and the tracker streams; the fingers then open slowly from
+# where they are. Refused otherwise (logged with the reason).
+recovery:
+  enabled: true
+  open_presses: 3
+  within_s: 2.0
+
 interaction:
   open_distance_m: 0.2      # fully open at this wrist-to-grasp distance (GraspIt!: 200 mm)
   max_distance: 1.0         # solutions farther by the approach distance are dropped

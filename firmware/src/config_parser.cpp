@@ -302,7 +302,7 @@ void parse_threads(const YAML::Node& node, ControllerConfig& config) {
 ControllerConfig parse_document(const YAML::Node& root) {
   expect_map(root, "",
              {"hand", "can", "tracker", "input", "object", "X_WorldTracker", "rt", "watchdogs",
-              "interaction", "threads", "planner"});
+              "recovery", "interaction", "threads", "planner"});
   ControllerConfig config;
   parse_hand(required(root, "", "hand"), config);
 
@@ -354,6 +354,18 @@ ControllerConfig parse_document(const YAML::Node& root) {
       w.max_overruns_per_s =
           static_cast<std::uint32_t>(integer(overruns, "watchdogs.max_overruns_per_s", 0, 10000));
     }
+  }
+  if (const YAML::Node recovery = root["recovery"]) {
+    expect_map(recovery, "recovery", {"enabled", "open_presses", "within_s"});
+    RecoveryConfig& r = config.recovery;
+    if (const YAML::Node enabled = recovery["enabled"]) {
+      r.enabled = boolean(enabled, "recovery.enabled");
+    }
+    if (const YAML::Node presses = recovery["open_presses"]) {
+      r.open_presses = static_cast<std::uint32_t>(
+          integer(presses, "recovery.open_presses", 2, RecoveryConfig::kMaxOpenPresses));
+    }
+    r.within_s = number_or(recovery, "recovery", "within_s", r.within_s, 0.1, 30.0);
   }
   if (const YAML::Node interaction = root["interaction"]) {
     const std::string key = "interaction";

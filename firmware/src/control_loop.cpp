@@ -34,7 +34,12 @@ ControlLoop::ControlLoop(const ControllerConfig& config, const ControlLoopPorts&
       envelope_(config.envelope_limits(), config.period_s()),
       interaction_(config.interaction_params()),
       tracker_silent_ns_(seconds_to_ns(config.watchdogs.tracker_silent_s)),
-      planner_stall_ns_(seconds_to_ns(config.watchdogs.planner_stall_s)) {}
+      planner_stall_ns_(seconds_to_ns(config.watchdogs.planner_stall_s)),
+      recovery_(config.recovery),
+      recovery_window_ns_(seconds_to_ns(config.recovery.within_s)) {
+  recovery_.open_presses =
+      std::clamp<std::uint32_t>(recovery_.open_presses, 1, RecoveryConfig::kMaxOpenPresses);
+}
 
 void ControlLoop::set_cycle_measurements(std::uint64_t overruns, std::int64_t last_compute_ns,
                                          std::int64_t max_compute_ns) noexcept {
@@ -50,6 +55,10 @@ void ControlLoop::run_cycle(hal::TimeNs now_ns) noexcept {
   if (at_start != LifecycleState::unconfigured && at_start != LifecycleState::shut_down) {
     poll_tracker(now_ns);
     poll_commands(now_ns);
+    if (recovery_requested_) {
+      recovery_requested_ = false;
+      try_recover(now_ns);
+    }
     read_snapshot(now_ns);
     // A command read above may have changed the state.
     const LifecycleState state = ports_.lifecycle.state();
@@ -114,6 +123,9 @@ void ControlLoop::poll_commands(hal::TimeNs now_ns) noexcept {
       case hal::UserCommand::open:
         open_requested_ = true;
         close_requested_ = false;
+        if (ports_.lifecycle.state() == LifecycleState::fault) {
+          note_open_press_in_fault(now_ns);
+        }
         break;
       case hal::UserCommand::stop:
         ports_.lifecycle.raise_fault(now_ns, TransitionReason::user_stop);
@@ -255,6 +267,57 @@ void ControlLoop::enter_safe_state_once() noexcept {
     ports_.actuator.stop();
     safe_state_entered_ = true;
     envelope_synced_ = false;
+  }
+}
+
+void ControlLoop::note_open_press_in_fault(hal::TimeNs now_ns) noexcept {
+  if (open_presses_ == recovery_.open_presses) {  // full: drop the oldest
+    std::copy(open_presses_ns_.begin() + 1, open_presses_ns_.begin() + open_presses_,
+              open_presses_ns_.begin());
+    --open_presses_;
+  }
+  open_presses_ns_[open_presses_++] = now_ns;
+  if (open_presses_ == recovery_.open_presses &&
+      now_ns - open_presses_ns_[0] <= recovery_window_ns_) {
+    recovery_requested_ = true;
+    open_presses_ = 0;
+  }
+}
+
+// Clears the latched fault and re-arms only when what failed answers again:
+// the actuator healthy (its replies arrive, the bus is active) and the
+// tracker streaming. The first armed cycle then runs the "open" of the
+// gesture from the posture the hand is in (the envelope restarts from the
+// feedback), so the fingers open at the envelope's rates: no jump.
+void ControlLoop::try_recover(hal::TimeNs now_ns) noexcept {
+  if (ports_.lifecycle.state() != LifecycleState::fault) {
+    return;
+  }
+  std::optional<RecoveryRefusal> refused;
+  const ActuatorHealth health = ports_.actuator.health();
+  if (!recovery_.enabled) {
+    refused = RecoveryRefusal::disabled;
+  } else if (ports_.lifecycle.fault_reason() == TransitionReason::rt_setup_failed) {
+    refused = RecoveryRefusal::not_recoverable;
+  } else if (health == ActuatorHealth::bus_fault) {
+    refused = RecoveryRefusal::actuator_bus_fault;
+  } else if (health != ActuatorHealth::ok || !have_feedback_) {
+    refused = RecoveryRefusal::actuator_not_answering;
+  } else if (!tracker_ok_) {
+    refused = RecoveryRefusal::tracker_silent;
+  }
+  if (refused) {
+    ++telemetry_.recoveries_refused;
+    ports_.log.push(now_ns, LogEvent::recovery_refused, static_cast<double>(*refused));
+    return;
+  }
+  const TransitionReason reason = ports_.lifecycle.fault_reason();
+  if (ports_.lifecycle.clear_fault(now_ns) && ports_.lifecycle.arm(now_ns)) {
+    ++telemetry_.recoveries;
+    ports_.log.push(now_ns, LogEvent::fault_recovered, static_cast<double>(reason));
+    envelope_synced_ = false;
+    open_requested_ = true;
+    close_requested_ = false;
   }
 }
 

@@ -78,6 +78,18 @@ std::size_t format_log_record(const LogRecord& record, std::span<char> buffer) n
                               sv(event), event.data(), sv(status), status.data());
       break;
     }
+    case LogEvent::fault_recovered: {
+      const auto reason = name_of<TransitionReason>(a[0]);
+      written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s fault=%.*s", time_s,
+                              sv(event), event.data(), sv(reason), reason.data());
+      break;
+    }
+    case LogEvent::recovery_refused: {
+      const auto why = name_of<RecoveryRefusal>(a[0]);
+      written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s reason=%.*s", time_s,
+                              sv(event), event.data(), sv(why), why.data());
+      break;
+    }
     case LogEvent::log_records_dropped:
       written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s dropped=%.0f total=%.0f",
                               time_s, sv(event), event.data(), a[0], a[1]);

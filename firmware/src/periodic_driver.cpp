@@ -31,12 +31,13 @@ bool PeriodicDriver::step() noexcept {
     return false;
   }
   const hal::TimeNs woke_ns = clock_.now_ns();
-  const hal::Clock& compute_clock =
-      measurement_.compute_clock != nullptr ? *measurement_.compute_clock : clock_;
-  const hal::TimeNs compute_start_ns = compute_clock.now_ns();
+  const hal::Clock* compute_clock = measurement_.compute_clock;
+  const hal::TimeNs compute_start_ns = compute_clock != nullptr ? compute_clock->now_ns() : 0;
   loop_.run_cycle(woke_ns);
-  const hal::TimeNs compute_ns = compute_clock.now_ns() - compute_start_ns;
+  const hal::TimeNs compute_end_ns = compute_clock != nullptr ? compute_clock->now_ns() : 0;
   const hal::TimeNs done_ns = clock_.now_ns();
+  const hal::TimeNs compute_ns =
+      compute_clock != nullptr ? compute_end_ns - compute_start_ns : done_ns - woke_ns;
   if (measurement_.thread_allocations != nullptr) {
     stats_.allocations_after_arm = measurement_.thread_allocations() - allocations_at_start_;
   }

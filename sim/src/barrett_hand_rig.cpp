@@ -58,6 +58,18 @@ class BarrettHandRig final : public SimulatedHandRig {
     bus_.endpoint(0).inject_state(hal::CanBusState::bus_off);
     return true;
   }
+  bool unsilence_puck() noexcept override {
+    if (silent_puck_ >= barrett::kPuckCount) {
+      return false;
+    }
+    emulator_.set_puck_silent(silent_puck_, false);
+    silent_puck_ = barrett::kPuckCount;
+    return true;
+  }
+  bool end_bus_off() noexcept override {
+    bus_.endpoint(0).inject_state(hal::CanBusState::error_active);
+    return true;
+  }
   void mark_arm_time() noexcept override { bits_at_arm_ = host_bus_.bits(); }
 
   void finish(SessionResult& result, double run_s) const override {

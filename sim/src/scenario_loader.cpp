@@ -127,11 +127,11 @@ class Reader {
 constexpr double kBig = 1e6;
 
 void read_user(const Reader& r, const YAML::Node& node, UserBehaviour& user) {
-  r.only_keys(
-      node, "user",
-      {"speed_m_per_s", "turn_rad_per_s", "start_distance_m", "min_distance_m",
-       "approach_timeout_s", "grasp_tolerance_m", "grasp_tolerance_rad", "preshape_tolerance_rad",
-       "reach_timeout_s", "lift", "lift_height_m", "hold_before_lift_s", "cycles", "open_wait_s"});
+  r.only_keys(node, "user",
+              {"speed_m_per_s", "turn_rad_per_s", "start_distance_m", "min_distance_m",
+               "approach_timeout_s", "grasp_tolerance_m", "grasp_tolerance_rad",
+               "preshape_tolerance_rad", "reach_timeout_s", "lift", "lift_height_m",
+               "hold_before_lift_s", "cycles", "open_wait_s", "recovery_gestures_at_s"});
   auto num = [&](const char* key, double& field, double min, double max) {
     if (node[key]) {
       field = r.number(node[key], std::string("user.") + key, min, max);
@@ -154,6 +154,15 @@ void read_user(const Reader& r, const YAML::Node& node, UserBehaviour& user) {
   }
   if (node["cycles"]) {
     user.cycles = static_cast<std::uint32_t>(r.number(node["cycles"], "user.cycles", 1, 100000));
+  }
+  if (const YAML::Node gestures = node["recovery_gestures_at_s"]) {
+    if (!gestures.IsSequence() || gestures.size() > 8) {
+      r.fail("user.recovery_gestures_at_s", "expected a list of at most 8 times");
+    }
+    for (std::size_t i = 0; i < gestures.size(); ++i) {
+      user.recovery_gestures_at_s.push_back(r.number(
+          gestures[i], "user.recovery_gestures_at_s[" + std::to_string(i) + "]", 0.0, kBig));
+    }
   }
   if (user.min_distance_m >= user.start_distance_m) {
     r.fail("user.min_distance_m", "must be less than user.start_distance_m");
@@ -209,7 +218,9 @@ void read_tracker(const Reader& r, const YAML::Node& node, TrackerFaults& tracke
 }
 
 void read_can(const Reader& r, const YAML::Node& node, CanFaults& can) {
-  r.only_keys(node, "can", {"puck_silent_at_s", "silent_puck", "bus_off_at_s"});
+  r.only_keys(
+      node, "can",
+      {"puck_silent_at_s", "silent_puck", "bus_off_at_s", "puck_back_at_s", "bus_recovered_at_s"});
   if (node["puck_silent_at_s"]) {
     can.puck_silent_at_s = r.number(node["puck_silent_at_s"], "can.puck_silent_at_s", 0, kBig);
   }
@@ -220,13 +231,21 @@ void read_can(const Reader& r, const YAML::Node& node, CanFaults& can) {
   if (node["bus_off_at_s"]) {
     can.bus_off_at_s = r.number(node["bus_off_at_s"], "can.bus_off_at_s", 0, kBig);
   }
+  if (node["puck_back_at_s"]) {
+    can.puck_back_at_s = r.number(node["puck_back_at_s"], "can.puck_back_at_s", 0, kBig);
+  }
+  if (node["bus_recovered_at_s"]) {
+    can.bus_recovered_at_s =
+        r.number(node["bus_recovered_at_s"], "can.bus_recovered_at_s", 0, kBig);
+  }
 }
 
 void read_expect(const Reader& r, const YAML::Node& node, Expectations& expect) {
   r.only_keys(node, "expect",
               {"grasp_held", "max_time_to_first_preshape_s", "max_time_to_close_s", "lifecycle",
                "fault_reason", "min_close_refused", "max_allocations_after_arm", "max_overruns",
-               "min_grasps_held", "motors_stopped", "min_dofs_stopped_on_object"});
+               "min_grasps_held", "motors_stopped", "min_dofs_stopped_on_object", "recoveries",
+               "recoveries_refused"});
   if (node["motors_stopped"]) {
     expect.motors_stopped = r.boolean(node["motors_stopped"], "expect.motors_stopped");
   }
@@ -269,6 +288,8 @@ void read_expect(const Reader& r, const YAML::Node& node, Expectations& expect) 
   count("min_close_refused", expect.min_close_refused);
   count("max_allocations_after_arm", expect.max_allocations_after_arm);
   count("max_overruns", expect.max_overruns);
+  count("recoveries", expect.recoveries);
+  count("recoveries_refused", expect.recoveries_refused);
   if (node["min_dofs_stopped_on_object"]) {
     expect.min_dofs_stopped_on_object = static_cast<std::uint32_t>(
         r.number(node["min_dofs_stopped_on_object"], "expect.min_dofs_stopped_on_object", 0, 64));

@@ -43,6 +43,7 @@ class SessionDevices {
 
   SimulatedHandRig& rig() noexcept { return *rig_; }
   ScriptedUser& user() noexcept { return user_; }
+  ScriptedCommandInput& commands() noexcept { return commands_; }
 
   // The devices' and the user's measurements after run_s of armed time.
   void finish(SessionResult& result, double run_s);

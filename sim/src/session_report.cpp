@@ -84,6 +84,15 @@ bool check_expectations(const Expectations& expect, SessionResult& result) {
                        std::to_string(*result.dofs_stopped_on_object));
     }
   }
+  auto exact = [&](const char* name, const std::optional<std::uint64_t>& expected,
+                   std::uint64_t got) {
+    if (expected && *expected != got) {
+      failed.push_back(std::string(name) + ": expected " + std::to_string(*expected) + ", got " +
+                       std::to_string(got));
+    }
+  };
+  exact("recoveries", expect.recoveries, result.controller.recoveries);
+  exact("recoveries_refused", expect.recoveries_refused, result.controller.recoveries_refused);
   if (expect.motors_stopped && *expect.motors_stopped != result.motors_stopped) {
     failed.push_back(std::string("motors_stopped: expected ") +
                      (*expect.motors_stopped ? "true" : "false") + ", got " +

@@ -54,6 +54,7 @@ class SessionWorld {
         planner_(assembly.planner()),
         rig_(devices.rig()),
         user_(devices.user()),
+        commands_(devices.commands()),
         result_(result),
         replay_(options.replay_path),
         slice_ns_(to_ns(assembly.config().planner.slice_s)) {
@@ -76,6 +77,8 @@ class SessionWorld {
 
  private:
   void progress(hal::TimeNs now_ns, const HandPosture& hand_now);
+  void inject_faults_and_gestures(hal::TimeNs now_ns) noexcept;
+  void watch_for_jumps(const HandPosture& hand_now) noexcept;
 
   const SessionOptions& options_;
   const Scenario& scenario_;
@@ -83,6 +86,7 @@ class SessionWorld {
   firmware::ControllerPlanner& planner_;
   SimulatedHandRig& rig_;
   ScriptedUser& user_;
+  ScriptedCommandInput& commands_;
   SessionResult& result_;
   ReplayWriter replay_;
   hal::TimeNs slice_ns_;
@@ -96,6 +100,10 @@ class SessionWorld {
   std::vector<PendingLift> lifts_;
   bool puck_silenced_ = false;
   bool bus_off_injected_ = false;
+  bool puck_back_ = false;
+  bool bus_recovered_ = false;
+  std::size_t gestures_made_ = 0;
+  std::optional<HandPosture> previous_posture_;  // after the first recovery
   std::array<firmware::LogRecord, 64> drained_{};
 };
 
@@ -114,6 +122,7 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
                       ? detail::find_solution(snapshot_seen_, telemetry_.selected_solution_id)
                       : nullptr;
   const HandPosture hand_now = rig_.posture();
+  watch_for_jumps(hand_now);
   view.hand_dofs_rad = hand_now.dofs();
   const UserEvents events = user_.update(now_ns, view);
   if (events.close_pressed) {
@@ -162,15 +171,53 @@ void SessionWorld::progress(hal::TimeNs now_ns, const HandPosture& hand_now) {
   options_.progress(line);
 }
 
-void SessionWorld::after_devices_step(hal::TimeNs now_ns) noexcept {
-  if (scenario_.can.puck_silent_at_s && !puck_silenced_ &&
-      now_ns >= kArmTimeNs + to_ns(*scenario_.can.puck_silent_at_s)) {
-    puck_silenced_ = rig_.silence_puck(scenario_.can.silent_puck);
+void SessionWorld::watch_for_jumps(const HandPosture& hand_now) noexcept {
+  if (telemetry_.recoveries == 0) {
+    return;
   }
-  if (scenario_.can.bus_off_at_s && !bus_off_injected_ &&
-      now_ns >= kArmTimeNs + to_ns(*scenario_.can.bus_off_at_s)) {
+  if (previous_posture_) {
+    double step_rad = result_.max_dof_step_after_recovery_rad.value_or(0.0);
+    for (std::size_t dof = 0; dof < hand_now.dof_count; ++dof) {
+      step_rad =
+          std::max(step_rad, std::abs(hand_now.dofs_rad[dof] - previous_posture_->dofs_rad[dof]));
+    }
+    result_.max_dof_step_after_recovery_rad = step_rad;
+  }
+  previous_posture_ = hand_now;
+}
+
+void SessionWorld::inject_faults_and_gestures(hal::TimeNs now_ns) noexcept {
+  const CanFaults& can = scenario_.can;
+  auto due = [&](const std::optional<double>& at_s, bool done) {
+    return at_s && !done && now_ns >= kArmTimeNs + to_ns(*at_s);
+  };
+  if (due(can.puck_silent_at_s, puck_silenced_)) {
+    puck_silenced_ = rig_.silence_puck(can.silent_puck);
+  }
+  if (due(can.bus_off_at_s, bus_off_injected_)) {
     bus_off_injected_ = rig_.inject_bus_off();
   }
+  if (due(can.puck_back_at_s, puck_back_)) {
+    puck_back_ = rig_.unsilence_puck();
+  }
+  if (due(can.bus_recovered_at_s, bus_recovered_)) {
+    bus_recovered_ = rig_.end_bus_off();
+  }
+  // The recovery gesture: the configured number of "open" presses, spread
+  // over half the configured window.
+  const std::vector<double>& gestures = scenario_.user.recovery_gestures_at_s;
+  if (gestures_made_ < gestures.size() && now_ns >= kArmTimeNs + to_ns(gestures[gestures_made_])) {
+    const firmware::RecoveryConfig& recovery = assembly_.config().recovery;
+    const hal::TimeNs gap_ns = to_ns(recovery.within_s / (2.0 * recovery.open_presses));
+    for (std::uint32_t press = 0; press < recovery.open_presses; ++press) {
+      (void)commands_.schedule(hal::UserCommand::open, now_ns + press * gap_ns);
+    }
+    ++gestures_made_;
+  }
+}
+
+void SessionWorld::after_devices_step(hal::TimeNs now_ns) noexcept {
+  inject_faults_and_gestures(now_ns);
   // Lockstep: a slice's results become visible one slice after it started,
   // as if the planner needed the slice's time for the work.
   if (!planner_.lockstep() || now_ns >= results_visible_ns_) {

@@ -44,6 +44,13 @@ TEST(HandctlRun, BadDurationIsNamed) {
   EXPECT_NE(testing::internal::GetCapturedStderr().find("'--duration-s'"), std::string::npos);
 }
 
+TEST(HandctlRun, CountingAllocationsNeedsTheInterposedCounter) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", kShippedConfig, "--count-allocations"}), 2);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("no allocation counter"),
+            std::string::npos);
+}
+
 TEST(HandctlRun, BadConfigurationNamesTheFileAndKey) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(run({"--config", "/nonexistent/handctl.yaml"}), 2);

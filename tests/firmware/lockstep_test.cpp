@@ -105,4 +105,33 @@ TEST(Lockstep, FewOverrunsWithinTheBudgetAreCountedButTolerated) {
   EXPECT_EQ(rig.lifecycle.state(), firmware::LifecycleState::armed);
 }
 
+// The counter handctl --count-allocations and handsim hand to the driver:
+// read on the driver's thread at start() and after every cycle.
+std::uint64_t g_fake_allocations = 0;
+std::uint64_t fake_thread_allocations() noexcept {
+  return g_fake_allocations;
+}
+
+TEST(Lockstep, AllocationsAfterArmingAreCountedFromStartToTheLastCycle) {
+  auto rig = std::make_unique<LoopRig>();
+  ManualClock clock;
+  firmware::PeriodicDriver driver(clock, rig->loop, rig->lifecycle, *rig->log, 500.0, 5,
+                                  {nullptr, &fake_thread_allocations});
+  g_fake_allocations = 40;  // configuration time: not counted
+  driver.start();
+  ASSERT_TRUE(driver.step());
+  EXPECT_TRUE(driver.stats().allocations_counted);
+  EXPECT_EQ(driver.stats().allocations_after_arm, 0U);
+  g_fake_allocations += 3;  // something on the RT thread allocated
+  ASSERT_TRUE(driver.step());
+  EXPECT_EQ(driver.stats().allocations_after_arm, 3U);
+}
+
+TEST(Lockstep, WithoutACounterAllocationsAreNotCounted) {
+  auto driven = std::make_unique<DrivenRig>();
+  driven->driver.start();
+  ASSERT_TRUE(driven->driver.step());
+  EXPECT_FALSE(driven->driver.stats().allocations_counted);
+}
+
 }  // namespace

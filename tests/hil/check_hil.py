@@ -164,11 +164,11 @@ def check_run(found, log_dir):
     report = json.loads((log_dir / "run.json").read_text())
     samples = report["tracker"]["samples"]
     check(samples >= 100, f"tracker samples from the pty: {samples}")
-    cycles, duration = report["cycles"], report["duration_s"]
+    cycles, duration = report["rt"]["cycles"], report["duration_s"]
     check(
         cycles >= 0.9 * RT_RATE_HZ * duration,
         f"RT cycles {cycles} in {duration:.2f} s (>= 90% of 500 Hz), "
-        f"overruns {report['overruns']}",
+        f"overruns {report['rt']['overruns']}",
     )
     # handctl's log lines are stamped with CLOCK_MONOTONIC, as is the emulator's.
     faults = re.findall(r"^log (\d+\.\d+) lifecycle_transition armed -> fault reason=(\S+)", text, re.M)
@@ -181,9 +181,10 @@ def check_run(found, log_dir):
             f"{1e3 * (fault_s - silent_monotonic_s):.1f} ms after it",
         )
     check(
-        report["ended_in_fault"] and report["fault_reason"] == "actuator_not_answering",
-        f"fault latched to the end: ended_in_fault={report['ended_in_fault']} "
-        f"reason={report['fault_reason']!r}",
+        report["controller"]["ended_in_fault"]
+        and report["controller"]["fault_reason"] == "actuator_not_answering",
+        f"fault latched to the end: ended_in_fault={report['controller']['ended_in_fault']} "
+        f"reason={report['controller']['fault_reason']!r}",
     )
 
     frames = read_can_log(log_dir / "run.can")

@@ -137,4 +137,29 @@ TEST(FaultScenario, BusOffLatchesTheBusFault) {
   EXPECT_EQ(result.close_commands, 0U);
 }
 
+// Recovery without a restart (README "Recovering from a fault"): each
+// scenario latches a fault, makes the gesture once while the failed device
+// (or the tracker) is still lost, which is refused, and once after it
+// answers again, which clears the fault and re-arms; the fingers then move
+// no faster than the safety envelope lets them (no jump).
+class Recovery : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Recovery, IsRefusedWhileTheDeviceIsLostThenReArmsWithoutAJump) {
+  const sim::SessionResult result = run_file(GetParam());
+  EXPECT_EQ(result.controller.recoveries_refused, 1U) << sim::summary_text(result);
+  EXPECT_EQ(result.controller.recoveries, 1U) << sim::summary_text(result);
+  EXPECT_EQ(result.lifecycle, "armed");
+  EXPECT_TRUE(result.fault_reason.empty());
+  ASSERT_TRUE(result.max_dof_step_after_recovery_rad.has_value());
+  EXPECT_GT(*result.max_dof_step_after_recovery_rad, 0.0) << "the fingers moved again";
+  // handctl.yaml: at most 0.02 rad per 2 ms cycle for a finger.
+  EXPECT_LE(*result.max_dof_step_after_recovery_rad, 0.021);
+  ASSERT_TRUE(result.allocations_after_arm.has_value());
+  EXPECT_EQ(*result.allocations_after_arm, 0U);
+}
+
+INSTANTIATE_TEST_SUITE_P(FaultKinds, Recovery,
+                         ::testing::Values("recover_puck_loss.yaml", "recover_bus_off.yaml",
+                                           "recover_tracker_silent.yaml"));
+
 }  // namespace

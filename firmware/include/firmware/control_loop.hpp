@@ -75,6 +75,9 @@ class ControlLoop {
   bool watch_actuator_health(hal::TimeNs now_ns) noexcept;
   void enter_safe_state_once() noexcept;
   void count_failure(hal::TimeNs now_ns, hal::Status status) noexcept;
+  // Recovery (RecoveryConfig): an "open" press in fault, and the attempt.
+  void note_open_press_in_fault(hal::TimeNs now_ns) noexcept;
+  void try_recover(hal::TimeNs now_ns) noexcept;
 
   ControlLoopPorts ports_;
   WristFrame wrist_frame_;
@@ -83,6 +86,8 @@ class ControlLoop {
   InteractionStateMachine interaction_;
   hal::TimeNs tracker_silent_ns_;
   hal::TimeNs planner_stall_ns_;
+  RecoveryConfig recovery_;
+  hal::TimeNs recovery_window_ns_;
 
   // State carried between cycles (RT thread only).
   hal::WristSample sample_{};
@@ -98,6 +103,9 @@ class ControlLoop {
   bool have_feedback_ = false;
   bool envelope_synced_ = false;  // setpoint follows the commanded posture
   bool safe_state_entered_ = false;
+  std::array<hal::TimeNs, RecoveryConfig::kMaxOpenPresses> open_presses_ns_{};
+  std::uint32_t open_presses_ = 0;  // in open_presses_ns_, oldest first
+  bool recovery_requested_ = false;
   ControlTelemetry telemetry_{};
   std::atomic<bool> shutdown_requested_{false};
 };

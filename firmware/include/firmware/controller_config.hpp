@@ -63,12 +63,15 @@ struct PlannerSettings {
   std::optional<LockstepWork> lockstep;
 };
 
-// Fault recovery (recovery.*): holding "open" this long while the lifecycle
-// is in fault asks for a recovery; it succeeds only when the device that
-// caused the fault answers again (README "Recovering from a fault").
+// Fault recovery (recovery.*): while the lifecycle is in fault, pressing
+// "open" open_presses times within within_s asks for a recovery; the RT loop
+// clears the fault and re-arms only if the hand answers again and the
+// tracker streams (README "Recovering from a fault").
 struct RecoveryConfig {
+  static constexpr std::uint32_t kMaxOpenPresses = 8;
   bool enabled = true;
-  double hold_open_s = 3.0;
+  std::uint32_t open_presses = 3;
+  double within_s = 2.0;
 };
 
 struct ControllerConfig {

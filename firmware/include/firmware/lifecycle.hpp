@@ -39,7 +39,8 @@ class Lifecycle {
 
   // Control thread: unconfigured -> configured.
   bool configure(hal::TimeNs now_ns) noexcept;
-  // Control thread: configured -> armed.
+  // Control thread, or the RT loop re-arming after a recovery: configured -> armed.
+  // \note real-time safe
   bool arm(hal::TimeNs now_ns) noexcept;
   // Control thread: armed -> configured.
   bool disarm(hal::TimeNs now_ns) noexcept;
@@ -48,8 +49,9 @@ class Lifecycle {
   // shut down (the first reason is kept).
   // \note real-time safe
   bool raise_fault(hal::TimeNs now_ns, TransitionReason reason) noexcept;
-  // Any thread, on an explicit command only: fault -> configured (re-arming
-  // is a separate, deliberate step).
+  // Any thread, on an explicit command only (the clear_fault command, the RT
+  // loop's recovery gesture): fault -> configured (re-arming is a separate,
+  // deliberate step).
   // \note real-time safe
   bool clear_fault(hal::TimeNs now_ns) noexcept;
   // Control thread: any state -> shut down (final).

@@ -23,7 +23,34 @@ enum class LogEvent : std::uint16_t {
   setpoint_rejected,         // args: dof index (non-finite target held)
   actuator_command_failed,   // args: hal::Status code
   log_records_dropped,       // args: lost since the last report, lost in total (logger thread)
+  fault_recovered,           // args: the fault's reason code
+  recovery_refused,          // args: RecoveryRefusal code
 };
+
+// Why a recovery gesture did not re-arm.
+enum class RecoveryRefusal : std::uint8_t {
+  disabled,
+  not_recoverable,  // the fault was the RT set-up's
+  actuator_not_answering,
+  actuator_bus_fault,
+  tracker_silent,
+};
+
+constexpr std::string_view to_string(RecoveryRefusal refusal) noexcept {
+  switch (refusal) {
+    case RecoveryRefusal::disabled:
+      return "disabled";
+    case RecoveryRefusal::not_recoverable:
+      return "not_recoverable";
+    case RecoveryRefusal::actuator_not_answering:
+      return "actuator_not_answering";
+    case RecoveryRefusal::actuator_bus_fault:
+      return "actuator_bus_fault";
+    case RecoveryRefusal::tracker_silent:
+      return "tracker_silent";
+  }
+  return "unknown";
+}
 
 constexpr std::string_view to_string(LogEvent event) noexcept {
   switch (event) {
@@ -57,6 +84,10 @@ constexpr std::string_view to_string(LogEvent event) noexcept {
       return "actuator_command_failed";
     case LogEvent::log_records_dropped:
       return "log_records_dropped";
+    case LogEvent::fault_recovered:
+      return "fault_recovered";
+    case LogEvent::recovery_refused:
+      return "recovery_refused";
   }
   return "unknown";
 }

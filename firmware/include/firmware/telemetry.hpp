@@ -31,6 +31,8 @@ struct ControlTelemetry {
   std::uint64_t close_refused = 0;
   std::uint64_t rejected_targets = 0;
   std::uint64_t actuator_command_failures = 0;
+  std::uint64_t recoveries = 0;          // faults cleared and re-armed by the user's gesture
+  std::uint64_t recoveries_refused = 0;  // gestures while the failed device was still lost
   TrackerCounters tracker;
   std::uint64_t overruns = 0;        // filled by the periodic driver
   std::int64_t last_compute_ns = 0;  // filled by the periodic driver

@@ -33,6 +33,9 @@ struct UserBehaviour {
   // Soak: repeated approach / close / (lift) / open cycles.
   std::uint32_t cycles = 1;
   double open_wait_s = 0.5;  // after "open", before retreating
+  // The recovery gesture (the configuration's recovery.open_presses "open"
+  // presses within recovery.within_s) at these times after arming.
+  std::vector<double> recovery_gestures_at_s;
 };
 
 struct PlannerWork {
@@ -54,6 +57,8 @@ struct CanFaults {
   std::optional<double> puck_silent_at_s;
   std::uint32_t silent_puck = 1;  // 0..3 = F1, F2, F3, spread
   std::optional<double> bus_off_at_s;
+  std::optional<double> puck_back_at_s;      // the silent puck answers again
+  std::optional<double> bus_recovered_at_s;  // the bus is error-active again
 };
 
 struct Expectations {
@@ -70,6 +75,8 @@ struct Expectations {
   // Simulated motors: at least this many DOFs closed onto the object and
   // stopped there (the fingers closed on it, whether or not the grasp held).
   std::optional<std::uint32_t> min_dofs_stopped_on_object;
+  std::optional<std::uint64_t> recoveries;          // faults cleared by the user's gesture
+  std::optional<std::uint64_t> recoveries_refused;  // gestures refused (device still lost)
 };
 
 // The controller itself comes from handctl's configuration file

@@ -96,6 +96,10 @@ struct SessionResult {
   double wall_s = 0.0;
   bool user_gave_up = false;
 
+  // After the first recovery: the largest change of any simulated DOF from
+  // one RT cycle to the next (the fingers must not jump).
+  std::optional<double> max_dof_step_after_recovery_rad;
+
   // The controller's own report (the schema handctl run writes too).
   firmware::ControllerReport controller;
 

@@ -58,6 +58,9 @@ class SimulatedHandRig {
   // Device thread.
   virtual bool silence_puck(std::size_t /*puck*/) noexcept { return false; }
   virtual bool inject_bus_off() noexcept { return false; }
+  // The silenced puck answers again; the bus is error-active again.
+  virtual bool unsilence_puck() noexcept { return false; }
+  virtual bool end_bus_off() noexcept { return false; }
 
   // Device thread; call after the RT loop stopped or from its own thread in lockstep.
   virtual void mark_arm_time() noexcept {}
