@@ -247,7 +247,11 @@ std::unique_ptr<firmware::ControllerAssembly> make_assembly(
   auto assembly =
       firmware::ControllerAssembly::create(config, time.rt_clock(), assembly_options, error);
   if (!assembly) {
-    throw detail::ConfigurationError(error);
+    // A model key may come from the file or the scenario's overlay: both named.
+    const std::string file =
+        options.config_path.empty() ? detail::default_config_path() : options.config_path;
+    throw detail::ConfigurationError(file + " with scenario " + options.scenario.source + ": " +
+                                     error);
   }
   return assembly;
 }

@@ -208,6 +208,66 @@ TEST(ControlLoop, BusFaultStopsTheMotorsAndLatchesAFault) {
                             firmware::TransitionReason::actuator_bus_fault);
 }
 
+// The recovery gesture (handctl.yaml recovery.*: 3 "open" presses within 2 s).
+void press_open_times(LoopRig& rig, int presses, int cycles_between) {
+  for (int press = 0; press < presses; ++press) {
+    rig.commands.press(hal::UserCommand::open, rig.now_ns);
+    for (int cycle = 0; cycle < cycles_between; ++cycle) {
+      rig.cycle_with_sample(0, 0, -0.1);
+    }
+  }
+}
+
+std::unique_ptr<LoopRig> rig_with_lost_actuator() {
+  auto rig = std::make_unique<LoopRig>();
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    rig->cycle_with_sample(0, 0, -0.1);
+  }
+  rig->actuator.health_value = firmware::ActuatorHealth::not_answering;
+  rig->cycle_with_sample(0, 0, -0.1);
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  return rig;
+}
+
+TEST(ControlLoop, RecoveryGestureIsRefusedWhileTheActuatorIsLostThenReArms) {
+  auto rig = rig_with_lost_actuator();
+  press_open_times(*rig, 3, 50);  // 3 presses 0.1 s apart, the hand still lost
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  EXPECT_EQ(rig->telemetry().recoveries_refused, 1U);
+  EXPECT_EQ(rig->telemetry().recoveries, 0U);
+
+  rig->actuator.health_value = firmware::ActuatorHealth::ok;  // answers again
+  rig->actuator.clear_counts();
+  press_open_times(*rig, 3, 50);
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::armed);
+  EXPECT_EQ(rig->telemetry().recoveries, 1U);
+  EXPECT_GT(rig->actuator.count(ActuatorCall::position), 0U) << "commanded again";
+}
+
+TEST(ControlLoop, RecoveryNeedsEveryPressWithinTheWindow) {
+  auto rig = rig_with_lost_actuator();
+  rig->actuator.health_value = firmware::ActuatorHealth::ok;
+  press_open_times(*rig, 2, 1100);  // two presses, then 2.2 s of nothing: no gesture
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  press_open_times(*rig, 3, 600);  // 1.2 s apart: any three span 2.4 s
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  EXPECT_EQ(rig->telemetry().recoveries + rig->telemetry().recoveries_refused, 0U);
+}
+
+TEST(ControlLoop, RecoveryIsRefusedWhileTheTrackerIsSilent) {
+  auto rig = rig_with_lost_actuator();
+  rig->actuator.health_value = firmware::ActuatorHealth::ok;
+  for (int cycle = 0; cycle < 100; ++cycle) {  // 0.2 s without samples: silent
+    rig->cycle();
+  }
+  for (int press = 0; press < 3; ++press) {
+    rig->commands.press(hal::UserCommand::open, rig->now_ns);
+    rig->cycle();
+  }
+  EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
+  EXPECT_EQ(rig->telemetry().recoveries_refused, 1U);
+}
+
 TEST(ControlLoop, UserStopStopsTheMotorsAndLatchesAFault) {
   auto rig = std::make_unique<LoopRig>();
   for (int cycle = 0; cycle < 5; ++cycle) {
