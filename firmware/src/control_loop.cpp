@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hal/time_units.hpp"
+
 namespace firmware {
 
 namespace {
@@ -12,13 +14,8 @@ namespace {
 // Bounds the work of one cycle even if a device floods us with input.
 constexpr int kMaxCommandEventsPerCycle = 16;
 
-hal::TimeNs seconds_to_ns(double seconds) noexcept {
-  return static_cast<hal::TimeNs>(std::llround(seconds * 1e9));
-}
-
-double ns_to_seconds(hal::TimeNs nanoseconds) noexcept {
-  return static_cast<double>(nanoseconds) * 1e-9;
-}
+using hal::ns_to_seconds;
+using hal::seconds_to_ns;
 
 TransitionReason fault_reason_of(ActuatorHealth health) noexcept {
   return health == ActuatorHealth::bus_fault ? TransitionReason::actuator_bus_fault

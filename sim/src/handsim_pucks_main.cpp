@@ -18,6 +18,7 @@
 
 #include "drivers/linux/posix_clock.hpp"
 #include "drivers/linux/socketcan_bus.hpp"
+#include "hal/time_units.hpp"
 #include "sim/barrett_hand_emulator.hpp"
 #include "sim/flock_tracker_simulator.hpp"
 #include "sim/pty_serial_port.hpp"
@@ -192,7 +193,7 @@ int main(int argc, char** argv) {
   // 0.25 ms steps: HandSetup's enumeration waits only 1 ms for each GET STAT
   // reply (a real puck answers in about 0.1 ms), HandLink 10 ms for positions.
   constexpr hal::TimeNs kStepNs = 250'000;
-  const auto seconds_to_ns = [](double seconds) { return static_cast<hal::TimeNs>(seconds * 1e9); };
+  using hal::seconds_to_ns;
   const hal::TimeNs silent_at_ns =
       options->silent_after_s ? start_ns + seconds_to_ns(*options->silent_after_s) : -1;
   const hal::TimeNs end_ns =

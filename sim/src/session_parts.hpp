@@ -15,6 +15,7 @@
 #include "firmware/lifecycle.hpp"
 #include "firmware/telemetry.hpp"
 #include "hal/clock.hpp"
+#include "hal/time_units.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
@@ -35,10 +36,10 @@ inline constexpr hal::TimeNs kNsPerS = 1'000'000'000;
 inline constexpr hal::TimeNs kArmTimeNs = 6 * kNsPerS;
 
 inline hal::TimeNs to_ns(double seconds) {
-  return static_cast<hal::TimeNs>(std::llround(seconds * 1e9));
+  return hal::seconds_to_ns(seconds);
 }
 inline double to_s(hal::TimeNs ns) {
-  return static_cast<double>(ns) * 1e-9;
+  return hal::ns_to_seconds(ns);
 }
 
 // A report with the scenario's name, the hand, object, seed and rate filled in.

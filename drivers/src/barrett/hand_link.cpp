@@ -4,13 +4,12 @@
 #include <cmath>
 
 #include "drivers/barrett/frame_codec.hpp"
+#include "hal/time_units.hpp"
 
 namespace drivers::barrett {
 namespace {
 
-hal::TimeNs seconds_to_ns(double seconds) noexcept {
-  return static_cast<hal::TimeNs>(std::llround(seconds * 1e9));
-}
+using hal::seconds_to_ns;
 
 hal::Status worse(hal::Status current, hal::Status next) noexcept {
   return current == hal::Status::ok ? next : current;

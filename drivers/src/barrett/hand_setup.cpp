@@ -7,13 +7,12 @@
 #include <utility>
 
 #include "drivers/barrett/frame_codec.hpp"
+#include "hal/time_units.hpp"
 
 namespace drivers::barrett {
 namespace {
 
-hal::TimeNs seconds_to_ns(double seconds) noexcept {
-  return static_cast<hal::TimeNs>(std::llround(seconds * 1e9));
-}
+using hal::seconds_to_ns;
 
 constexpr std::array<Puck, 3> kFingers{Puck::f1, Puck::f2, Puck::f3};
 constexpr std::array<Puck, 1> kSpread{Puck::spread};
