@@ -5,7 +5,6 @@ add_library(sim STATIC
   src/barrett_hand_emulator.cpp
   src/barrett_puck_protocol.cpp
   src/device_stepping_clock.cpp
-  src/wall_stepping_clock.cpp
   src/flock_record_encoder.cpp
   src/flock_tracker_simulator.cpp
   src/pty_serial_port.cpp

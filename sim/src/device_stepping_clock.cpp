@@ -1,11 +1,11 @@
-// Sleeping moves simulated time and steps the devices; see the header.
+// Sleeping moves (or waits on) time and steps the devices; see the header.
 #include "sim/device_stepping_clock.hpp"
 
 #include <algorithm>
 
 namespace sim {
 
-bool DeviceSteppingClock::add_device(SteppedDevice& device) noexcept {
+bool SteppingClock::add_device(SteppedDevice& device) noexcept {
   if (device_count_ == devices_.size()) {
     return false;
   }
@@ -13,21 +13,27 @@ bool DeviceSteppingClock::add_device(SteppedDevice& device) noexcept {
   return true;
 }
 
-void DeviceSteppingClock::step_devices() noexcept {
+void SteppingClock::step_devices() noexcept {
   const hal::TimeNs now = time_.now_ns();
   for (std::size_t i = 0; i < device_count_; ++i) {
     devices_[i]->step(now);
   }
 }
 
-hal::Status DeviceSteppingClock::sleep_until_ns(hal::TimeNs deadline_ns) noexcept {
+hal::Status SteppingClock::sleep_until_ns(hal::TimeNs deadline_ns) noexcept {
   if (deadline_ns <= time_.now_ns()) {
     step_devices();
     return hal::Status::ok;
   }
   while (time_.now_ns() < deadline_ns) {
     const hal::TimeNs next_tick = (time_.now_ns() / tick_ns_ + 1) * tick_ns_;
-    time_.advance_to_ns(std::min(next_tick, deadline_ns));
+    const hal::TimeNs until_ns = std::min(next_tick, deadline_ns);
+    if (simulated_ != nullptr) {
+      simulated_->advance_to_ns(until_ns);
+    } else if (const hal::Status status = time_.sleep_until_ns(until_ns);
+               status != hal::Status::ok) {
+      return status;
+    }
     step_devices();
   }
   return hal::Status::ok;

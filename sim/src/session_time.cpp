@@ -35,7 +35,7 @@ class LockstepTime final : public SessionTime {
 
  private:
   SimulatedClock world_{0};
-  DeviceSteppingClock devices_{world_, kDeviceTickNs};
+  SteppingClock devices_{world_, kDeviceTickNs};
   SimulatedClock rt_{0, LockstepMode::threaded};
   drivers::PosixClock host_;
   hal::TimeNs next_release_ns_ = 0;
@@ -110,7 +110,7 @@ class RealtimeTime final : public SessionTime {
  private:
   drivers::PosixClock posix_;
   SessionWallClock clock_{posix_};  // time 0 at the session's start
-  WallSteppingClock devices_{clock_, kDeviceTickNs};
+  SteppingClock devices_{clock_, kRealTime, kDeviceTickNs};
   hal::TimeNs next_tick_ns_ = 0;
   firmware::DurationHistogram late_{1'000};
   firmware::DurationHistogram step_{1'000};

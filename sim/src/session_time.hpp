@@ -30,7 +30,6 @@
 #include "sim/session_wall_clock.hpp"
 #include "sim/simulated_clock.hpp"
 #include "sim/stepped_device.hpp"
-#include "sim/wall_stepping_clock.hpp"
 
 namespace sim::detail {
 
