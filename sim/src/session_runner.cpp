@@ -273,6 +273,7 @@ SessionResult run_session(const SessionOptions& options, bool lockstep) {
   config.mounting.X_WorldTracker = world.X_WorldTracker;
 
   planner::models::OdeThreadScope ode;
+  time->start_time_line();
   detail::SessionDevices devices(scenario, hand, object, world, config, time->rt_clock());
   for (SteppedDevice* device : devices.stepped_devices()) {
     time->add_device(*device);

@@ -80,6 +80,7 @@ class RealtimeTime final : public SessionTime {
   hal::Clock& bring_up_clock() noexcept override { return devices_; }
   void add_device(SteppedDevice& device) override { (void)devices_.add_device(device); }
   firmware::CycleMeasurement measurement() noexcept override { return {}; }
+  void start_time_line() noexcept override { clock_.restart(); }
   void run_devices_until(hal::TimeNs time_ns) override { (void)devices_.sleep_until_ns(time_ns); }
   void after_arm(const firmware::ThreadTable& threads,
                  std::vector<std::string>& failures) override {

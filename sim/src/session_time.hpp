@@ -42,6 +42,9 @@ class SessionTime {
   // Sleeps on it step the devices (the drivers' blocking bring-up).
   virtual hal::Clock& bring_up_clock() noexcept = 0;
   virtual void add_device(SteppedDevice& device) = 0;
+  // The session's time 0: the devices power up now (after the models and
+  // the planner are loaded, which takes a load-dependent while).
+  virtual void start_time_line() noexcept {}
   // How the RT thread measures its cycles.
   virtual firmware::CycleMeasurement measurement() noexcept = 0;
   // Before arming: the devices run until the arming time.

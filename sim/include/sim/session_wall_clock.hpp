@@ -15,13 +15,15 @@ class SessionWallClock final : public hal::Clock {
   explicit SessionWallClock(hal::Clock& base) noexcept : base_(base), origin_ns_(base.now_ns()) {}
 
   hal::TimeNs now_ns() const noexcept override { return base_.now_ns() - origin_ns_; }
+  // Time 0 is now again (configuration time, before anyone sleeps on it).
+  void restart() noexcept { origin_ns_ = base_.now_ns(); }
   hal::Status sleep_until_ns(hal::TimeNs deadline_ns) noexcept override {
     return base_.sleep_until_ns(deadline_ns + origin_ns_);
   }
 
  private:
   hal::Clock& base_;
-  const hal::TimeNs origin_ns_;
+  hal::TimeNs origin_ns_;
 };
 
 }  // namespace sim
