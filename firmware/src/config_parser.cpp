@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
@@ -11,6 +12,7 @@
 #include <set>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "firmware/key_names.hpp"
 
@@ -300,7 +302,7 @@ void parse_threads(const YAML::Node& node, ControllerConfig& config) {
 ControllerConfig parse_document(const YAML::Node& root) {
   expect_map(root, "",
              {"hand", "can", "tracker", "input", "object", "X_WorldTracker", "rt", "watchdogs",
-              "interaction", "threads", "planner"});
+              "recovery", "interaction", "threads", "planner"});
   ControllerConfig config;
   parse_hand(required(root, "", "hand"), config);
 
@@ -353,6 +355,18 @@ ControllerConfig parse_document(const YAML::Node& root) {
           static_cast<std::uint32_t>(integer(overruns, "watchdogs.max_overruns_per_s", 0, 10000));
     }
   }
+  if (const YAML::Node recovery = root["recovery"]) {
+    expect_map(recovery, "recovery", {"enabled", "open_presses", "within_s"});
+    RecoveryConfig& r = config.recovery;
+    if (const YAML::Node enabled = recovery["enabled"]) {
+      r.enabled = boolean(enabled, "recovery.enabled");
+    }
+    if (const YAML::Node presses = recovery["open_presses"]) {
+      r.open_presses = static_cast<std::uint32_t>(
+          integer(presses, "recovery.open_presses", 2, RecoveryConfig::kMaxOpenPresses));
+    }
+    r.within_s = number_or(recovery, "recovery", "within_s", r.within_s, 0.1, 30.0);
+  }
   if (const YAML::Node interaction = root["interaction"]) {
     const std::string key = "interaction";
     expect_map(interaction, key,
@@ -397,21 +411,101 @@ ControllerConfig parse_document(const YAML::Node& root) {
   return config;
 }
 
+// Mappings merge key by key; anything else in `over` replaces what `base` has.
+void merge_into(YAML::Node base, const YAML::Node& over) {
+  for (const auto& entry : over) {
+    const std::string name = entry.first.as<std::string>();
+    YAML::Node existing = base[name];
+    if (entry.second.IsMap() && existing && existing.IsMap()) {
+      merge_into(existing, entry.second);
+    } else {
+      base[name] = entry.second;
+    }
+  }
+}
+
+// Whether the dotted key ("hand.dofs[1].max_rad") is present in `node`.
+bool has_key(YAML::Node node, const std::string& key) {
+  std::size_t at = 0;
+  while (at < key.size()) {
+    if (!node || !node.IsDefined()) {
+      return false;
+    }
+    if (key[at] == '.') {
+      ++at;
+    } else if (key[at] == '[') {
+      const std::size_t close = key.find(']', at);
+      const std::size_t index = std::stoul(key.substr(at + 1, close - at - 1));
+      if (!node.IsSequence() || index >= node.size()) {
+        return false;
+      }
+      node = node[index];
+      at = close + 1;
+    } else {
+      const std::size_t end = std::min(key.find('.', at), key.find('[', at));
+      if (!node.IsMap()) {
+        return false;
+      }
+      node = node[key.substr(at, end - at)];
+      at = end == std::string::npos ? key.size() : end;
+    }
+  }
+  return node && node.IsDefined();
+}
+
+struct LoadedOverlay {
+  YAML::Node root;
+  const ConfigOverlay* overlay;
+};
+
 }  // namespace
 
-ConfigResult parse_config(std::string_view yaml_text, std::string_view source_name) {
+ConfigResult parse_config(std::string_view yaml_text, std::string_view source_name,
+                          std::span<const ConfigOverlay> overlays) {
   ConfigResult result;
   result.error.source = std::string(source_name);
+  std::vector<LoadedOverlay> loaded;
   try {
     const YAML::Node root = YAML::Load(std::string(yaml_text));
     if (!root || root.IsNull()) {
       result.error.problem = "the file is empty";
       return result;
     }
+    for (const ConfigOverlay& overlay : overlays) {
+      result.error.source = overlay.source;
+      YAML::Node over = YAML::Load(overlay.yaml_text);
+      if (!overlay.root_key.empty()) {
+        over = over[overlay.root_key];
+      }
+      if (!over || over.IsNull()) {
+        continue;
+      }
+      if (!over.IsMap()) {
+        fail(overlay.root_key, over, "must be a mapping of handctl configuration keys");
+      }
+      merge_into(root, over);
+      loaded.push_back({over, &overlay});
+    }
+    result.error.source = std::string(source_name);
     result.config = parse_document(root);
   } catch (const Failure& failure) {
-    result.error.key = failure.key;
+    // The newest overlay that set the key is where the problem is.
     result.error.line = failure.line;
+    for (auto it = loaded.rbegin(); it != loaded.rend(); ++it) {
+      if (!failure.key.empty() && has_key(it->root, failure.key)) {
+        result.error.source = it->overlay->source;
+        result.error.line = it->overlay->has_lines ? failure.line : 0;
+        break;
+      }
+    }
+    result.error.key = failure.key;
+    if (!result.error.key.empty() && result.error.source != source_name) {
+      for (const LoadedOverlay& entry : loaded) {
+        if (entry.overlay->source == result.error.source && !entry.overlay->root_key.empty()) {
+          result.error.key = entry.overlay->root_key + "." + failure.key;
+        }
+      }
+    }
     result.error.problem = failure.problem;
   } catch (const YAML::Exception& error) {
     result.error.line = error.mark.line >= 0 ? error.mark.line + 1 : 0;
@@ -420,7 +514,7 @@ ConfigResult parse_config(std::string_view yaml_text, std::string_view source_na
   return result;
 }
 
-ConfigResult load_config_file(const std::string& path) {
+ConfigResult load_config_file(const std::string& path, std::span<const ConfigOverlay> overlays) {
   std::ifstream file(path);
   if (!file) {
     ConfigResult result;
@@ -430,7 +524,7 @@ ConfigResult load_config_file(const std::string& path) {
   }
   std::ostringstream contents;
   contents << file.rdbuf();
-  return parse_config(contents.str(), path);
+  return parse_config(contents.str(), path, overlays);
 }
 
 }  // namespace firmware

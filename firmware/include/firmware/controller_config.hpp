@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,26 @@ struct PlannerSettings {
   // searches; on their own cores it turns the testers' waiting into search.
   bool tester_idle_search = true;
   double object_scale = 1.0;  // applied to a mesh file (not to a built-in object)
+  // Not a configuration key: set by the simulator for lockstep runs. The
+  // planner then starts no threads and runs one slice of this fixed work per
+  // ControllerPlanner::run_deterministic_slice() (results depend only on
+  // the seed, never on machine load).
+  struct LockstepWork {
+    std::uint32_t stage1_steps_per_slice = 0;
+    std::uint32_t tests_per_slice = 0;
+  };
+  std::optional<LockstepWork> lockstep;
+};
+
+// Fault recovery (recovery.*): while the lifecycle is in fault, pressing
+// "open" open_presses times within within_s asks for a recovery; the RT loop
+// clears the fault and re-arms only if the hand answers again and the
+// tracker streams (README "Recovering from a fault").
+struct RecoveryConfig {
+  static constexpr std::uint32_t kMaxOpenPresses = 8;
+  bool enabled = true;
+  std::uint32_t open_presses = 3;
+  double within_s = 2.0;
 };
 
 struct ControllerConfig {
@@ -69,6 +90,7 @@ struct ControllerConfig {
   MountingTransforms mounting;
   double rate_hz = 500.0;
   WatchdogConfig watchdogs;
+  RecoveryConfig recovery;
   InteractionParams interaction;  // dof-dependent fields filled from dofs
   ThreadTable threads = kDefaultThreadTable;
 

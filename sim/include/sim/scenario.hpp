@@ -33,11 +33,15 @@ struct UserBehaviour {
   // Soak: repeated approach / close / (lift) / open cycles.
   std::uint32_t cycles = 1;
   double open_wait_s = 0.5;  // after "open", before retreating
+  // The recovery gesture (the configuration's recovery.open_presses "open"
+  // presses within recovery.within_s) at these times after arming.
+  std::vector<double> recovery_gestures_at_s;
 };
 
 struct PlannerWork {
-  // Lockstep: one deterministic planner slice every slice_s of simulated time.
-  double slice_s = 0.2;
+  // Lockstep: one deterministic planner slice every slice_s of simulated time
+  // (unset: the configuration's planner.slice_s).
+  std::optional<double> slice_s;
   std::uint32_t stage1_steps_per_slice = 2000;
   std::uint32_t tests_per_slice = 6;
 };
@@ -53,6 +57,8 @@ struct CanFaults {
   std::optional<double> puck_silent_at_s;
   std::uint32_t silent_puck = 1;  // 0..3 = F1, F2, F3, spread
   std::optional<double> bus_off_at_s;
+  std::optional<double> puck_back_at_s;      // the silent puck answers again
+  std::optional<double> bus_recovered_at_s;  // the bus is error-active again
 };
 
 struct Expectations {
@@ -69,17 +75,27 @@ struct Expectations {
   // Simulated motors: at least this many DOFs closed onto the object and
   // stopped there (the fingers closed on it, whether or not the grasp held).
   std::optional<std::uint32_t> min_dofs_stopped_on_object;
+  std::optional<std::uint64_t> recoveries;          // faults cleared by the user's gesture
+  std::optional<std::uint64_t> recoveries_refused;  // gestures refused (device still lost)
 };
 
+// The controller itself comes from handctl's configuration file
+// (firmware/config/handctl.yaml unless --config); a scenario only overrides
+// keys of it: hand, object and rate_hz are short for hand.model, object.mesh
+// and rt.rate_hz, seed sets planner.seed, and `controller:` holds any other
+// keys in the configuration's own layout (validated by the same parser).
 struct Scenario {
   std::string name = "default";
   std::string source = "(built in)";  // file it came from, for messages
-  std::string hand = "barrett";
-  std::string object = "mug";
+  std::string hand;                   // empty: the configuration's hand.model
+  std::string object;                 // empty: the configuration's object.mesh
   std::vector<std::array<double, 3>> approaches_from{{0.0, 0.0, 1.0}};
   std::uint64_t seed = 1;
-  double duration_s = 40.0;  // simulated time limit
-  double rate_hz = 500.0;
+  double duration_s = 40.0;       // simulated time limit
+  std::optional<double> rate_hz;  // unset: the configuration's rt.rate_hz
+  // The file's text when it has a `controller:` overlay (parsed again by
+  // the configuration parser, so its errors name this file and line).
+  std::string controller_overlay_text;
   UserBehaviour user;
   PlannerWork planner;
   TrackerFaults tracker;
