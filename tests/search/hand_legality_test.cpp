@@ -85,9 +85,11 @@ TEST_F(BarrettOverBox, TheCullNeverCallsLegalWhatOdeFindsColliding) {
   }
   culled_queries = static_cast<int>(legality.statistics().decided_clear +
                                     legality.statistics().decided_penetrating);
-  // The sample is meant to exercise both sides and the cull.
+  // The sample is meant to exercise both sides and the cull. (2702 of the
+  // 3000 collide since hand_collides stopped missing box-box contacts with
+  // the table and between fingers, against fewer than 2700 before.)
   EXPECT_GT(ode_collisions, 300);
-  EXPECT_LT(ode_collisions, 2700);
+  EXPECT_LT(ode_collisions, 2900);
   EXPECT_GT(culled_queries, 300);
 }
 
