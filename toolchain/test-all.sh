@@ -28,6 +28,11 @@ targets_with_label() {
 ./toolchain/install-deps.sh
 phase_done "dependencies"
 
+# Formatting is enforced: every C++ source as .clang-format says.
+find firmware hal planner drivers sim tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
+  xargs -0 clang-format --dry-run --Werror
+phase_done "clang-format check"
+
 cmake --preset host >/dev/null
 cmake --build --preset host
 ctest --preset host -j2 "$@"

@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -358,7 +358,8 @@ int run_bench_command(std::span<char*> arguments) {
     } else if (flag == "--runs-per-object") {
       const std::size_t index = static_cast<std::size_t>(&argument - arguments.data());
       char* end = nullptr;
-      const long runs = index + 1 < arguments.size() ? std::strtol(arguments[index + 1], &end, 10) : 0;
+      const long runs =
+          index + 1 < arguments.size() ? std::strtol(arguments[index + 1], &end, 10) : 0;
       if (runs < 1 || runs > 10000 || end == nullptr || *end != '\0') {
         std::fprintf(stderr, "grasp-tool bench: --runs-per-object needs a count 1-10000\n");
         return 2;

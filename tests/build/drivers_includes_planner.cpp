@@ -1,3 +1,5 @@
 // Must not compile: drivers/ may depend on hal/ only.
 #include "planner/core/pose.hpp"
-int main() { return 0; }
+int main() {
+  return 0;
+}

@@ -1,3 +1,5 @@
 // Must not compile: hal/ depends on the standard library only.
 #include "planner/core/pose.hpp"
-int main() { return 0; }
+int main() {
+  return 0;
+}

@@ -1,7 +1,8 @@
+#include "hal/status.hpp"
+
 #include <gtest/gtest.h>
 
 #include "hal/command_input.hpp"
-#include "hal/status.hpp"
 
 TEST(Status, EveryCodeHasAName) {
   for (int code = 0; code <= static_cast<int>(hal::Status::bus_off); ++code) {

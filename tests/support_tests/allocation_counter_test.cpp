@@ -1,10 +1,10 @@
+#include "test_support/allocation_counter.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <memory>
 #include <vector>
-
-#include "test_support/allocation_counter.hpp"
 
 TEST(AllocationCounter, CountsOperatorNew) {
   test_support::AllocationScope scope;

@@ -31,9 +31,9 @@ enum class CanBusState : std::uint8_t { error_active, error_warning, error_passi
 struct CanCounters {
   std::uint64_t frames_tx = 0;
   std::uint64_t frames_rx = 0;
-  std::uint64_t tx_dropped = 0;       // send failed (queue full, deadline, bus-off)
-  std::uint64_t rx_overflows = 0;     // frames lost because the receive queue was full
-  std::uint64_t error_frames = 0;     // error frames received from the controller
+  std::uint64_t tx_dropped = 0;    // send failed (queue full, deadline, bus-off)
+  std::uint64_t rx_overflows = 0;  // frames lost because the receive queue was full
+  std::uint64_t error_frames = 0;  // error frames received from the controller
   std::uint64_t bus_off_events = 0;
   std::uint64_t error_passive_events = 0;
   std::uint64_t controller_problems = 0;

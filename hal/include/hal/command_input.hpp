@@ -14,11 +14,16 @@ enum class UserCommand : std::uint8_t { close, open, stop, clear_fault, shutdown
 
 constexpr std::string_view to_string(UserCommand command) noexcept {
   switch (command) {
-    case UserCommand::close: return "close";
-    case UserCommand::open: return "open";
-    case UserCommand::stop: return "stop";
-    case UserCommand::clear_fault: return "clear_fault";
-    case UserCommand::shutdown: return "shutdown";
+    case UserCommand::close:
+      return "close";
+    case UserCommand::open:
+      return "open";
+    case UserCommand::stop:
+      return "stop";
+    case UserCommand::clear_fault:
+      return "clear_fault";
+    case UserCommand::shutdown:
+      return "shutdown";
   }
   return "unknown";
 }

@@ -32,7 +32,8 @@ class SerialPort {
 
   // Writes what fits without blocking.
   // \note real-time safe
-  virtual Status write(std::span<const std::uint8_t> bytes, std::size_t& bytes_written) noexcept = 0;
+  virtual Status write(std::span<const std::uint8_t> bytes,
+                       std::size_t& bytes_written) noexcept = 0;
 
   // Discards unread input and unsent output.
   virtual Status flush() noexcept = 0;

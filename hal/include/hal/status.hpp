@@ -19,14 +19,22 @@ enum class Status : std::uint8_t {
 
 constexpr std::string_view to_string(Status status) noexcept {
   switch (status) {
-    case Status::ok: return "ok";
-    case Status::would_block: return "would_block";
-    case Status::timeout: return "timeout";
-    case Status::closed: return "closed";
-    case Status::io_error: return "io_error";
-    case Status::invalid_argument: return "invalid_argument";
-    case Status::not_supported: return "not_supported";
-    case Status::bus_off: return "bus_off";
+    case Status::ok:
+      return "ok";
+    case Status::would_block:
+      return "would_block";
+    case Status::timeout:
+      return "timeout";
+    case Status::closed:
+      return "closed";
+    case Status::io_error:
+      return "io_error";
+    case Status::invalid_argument:
+      return "invalid_argument";
+    case Status::not_supported:
+      return "not_supported";
+    case Status::bus_off:
+      return "bus_off";
   }
   return "unknown";
 }
