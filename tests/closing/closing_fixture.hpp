@@ -34,12 +34,16 @@ inline Pose barrett_facing_minus_x(const Vector3& p_ObjectHand) {
 inline constexpr double kBarrettPalmOffset_m = 0.0835;
 
 struct ClosingRig {
+  // field_cell_size_m: the distance fields' cell (a coarser one keeps a
+  // metre-sized object's grids small).
   ClosingRig(planner::models::ObjectModel object_model,
-             planner::closing::GraspCheckConfig check_config = {})
+             planner::closing::GraspCheckConfig check_config = {},
+             double field_cell_size_m = planner::models::SdfOptions{}.cell_size_m)
       : hand(planner::models::load_hand("barrett")),
         object(std::move(object_model)),
-        exact(object.mesh),
-        field(object, exact),
+        exact(object.mesh, planner::models::SdfOptions{.cell_size_m = field_cell_size_m}),
+        field(object, exact,
+              planner::closing::ClearanceFieldOptions{.cell_size_m = field_cell_size_m}),
         samples(hand, check_config.closing.sample_spacing_m),
         config(check_config),
         check(std::make_unique<planner::closing::GraspCheck>(hand, object, field, samples, config,

@@ -135,7 +135,9 @@ TEST(HandCloser, PreGraspInCollisionIsReportedInvalid) {
 TEST(HandCloser, AHandWhollyInsideTheObjectIsAnInvalidStartThoughNoTriangleTouchesIt) {
   // A 1 m box swallows the whole open hand: no link shape meets a triangle,
   // so ODE reports nothing; the closer's start check must still refuse it.
-  ClosingRig rig(make_object("big box", make_box(Vector3(1.0, 1.0, 1.0))));
+  // 20 mm field cells: a 3 mm grid over a metre is 50 M nodes (minutes
+  // under qemu).
+  ClosingRig rig(make_object("big box", make_box(Vector3(1.0, 1.0, 1.0))), {}, 0.02);
   const Pose X_ObjectHand = barrett_facing_minus_x(Vector3(0.1, 0.0, 0.0));
   std::vector<Pose> X_ObjectLink(rig.hand.link_count());
   ASSERT_TRUE(rig.hand.forward_kinematics(kOpen, X_ObjectHand, X_ObjectLink));
