@@ -34,17 +34,6 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-std::vector<std::string> object_names(const Stage2BenchOptions& options) {
-  if (!options.objects.empty()) {
-    return options.objects;
-  }
-  std::vector<std::string> names;
-  for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
-    names.push_back(info.name);
-  }
-  return names;
-}
-
 constexpr quality::Material kMaterials[] = {quality::Material::glass,   quality::Material::metal,
                                             quality::Material::plastic, quality::Material::wood,
                                             quality::Material::rubber,  quality::Material::stone};
@@ -220,7 +209,7 @@ EnergySpaceEffect measure_energy_space_effect(const Stage2BenchOptions& options,
   EnergySpaceEffect effect;
   effect.space = space == search::PotentialQualitySpace::wrench_6d ? "wrench_6d" : "force_3d";
   const closing::GraspCheckConfig check_config;
-  for (const std::string& name : object_names(options)) {
+  for (const std::string& name : objects_or_builtins(options.objects)) {
     const models::ObjectModel object = models::make_builtin_object(name);
     const models::SignedDistanceField field(object.mesh);
     const closing::ClearanceField clearance(object, field);
@@ -275,7 +264,7 @@ Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options) {
   double timed_cpu_s = 0.0;
   double timed_wall_s = 0.0;
   const closing::GraspCheckConfig default_check;
-  for (const std::string& name : object_names(options)) {
+  for (const std::string& name : objects_or_builtins(options.objects)) {
     const models::ObjectModel object = models::make_builtin_object(name);
     const models::SignedDistanceField field(object.mesh);
     const closing::ClearanceField clearance(object, field);
@@ -338,7 +327,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   double lift_cpu_s = 0.0;
   double busy_ns = 0.0;
   double tester_ns = 0.0;
-  for (const std::string& name : object_names(options)) {
+  for (const std::string& name : objects_or_builtins(options.objects)) {
     const models::ObjectModel object = models::make_builtin_object(name);
     std::unique_ptr<closing::LiftTest> lift_test;
     if (options.run_lift_tests) {
@@ -447,12 +436,6 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
   result.lift_success_rate = result.lift_tests > 0 ? static_cast<double>(result.lift_held) /
                                                          static_cast<double>(result.lift_tests)
                                                    : 0.0;
-}
-
-Stage2Bench measure_stage2(Executor& executor, const Stage2BenchOptions& options) {
-  Stage2Bench result = measure_stage2_closings(options);
-  measure_time_to_first_solution(executor, options, result);
-  return result;
 }
 
 }  // namespace planner::online

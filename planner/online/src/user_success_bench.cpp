@@ -51,17 +51,6 @@ ContainmentDepth deepest_link_sample_inside(const models::HandModel& hand,
 
 namespace {
 
-std::vector<std::string> object_names(const UserSuccessOptions& options) {
-  if (!options.objects.empty()) {
-    return options.objects;
-  }
-  std::vector<std::string> names;
-  for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
-    names.push_back(info.name);
-  }
-  return names;
-}
-
 // The closed posture of a tested grasp (with its breakaway values).
 bool closed_link_poses(const models::HandModel& hand, const TestedGrasp& grasp,
                        std::vector<double>& joints, std::vector<Pose>& X_ObjectLink) {
@@ -113,7 +102,7 @@ UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOption
   std::vector<double> joints(hand.joint_count());
   std::vector<Pose> X_ObjectLink(hand.link_count());
   std::size_t object_index = 0;
-  for (const std::string& name : object_names(options)) {
+  for (const std::string& name : objects_or_builtins(options.objects)) {
     const models::ObjectModel object = models::make_builtin_object(name);
     const models::MeshContainment containment(object.mesh);
     std::unique_ptr<closing::LiftTest> lift_test;

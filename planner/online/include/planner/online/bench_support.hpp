@@ -1,6 +1,6 @@
 // Small pieces the planner's benches share: a steady clock for the planner,
-// the calling thread's CPU time, a nearest-rank quantile and the Wilson
-// score interval of a rate. Not real-time code.
+// the calling thread's CPU time, a nearest-rank quantile, the object list
+// and the Wilson score interval of a rate. Not real-time code.
 #pragma once
 
 #include <time.h>
@@ -9,9 +9,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "planner/core/monotonic_clock.hpp"
+#include "planner/models/object_set.hpp"
 
 namespace planner::online {
 
@@ -38,6 +40,18 @@ inline double quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
   return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+// The objects a bench was asked for, or every built-in one when none.
+inline std::vector<std::string> objects_or_builtins(const std::vector<std::string>& asked) {
+  if (!asked.empty()) {
+    return asked;
+  }
+  std::vector<std::string> names;
+  for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
+    names.push_back(info.name);
+  }
+  return names;
 }
 
 struct WilsonInterval {

@@ -222,7 +222,4 @@ Stage2Bench measure_stage2_closings(const Stage2BenchOptions& options = {});
 void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions& options,
                                     Stage2Bench& result);
 
-// Both of the above.
-Stage2Bench measure_stage2(Executor& executor, const Stage2BenchOptions& options = {});
-
 }  // namespace planner::online
