@@ -9,7 +9,8 @@ add_library(planner_closing STATIC
   src/lift_test.cpp
   src/lift_contact_surface.cpp
   src/link_surface_samples.cpp
-  src/posture_validity.cpp)
+  src/posture_validity.cpp
+  src/weight_support.cpp)
 target_include_directories(planner_closing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_closing
   PUBLIC planner_core planner_models planner_quality

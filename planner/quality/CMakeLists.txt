@@ -8,7 +8,8 @@ add_library(planner_quality STATIC
   src/minkowski.cpp
   src/grasp_quality.cpp
   src/contacts_json.cpp
-  src/quality_bench.cpp)
+  src/quality_bench.cpp
+  src/nonnegative_least_squares.cpp)
 target_include_directories(planner_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_quality
   PUBLIC planner_core Eigen3::Eigen

@@ -1,5 +1,6 @@
 hand_add_gtest(closing_tests
   SOURCES hand_closer_test.cpp link_surface_samples_test.cpp posture_validity_test.cpp
+    weight_support_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
 hand_add_gtest(lift_tests

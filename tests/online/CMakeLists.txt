@@ -41,3 +41,9 @@ target_link_libraries(thin_part_planner_diagnostic PRIVATE planner_online hand_t
 add_executable(validity_diagnostic validity_diagnostic.cpp)
 set_target_properties(validity_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(validity_diagnostic PRIVATE planner_online hand_warnings)
+
+# Issue-15 tool (not a test): which solutions of random user approaches
+# hold the lift test, with the features that might predict it.
+add_executable(hold_diagnostic hold_diagnostic.cpp)
+set_target_properties(hold_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(hold_diagnostic PRIVATE planner_online hand_warnings Threads::Threads)

@@ -3,7 +3,7 @@
 hand_add_gtest(quality_tests
   SOURCES contact_wrenches_test.cpp analytic_epsilon_test.cpp
           quality_properties_test.cpp degenerate_input_test.cpp allocation_test.cpp
-          contacts_json_test.cpp linf_gws_test.cpp
+          contacts_json_test.cpp linf_gws_test.cpp nonnegative_least_squares_test.cpp
   LIBRARIES planner_quality
   LABELS unit)
 

@@ -61,21 +61,16 @@ bool closed_link_poses(const models::HandModel& hand, const TestedGrasp& grasp,
                                         X_ObjectLink);
 }
 
-struct RandomApproach {
-  Vector3 from;
-  Vector3 aim_Object;
-  double roll_rad;
-  double standoff_m;
-};
+}  // namespace
 
-RandomApproach random_approach(const models::ObjectModel& object, const UserSuccessOptions& options,
-                               std::mt19937_64& random) {
+RandomUserApproach draw_user_approach(const models::ObjectModel& object,
+                                      const UserSuccessOptions& options, std::mt19937_64& random) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> normal;
   const double degree = std::numbers::pi / 180.0;
   const double azimuth = 2.0 * std::numbers::pi * unit(random);
   const double elevation = options.max_elevation_deg * degree * unit(random);
-  RandomApproach approach;
+  RandomUserApproach approach;
   approach.from = Vector3(std::cos(elevation) * std::cos(azimuth),
                           std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
   // Uniform in a ball of the offset radius.
@@ -88,8 +83,6 @@ RandomApproach random_approach(const models::ObjectModel& object, const UserSucc
       options.standoff_min_m + (options.standoff_max_m - options.standoff_min_m) * unit(random);
   return approach;
 }
-
-}  // namespace
 
 UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOptions& options,
                                      bool seeds) {
@@ -130,7 +123,7 @@ UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOption
       return valid;
     };
     for (std::size_t run = 0; run < options.runs_per_object; ++run) {
-      const RandomApproach drawn = random_approach(object, options, random);
+      const RandomUserApproach drawn = draw_user_approach(object, options, random);
       const UserApproach approach = user_approach(hand, object, drawn.from, drawn.standoff_m,
                                                   drawn.aim_Object, drawn.roll_rad);
       LatestValueBox<WristPoseInput> wrist_box;

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <random>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "planner/core/pose.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/mesh_containment.hpp"
+#include "planner/models/object_model.hpp"
 #include "planner/online/bench_support.hpp"
 #include "planner/online/executor.hpp"
 
@@ -56,6 +58,17 @@ struct UserSuccessOptions {
   double check_spacing_m = 0.0015;  // the containment check's sample grid
   bool run_lift_tests = true;
 };
+
+// One random approach as the bench draws it (direction, aim point, roll,
+// standoff; see UserSuccessOptions), for user_approach().
+struct RandomUserApproach {
+  Vector3 from;
+  Vector3 aim_Object;
+  double roll_rad = 0.0;
+  double standoff_m = 0.0;
+};
+RandomUserApproach draw_user_approach(const models::ObjectModel& object,
+                                      const UserSuccessOptions& options, std::mt19937_64& random);
 
 struct UserSuccessObject {
   std::string name;
