@@ -24,8 +24,8 @@
 // header is in the tree the figures are reported missing.
 #if __has_include("planner/online/stage2_bench.hpp")
 #include "planner/online/stage2_bench.hpp"
+#include "planner/online/std_thread_executor.hpp"
 #include "planner/online/user_success_bench.hpp"
-#include "std_thread_executor.hpp"
 #define GRASP_TOOL_HAS_STAGE2_BENCH 1
 #else
 #define GRASP_TOOL_HAS_STAGE2_BENCH 0
@@ -185,7 +185,7 @@ nlohmann::json run_bench(const BenchOptions& options) {
     stage2_options.stage1_steps_per_direction = 300;
     stage2_options.lift_tests_per_run = 1;
   }
-  grasp_tool::StdThreadExecutor executor;
+  planner::online::StdThreadExecutor executor;
   const planner::online::Stage2Bench stage2 =
       planner::online::measure_stage2_closings(stage2_options);
   put(report, "stage2_closings_per_s",

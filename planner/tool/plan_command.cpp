@@ -17,11 +17,13 @@
 #include <thread>
 
 #include "planner/closing/lift_test.hpp"
+#include "planner/core/direction_text.hpp"
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
+#include "planner/online/bench_support.hpp"
 #include "planner/online/online_grasp_planner.hpp"
-#include "std_thread_executor.hpp"
+#include "planner/online/std_thread_executor.hpp"
 
 namespace {
 
@@ -35,15 +37,6 @@ constexpr std::size_t kSliceStage1Steps = 2000;
 constexpr std::size_t kSliceTests = 6;
 constexpr double kSlice_s = 0.2;
 constexpr std::size_t kDefaultWorkSlices = 10;
-
-class SteadyClock final : public planner::MonotonicClock {
- public:
-  std::int64_t now_ns() const noexcept override {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  }
-};
 
 // Deterministic mode's clock: time moves only between slices, so no closing
 // hits its time budget and every figure depends on the seed alone.
@@ -109,13 +102,12 @@ double parse_number(std::string_view flag, const char* text) {
 }
 
 Vector3 parse_direction(const char* text) {
-  Vector3 direction;
-  if (std::sscanf(text, "%lf,%lf,%lf", &direction.x(), &direction.y(), &direction.z()) != 3 ||
-      !direction.allFinite() || direction.norm() < 1e-9) {
+  const std::optional<Vector3> direction = planner::parse_direction_text(text);
+  if (!direction) {
     throw std::invalid_argument(std::string("--approach-from: expected x,y,z (non-zero), got '") +
                                 text + "'");
   }
-  return direction.normalized();
+  return *direction;
 }
 
 PlanOptions parse(std::span<char*> arguments) {
@@ -300,7 +292,7 @@ int run(const PlanOptions& options) {
   const Pose X_ObjectWrist = wrist_pose(hand, center_Object, options.approach_from);
 
   const bool deterministic = options.work_slices > 0;
-  SteadyClock steady_clock;
+  planner::online::SteadyMonotonicClock steady_clock;
   SliceClock slice_clock;
   const planner::MonotonicClock& clock =
       deterministic ? static_cast<const planner::MonotonicClock&>(slice_clock) : steady_clock;
@@ -321,7 +313,7 @@ int run(const PlanOptions& options) {
       slice_clock.advance_ns(static_cast<std::int64_t>(std::llround(kSlice_s * 1e9)));
     }
   } else {
-    grasp_tool::StdThreadExecutor executor;
+    planner::online::StdThreadExecutor executor;
     if (!planner.start(executor)) {
       planner.stop();
       throw std::runtime_error("could not start the planner threads");

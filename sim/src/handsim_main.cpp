@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "allocation_counter/allocation_counter.hpp"
+#include "planner/core/direction_text.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/session_report.hpp"
 #include "sim/session_runner.hpp"
@@ -61,15 +62,12 @@ class UsageError : public std::runtime_error {
 };
 
 std::array<double, 3> parse_direction(const char* text) {
-  std::array<double, 3> direction{};
-  char tail = 0;
-  if (std::sscanf(text, "%lf,%lf,%lf%c", &direction[0], &direction[1], &direction[2], &tail) != 3 ||
-      !std::isfinite(direction[0]) || !std::isfinite(direction[1]) ||
-      !std::isfinite(direction[2]) || std::hypot(direction[0], direction[1], direction[2]) < 1e-9) {
+  const std::optional<planner::Vector3> direction = planner::parse_direction_text(text);
+  if (!direction) {
     throw UsageError(std::string("--approach-from: expected x,y,z (not all zero), got '") + text +
                      "'");
   }
-  return direction;
+  return {direction->x(), direction->y(), direction->z()};
 }
 
 RunArguments parse_run(std::span<char*> arguments) {

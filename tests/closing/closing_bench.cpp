@@ -13,29 +13,14 @@
 #include <vector>
 
 #include "planner/online/stage2_bench.hpp"
+#include "planner/online/std_thread_executor.hpp"
 
 namespace {
 
 using planner::online::Stage2Bench;
 using planner::online::Stage2BenchOptions;
 
-class ThreadExecutor final : public planner::online::Executor {
- public:
-  ~ThreadExecutor() override { join_all(); }
-  bool start(planner::online::WorkerRole, std::size_t, planner::online::Worker& worker) override {
-    threads_.emplace_back([&worker] { worker.run(); });
-    return true;
-  }
-  void join_all() override {
-    for (std::thread& thread : threads_) {
-      thread.join();
-    }
-    threads_.clear();
-  }
-
- private:
-  std::vector<std::thread> threads_;
-};
+using ThreadExecutor = planner::online::StdThreadExecutor;
 
 void BM_ClosingChecks(benchmark::State& state, const char* object) {
   Stage2BenchOptions options;

@@ -170,6 +170,11 @@ def check_run(found, log_dir):
         f"RT cycles {cycles} in {duration:.2f} s (>= 90% of 500 Hz), "
         f"overruns {report['rt']['overruns']}",
     )
+    # The shipped binary's RT thread, counted by its own interposer
+    # (--count-allocations): no heap allocation after arming, through the
+    # fault and the latched stop as well (DESIGN.md section 5).
+    allocations = report["allocations_after_arm"]
+    check(allocations == 0, f"RT-thread heap allocations after arming: {allocations}")
     # handctl's log lines are stamped with CLOCK_MONOTONIC, as is the emulator's.
     faults = re.findall(r"^log (\d+\.\d+) lifecycle_transition armed -> fault reason=(\S+)", text, re.M)
     check(len(faults) == 1, f"one fault transition: {faults}")

@@ -89,7 +89,7 @@ run_handctl() {  # name, extra emulator options
   start_emulator $name --can vcan0 --tracker-pty --tracker-link /run/tracker "$@"
   emulator_realtime
   handctl run --config /hil/hil.yaml --best-effort --duration-s $duration_s \
-    --report /log/$name.json > /log/$name.out 2>&1 &
+    --count-allocations --report /log/$name.json > /log/$name.out 2>&1 &
   handctl_pid=$!
 }
 finish_handctl() {

@@ -13,8 +13,11 @@
 #include <vector>
 
 #include "planner/core/monotonic_clock.hpp"
+#include "planner/online/bench_support.hpp"
 #include "planner/online/executor.hpp"
 #include "planner/online/stage_interfaces.hpp"
+#include "planner/online/std_thread_executor.hpp"
+#include "planner/search/random.hpp"
 
 namespace online_test {
 
@@ -48,12 +51,7 @@ bool wait_until(Predicate done, std::chrono::milliseconds limit = std::chrono::m
 class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t next() { return planner::search::splitmix64_next(state_); }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
  private:
@@ -167,34 +165,7 @@ class ManualClock final : public planner::MonotonicClock {
   std::atomic<std::int64_t> now_ns_{1'000'000'000};
 };
 
-class SteadyClock final : public planner::MonotonicClock {
- public:
-  std::int64_t now_ns() const noexcept override {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  }
-};
-
-class ThreadExecutor final : public planner::online::Executor {
- public:
-  ~ThreadExecutor() override { join_all(); }
-  bool start(planner::online::WorkerRole, std::size_t, planner::online::Worker& worker) override {
-    threads_.emplace_back([&worker] { worker.run(); });
-    return true;
-  }
-  void join_all() override {
-    for (std::thread& thread : threads_) {
-      if (thread.joinable()) {
-        thread.join();
-      }
-    }
-    threads_.clear();
-  }
-  std::size_t started() const { return threads_.size(); }
-
- private:
-  std::vector<std::thread> threads_;
-};
+using SteadyClock = planner::online::SteadyMonotonicClock;
+using ThreadExecutor = planner::online::StdThreadExecutor;
 
 }  // namespace online_test

@@ -23,29 +23,13 @@
 #include "planner/models/ode_thread.hpp"
 #include "planner/online/online_grasp_planner.hpp"
 #include "planner/online/stage2_bench.hpp"
+#include "planner/online/std_thread_executor.hpp"
 #include "planner/online/user_success_bench.hpp"
 
 namespace {
 
 using namespace planner;
 using namespace planner::online;
-
-class ThreadExecutor final : public Executor {
- public:
-  bool start(WorkerRole, std::size_t, Worker& worker) override {
-    threads_.emplace_back([&worker] { worker.run(); });
-    return true;
-  }
-  void join_all() override {
-    for (std::thread& thread : threads_) {
-      thread.join();
-    }
-    threads_.clear();
-  }
-
- private:
-  std::vector<std::thread> threads_;
-};
 
 double support_margin(const models::HandModel& hand, closing::WeightSupport& support,
                       const TestedGrasp& grasp) {
@@ -108,7 +92,7 @@ int main(int argc, char** argv) {
   const char* hand_name = std::getenv("HAND");  // default: the Barrett
   const models::HandModel hand = models::load_hand(hand_name != nullptr ? hand_name : "barrett");
   const SteadyMonotonicClock clock;
-  ThreadExecutor executor;
+  StdThreadExecutor executor;
   std::size_t object_index = 0;
   for (const std::string& name : objects_or_builtins(options.objects)) {
     const models::ObjectModel object = models::make_builtin_object(name);

@@ -37,7 +37,7 @@ TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
                         wrist_at(0.0));
   ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
-  EXPECT_EQ(executor.started(), 4u);
+  EXPECT_EQ(executor.running(), 4u);
 
   // The "RT loop": reads snapshots and writes wrist poses, lock-free.
   std::uint64_t last_sequence = 0;

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "planner/search/posed_hand.hpp"
+#include "planner/search/random.hpp"
 
 namespace planner::online {
 
@@ -79,10 +80,8 @@ void AnnealingSearch::restart() noexcept {
   // other and to the neighbouring runs' seeds (benchmarks use seed +
   // direction index), unlike a fixed stride, which reseed's own increment
   // would turn into overlapping states.
-  std::uint64_t z = config_.stage1.seed ^ (restarts_ * 0xD1B54A32D192ED03ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  search_->planner().reset(z ^ (z >> 31));
+  search_->planner().reset(
+      search::splitmix64_mix(config_.stage1.seed ^ (restarts_ * 0xD1B54A32D192ED03ull)));
   // Offers the seed pre-grasps again; the novelty memory is kept, so the
   // ones already sent are not tested twice.
   search_->retarget(X_ObjectHandTarget_);

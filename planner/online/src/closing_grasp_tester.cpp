@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/search/random.hpp"
+
 namespace planner::online {
 
 namespace {
@@ -12,10 +14,7 @@ namespace {
 // splitmix64: a perturbation stream from the candidate's id, so a test is
 // reproducible (deterministic mode) and allocation-free.
 std::uint64_t next_random(std::uint64_t& state) noexcept {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return search::splitmix64_next(state);
 }
 
 // Uniform in [-1, 1).

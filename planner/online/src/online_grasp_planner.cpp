@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <thread>
 
+#include "planner/search/random.hpp"
+
 namespace planner::online {
 
 search::HandObjectSearchConfig online_search_config() {
@@ -17,10 +19,7 @@ namespace {
 // SplitMix64's finaliser of (seed, tester): a stream unrelated to stage 1's
 // and to the neighbouring runs' seeds (benchmarks use seed + direction).
 std::uint64_t idle_search_seed(std::uint64_t seed, std::size_t tester) noexcept {
-  std::uint64_t z = seed ^ ((tester + 1) * 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  return search::splitmix64_mix(seed ^ ((tester + 1) * 0x9E3779B97F4A7C15ull));
 }
 }  // namespace
 

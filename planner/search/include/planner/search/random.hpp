@@ -7,6 +7,22 @@
 
 namespace planner::search {
 
+// SplitMix64's finaliser (Steele, Lea & Flood 2014): mixes any 64-bit value
+// into one whose bits all depend on all of its bits. Derived streams (idle
+// searches, restarts) take their seeds from it, so that neighbouring seeds
+// give unrelated streams.
+constexpr std::uint64_t splitmix64_mix(std::uint64_t z) noexcept {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+// The SplitMix64 generator: the next value of the stream whose state is
+// `state` (advanced).
+constexpr std::uint64_t splitmix64_next(std::uint64_t& state) noexcept {
+  return splitmix64_mix(state += 0x9E3779B97F4A7C15ULL);
+}
+
 class Xoshiro256 {
  public:
   explicit Xoshiro256(std::uint64_t seed) noexcept { reseed(seed); }
@@ -14,11 +30,7 @@ class Xoshiro256 {
   void reseed(std::uint64_t seed) noexcept {
     // splitmix64 spreads any seed (even 0) over the 256-bit state.
     for (std::uint64_t& word : state_) {
-      seed += 0x9E3779B97F4A7C15ULL;
-      std::uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-      word = z ^ (z >> 31);
+      word = splitmix64_next(seed);
     }
   }
 

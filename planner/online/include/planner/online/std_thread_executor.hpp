@@ -1,18 +1,20 @@
-// grasp-tool's threads for the on-line planner: plain std::threads (the tool
-// is not real-time; the firmware's executor sets priorities and CPUs).
+// Threads for the on-line planner in callers that are not real-time
+// (grasp-tool, benches, diagnostics, tests): plain std::threads. The
+// firmware uses its ThreadTableExecutor, which sets priorities and CPUs.
 #pragma once
 
+#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "planner/online/executor.hpp"
 
-namespace grasp_tool {
+namespace planner::online {
 
-class StdThreadExecutor final : public planner::online::Executor {
+class StdThreadExecutor final : public Executor {
  public:
   ~StdThreadExecutor() override { join_all(); }
-  bool start(planner::online::WorkerRole, std::size_t, planner::online::Worker& worker) override {
+  bool start(WorkerRole, std::size_t, Worker& worker) override {
     try {
       threads_.emplace_back([&worker] { worker.run(); });
       return true;
@@ -28,9 +30,11 @@ class StdThreadExecutor final : public planner::online::Executor {
     }
     threads_.clear();
   }
+  // Threads started and not yet joined.
+  std::size_t running() const noexcept { return threads_.size(); }
 
  private:
   std::vector<std::thread> threads_;
 };
 
-}  // namespace grasp_tool
+}  // namespace planner::online
