@@ -4,7 +4,8 @@
 # What is checked, and all that is claimed: a pre-shape is shown, the user
 # closes on it, and the fingers close onto the cylinder and stop there. No
 # hold is claimed: the lift test runs on the executed grasp and, at seed 1,
-# the cylinder slips (13.5 mm, 15 degrees).
+# the cylinder slips (8.0 mm but 15.2 degrees with the backdrivable servo
+# drive of lift_test.hpp; 10.0 mm, 10.3 degrees before it).
 name: dlr-cylinder
 hand: dlr
 object: cylinder

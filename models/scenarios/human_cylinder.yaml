@@ -4,7 +4,10 @@
 # What is checked, and all that is claimed: the planner shows a pre-shape, the
 # user closes on it, and the fingers close onto the cylinder and stop there
 # (min_dofs_stopped_on_object). No hold is claimed: the lift test runs on
-# the executed grasp and, at seed 1, the cylinder slips (13.5 mm, 16 degrees).
+# the executed grasp (from above, a fingertip grasp) and, at seed 1, the
+# cylinder slips (10.1 mm, 10.8 degrees, backdrivable fingers at their URDF
+# torques as servos to 0.05 rad past the closed posture; 9.8 mm, 15.0
+# degrees before that servo target).
 # (On the mug, the planner of
 # 2026-12-13 02:15 showed no pre-shape from above or the side at seed 1; at
 # 01:50 it did.)

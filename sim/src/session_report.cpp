@@ -137,9 +137,10 @@ std::string report_json(const SessionResult& r) {
         {"initial_penetration_m", lift.initial_penetration_m},
         {"held_per_direction", lift.held_per_direction},
         {"method",
-         "planner/closing LiftTest (ODE, 100 g object, gravity along +-x,+-y,+-z for 1 s each) "
-         "at the executed grasp: true wrist pose at 'close', emulated joint angles after the "
-         "close"}};
+         "planner/closing LiftTest (ODE; the hand's own drive and torques, mass = mesh volume x "
+         "density; 0.1 s squeeze, then gravity along +-x,+-y,+-z for up to 1 s each; held: under "
+         "10 mm and 15 deg in every direction) at the executed grasp: true wrist pose at 'close', "
+         "emulated joint angles after the close"}};
   } else {
     report["lift_test"] = nullptr;
   }

@@ -15,7 +15,7 @@
 // every object mass M (the lift test before issue 15: 0.1), --density D every
 // object density D; --settle-s, --max-displacement-m, --torque-nm,
 // --self-locking 0|1, --time-step-s, --finger-link-mass-kg and
-// --link-mass-per-torque (kg per N m) set those
+// --link-mass-per-torque (kg per N m) and --squeeze-rad (negative: none) set those
 // LiftTestConfig fields (unset: the defaults, the hand's own drive). Each
 // grasp's line starts with "grasp OBJECT INDEX" (INDEX: its stage-1
 // candidate's place in collect_pregrasps' list), so two builds' outputs can
@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,11 @@ int main(int argc, char** argv) {
         lift_config.finger_link_mass_kg = number;
       } else if (flag == "--link-mass-per-torque") {
         lift_config.finger_link_mass_per_torque_kg_per_nm = number;
+      } else if (flag == "--squeeze-rad") {
+        // Negative: no servo target (backdrivable joints close without end,
+        // the drive before the squeeze target).
+        lift_config.backdrivable_squeeze_rad =
+            number < 0.0 ? std::nullopt : std::optional<double>(number);
       } else {
         std::fprintf(stderr, "lift_diagnostic: unknown option %s\n", flag.c_str());
         return 2;

@@ -236,6 +236,7 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
       dJointID hinge;
       double sign;  // closing direction
       double torque_nm;
+      double closing_speed_rad_s;
     };
     std::vector<DrivenHinge> driven;
     for (std::size_t link = 0; link < hand_.link_count(); ++link) {
@@ -299,7 +300,8 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
                                 sign * closing_speed[static_cast<std::size_t>(description.joint)]);
             dJointSetHingeParam(hinge, dParamFMax, closing_torque_nm[joint_index]);
           }
-          driven.push_back({hinge, sign, closing_torque_nm[joint_index]});
+          driven.push_back(
+              {hinge, sign, closing_torque_nm[joint_index], closing_speed[joint_index]});
         }
       }
       for (const models::CollisionShape& shape : description.shapes) {
@@ -378,10 +380,20 @@ LiftTestResult LiftTest::run(const Pose& X_ObjectHand, std::span<const double> c
         std::max(1, static_cast<int>(std::lround(config_.rest_window_s / config_.time_step_s)));
     const bool decided_before = config_.stop_when_decided &&
                                 result.initial_penetration_m > config_.max_initial_penetration_m;
+    const bool servo =
+        config_.velocity_motor && !self_locking_ && config_.backdrivable_squeeze_rad.has_value();
     auto step_world = [&] {
       for (const DrivenHinge& drive : driven) {
         if (!config_.velocity_motor) {
           dJointAddHingeTorque(drive.hinge, drive.sign * drive.torque_nm);
+        }
+        if (servo) {
+          // Hinge angles count from the closed posture (see lift_test.hpp).
+          const double to_go =
+              drive.sign * *config_.backdrivable_squeeze_rad - dJointGetHingeAngle(drive.hinge);
+          dJointSetHingeParam(drive.hinge, dParamVel,
+                              std::clamp(config_.backdrivable_servo_gain_per_s * to_go,
+                                         -drive.closing_speed_rad_s, drive.closing_speed_rad_s));
         }
         if (self_locking_) {
           // Worm drive: the finger may close further but not be pushed back

@@ -21,7 +21,9 @@
 // is capped at the joint's closing torque (hand.joint_closing_torque_nm:
 // Barrett 0.5 N m, the others their URDF effort limits); self-locking
 // drives (the Barrett's worm gears) cannot be pushed back open, backdrivable
-// ones (human, DLR, Robonaut) give way to a load above that torque. A joint
+// ones (human, DLR, Robonaut) give way to a load above that torque; these
+// are servos to a target just past the closed posture (the squeeze), not
+// motors closing without end (LiftTestConfig::backdrivable_squeeze_rad). A joint
 // frozen by breakaway is locked. Palm-side links are static geoms; finger
 // links are rigid bodies that feel no gravity (the hand holds itself).
 // Object mass: its mesh volume times its density (ObjectModel). Friction per
@@ -63,6 +65,26 @@ struct LiftTestConfig {
   // hinges chattering at 0.3-2 rad/s after 1 s; the rest stop below
   // therefore looks at the object only.)
   bool velocity_motor = true;
+  // Backdrivable fingers (velocity_motor only) are torque-capped position
+  // servos, as the simulated motors leave them: each joint is driven toward
+  // its closed angle plus backdrivable_squeeze_rad in its closing direction,
+  // at backdrivable_servo_gain_per_s times the angle still to go (capped at
+  // the closing speed), with at most its closing torque. A finger blocked by
+  // the object presses with that torque; one that reached its target holds
+  // there with up to that torque and gives way above it. Without the target
+  // (squeeze unset) every joint closed at full speed and torque for the
+  // whole test, so the side with more fingers (every fingertip is 20-30 N by
+  // make_hands.py) pushed the thumb open and shoved the object along at the
+  // closing speed. Measured (grasp-tool plan --hand human --object cylinder
+  // --deterministic --work 20 --lift-test): from above (0,0,1) the squeeze
+  // moved the object 6.6-10 mm without the target, 3.4-5.2 mm with it (none
+  // of 10 holds either way: fingertip grasps, lateral gravity); from the
+  // side (1,0,0) 3 of 4 held at up to 9.1 mm without, 4 of 4 at up to
+  // 2.1 mm and 2.8 deg with it. (The Barrett's self-locking drive is
+  // unchanged.) 0.05 rad: about 4 mm at an 8 cm fingertip, under half the
+  // 10 mm limit; not tuned (no sweep of it has been run yet).
+  std::optional<double> backdrivable_squeeze_rad = 0.05;
+  double backdrivable_servo_gain_per_s = 20.0;
   double finger_link_mass_kg = 0.05;
   // A numerical choice, not a hand fact: a link is at least this heavy per
   // N m of its joint's closing torque (Barrett 0.5 N m: 0.05 kg, unchanged;
