@@ -268,6 +268,7 @@ nlohmann::json run_bench(const BenchOptions& options) {
                           {"solved", mode.solved},
                           {"time_to_first_solution_s_median", mode.time_to_first_solution_s_median},
                           {"time_to_first_solution_s_p95", mode.time_to_first_solution_s_p95},
+                          {"first_shown_epsilon_median", mode.first_shown_epsilon_median},
                           {"lift_tests", mode.lift_tests},
                           {"lift_held", mode.lift_held},
                           {"solutions_checked", mode.solutions_checked},

@@ -169,6 +169,7 @@ UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOption
       }
       ++row.solved;
       const TestedGrasp& shown = planner.pipeline().first_shown();
+      mode.first_shown_epsilons.push_back(shown.solution.epsilon);
       if (!check(shown)) {
         continue;
       }
@@ -194,8 +195,11 @@ UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOption
     mode.objects.push_back(row);
   }
   mode.success = wilson_interval(mode.successes, mode.runs);
+  mode.first_shown_times_s = times_s;
   mode.time_to_first_solution_s_median = quantile(times_s, 0.5);
   mode.time_to_first_solution_s_p95 = quantile(times_s, 0.95);
+  mode.first_shown_epsilon_median =
+      mode.first_shown_epsilons.empty() ? 0.0 : quantile(mode.first_shown_epsilons, 0.5);
   return mode;
 }
 

@@ -99,6 +99,12 @@ struct UserSuccessMode {
   std::uint64_t stage2_invalid_posture = 0;  // rejected by the planner's own check
   std::uint64_t stage2_closings = 0;
   double check_cpu_s = 0.0;  // the containment checks' CPU (not in the timed runs)
+  // The epsilon of each run's first-shown grasp (solved runs), and the
+  // median of it.
+  std::vector<double> first_shown_epsilons;
+  // Every run's time to its first shown grasp (unsolved: the limit).
+  std::vector<double> first_shown_times_s;
+  double first_shown_epsilon_median = 0.0;
 };
 
 UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOptions& options,
