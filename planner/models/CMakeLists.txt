@@ -20,6 +20,7 @@ add_library(planner_models STATIC
   src/obstacle_distance_field.cpp
   src/ode_thread.cpp
   src/collision_world.cpp
+  src/convex_penetration.cpp
   src/ode_cache_warm_up.cpp)
 target_include_directories(planner_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -4,6 +4,7 @@ hand_add_gtest(models_tests
     hand_model_test.cpp
     mesh_test.cpp
     mesh_containment_test.cpp
+    convex_penetration_test.cpp
     object_set_test.cpp
     signed_distance_field_test.cpp
     obstacle_distance_field_test.cpp

@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "planner/models/convex_penetration.hpp"
+
 namespace planner::models {
 
 namespace {
@@ -13,6 +15,9 @@ namespace {
 // allocates and cleans up the thread's ODE data, so an inner scope ending
 // cannot pull it from under the outer one's geoms.
 thread_local int scopes_on_this_thread = 0;
+// Outermost scopes alive in the process (under ode_global_mutex): while it
+// is 0 no thread is inside ODE, so the collider table can be written.
+int outermost_scopes_in_process = 0;
 }  // namespace
 
 int OdeThreadScope::depth_on_this_thread() noexcept {
@@ -38,6 +43,11 @@ OdeThreadScope::OdeThreadScope() {
     scopes_on_this_thread = 0;
     throw std::runtime_error("ODE: dAllocateODEDataForThread failed");
   }
+  if (outermost_scopes_in_process++ == 0) {
+    // ODE fills its collider table when first initialised (and again after
+    // a full close): the libccd pairs go in each time, before any collide.
+    register_convex_colliders();
+  }
 }
 
 OdeThreadScope::~OdeThreadScope() {
@@ -45,6 +55,7 @@ OdeThreadScope::~OdeThreadScope() {
     return;
   }
   const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
+  --outermost_scopes_in_process;
   dCleanupODEAllDataForThread();
   dCloseODE();
 }

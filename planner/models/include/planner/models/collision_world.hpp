@@ -4,8 +4,8 @@
 // created after an OdeThreadScope on that thread. After construction the
 // queries allocate nothing (proved by tests/models/collision_world_test).
 //
-// Colliders used (Debian's ODE 0.16 is built without libccd, so only its
-// native pairs, chosen so every pair we create has one):
+// Colliders used (Debian's ODE 0.16 is built without libccd: its native
+// pairs, plus our libccd colliders for the pairs it lacks):
 // - link box / capsule / sphere vs object trimesh: dCollideBTL, dCollideCCTL,
 //   dCollideSTL (OPCODE-based; contacts from the triangles touched);
 // - link trimesh (third-party mesh links) vs object trimesh: the OPCODE
@@ -14,8 +14,9 @@
 // - cylinder obstacles (stands) become trimeshes so they meet every link
 //   shape through the trimesh colliders above;
 // - URDF cylinder link shapes become dCylinder (cylinder-box and
-//   cylinder-trimesh are native); cylinder-capsule/sphere/cylinder pairs have
-//   no native collider and report no contact (documented limitation).
+//   cylinder-trimesh are native); cylinder-capsule, cylinder-sphere and
+//   cylinder-cylinder go through libccd's MPR (convex_penetration.hpp,
+//   installed by OdeThreadScope).
 #pragma once
 
 #include <cstdint>

@@ -1,0 +1,245 @@
+// libccd MPR narrow phase and its ODE colliders (see convex_penetration.hpp).
+#include "planner/models/convex_penetration.hpp"
+
+#include <ccd/ccd.h>
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace planner::models {
+
+namespace {
+
+Vector3 to_vector(const ccd_vec3_t* v) {
+  return Vector3(v->v[0], v->v[1], v->v[2]);
+}
+
+void from_vector(const Vector3& v, ccd_vec3_t* out) {
+  out->v[0] = v.x();
+  out->v[1] = v.y();
+  out->v[2] = v.z();
+}
+
+// The point of `shape` farthest along `direction` (world frame).
+Vector3 support_point(const ConvexShape& shape, const Vector3& direction_World) {
+  const Matrix3 R = shape.X_WorldShape.linear();
+  const Vector3 d = R.transpose() * direction_World;  // shape frame
+  const double norm = d.norm();
+  Vector3 p = Vector3::Zero();
+  switch (shape.type) {
+    case ConvexShape::Type::sphere:
+      if (norm > 0.0) {
+        p = shape.radius_m * d / norm;
+      }
+      break;
+    case ConvexShape::Type::capsule:
+      p.z() = (d.z() >= 0.0 ? 0.5 : -0.5) * shape.length_m;
+      if (norm > 0.0) {
+        p += shape.radius_m * d / norm;
+      }
+      break;
+    case ConvexShape::Type::cylinder: {
+      p.z() = (d.z() >= 0.0 ? 0.5 : -0.5) * shape.length_m;
+      const double radial = std::hypot(d.x(), d.y());
+      if (radial > 0.0) {
+        p.x() = shape.radius_m * d.x() / radial;
+        p.y() = shape.radius_m * d.y() / radial;
+      }
+      break;
+    }
+  }
+  return shape.X_WorldShape * p;
+}
+
+void ccd_support(const void* object, const ccd_vec3_t* direction, ccd_vec3_t* out) {
+  from_vector(support_point(*static_cast<const ConvexShape*>(object), to_vector(direction)), out);
+}
+
+void ccd_center(const void* object, ccd_vec3_t* out) {
+  from_vector(static_cast<const ConvexShape*>(object)->X_WorldShape.translation(), out);
+}
+
+// The support point of the Minkowski difference a - b along n.
+Vector3 difference_support(const ConvexShape& a, const ConvexShape& b, const Vector3& n) {
+  return support_point(a, n) - support_point(b, -n);
+}
+
+// MPR's depth is measured along the direction its portal converged to from
+// the centres' line, which for off-centre contacts is not the minimum one
+// (tilted by up to ~45 deg, depth over by up to ~40 % against ODE's exact
+// sphere-box collider on 0.2-3 mm contacts). The minimum translation
+// distance is min over unit n of h(n) = n . support(n) of the difference.
+// h is continuous but not smooth where flat faces meet edges (boxes,
+// cylinder caps: the support point is not unique there), so a compass
+// search on the sphere finds its minimum near MPR's direction: try turns
+// of +-step about axes across n, take the best, halve the step when
+// none helps (eight turns: four stall at the rim, where h is not smooth).
+// Bounded (at most 8 x 80 support pairs per start), no allocation.
+void refine_direction(const ConvexShape& a, const ConvexShape& b, Vector3& n, double& depth) {
+  double h = n.dot(difference_support(a, b, n));
+  double step = 0.3;
+  for (int iteration = 0; iteration < 80 && step > 1e-6; ++iteration) {
+    const Vector3 t1 = n.unitOrthogonal();
+    const Vector3 t2 = n.cross(t1);
+    const double tangent = std::tan(step);
+    Vector3 best_n = n;
+    double best_h = h;
+    const Vector3 d1 = (t1 + t2) * std::sqrt(0.5);
+    const Vector3 d2 = (t1 - t2) * std::sqrt(0.5);
+    for (const Vector3& turn :
+         {t1, Vector3(-t1), t2, Vector3(-t2), d1, Vector3(-d1), d2, Vector3(-d2)}) {
+      const Vector3 trial = (n + tangent * turn).normalized();
+      const double trial_h = trial.dot(difference_support(a, b, trial));
+      if (trial_h < best_h) {
+        best_h = trial_h;
+        best_n = trial;
+      }
+    }
+    if (best_h < h) {
+      n = best_n;
+      h = best_h;
+    } else {
+      step *= 0.5;
+    }
+  }
+  depth = h;
+}
+
+bool shape_of_geom(dGeomID geom, ConvexShape& shape) {
+  const dReal* position = dGeomGetPosition(geom);
+  const dReal* rotation = dGeomGetRotation(geom);  // row-major 3x4
+  Pose X = Pose::Identity();
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      X.linear()(row, col) = rotation[4 * row + col];
+    }
+    X.translation()[row] = position[row];
+  }
+  shape.X_WorldShape = X;
+  dReal radius = 0.0;
+  dReal length = 0.0;
+  switch (dGeomGetClass(geom)) {
+    case dSphereClass:
+      shape.type = ConvexShape::Type::sphere;
+      shape.radius_m = dGeomSphereGetRadius(geom);
+      return true;
+    case dCapsuleClass:
+      shape.type = ConvexShape::Type::capsule;
+      dGeomCapsuleGetParams(geom, &radius, &length);
+      shape.radius_m = radius;
+      shape.length_m = length;
+      return true;
+    case dCylinderClass:
+      shape.type = ConvexShape::Type::cylinder;
+      dGeomCylinderGetParams(geom, &radius, &length);
+      shape.radius_m = radius;
+      shape.length_m = length;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// ODE's collider signature (collision.h dColliderFn).
+int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, int /*skip*/) {
+  if ((flags & 0xffff) < 1) {
+    return 0;
+  }
+  ConvexShape a;
+  ConvexShape b;
+  if (!shape_of_geom(o1, a) || !shape_of_geom(o2, b)) {
+    return 0;
+  }
+  const std::optional<ConvexContact> found = convex_penetration(a, b);
+  if (!found) {
+    return 0;
+  }
+  for (int i = 0; i < 3; ++i) {
+    contact->pos[i] = found->position_m[i];
+    contact->normal[i] = found->normal[i];
+  }
+  contact->pos[3] = 0.0;
+  contact->normal[3] = 0.0;
+  contact->depth = found->depth_m;
+  contact->g1 = o1;
+  contact->g2 = o2;
+  contact->side1 = -1;
+  contact->side2 = -1;
+  return 1;
+}
+
+}  // namespace
+
+std::optional<ConvexContact> convex_penetration(const ConvexShape& a,
+                                                const ConvexShape& b) noexcept {
+  ccd_t ccd;
+  CCD_INIT(&ccd);
+  ccd.support1 = ccd_support;
+  ccd.support2 = ccd_support;
+  ccd.center1 = ccd_center;
+  ccd.center2 = ccd_center;
+  // Bounded (real-time): MPR converges in a few tens of iterations on these
+  // shapes; the tolerance is far below the closing's 0.1 mm resolution.
+  ccd.max_iterations = 200;
+  ccd.mpr_tolerance = 1e-9;
+  ccd_real_t depth = 0.0;
+  ccd_vec3_t direction;
+  ccd_vec3_t position;
+  if (ccdMPRPenetration(&a, &b, &ccd, &depth, &direction, &position) != 0) {
+    return std::nullopt;
+  }
+  // libccd: moving b along `direction` by depth separates the two.
+  Vector3 separating = to_vector(&direction);
+  const double norm = separating.norm();
+  if (!(norm > 0.0) || !std::isfinite(depth)) {
+    return std::nullopt;
+  }
+  separating /= norm;
+  // h has a local minimum per flat face of the difference (a cylinder's
+  // caps), so the search starts from MPR's direction, the centres' line and,
+  // per cylinder, both cap normals and the side's normal toward the other
+  // shape; the smallest depth wins (as a separating-axis test compares
+  // faces).
+  double refined_depth = depth;
+  refine_direction(a, b, separating, refined_depth);
+  const Vector3 centres = b.X_WorldShape.translation() - a.X_WorldShape.translation();
+  std::array<Vector3, 7> starts;
+  std::size_t start_count = 0;
+  starts[start_count++] = centres;
+  for (const ConvexShape* shape : {&a, &b}) {
+    if (shape->type != ConvexShape::Type::cylinder) {
+      continue;
+    }
+    const Vector3 axis = shape->X_WorldShape.linear().col(2);
+    starts[start_count++] = axis;
+    starts[start_count++] = -axis;
+    starts[start_count++] = centres - centres.dot(axis) * axis;  // the side, outward from a
+  }
+  for (std::size_t i = 0; i < start_count; ++i) {
+    if (!(starts[i].norm() > 1e-12)) {
+      continue;
+    }
+    Vector3 n = starts[i].normalized();
+    double h = 0.0;
+    refine_direction(a, b, n, h);
+    if (h < refined_depth) {
+      refined_depth = h;
+      separating = n;
+    }
+  }
+  ConvexContact contact;
+  contact.depth_m = std::max(0.0, refined_depth);  // h along the normal reported
+  contact.normal = -separating;                    // into a: moving a against b's way out
+  contact.position_m = to_vector(&position);
+  return contact;
+}
+
+void register_convex_colliders() noexcept {
+  dSetColliderOverride(dCylinderClass, dSphereClass, convex_collider);
+  dSetColliderOverride(dCylinderClass, dCapsuleClass, convex_collider);
+  dSetColliderOverride(dCylinderClass, dCylinderClass, convex_collider);
+}
+
+}  // namespace planner::models
