@@ -2,10 +2,12 @@
 // no allocation, no locks, no blocking calls, no exceptions.
 #include "firmware/control_loop.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 #include "hal/time_units.hpp"
+#include "planner/core/pose.hpp"
 
 namespace firmware {
 
@@ -20,6 +22,23 @@ using hal::seconds_to_ns;
 TransitionReason fault_reason_of(ActuatorHealth health) noexcept {
   return health == ActuatorHealth::bus_fault ? TransitionReason::actuator_bus_fault
                                              : TransitionReason::actuator_not_answering;
+}
+
+// The grasp's wrist pose and postures, after its solution_selected record:
+// a rotation vector (3 numbers) keeps the pose within two records.
+void log_selected_grasp(LogRing& log, hal::TimeNs now_ns,
+                        const planner::online::GraspSolution& grasp) noexcept {
+  const planner::Pose X_ObjectHand = planner::from_row_major(grasp.X_ObjectHand);
+  const Eigen::AngleAxisd rotation(X_ObjectHand.linear());
+  const planner::Vector3 rotation_vector = rotation.angle() * rotation.axis();
+  const planner::Vector3& position = X_ObjectHand.translation();
+  log.push(now_ns, LogEvent::selected_grasp_position, position.x(), position.y(), position.z());
+  log.push(now_ns, LogEvent::selected_grasp_rotation, rotation_vector.x(), rotation_vector.y(),
+           rotation_vector.z());
+  for (std::uint32_t dof = 0; dof < grasp.dof_count; ++dof) {
+    log.push(now_ns, LogEvent::selected_grasp_dof, static_cast<double>(dof),
+             grasp.pregrasp_dofs_rad[dof], grasp.closed_dofs_rad[dof]);
+  }
 }
 
 }  // namespace
@@ -194,10 +213,12 @@ void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
   if (outputs.selection) {
     if (!telemetry_.has_selection ||
         telemetry_.selected_solution_id != outputs.selection->solution_id) {
+      const planner::online::GraspSolution& selected =
+          snapshot_->solutions[outputs.selection->index];
       ports_.log.push(now_ns, LogEvent::solution_selected,
                       static_cast<double>(outputs.selection->solution_id),
-                      outputs.selection->distance.value,
-                      snapshot_->solutions[outputs.selection->index].epsilon);
+                      outputs.selection->distance.value, selected.epsilon);
+      log_selected_grasp(ports_.log, now_ns, selected);
     }
     telemetry_.selected_solution_id = outputs.selection->solution_id;
     telemetry_.selected_distance = outputs.selection->distance.value;

@@ -90,6 +90,17 @@ std::size_t format_log_record(const LogRecord& record, std::span<char> buffer) n
                               sv(event), event.data(), sv(why), why.data());
       break;
     }
+    // %.9g: the pose and posture are read back by programs (the HIL's user).
+    case LogEvent::selected_grasp_position:
+    case LogEvent::selected_grasp_rotation:
+      written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s %.9g %.9g %.9g", time_s,
+                              sv(event), event.data(), a[0], a[1], a[2]);
+      break;
+    case LogEvent::selected_grasp_dof:
+      written = std::snprintf(buffer.data(), buffer.size(),
+                              "%.6f %.*s dof=%.0f pregrasp_rad=%.9g closed_rad=%.9g", time_s,
+                              sv(event), event.data(), a[0], a[1], a[2]);
+      break;
     case LogEvent::log_records_dropped:
       written = std::snprintf(buffer.data(), buffer.size(), "%.6f %.*s dropped=%.0f total=%.0f",
                               time_s, sv(event), event.data(), a[0], a[1]);

@@ -25,6 +25,12 @@ enum class LogEvent : std::uint16_t {
   log_records_dropped,       // args: lost since the last report, lost in total (logger thread)
   fault_recovered,           // args: the fault's reason code
   recovery_refused,          // args: RecoveryRefusal code
+  // After solution_selected: the grasp the hand now pre-shapes for, in the
+  // object frame, so that someone reading the log (the HIL's scripted user,
+  // an operator) sees what the paper's user sees on the screen.
+  selected_grasp_position,  // args: X_ObjectHand translation x, y, z (m)
+  selected_grasp_rotation,  // args: X_ObjectHand rotation vector x, y, z (rad)
+  selected_grasp_dof,       // args: dof index, pre-grasp rad, closed rad (one record per DOF)
 };
 
 // Why a recovery gesture did not re-arm.
@@ -88,6 +94,12 @@ constexpr std::string_view to_string(LogEvent event) noexcept {
       return "fault_recovered";
     case LogEvent::recovery_refused:
       return "recovery_refused";
+    case LogEvent::selected_grasp_position:
+      return "selected_grasp_position";
+    case LogEvent::selected_grasp_rotation:
+      return "selected_grasp_rotation";
+    case LogEvent::selected_grasp_dof:
+      return "selected_grasp_dof";
   }
   return "unknown";
 }
