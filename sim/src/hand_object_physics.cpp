@@ -58,6 +58,17 @@ FingerContact HandObjectPhysics::finger_contact(std::size_t finger_index,
     return contact;
   }
   ++queries_;
+  LastQuery& last = last_[finger_index];
+  // The same inputs give the same answer: exact comparison, no tolerance.
+  if (last.valid && last.angles.inner_rad == angles.inner_rad &&
+      last.angles.fingertip_rad == angles.fingertip_rad && last.spread_rad == spread_rad_ &&
+      last.X_ObjectHand.matrix() == X_ObjectHand_.matrix()) {
+    ++repeated_;
+    if (last.contact.inner_link_held || last.contact.fingertip_held) {
+      ++contacts_;
+    }
+    return last.contact;
+  }
   const FingerLinks& links = fingers_[finger_index];
   dofs_[0] = spread_rad_;
   for (std::size_t finger = 0; finger < 3; ++finger) {
@@ -72,6 +83,7 @@ FingerContact HandObjectPhysics::finger_contact(std::size_t finger_index,
   if (contact.inner_link_held || contact.fingertip_held) {
     ++contacts_;
   }
+  last = LastQuery{true, angles, X_ObjectHand_, spread_rad_, contact};
   return contact;
 }
 

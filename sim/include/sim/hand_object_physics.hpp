@@ -48,6 +48,8 @@ class HandObjectPhysics final : public FingerContactHook {
 
   std::uint64_t contact_queries() const noexcept { return queries_; }
   std::uint64_t finger_contacts() const noexcept { return contacts_; }
+  // Queries answered from the last one's result (nothing had moved).
+  std::uint64_t repeated_queries() const noexcept { return repeated_; }
 
  private:
   struct FingerLinks {
@@ -65,8 +67,20 @@ class HandObjectPhysics final : public FingerContactHook {
   std::vector<double> dofs_;
   std::vector<double> joints_;
   std::vector<planner::Pose> X_ObjectLink_;
+  // Each finger's last query: the emulator asks every step, mostly with
+  // nothing moved, and under emulation (the HIL's TCG guest) ODE's floating
+  // point is costly enough to starve the controller it shares a CPU with.
+  struct LastQuery {
+    bool valid = false;
+    FingerLinkAngles angles;
+    planner::Pose X_ObjectHand = planner::Pose::Identity();
+    double spread_rad = 0.0;
+    FingerContact contact;
+  };
+  std::array<LastQuery, 3> last_{};
   std::uint64_t queries_ = 0;
   std::uint64_t contacts_ = 0;
+  std::uint64_t repeated_ = 0;
 };
 
 }  // namespace sim
