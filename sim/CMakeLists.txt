@@ -20,8 +20,10 @@ target_link_libraries(sim PUBLIC hal Boost::headers PRIVATE hand_warnings)
 # The scenario runner: the real firmware and planner wired to the devices.
 add_library(sim_runner STATIC
   src/barrett_hand_rig.cpp
+  src/controller_log_view.cpp
   src/dof_contact_physics.cpp
   src/motor_hand_rig.cpp
+  src/pucks_scenario.cpp
   src/session_devices.cpp
   src/session_parts.cpp
   src/simulated_hand_rig.cpp
@@ -35,7 +37,9 @@ add_library(sim_runner STATIC
   src/session_config.cpp
   src/session_report.cpp
   src/session_runner.cpp
-  src/session_time.cpp)
+  src/session_time.cpp
+  src/text_file_follower.cpp
+  src/uinput_button.cpp)
 target_include_directories(sim_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # handsim's default configuration: the shipped one of the source tree.
 target_compile_definitions(sim_runner PRIVATE

@@ -14,7 +14,9 @@ endif()
 # uses it; it is not installed.
 add_executable(handsim-pucks ${PROJECT_SOURCE_DIR}/sim/src/handsim_pucks_main.cpp)
 set_target_properties(handsim-pucks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(handsim-pucks PRIVATE sim drivers hand_warnings)
+# sim_runner: a scenario's scripted user and handsim's object physics (--scenario).
+target_link_libraries(handsim-pucks PRIVATE sim_runner drivers nlohmann_json::nlohmann_json
+                      hand_warnings)
 
 add_test(NAME hil.firmware_on_vcan_in_qemu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-hil.sh

@@ -4,6 +4,11 @@ hand_add_gtest(scenario_loader_tests
   SOURCES scenario_loader_test.cpp
   LIBRARIES sim_runner)
 
+# The HIL's scripted user reading handctl's log lines (unit).
+hand_add_gtest(controller_log_view_tests
+  SOURCES controller_log_view_test.cpp
+  LIBRARIES sim_runner)
+
 hand_add_gtest(simulated_motor_hand_tests
   SOURCES simulated_motor_hand_test.cpp
   LIBRARIES sim_runner)
