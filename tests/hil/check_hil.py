@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """Host-side checks of the HIL guest's results (tests/hil/run-hil.sh).
 
-Reads the console log (sections between @@HIL-BEGIN/@@HIL-END markers) and
-the guest's /log folder (candump -L logs, handctl reports, emulator output),
-prints one line per check and exits 1 if any fails. Every check is about
-behaviour seen on the kernel's vcan0 or in the firmware's own output.
+Reads the console log (sections between @@HIL-BEGIN/@@HIL-END markers), the
+guest's /log folder (candump -L logs, handctl's report, the emulator's output
+and its scripted user's report) and the HIL configuration handctl ran with
+(its joint limits), prints one line per check and exits 1 if any fails. Every
+check is about behaviour seen on the kernel's vcan0, in the firmware's own
+output, or in the emulator's physics.
+usage: check_hil.py CONSOLE_LOG LOG_DIR HIL_YAML
 """
 import json
+import math
 import re
 import sys
 from pathlib import Path
@@ -20,11 +24,26 @@ HAND_GROUP = 0x405
 POSITION_REPLY_GROUP = 3
 PROPERTY_REPLY_GROUP = 6
 PROP_STAT, PROP_MODE, PROP_CMD, PROP_P = 5, 8, 29, 48
-CMD_HI = 13
-MODE_IDLE = 0
+CMD_HI, CMD_CLOSE = 13, 18
+MODE_IDLE, MODE_PID = 0, 3
+FINGER_NODES = (11, 12, 13)
+SPREAD_NODE = 14
+# devices.md "Conversions": 4096 counts per motor revolution through 125:1
+# (finger inner link) and 17.5:1 (spread).
+COUNTS_PER_RAD = {
+    node: 4096 * (17.5 if node == SPREAD_NODE else 125.0) / (2 * math.pi) for node in HAND_NODES
+}
+# The hand's DOF order in handctl.yaml (hand.dofs) and the puck of each.
+DOF_NODES = {"spread": 14, "finger1": 11, "finger2": 12, "finger3": 13}
 # Motor-count ranges: fingers 0..140 deg of the inner link, spread 0..180 deg.
 COUNT_RANGE = {11: (0, 199111), 12: (0, 199111), 13: (0, 199111), 14: (0, 35840)}
 RT_RATE_HZ = 500.0  # firmware/config/handctl.yaml rt.rate_hz
+# The user's "close" (a uinput key press) to CMD=CLOSE on the bus: evdev is
+# polled every RT cycle (2 ms); the rest is guest scheduling.
+CLOSE_LATENCY_BOUND_S = 0.100
+# A finger that stopped on the object: its motor moves less than this over
+# the second before the fault (0.2 deg of the inner link).
+HOLD_STILL_RAD = 0.0035
 # HandLink's reply deadline (10 ms) plus two RT cycles (the first unanswered
 # request, the cycle that sees it overdue: 4 ms), plus 6 ms for guest
 # scheduling (guest time is instruction-counted, so host load cannot add to it).
@@ -151,8 +170,174 @@ def check_position_stream(name, frames, start_s, end_s):
     return commands
 
 
-def check_run(found, log_dir):
-    print("handctl run --best-effort (5 s; F1 stops answering 3 s after arming):")
+def read_dof_limits(config_path):
+    """hand.dofs of the HIL configuration: name -> {min_rad, max_rad,
+    max_step_rad}. A small reader of the shipped file's own layout (the host
+    has no YAML module to rely on); a key it cannot find is a failed check."""
+    limits, current, in_dofs = {}, None, False
+    for line in config_path.read_text().splitlines():
+        text = line.split("#", 1)[0].rstrip()
+        if not text:
+            continue
+        if text == "  dofs:":
+            in_dofs = True
+            continue
+        if in_dofs and not text.startswith("    "):
+            break
+        name = re.match(r"^    - name: (\S+)$", text)
+        if in_dofs and name:
+            current = limits.setdefault(name.group(1), {})
+            continue
+        value = re.match(r"^      (min_rad|max_rad|max_step_rad): (\S+)$", text)
+        if in_dofs and current is not None and value:
+            current[value.group(1)] = float(value.group(2))
+    for dof in DOF_NODES:
+        check(
+            set(limits.get(dof, {})) == {"min_rad", "max_rad", "max_step_rad"},
+            f"{config_path.name}: hand.dofs {dof} limits {limits.get(dof)}",
+        )
+    return limits
+
+
+def packed_positions(frames):
+    """Position replies (group 3) of the hand pucks: (time, node, motor counts)."""
+    found = []
+    for frame in frames:
+        node = frame.from_node()
+        if node in HAND_NODES and frame.can_id & 0x1F == POSITION_REPLY_GROUP and len(frame.data) >= 3:
+            counts = ((frame.data[0] & 0x3F) << 16) | (frame.data[1] << 8) | frame.data[2]
+            if counts & (1 << 21):
+                counts -= 1 << 22
+            found.append((frame.time_s, node, counts))
+    return found
+
+
+def check_preshape(frames, limits, armed_s, close_s):
+    """SET P between arming and the user's close: the pre-shape."""
+    commands = [c for c in position_commands(frames) if armed_s <= c[0].time_s < close_s]
+    by_node = {node: [(c[0].time_s, c[2]) for c in commands if c[1] == node] for node in HAND_NODES}
+    moved = {}
+    for dof, node in DOF_NODES.items():
+        values = [counts for _, counts in by_node[node]]
+        moved[dof] = (max(values) - min(values)) / COUNTS_PER_RAD[node] if values else 0.0
+    check(
+        max(moved[f"finger{i}"] for i in (1, 2, 3)) >= 0.1,
+        "pre-shape: finger setpoints change before the close (range "
+        + ", ".join(f"{dof} {rad:.2f}" for dof, rad in moved.items())
+        + " rad)",
+    )
+    outside = []
+    for dof, node in DOF_NODES.items():
+        low = limits[dof]["min_rad"] * COUNTS_PER_RAD[node] - 1
+        high = limits[dof]["max_rad"] * COUNTS_PER_RAD[node] + 1
+        outside += [(dof, counts) for _, counts in by_node[node] if not low <= counts <= high]
+    check(
+        bool(commands) and not outside,
+        f"pre-shape: all {len(commands)} setpoints within the configured joint limits"
+        + (f" (first outside: {outside[0]})" if outside else ""),
+    )
+    worst, too_fast = {}, []
+    for dof, node in DOF_NODES.items():
+        allowed = limits[dof]["max_step_rad"] * COUNTS_PER_RAD[node]
+        stream = by_node[node]
+        worst[dof] = 0.0
+        for (t0, c0), (t1, c1) in zip(stream, stream[1:]):
+            # Frames of one cycle can reach candump late: a step counts the
+            # cycles between the two stamps, at least one.
+            cycles = max(1, round((t1 - t0) * RT_RATE_HZ))
+            step = abs(c1 - c0)
+            worst[dof] = max(worst[dof], step / COUNTS_PER_RAD[node] / cycles)
+            if step > allowed * cycles + 1:
+                too_fast.append((dof, t1, step, cycles))
+    check(
+        not too_fast,
+        "pre-shape: setpoint steps within max_step_rad per cycle (largest "
+        + ", ".join(f"{dof} {rad:.4f}/{limits[dof]['max_step_rad']}" for dof, rad in worst.items())
+        + " rad)"
+        + (f"; first too large: {too_fast[0]}" if too_fast else ""),
+    )
+
+
+def check_close_and_hold(frames, close_s, silent_s):
+    """The user's close on the bus (CMD=CLOSE to the fingers), then the hold
+    (MODE=PID to the hand) with the fingers still on the object."""
+    closes = {}
+    for frame in frames:
+        if frame.time_s >= close_s and frame.set_of() == (PROP_CMD, CMD_CLOSE):
+            closes.setdefault(frame.can_id, frame.time_s)
+    if check(
+        sorted(closes) == list(FINGER_NODES),
+        f"close: CMD=CLOSE to fingers {sorted(closes)} after the user's press",
+    ):
+        latency = max(closes.values()) - close_s
+        check(
+            latency <= CLOSE_LATENCY_BOUND_S,
+            f"close: on the bus {1e3 * latency:.1f} ms after the key press "
+            f"(bound {1e3 * CLOSE_LATENCY_BOUND_S:.0f} ms)",
+        )
+    holds = [
+        f.time_s
+        for f in frames
+        if close_s <= f.time_s < silent_s
+        and f.can_id == HAND_GROUP
+        and f.set_of() == (PROP_MODE, MODE_PID)
+    ]
+    if not check(bool(holds), "hold: MODE=PID to the hand (0x405) after the close"):
+        return
+    hold_s = holds[0]
+    check(hold_s < silent_s - 1.0, f"hold: {silent_s - hold_s:.1f} s before the fault")
+    reported = packed_positions(f for f in frames if silent_s - 1.0 <= f.time_s < silent_s)
+    spans = {}
+    for node in FINGER_NODES:
+        counts = [c for _, n, c in reported if n == node]
+        spans[node] = (min(counts), max(counts)) if counts else None
+    check(
+        all(span is not None for span in spans.values())
+        and all((hi - lo) / COUNTS_PER_RAD[n] <= HOLD_STILL_RAD for n, (lo, hi) in spans.items()),
+        "hold: fingers still over the second before the fault (motor at "
+        + ", ".join(
+            f"{NODE_NAMES[n]} {span[1] / COUNTS_PER_RAD[n]:.2f} rad" if span else f"{NODE_NAMES[n]} -"
+            for n, span in spans.items()
+        )
+        + ")",
+    )
+
+
+def check_user(log_dir):
+    """The emulator's scripted user: what it saw and did, and the lift test of
+    the grasp as the emulator's physics left it. Returns its report."""
+    user = json.loads((log_dir / "run.user.json").read_text())
+    at = lambda key: (user.get(key) or {}).get("unix_s")
+    check(user["controller_armed_at"] is not None, "user: saw handctl arm (its log)")
+    check(at("first_preshape_at") is not None, "user: saw the pre-shape (handctl's preshape state)")
+    check(
+        at("first_close_at") is not None and user["close_presses"] >= 1,
+        f"user: pressed close {user['close_presses']} time(s), "
+        f"{user.get('grasp_position_error_m', float('nan')) * 1e3:.2f} mm from the planned grasp",
+    )
+    check(at("holding_at") is not None, "user: saw the hand holding")
+    check(at("lifted_at") is not None, f"user: lifted (phase {user['user_phase']})")
+    lift = user.get("lift_test") or {}
+    check(
+        user["grasp_held"] is True,
+        f"grasp held per the emulator's physics: lift test held={lift.get('held')}, "
+        f"displacement {1e3 * lift.get('max_displacement_m', float('nan')):.1f} mm, "
+        f"rotation {math.degrees(lift.get('max_rotation_rad', float('nan'))):.1f} deg, "
+        f"controller holding at the lift={user.get('controller_holding_at_lift')}",
+    )
+    check(user["malformed_log_records"] == 0, "user: every handctl log record it read parsed")
+    return user
+
+
+def failures_in_limits(limits):
+    return any(set(limits.get(dof, {})) != {"min_rad", "max_rad", "max_step_rad"} for dof in DOF_NODES)
+
+
+def check_run(found, log_dir, config_path):
+    print(
+        "handctl run --best-effort with the scripted user (approach, pre-shape, close, lift;"
+        " F1 stops answering 1 s after the lift):"
+    )
     text, rc = found.get("run", ("", -1))
     check(rc == 0, f"handctl run exited {rc}")
     check("armed at 500 Hz on vcan0" in text, "handctl armed at 500 Hz on vcan0")
@@ -192,15 +377,35 @@ def check_run(found, log_dir):
         f"reason={report['controller']['fault_reason']!r}",
     )
 
+    check(
+        report["controller"]["close_commands"] >= 1,
+        f"handctl took {report['controller']['close_commands']} close command(s) from evdev",
+    )
+    check(
+        report["planner"]["stage2_accepted"] >= 1,
+        f"planner solutions: {report['planner']['stage2_accepted']} accepted, first after "
+        f"{report['planner']['time_to_first_solution_s']} s",
+    )
+
     frames = read_can_log(log_dir / "run.can")
     check_bring_up("CAN log", frames)
     check_hi("CAN log", frames)
     commands = check_position_stream("CAN log", frames, 0.0, float("inf"))
-    before = [c for c in commands if silent_s - 1.0 <= c[0].time_s < silent_s]
+    user = check_user(log_dir)
+    limits = read_dof_limits(config_path)
+    armed_at, close_at = user.get("controller_armed_at"), user.get("first_close_at")
+    if armed_at and close_at and not failures_in_limits(limits):
+        check_preshape(frames, limits, armed_at["unix_s"], close_at["unix_s"])
+        check_close_and_hold(frames, close_at["unix_s"], silent_s)
+    # The firmware asks the hand for its positions every cycle, pre-shaping
+    # or holding (the hold sends no setpoints): the stream was alive.
+    requests = [
+        f for f in frames if f.can_id == HAND_GROUP and f.data == [PROP_P] and silent_s - 1.0 <= f.time_s < silent_s
+    ]
     check(
-        len(before) >= 0.9 * 4 * RT_RATE_HZ,
-        f"{len(before)} position commands in the second before the silence "
-        f"(>= 90% of 4 pucks x 500 Hz)",
+        len(requests) >= 0.9 * RT_RATE_HZ,
+        f"{len(requests)} position requests (GET P to 0x405) in the second before the silence "
+        f"(>= 90% of 500 Hz)",
     )
     last_f1 = max((f.time_s for f in frames if f.from_node() == 11), default=0.0)
     check(last_f1 <= silent_s, f"F1's last frame {1e3 * (last_f1 - silent_s):+.1f} ms from the silence")
@@ -226,7 +431,10 @@ def check_run(found, log_dir):
 
 
 def main():
-    console_path, log_dir = Path(sys.argv[1]), Path(sys.argv[2])
+    if len(sys.argv) != 4:
+        print("usage: check_hil.py CONSOLE_LOG LOG_DIR HIL_YAML", file=sys.stderr)
+        return 2
+    console_path, log_dir, config_path = Path(sys.argv[1]), Path(sys.argv[2]), Path(sys.argv[3])
     found = sections(console_path.read_text(errors="replace"))
     print("guest:")
     for name in ("modules", "socketcan-unit-tests", "can-probe", "run", "archive"):
@@ -249,7 +457,7 @@ def main():
     check_bring_up("probe CAN log", read_can_log(log_dir / "probe.can"))
 
     try:
-        check_run(found, log_dir)
+        check_run(found, log_dir, config_path)
     except (OSError, ValueError, KeyError) as problem:
         check(False, f"run: guest output missing or unreadable: {problem}")
     if failures:

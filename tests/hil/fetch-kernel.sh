@@ -3,7 +3,8 @@
 # linux-image-amd64 depends on) with apt-get download and unpacks it with
 # dpkg -x into CACHE_DIR (no install). Prints the unpacked kernel's version.
 # Keeps only what the HIL guest boots: vmlinuz, the kernel config and the
-# modules it loads (CAN, vcan, evdev). Idempotent: a stamp names the package.
+# modules it loads (CAN, vcan, evdev, uinput for the scripted user's button).
+# Idempotent: a stamp names the package and the modules kept.
 # usage: fetch-kernel.sh CACHE_DIR
 set -euo pipefail
 
@@ -27,8 +28,11 @@ if [ -z "$package" ]; then
   exit 1
 fi
 version=${package#linux-image-}
+modules="net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko \
+drivers/net/can/vcan.ko drivers/input/evdev.ko drivers/input/misc/uinput.ko"
+stamp="$package $modules"
 
-if [ "$(cat "$cache_dir/stamp" 2>/dev/null)" = "$package" ] && [ -f "$cache_dir/vmlinuz" ]; then
+if [ "$(cat "$cache_dir/stamp" 2>/dev/null)" = "$stamp" ] && [ -f "$cache_dir/vmlinuz" ]; then
   echo "$version"
   exit 0
 fi
@@ -44,8 +48,7 @@ kernel=$root/lib/modules/$version/kernel
 mkdir -p "$cache_dir/modules"
 cp "$root/boot/vmlinuz-$version" "$cache_dir/vmlinuz"
 cp "$root/boot/config-$version" "$cache_dir/config"
-for module in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko \
-  drivers/net/can/vcan.ko drivers/input/evdev.ko; do
+for module in $modules; do
   # Stock Debian 12 modules are uncompressed; later kernels ship .ko.xz,
   # which busybox insmod cannot load: decompress them here.
   if [ -f "$kernel/$module" ]; then
@@ -58,5 +61,5 @@ for module in net/can/can.ko net/can/can-raw.ko drivers/net/can/dev/can-dev.ko \
   fi
 done
 rm -rf "$root"
-echo "$package" > "$cache_dir/stamp"
+echo "$stamp" > "$cache_dir/stamp"
 echo "$version"

@@ -57,6 +57,9 @@ copy_with_libraries "$pucks" /usr/bin
 copy_with_libraries "$drivers_tests" /usr/bin
 cp "$cache"/modules/*.ko "$root/lib/modules/"
 cp "$here/guest-init.sh" "$root/init"
+# The scripted user's scenario (handsim-pucks --scenario); /run/button is the
+# link the emulator makes to its uinput button.
+cp "$here/grasp.yaml" "$root/hil/grasp.yaml"
 # Build-tree binaries look for the hand and object models at this absolute path.
 mkdir -p "$root$models"
 cp -r "$models/." "$root$models/"
@@ -64,9 +67,9 @@ cp -r "$models/." "$root$models/"
 # The shipped configuration with only the device paths changed.
 sed -e 's/^  interface: can0\( .*\)\?$/  interface: vcan0/' \
   -e 's#^  port: /dev/ttyUSB0\( .*\)\?$#  port: /run/tracker#' \
-  -e 's#^  device: /dev/input/by-id/usb-button-event-kbd\( .*\)\?$#  device: /dev/input/event0#' \
+  -e 's#^  device: /dev/input/by-id/usb-button-event-kbd\( .*\)\?$#  device: /run/button#' \
   "$shipped_config" > "$root/hil/hil.yaml"
-for expected in 'interface: vcan0' 'port: /run/tracker' 'device: /dev/input/event0'; do
+for expected in 'interface: vcan0' 'port: /run/tracker' 'device: /run/button'; do
   grep -q "^  $expected\$" "$root/hil/hil.yaml" ||
     fail "$shipped_config changed: could not set '$expected' for the HIL configuration"
 done
@@ -75,9 +78,12 @@ done
 echo "hil: initramfs $(du -h "$work/initrd.gz" | cut -f1) in $(($(date +%s) - started)) s"
 
 # TCG with a virtual instruction clock (-icount): guest time advances with the
-# instructions the guest runs (2^2 ns each: a 250 MIPS machine), not with host
+# instructions the guest runs (2^0 ns each: a 1000 MIPS machine), not with host
 # time, so a loaded host slows the test down but cannot make the firmware miss
-# its deadlines; idle guest time is skipped (sleep=off). One vCPU: with two,
+# its deadlines; idle guest time is skipped (sleep=off). Not slower: the
+# planner's closing test has a 20 ms time budget (closing_config.hpp); on a
+# 250 MIPS guest (shift=2) 536 closings in a minute accepted no grasp, at
+# 1000 MIPS the first grasp is accepted about 0.5 s after arming. One vCPU: with two,
 # -icount hangs at boot (qemu 7.2 round-robin TCG). KVM is not used: it
 # needs /dev/kvm, and on the machine this was developed on a KVM guest hangs after
 # "Booting from ROM" although /dev/kvm opens. HAND_HIL_ACCEL=kvm opts in where
@@ -85,7 +91,7 @@ echo "hil: initramfs $(du -h "$work/initrd.gz" | cut -f1) in $(($(date +%s) - st
 if [ "${HAND_HIL_ACCEL:-tcg}" = kvm ]; then
   accel=(-accel kvm)
 else
-  accel=(-accel tcg,thread=single -icount shift=2,sleep=off)
+  accel=(-accel tcg,thread=single -icount shift=0,sleep=off)
 fi
 echo "hil: booting qemu-system-x86_64 (${accel[*]}, -smp 1, no network)"
 
@@ -110,5 +116,5 @@ echo "hil: guest ran $(($(date +%s) - boot_started)) s (qemu exit $qemu_rc); con
 mkdir -p "$work/log"
 base64 -di < "$work/archive.b64" | tar -xzf - -C "$work/log" ||
   fail "no log archive from the guest (see $work/console.log)"
-python3 "$here/check_hil.py" "$work/console.log" "$work/log"
+python3 "$here/check_hil.py" "$work/console.log" "$work/log" "$root/hil/hil.yaml"
 echo "hil: total $(($(date +%s) - started)) s"
