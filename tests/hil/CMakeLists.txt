@@ -27,3 +27,9 @@ add_test(NAME hil.firmware_on_vcan_in_qemu
 # beside other tests would slow them and the guest's 10 ms reply deadline.
 set_tests_properties(hil.firmware_on_vcan_in_qemu PROPERTIES
   LABELS hil TIMEOUT 240 RUN_SERIAL TRUE PROCESSORS 2)
+
+# The HIL's scenario in handsim's lockstep on the host (seconds): its user
+# must grasp and hold there too, so a HIL failure points at the guest path.
+add_test(NAME hil.grasp_scenario_in_lockstep
+         COMMAND $<TARGET_FILE:handsim> run ${CMAKE_CURRENT_SOURCE_DIR}/grasp.yaml --quiet)
+set_tests_properties(hil.grasp_scenario_in_lockstep PROPERTIES LABELS scenario TIMEOUT 60)
