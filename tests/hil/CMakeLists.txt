@@ -14,7 +14,9 @@ endif()
 # uses it; it is not installed.
 add_executable(handsim-pucks ${PROJECT_SOURCE_DIR}/sim/src/handsim_pucks_main.cpp)
 set_target_properties(handsim-pucks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-target_link_libraries(handsim-pucks PRIVATE sim drivers hand_warnings)
+# sim_runner: a scenario's scripted user and handsim's object physics (--scenario).
+target_link_libraries(handsim-pucks PRIVATE sim_runner drivers nlohmann_json::nlohmann_json
+                      hand_warnings)
 
 add_test(NAME hil.firmware_on_vcan_in_qemu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-hil.sh
@@ -25,3 +27,9 @@ add_test(NAME hil.firmware_on_vcan_in_qemu
 # beside other tests would slow them and the guest's 10 ms reply deadline.
 set_tests_properties(hil.firmware_on_vcan_in_qemu PROPERTIES
   LABELS hil TIMEOUT 240 RUN_SERIAL TRUE PROCESSORS 2)
+
+# The HIL's scenario in handsim's lockstep on the host (seconds): its user
+# must grasp and hold there too, so a HIL failure points at the guest path.
+add_test(NAME hil.grasp_scenario_in_lockstep
+         COMMAND $<TARGET_FILE:handsim> run ${CMAKE_CURRENT_SOURCE_DIR}/grasp.yaml --quiet)
+set_tests_properties(hil.grasp_scenario_in_lockstep PROPERTIES LABELS scenario TIMEOUT 60)
