@@ -23,9 +23,18 @@ struct UserBehaviour {
   // meets it, and the lift test rejects more than 1 mm of initial penetration.
   double grasp_tolerance_m = 0.0005;
   // "close" only once the fingers show the pre-shape: every DOF within this
-  // of the selected grasp's pre-grasp posture.
-  double preshape_tolerance_rad = 0.05;
-  double grasp_tolerance_rad = 0.05;
+  // of the selected grasp's pre-grasp posture (or still for 0.5 s). DOFs
+  // that do not close (spread, abduction, the Robonaut's wrist and palm
+  // cup) stay where "close" finds them: at 0.05 rad the Robonaut closed on
+  // the sphere with its wrist 0.003 rad off the plan and dropped it
+  // (10.2 mm, 14.6 deg; seed 1, from the side), at 0.002 it holds.
+  double preshape_tolerance_rad = 0.002;
+  // The wrist's angle to the planned grasp at "close", as tight as the
+  // position: 0.002 rad moves a fingertip 17 cm from the wrist (the human
+  // hand's reach) by 0.34 mm. At 0.05 rad (2.9 deg, up to 8.5 mm at the
+  // fingertips) the executed grasp was another grasp: the DLR hand dropped
+  // box, capsule and glass grasps the planner's own posture held (seed 1).
+  double grasp_tolerance_rad = 0.002;
   double reach_timeout_s = 8.0;  // pre-shape shown but grasp not reached: give up this one
   bool lift = true;
   double lift_height_m = 0.10;
