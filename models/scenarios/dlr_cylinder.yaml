@@ -4,8 +4,10 @@
 # What is checked, and all that is claimed: a pre-shape is shown, the user
 # closes on it, and the fingers close onto the cylinder and stop there. No
 # hold is claimed: the lift test runs on the executed grasp and, at seed 1,
-# the cylinder slips (8.0 mm but 15.2 degrees with the backdrivable servo
-# drive of lift_test.hpp; 10.0 mm, 10.3 degrees before it).
+# the cylinder slips (7.8 mm but 15.1 degrees with the backdrivable servo
+# drive of lift_test.hpp and the user closing within 0.002 rad of the plan;
+# 8.0 mm, 15.2 degrees at the old 0.05 rad). The box and sphere hold
+# (dlr_box.yaml, dlr_sphere.yaml).
 name: dlr-cylinder
 hand: dlr
 object: cylinder

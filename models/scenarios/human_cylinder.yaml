@@ -5,9 +5,11 @@
 # user closes on it, and the fingers close onto the cylinder and stop there
 # (min_dofs_stopped_on_object). No hold is claimed: the lift test runs on
 # the executed grasp (from above, a fingertip grasp) and, at seed 1, the
-# cylinder slips (10.1 mm, 10.8 degrees, backdrivable fingers at their URDF
-# torques as servos to 0.05 rad past the closed posture; 9.8 mm, 15.0
-# degrees before that servo target).
+# cylinder (0.58 kg) slips (10.2 mm, 12.3 degrees with the user closing
+# within 0.002 rad of the planned wrist angle and pre-shape; 10.1 mm, 10.8
+# degrees at the old 0.05 rad; backdrivable fingers at their URDF torques as
+# servos to 0.05 rad past the closed posture). The lighter sphere and capsule
+# hold (human_sphere.yaml, human_capsule.yaml).
 # (On the mug, the planner of
 # 2026-12-13 02:15 showed no pre-shape from above or the side at seed 1; at
 # 01:50 it did.)

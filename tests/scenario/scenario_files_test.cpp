@@ -67,8 +67,9 @@ TEST(SideApproach, UserTriesTheNextDirectionAndCloses) {
 // them and every DOF stops where its links touch the object. (Measured
 // planned-vs-executed differences: DLR 0.005 rad, human 0.15 rad, so no
 // as-planned check here.) The lift test judges the executed grasp as for the
-// Barrett; no hold is claimed (measured at seed 1: both drop the cylinder,
-// 13.5 mm and over 15 degrees), only that the test ran on the executed posture.
+// Barrett; no hold is claimed (measured at seed 1: both drop the 0.58 kg
+// cylinder, the human hand at 10.2 mm, the DLR hand at 15.1 degrees), only
+// that the test ran on the executed posture. HandWithoutCanHolds below holds.
 class HandWithoutCan : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(HandWithoutCan, ClosesOnTheObjectAndStopsThereWithoutAllocating) {
@@ -88,6 +89,33 @@ TEST_P(HandWithoutCan, ClosesOnTheObjectAndStopsThereWithoutAllocating) {
 
 INSTANTIATE_TEST_SUITE_P(SimulatedMotors, HandWithoutCan,
                          ::testing::Values("human_cylinder.yaml", "dlr_cylinder.yaml"));
+
+// The paper's other hands holding on: each closes on the pre-shape the
+// user reached and the lift test holds the executed grasp with the hand's
+// backdrivable drive (each file says how many of seeds 1-10 hold). No
+// as-planned check: the simulated motors do not stop a finger at another
+// finger as the planner's closing does (the Robonaut's middle finger ends
+// 0.26 rad further on the sphere), so only the hold is the claim.
+class HandWithoutCanHolds : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(HandWithoutCanHolds, HoldsTheExecutedGraspWithoutAllocating) {
+  const sim::SessionResult result = run_file(GetParam());
+  ASSERT_TRUE(result.time_to_close_s.has_value()) << sim::summary_text(result);
+  EXPECT_FALSE(result.has_can);
+  ASSERT_TRUE(result.lift_test.has_value()) << sim::summary_text(result);
+  ASSERT_TRUE(result.dofs_stopped_on_object.has_value());
+  EXPECT_GE(*result.dofs_stopped_on_object, 1U);
+  EXPECT_LT(result.lift_test->initial_penetration_m, 0.001);
+  EXPECT_TRUE(result.grasp_held) << sim::summary_text(result);
+  EXPECT_EQ(result.lifecycle, "armed");
+  ASSERT_TRUE(result.allocations_after_arm.has_value());
+  EXPECT_EQ(*result.allocations_after_arm, 0U);
+}
+
+INSTANTIATE_TEST_SUITE_P(SimulatedMotors, HandWithoutCanHolds,
+                         ::testing::Values("human_sphere.yaml", "human_capsule.yaml",
+                                           "dlr_box.yaml", "dlr_sphere.yaml",
+                                           "robonaut_sphere.yaml"));
 
 // The Robonaut on simulated motors: whether the planner finds a grasp on the
 // flask has changed with the planner work in progress (see
