@@ -105,14 +105,8 @@ int main(int argc, char** argv) {
                                                   drawn.aim_Object, drawn.roll_rad);
       LatestValueBox<WristPoseInput> wrist_box;
       LatestValueBox<SolutionSnapshot> snapshot_box;
-      OnlineGraspPlannerConfig config;
-      config.tester_count = default_tester_count();
-      config.seed = options.seed * 1000 + run;
-      if (!seeds) {
-        config.search.seed_standoffs_m.clear();
-      }
-      OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
-                                 approach.X_ObjectWrist);
+      OnlineGraspPlanner planner(hand, object, user_run_config(options, run, seeds), clock,
+                                 wrist_box, snapshot_box, approach.X_ObjectWrist);
       if (!planner.start(executor)) {
         planner.stop();
         continue;

@@ -49,9 +49,6 @@ ContainmentDepth deepest_link_sample_inside(const models::HandModel& hand,
   return result;
 }
 
-namespace {
-
-// The closed posture of a tested grasp (with its breakaway values).
 bool closed_link_poses(const models::HandModel& hand, const TestedGrasp& grasp,
                        std::vector<double>& joints, std::vector<Pose>& X_ObjectLink) {
   const std::size_t n = grasp.solution.dof_count;
@@ -61,7 +58,17 @@ bool closed_link_poses(const models::HandModel& hand, const TestedGrasp& grasp,
                                         X_ObjectLink);
 }
 
-}  // namespace
+OnlineGraspPlannerConfig user_run_config(const UserSuccessOptions& options, std::size_t run,
+                                         bool seeds) {
+  OnlineGraspPlannerConfig config;
+  config.tester_count =
+      options.tester_threads > 0 ? options.tester_threads : default_tester_count();
+  config.seed = options.seed * 1000 + run;
+  if (!seeds) {
+    config.search.seed_standoffs_m.clear();
+  }
+  return config;
+}
 
 RandomUserApproach draw_user_approach(const models::ObjectModel& object,
                                       const UserSuccessOptions& options, std::mt19937_64& random) {
@@ -128,15 +135,8 @@ UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOption
                                                   drawn.aim_Object, drawn.roll_rad);
       LatestValueBox<WristPoseInput> wrist_box;
       LatestValueBox<SolutionSnapshot> snapshot_box;
-      OnlineGraspPlannerConfig config;
-      config.tester_count =
-          options.tester_threads > 0 ? options.tester_threads : default_tester_count();
-      config.seed = options.seed * 1000 + run;
-      if (!seeds) {
-        config.search.seed_standoffs_m.clear();
-      }
-      OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
-                                 approach.X_ObjectWrist);
+      OnlineGraspPlanner planner(hand, object, user_run_config(options, run, seeds), clock,
+                                 wrist_box, snapshot_box, approach.X_ObjectWrist);
       ++row.runs;
       ++mode.runs;
       if (!planner.start(executor)) {

@@ -4,8 +4,9 @@
 // with, under their joint torque limits, are enough for this object's
 // weight, nor whether the lever arms of the contacts about the joints let
 // the motors supply them. Measured on the bench's user approaches
-// (tests/online/hold_diagnostic), that is where the accepted grasps that
-// drop the lift test differ from the ones that hold.
+// (tests/online/hold_diagnostic, 402 Barrett grasps), the held share rises
+// with this margin (0.58 under 0.5, 0.96 above 3) but within an epsilon
+// band hardly at all, so it is reported, not used for acceptance.
 //
 // The static model (point contacts with Coulomb friction, a linearised cone
 // of friction_edges edges per contact): for each gravity direction +-x,

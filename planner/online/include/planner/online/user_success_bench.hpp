@@ -23,6 +23,8 @@
 #include "planner/models/object_model.hpp"
 #include "planner/online/bench_support.hpp"
 #include "planner/online/executor.hpp"
+#include "planner/online/online_grasp_planner.hpp"
+#include "planner/online/tested_grasp.hpp"
 
 namespace planner::online {
 
@@ -69,6 +71,16 @@ struct RandomUserApproach {
 };
 RandomUserApproach draw_user_approach(const models::ObjectModel& object,
                                       const UserSuccessOptions& options, std::mt19937_64& random);
+
+// The planner configuration of a bench run: its seed from the options' and
+// the run's, the tester threads, the stage-1 seed pre-grasps on or off.
+OnlineGraspPlannerConfig user_run_config(const UserSuccessOptions& options, std::size_t run,
+                                         bool seeds);
+
+// The closed posture of a tested grasp (with its breakaway values): joint
+// values into `joints`, link poses in the object frame into X_ObjectLink.
+bool closed_link_poses(const models::HandModel& hand, const TestedGrasp& grasp,
+                       std::vector<double>& joints, std::vector<Pose>& X_ObjectLink);
 
 struct UserSuccessObject {
   std::string name;
