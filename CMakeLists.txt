@@ -33,6 +33,7 @@ set(HAND_DATA_DIR ${CMAKE_SOURCE_DIR}/models)
 set(HAND_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 add_subdirectory(hal)
+add_subdirectory(cli)
 add_subdirectory(drivers)
 add_subdirectory(planner)
 add_subdirectory(firmware)

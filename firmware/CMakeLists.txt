@@ -23,7 +23,6 @@ add_library(firmware STATIC
   src/thread_table_executor.cpp
   src/tools/can_connection.cpp
   src/tools/can_probe.cpp
-  src/tools/command_line.cpp
   src/tools/hand_command.cpp
   src/wrist_frame.cpp)
 target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -31,7 +30,7 @@ target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(firmware
   PUBLIC hal drivers planner_core planner_models planner_online Boost::headers Threads::Threads
          nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp hand_warnings)
+  PRIVATE hand_cli yaml-cpp hand_warnings)
 
 add_executable(handctl
   src/handctl_main.cpp
@@ -41,5 +40,5 @@ add_executable(handctl
 target_include_directories(handctl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # The malloc-counting interposer (sim/allocation_counter): counting is
 # opt-in (handctl run --count-allocations), the interposition always linked.
-target_link_libraries(handctl PRIVATE firmware hand_allocation_counter hand_warnings)
+target_link_libraries(handctl PRIVATE firmware hand_cli hand_allocation_counter hand_warnings)
 install(TARGETS handctl RUNTIME DESTINATION bin COMPONENT controller)

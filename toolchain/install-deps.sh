@@ -8,7 +8,7 @@ host_packages=(
   libeigen3-dev libode-dev libccd-dev libqhull-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev libyaml-cpp-dev liburdfdom-dev libtinyxml2-dev libassimp-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev libcli11-dev
   clang libclang-rt-14-dev clang-format clang-tidy
   qemu-user qemu-system-x86 busybox-static can-utils iproute2 cpio kmod rt-tests
   python3 xz-utils util-linux

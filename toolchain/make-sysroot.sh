@@ -30,7 +30,7 @@ arch_packages=(
   libode-dev libccd-dev libqhull-dev libyaml-cpp-dev liburdfdom-dev libtinyxml2-dev
   libassimp-dev zlib1g-dev libgtest-dev libgmock-dev libboost-dev
 )
-all_packages=(libeigen3-dev nlohmann-json3-dev googletest liburdfdom-headers-dev)
+all_packages=(libeigen3-dev nlohmann-json3-dev libcli11-dev googletest liburdfdom-headers-dev)
 
 # The C and C++ runtimes come from the Debian cross toolchain
 # (/usr/<triplet>, packages libc6-<arch>-cross, libstdc++-12-dev-<arch>-cross);

@@ -29,7 +29,7 @@ targets_with_label() {
 phase_done "dependencies"
 
 # Formatting is enforced: every C++ source as .clang-format says.
-find firmware hal planner drivers sim tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
+find cli firmware hal planner drivers sim tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
   xargs -0 clang-format --dry-run --Werror
 phase_done "clang-format check"
 

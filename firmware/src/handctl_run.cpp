@@ -18,6 +18,8 @@
 #include <thread>
 #include <vector>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "drivers/linux/evdev_command_input.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "drivers/linux/termios_serial_port.hpp"
@@ -47,80 +49,31 @@ struct RunOptions {
   bool count_allocations = false;
 };
 
-void print_usage(std::FILE* stream) {
-  std::fputs(
-      "usage: handctl run --config FILE.yaml [--best-effort] [--report FILE.json]\n"
-      "                   [--duration-s SECONDS] [--count-allocations]\n"
-      "  --config FILE     the controller configuration (see /etc/handctl/handctl.yaml)\n"
-      "  --best-effort     arm even if real-time set-up fails (the report says so)\n"
-      "  --report FILE     where to write the JSON run report (default handctl-report.json)\n"
-      "  --duration-s S    stop after S seconds (default: run until SIGINT/SIGTERM)\n"
-      "  --count-allocations  count the RT thread's heap allocations after arming\n"
-      "                    (report key allocations_after_arm; DESIGN.md section 5)\n",
-      stream);
-}
-
-// nullopt: exit with the code in exit_code.
-std::optional<RunOptions> parse_options(std::span<const std::string_view> arguments,
-                                        int& exit_code) {
-  RunOptions options;
-  for (std::size_t index = 0; index < arguments.size(); ++index) {
-    const std::string_view option = arguments[index];
-    auto value = [&]() -> std::optional<std::string_view> {
-      if (index + 1 >= arguments.size()) {
-        std::fprintf(stderr, "handctl run: option '%.*s' needs a value\n",
-                     static_cast<int>(option.size()), option.data());
-        return std::nullopt;
-      }
-      return arguments[++index];
-    };
-    if (option == "--help" || option == "-h") {
-      print_usage(stdout);
-      exit_code = 0;
-      return std::nullopt;
-    }
-    if (option == "--best-effort") {
-      options.best_effort = true;
-    } else if (option == "--count-allocations") {
-      options.count_allocations = true;
-    } else if (option == "--config" || option == "--report" || option == "--duration-s") {
-      const auto text = value();
-      if (!text) {
-        exit_code = 2;
-        return std::nullopt;
-      }
-      if (option == "--config") {
-        options.config_path = std::string(*text);
-      } else if (option == "--report") {
-        options.report_path = std::string(*text);
-      } else {
-        char* end = nullptr;
-        const std::string number(*text);
-        options.duration_s = std::strtod(number.c_str(), &end);
-        if (end == number.c_str() || *end != '\0' || !(options.duration_s >= 0.0)) {
-          std::fprintf(stderr,
-                       "handctl run: option '--duration-s' must be a number of seconds >= 0, "
-                       "got '%s'\n",
-                       number.c_str());
-          exit_code = 2;
-          return std::nullopt;
-        }
-      }
-    } else {
-      std::fprintf(stderr, "handctl run: unknown option '%.*s'\n\n",
-                   static_cast<int>(option.size()), option.data());
-      print_usage(stderr);
-      exit_code = 2;
-      return std::nullopt;
-    }
-  }
-  if (options.config_path.empty()) {
-    std::fputs("handctl run: option '--config' is required\n\n", stderr);
-    print_usage(stderr);
-    exit_code = 2;
-    return std::nullopt;
-  }
-  return options;
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments, RunOptions& options) {
+  cli::CommandLine command_line(
+      "handctl run",
+      "Runs the controller on the real hand: the configuration's CAN bus, tracker\n"
+      "port and button; a status line per second, the JSON report on exit.");
+  CLI::App& app = command_line.app();
+  app.add_option("--config", options.config_path,
+                 "the controller configuration\n(see /etc/handctl/handctl.yaml)")
+      ->required()
+      ->type_name("FILE.yaml");
+  app.add_flag("--best-effort", options.best_effort,
+               "arm even if real-time set-up fails\n(the report says so)");
+  app.add_option("--report", options.report_path,
+                 "where to write the JSON run report\n(default handctl-report.json)")
+      ->type_name("FILE.json");
+  app.add_option("--duration-s", options.duration_s,
+                 "stop after SECONDS\n(default: run until SIGINT/SIGTERM)")
+      ->type_name("SECONDS")
+      ->check(cli::number("a number of seconds >= 0", [](double value) { return value >= 0.0; }));
+  app.add_flag("--count-allocations", options.count_allocations,
+               "count the RT thread's heap allocations\n"
+               "after arming (report key\n"
+               "allocations_after_arm; DESIGN.md section 5)");
+  return command_line.parse(arguments);
 }
 
 // Lifecycle and interaction transitions, for the run report; bounded so a
@@ -292,18 +245,17 @@ int write_report(ControllerReport controller, const RunOptions& options,
 
 int handctl_run(std::span<const std::string_view> arguments,
                 ThreadAllocationCounter thread_allocations) {
-  int exit_code = 0;
-  const std::optional<RunOptions> options = parse_options(arguments, exit_code);
-  if (!options) {
-    return exit_code;
+  RunOptions options;
+  if (const std::optional<int> exit_code = parse_options(arguments, options)) {
+    return *exit_code;
   }
-  const ConfigResult loaded = load_config_file(options->config_path);
+  const ConfigResult loaded = load_config_file(options.config_path);
   if (!loaded.ok()) {
     std::fprintf(stderr, "handctl run: %s\n", loaded.error.message().c_str());
     return 2;
   }
   const ControllerConfig& config = *loaded.config;
-  if (options->count_allocations && thread_allocations == nullptr) {
+  if (options.count_allocations && thread_allocations == nullptr) {
     std::fputs("handctl run: --count-allocations: this build has no allocation counter\n", stderr);
     return 2;
   }
@@ -311,7 +263,7 @@ int handctl_run(std::span<const std::string_view> arguments,
   drivers::PosixClock clock;
   AssemblyOptions assembly_options;
   assembly_options.measurement.thread_allocations =
-      options->count_allocations ? thread_allocations : nullptr;
+      options.count_allocations ? thread_allocations : nullptr;
   // Models and planner memory first: a bad model is a configuration error
   // (exit 2) found before any device is touched.
   const auto planner_started = std::chrono::steady_clock::now();
@@ -319,7 +271,7 @@ int handctl_run(std::span<const std::string_view> arguments,
   std::unique_ptr<ControllerAssembly> assembly =
       ControllerAssembly::create(config, clock, assembly_options, error);
   if (!assembly) {
-    std::fprintf(stderr, "handctl run: %s: %s\n", options->config_path.c_str(), error.c_str());
+    std::fprintf(stderr, "handctl run: %s: %s\n", options.config_path.c_str(), error.c_str());
     return 2;
   }
   ControllerPlanner& planner = assembly->planner();
@@ -339,7 +291,7 @@ int handctl_run(std::span<const std::string_view> arguments,
   // Before any device, so every return below drains and flushes the log (its
   // destructor stops it); a refused thread spec ends in the refusal to arm.
   LoggerThread logger(assembly->log(), log_sink, clock);
-  logger.start(thread_spec(config.threads, ThreadRole::logger), options->best_effort, rt_report);
+  logger.start(thread_spec(config.threads, ThreadRole::logger), options.best_effort, rt_report);
   lock_process_memory(rt_report);
   CpuWakeLatencyRequest wake_latency;  // held until handctl exits
   wake_latency.acquire(rt_report);
@@ -356,12 +308,12 @@ int handctl_run(std::span<const std::string_view> arguments,
   g_stop_requested.store(false);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  if (!arm_or_refuse(*assembly, *options, rt_report, clock)) {
+  if (!arm_or_refuse(*assembly, options, rt_report, clock)) {
     return 1;
   }
   std::printf("handctl run: armed at %.0f Hz on %s; planner running\n", config.rate_hz,
               config.can_interface.c_str());
-  const double armed_s = run_until_stopped(*assembly, *options);
+  const double armed_s = run_until_stopped(*assembly, options);
   assembly->stop();  // RT thread, planner threads, motors idle
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
@@ -369,7 +321,7 @@ int handctl_run(std::span<const std::string_view> arguments,
   assembly->lifecycle().shut_down(clock.now_ns());
   logger.stop();  // everything logged so far is written; transitions are complete
   munlockall();
-  return write_report(std::move(at_stop), *options, rt_report, transitions, logger, armed_s);
+  return write_report(std::move(at_stop), options, rt_report, transitions, logger, armed_s);
 }
 
 }  // namespace firmware

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -18,6 +17,8 @@
 #include <thread>
 #include <vector>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "planner/quality/quality_bench.hpp"
 #include "planner/search/stage1_bench.hpp"
 // Stage 2's measurements arrive with the stage-2 work (issue 6); until its
@@ -41,10 +42,11 @@ struct BenchOptions {
   std::size_t runs_per_object = 0;
 };
 
-void print_bench_usage(std::FILE* stream) {
-  std::fputs(
-      "usage: grasp-tool bench [--json] [--quick] [--runs-per-object N]\n"
-      "\n"
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments,
+                                 BenchOptions& options) {
+  cli::CommandLine command_line(
+      "grasp-tool bench",
       "Measures the planner on this machine: epsilon (fast vs Qhull; the Qhull\n"
       "time is the machine yardstick), stage-1 evaluations/s, stage-2\n"
       "closings/s, and what the user gets: per built-in object N random user\n"
@@ -60,8 +62,15 @@ void print_bench_usage(std::FILE* stream) {
       "30 % of the object's radius off its centre, wrist roll within +-90 deg,\n"
       "the palm 5-15 cm short of where it would first touch the object, the\n"
       "direction raised in 5 deg steps until that path misses the table or\n"
-      "stand.\n",
-      stream);
+      "stand.");
+  CLI::App& app = command_line.app();
+  app.add_flag("--json", options.json, "print the report as JSON");
+  app.add_flag("--quick", options.quick, "small counts: a smoke run of every figure");
+  app.add_option("--runs-per-object", options.runs_per_object,
+                 "user approaches per object and mode\n(default 17)")
+      ->type_name("N")
+      ->transform(cli::whole_number(1, 10000));
+  return command_line.parse(arguments);
 }
 
 std::string cpu_model() {
@@ -339,39 +348,10 @@ nlohmann::json run_bench(const BenchOptions& options) {
 
 }  // namespace
 
-int run_bench_command(std::span<char*> arguments) {
+int run_bench_command(std::span<const std::string_view> arguments) {
   BenchOptions options;
-  bool skip_next = false;
-  for (const auto& argument : arguments) {
-    if (skip_next) {
-      skip_next = false;
-      continue;
-    }
-    const std::string_view flag = argument;
-    if (flag == "--help" || flag == "-h") {
-      print_bench_usage(stdout);
-      return 0;
-    }
-    if (flag == "--json") {
-      options.json = true;
-    } else if (flag == "--quick") {
-      options.quick = true;
-    } else if (flag == "--runs-per-object") {
-      const std::size_t index = static_cast<std::size_t>(&argument - arguments.data());
-      char* end = nullptr;
-      const long runs =
-          index + 1 < arguments.size() ? std::strtol(arguments[index + 1], &end, 10) : 0;
-      if (runs < 1 || runs > 10000 || end == nullptr || *end != '\0') {
-        std::fprintf(stderr, "grasp-tool bench: --runs-per-object needs a count 1-10000\n");
-        return 2;
-      }
-      options.runs_per_object = static_cast<std::size_t>(runs);
-      skip_next = true;
-    } else {
-      std::fprintf(stderr, "grasp-tool bench: unknown option '%s'\n\n", argument);
-      print_bench_usage(stderr);
-      return 2;
-    }
+  if (const std::optional<int> exit_code = parse_options(arguments, options)) {
+    return *exit_code;
   }
   const auto started = std::chrono::steady_clock::now();
   nlohmann::json report;
@@ -379,7 +359,7 @@ int run_bench_command(std::span<char*> arguments) {
     report = run_bench(options);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "grasp-tool bench: %s\n", error.what());
-    return 1;
+    return cli::kExitFailure;
   }
   report["bench_wall_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

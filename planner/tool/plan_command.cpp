@@ -5,17 +5,21 @@
 // prints the solutions as JSON: per solution the closed DOFs, every URDF
 // joint's value after breakaway, each DOF's breakaway state and the link
 // poses, so an outside tool can rebuild the posture.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <thread>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/core/direction_text.hpp"
 #include "planner/models/hand_loader.hpp"
@@ -62,119 +66,101 @@ struct PlanOptions {
   // > 0: deterministic, this many slices of fixed work instead of the time
   // limit.
   std::size_t work_slices = 0;
-  bool time_limit_given = false;
   double density_kg_per_m3 = 0.0;  // > 0: replaces the object's density
 };
 
-void print_plan_usage(std::FILE* stream) {
-  std::fputs(
-      "usage: grasp-tool plan --hand NAME --object PATH_OR_BUILTIN [--object-scale S]\n"
-      "                       [--approach-from x,y,z] [--time-limit SECONDS] [--seed N]\n"
-      "                       [--threads N] [--deterministic] [--work SLICES]\n"
-      "                       [--lift-test] [--density KG_PER_M3] --json\n"
-      "\n"
-      "Runs the on-line planner with the wrist 15 cm from the object's centre along\n"
-      "--approach-from (object frame, default 1,0,0), pointing at it.\n"
-      "--threads: stage-2 tester threads (default: all cores but one).\n"
-      "--deterministic: fixed work instead of --time-limit, on this thread: 10 slices\n"
-      "  (--work SLICES) of 2000 stage-1 steps and 6 closings each, time counted as\n"
-      "  0.2 s per slice (a slice's solutions at its end); the output is the same\n"
-      "  bytes for the same arguments.\n"
-      "--density: the object's density for the lift test (mass = density x volume).\n"
-      "\nhands:",
-      stream);
+// The hands and built-in objects, for the help.
+std::string models_text() {
+  std::string text = "hands:";
   for (const std::string& name : planner::models::builtin_hand_names()) {
-    std::fprintf(stream, " %s", name.c_str());
+    text += " " + name;
   }
-  std::fputs("\nbuilt-in objects:\n", stream);
+  text += "\nbuilt-in objects:";
   for (const auto& info : planner::models::builtin_objects()) {
-    std::fprintf(stream, "  %-10s %s\n", info.name.c_str(), info.description.c_str());
+    std::string name = info.name;
+    name.resize(std::max<std::size_t>(name.size(), 10), ' ');
+    text += "\n  " + name + " " + info.description;
   }
+  return text;
 }
 
-double parse_number(std::string_view flag, const char* text) {
-  char* end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string(flag) + ": not a number: '" + text + "'");
-  }
-  return value;
+CLI::Validator positive(std::string what) {
+  return cli::number(std::move(what), [](double value) { return value > 0.0; });
 }
 
-Vector3 parse_direction(const char* text) {
-  const std::optional<Vector3> direction = planner::parse_direction_text(text);
-  if (!direction) {
-    throw std::invalid_argument(std::string("--approach-from: expected x,y,z (non-zero), got '") +
-                                text + "'");
-  }
-  return *direction;
+void add_work_options(CLI::App& app, PlanOptions& options, bool& deterministic) {
+  CLI::Option* time_limit =
+      app.add_option("--time-limit", options.time_limit_s,
+                     "plan for this long on the planner's\n"
+                     "threads (default 2; not with\n"
+                     "--deterministic or --work)")
+          ->type_name("SECONDS")
+          ->check(cli::number("a number of seconds in (0, 3600]",
+                              [](double value) { return value > 0.0 && value <= 3600.0; }));
+  app.add_option("--seed", options.seed, "the planner's seed (default 1)")
+      ->type_name("N")
+      ->transform(cli::whole_number());
+  app.add_option("--threads", options.threads,
+                 "stage-2 tester threads (default: all cores\nbut one)")
+      ->type_name("N")
+      ->transform(cli::whole_number(1, 64));
+  CLI::Option* fixed = app.add_flag("--deterministic", deterministic,
+                                    "fixed work instead of --time-limit, on this\n"
+                                    "thread: 10 slices (--work SLICES) of 2000\n"
+                                    "stage-1 steps and 6 closings each, time\n"
+                                    "counted as 0.2 s per slice (a slice's\n"
+                                    "solutions at its end); the output is the\n"
+                                    "same bytes for the same arguments");
+  CLI::Option* work =
+      app.add_option("--work", options.work_slices, "deterministic, this many slices")
+          ->type_name("SLICES")
+          ->transform(cli::whole_number(1, 100000));
+  time_limit->excludes(fixed)->excludes(work);
 }
 
-PlanOptions parse(std::span<char*> arguments) {
-  PlanOptions options;
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    const std::string_view flag = arguments[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= arguments.size()) {
-        throw std::invalid_argument(std::string(flag) + ": missing value");
-      }
-      return arguments[++i];
-    };
-    if (flag == "--hand") {
-      options.hand = value();
-    } else if (flag == "--object") {
-      options.object = value();
-    } else if (flag == "--object-scale") {
-      options.object_scale = parse_number(flag, value());
-      if (!(options.object_scale > 0.0)) {
-        throw std::invalid_argument("--object-scale: must be > 0");
-      }
-    } else if (flag == "--approach-from") {
-      options.approach_from = parse_direction(value());
-    } else if (flag == "--time-limit") {
-      options.time_limit_s = parse_number(flag, value());
-      options.time_limit_given = true;
-      if (!(options.time_limit_s > 0.0) || options.time_limit_s > 3600.0) {
-        throw std::invalid_argument("--time-limit: must be in (0, 3600] seconds");
-      }
-    } else if (flag == "--deterministic") {
-      if (options.work_slices == 0) {
-        options.work_slices = kDefaultWorkSlices;
-      }
-    } else if (flag == "--work") {
-      const double slices = parse_number(flag, value());
-      if (slices < 1.0 || slices > 100000.0 || slices != std::floor(slices)) {
-        throw std::invalid_argument("--work: a whole number of slices in [1, 100000]");
-      }
-      options.work_slices = static_cast<std::size_t>(slices);
-    } else if (flag == "--density") {
-      options.density_kg_per_m3 = parse_number(flag, value());
-      if (!(options.density_kg_per_m3 > 0.0)) {
-        throw std::invalid_argument("--density: must be > 0 kg/m^3");
-      }
-    } else if (flag == "--seed") {
-      options.seed = static_cast<std::uint64_t>(parse_number(flag, value()));
-    } else if (flag == "--threads") {
-      const double threads = parse_number(flag, value());
-      if (threads < 1.0 || threads > 64.0) {
-        throw std::invalid_argument("--threads: must be in [1, 64]");
-      }
-      options.threads = static_cast<std::size_t>(threads);
-    } else if (flag == "--lift-test") {
-      options.lift_test = true;
-    } else if (flag == "--json") {
-      options.json = true;
-    } else {
-      throw std::invalid_argument("unknown option '" + std::string(flag) + "'");
-    }
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments,
+                                 PlanOptions& options) {
+  cli::CommandLine command_line(
+      "grasp-tool plan",
+      "Runs the on-line planner with the wrist 15 cm from the object's centre along\n"
+      "--approach-from (object frame), pointing at it, and prints the solutions.");
+  CLI::App& app = command_line.app();
+  app.footer(models_text);  // made only for --help
+  app.add_option("--hand", options.hand, "a built-in hand or a .yaml/.urdf path")
+      ->required()
+      ->type_name("NAME");
+  app.add_option("--object", options.object, "a built-in object or a mesh file")
+      ->required()
+      ->type_name("PATH_OR_BUILTIN");
+  app.add_option("--object-scale", options.object_scale, "scales the object (default 1)")
+      ->type_name("S")
+      ->check(positive("a number > 0"));
+  app.add_option_function<std::string>(
+         "--approach-from",
+         [&options](const std::string& text) {
+           options.approach_from = *planner::parse_direction_text(text.c_str());
+         },
+         "where the wrist comes from (default 1,0,0)")
+      ->type_name("x,y,z")
+      ->check(cli::text_check("x,y,z (non-zero)", [](const std::string& text) {
+        return planner::parse_direction_text(text.c_str()).has_value();
+      }));
+  bool deterministic = false;
+  add_work_options(app, options, deterministic);
+  app.add_flag("--lift-test", options.lift_test, "lift-test every solution after planning");
+  app.add_option("--density", options.density_kg_per_m3,
+                 "the object's density for the lift test\n(mass = density x volume)")
+      ->type_name("KG_PER_M3")
+      ->check(positive("a density > 0 kg/m^3"));
+  app.add_flag("--json", options.json, "the whole report as JSON (else one line)");
+  if (const std::optional<int> exit_code = command_line.parse(arguments)) {
+    return exit_code;
   }
-  if (options.hand.empty() || options.object.empty()) {
-    throw std::invalid_argument("--hand and --object are required");
+  if (deterministic && options.work_slices == 0) {
+    options.work_slices = kDefaultWorkSlices;
   }
-  if (options.work_slices > 0 && options.time_limit_given) {
-    throw std::invalid_argument("--time-limit and --deterministic/--work exclude each other");
-  }
-  return options;
+  return std::nullopt;
 }
 
 // The wrist kWristDistance_m from the centre along `from`, its approach axis
@@ -389,25 +375,15 @@ int run(const PlanOptions& options) {
 
 }  // namespace
 
-int run_plan_command(std::span<char*> arguments) {
-  for (const char* argument : arguments) {
-    if (std::string_view(argument) == "--help" || std::string_view(argument) == "-h") {
-      print_plan_usage(stdout);
-      return 0;
-    }
-  }
+int run_plan_command(std::span<const std::string_view> arguments) {
   PlanOptions options;
-  try {
-    options = parse(arguments);
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "grasp-tool plan: %s\n\n", error.what());
-    print_plan_usage(stderr);
-    return 2;
+  if (const std::optional<int> exit_code = parse_options(arguments, options)) {
+    return *exit_code;
   }
   try {
     return run(options);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "grasp-tool plan: %s\n", error.what());
-    return 2;
+    return cli::kExitUsage;
   }
 }

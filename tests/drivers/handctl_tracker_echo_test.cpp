@@ -234,8 +234,10 @@ TEST(HandctlTrackerEcho, BadCommandLineExitsTwoNamingTheOption) {
   const Child child =
       start_handctl({"tracker-echo", "--port", "/dev/null", "--format", "quat"}, "badformat");
   EXPECT_EQ(wait_exit_code(child), 2);
-  EXPECT_NE(read_file(child.stderr_path).find("'--format'"), std::string::npos);
+  EXPECT_NE(read_file(child.stderr_path)
+                .find("--format: must be position-angles or position-matrix, not 'quat'"),
+            std::string::npos);
   const Child missing = start_handctl({"tracker-echo"}, "noport");
   EXPECT_EQ(wait_exit_code(missing), 2);
-  EXPECT_NE(read_file(missing.stderr_path).find("'--port' is required"), std::string::npos);
+  EXPECT_NE(read_file(missing.stderr_path).find("--port is required"), std::string::npos);
 }

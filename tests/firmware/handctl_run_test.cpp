@@ -20,8 +20,7 @@ int run(std::initializer_list<std::string_view> arguments) {
 TEST(HandctlRun, MissingConfigOptionIsABadCommandLine) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(run({}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--config' is required"),
-            std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("--config is required"), std::string::npos);
 }
 
 TEST(HandctlRun, UnknownOptionIsNamed) {
@@ -34,14 +33,16 @@ TEST(HandctlRun, UnknownOptionIsNamed) {
 TEST(HandctlRun, OptionWithoutValueIsNamed) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(run({"--config"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--config' needs a value"),
+  EXPECT_NE(testing::internal::GetCapturedStderr().find("--config: 1 required FILE.yaml missing"),
             std::string::npos);
 }
 
 TEST(HandctlRun, BadDurationIsNamed) {
   testing::internal::CaptureStderr();
   EXPECT_EQ(run({"--config", kShippedConfig, "--duration-s", "soon"}), 2);
-  EXPECT_NE(testing::internal::GetCapturedStderr().find("'--duration-s'"), std::string::npos);
+  EXPECT_NE(testing::internal::GetCapturedStderr().find(
+                "--duration-s: must be a number of seconds >= 0, not 'soon'"),
+            std::string::npos);
 }
 
 TEST(HandctlRun, CountingAllocationsNeedsTheInterposedCounter) {

@@ -235,7 +235,7 @@ TEST(CanProbeTool, BadCommandLineExitsTwoNamingTheArgumentBeforeOpeningTheBus) {
       << result.err;
   result = rig.probe({});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_TRUE(result.err.starts_with("handctl can-probe: option '--can' is required\n"));
+  EXPECT_TRUE(result.err.starts_with("handctl can-probe: --can is required\n"));
   result = rig.probe({"--can", "sim0", "--fast"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_TRUE(contains(result.err, "unknown option '--fast'")) << result.err;
@@ -380,11 +380,13 @@ TEST_P(HandToolBadArguments, ExitTwoNamingTheArgumentWithoutTouchingTheBus) {
 INSTANTIATE_TEST_SUITE_P(
     CommandLines, HandToolBadArguments,
     testing::Values(
-        BadArguments{{"init"}, "option '--can' is required"},
-        BadArguments{{"--can", "sim0"}, "an action is required (init, open, close, move)"},
-        BadArguments{{"--can", "sim0", "wave"}, "unknown action 'wave'"},
+        BadArguments{{"init"}, "--can is required"},
+        BadArguments{{"--can", "sim0"}, "ACTION is required"},
+        BadArguments{{"--can", "sim0", "wave"},
+                     "ACTION: must be init, open, close or move, not 'wave'"},
         BadArguments{{"--can", "sim0", "--fast", "init"}, "unknown option '--fast'"},
-        BadArguments{{"--can"}, "option '--can' needs a value"},
+        BadArguments{{"--can"},
+                     "--can: 1 required IFACE|cannelloni:REMOTE_PORT[:LOCAL_PORT] missing"},
         BadArguments{{"--can", "sim0", "init", "now"}, "unexpected argument 'now'"},
         BadArguments{{"--can", "sim0", "move"}, "move takes one argument DOF=rad,..."},
         BadArguments{{"--can", "sim0", "move", "f1"}, "move: 'f1' is not DOF=rad"},

@@ -35,7 +35,7 @@ add_test(NAME quality.cli_bad_file
          COMMAND ${quality_cli} 2 "1].normal: must be a unit vector"
                  ${grasp_tool} quality --contacts ${quality_data}/bad_normal.json)
 add_test(NAME quality.cli_bad_option
-         COMMAND ${quality_cli} 2 "--method must be fast or qhull" ${grasp_tool}
+         COMMAND ${quality_cli} 2 "--method: must be fast or qhull, not .slow." ${grasp_tool}
                  quality --contacts ${quality_data}/tetrahedral_grasp.json --method slow)
 set_tests_properties(quality.cli_good_file quality.cli_linf_fast quality.cli_linf_qhull quality.cli_bad_file
                      quality.cli_bad_option PROPERTIES LABELS unit TIMEOUT 30)

@@ -1,31 +1,44 @@
 #include "tools/can_connection.hpp"
 
+#include <charconv>
+#include <cstdint>
+#include <optional>
+
 #include "drivers/linux/cannelloni_udp_can_bus.hpp"
 #include "drivers/linux/socketcan_bus.hpp"
-#include "tools/command_line.hpp"
 
 namespace tools {
 namespace {
 
 constexpr std::string_view kCannelloniPrefix = "cannelloni:";
 
+// A port number: decimal digits only, 0..65535.
+std::optional<std::uint16_t> port_number(std::string_view text) {
+  std::uint16_t port = 0;
+  const auto [end, result] = std::from_chars(text.data(), text.data() + text.size(), port);
+  if (text.empty() || result != std::errc() || end != text.data() + text.size()) {
+    return std::nullopt;
+  }
+  return port;
+}
+
 std::unique_ptr<hal::CanBus> open_cannelloni(std::string_view ports, std::string& error) {
   drivers::CannelloniUdpConfig config;
   const auto colon = ports.find(':');
-  const auto remote = parse_unsigned("--can", ports.substr(0, colon), error);
-  if (!remote || *remote == 0 || *remote > 65535) {
+  const auto remote = port_number(ports.substr(0, colon));
+  if (!remote || *remote == 0) {
     error = "option '--can': '" + std::string(ports) +
             "' is not cannelloni:REMOTE_PORT[:LOCAL_PORT] with ports 1..65535";
     return nullptr;
   }
-  config.remote_port = static_cast<std::uint16_t>(*remote);
+  config.remote_port = *remote;
   if (colon != std::string_view::npos) {
-    const auto local = parse_unsigned("--can", ports.substr(colon + 1), error);
-    if (!local || *local > 65535) {
+    const auto local = port_number(ports.substr(colon + 1));
+    if (!local) {
       error = "option '--can': local port in '" + std::string(ports) + "' is not 0..65535";
       return nullptr;
     }
-    config.local_port = static_cast<std::uint16_t>(*local);
+    config.local_port = *local;
   }
   auto bus = std::make_unique<drivers::CannelloniUdpCanBus>();
   if (bus->open(config) != hal::Status::ok) {

@@ -1,30 +1,30 @@
 // handctl can-probe: wakes and enumerates the pucks and prints each node's
 // ID, role, firmware version and status; exit 1 if the hand is incomplete.
-#include <array>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "drivers/barrett/hand_setup.hpp"
 #include "firmware/can_bringup_tools.hpp"
-#include "tools/command_line.hpp"
+#include "tools/can_bus_option.hpp"
 
 namespace firmware {
 namespace {
 
-using tools::kExitFailure;
-using tools::kExitOk;
-using tools::kExitUsage;
-using tools::OptionSpec;
-
-constexpr std::string_view kUsage =
-    "usage: handctl can-probe --can IFACE|cannelloni:REMOTE_PORT[:LOCAL_PORT] [--verbose]\n"
-    "Wakes the hand's pucks (STAT=2), lists every node that answers on IDs 1..31\n"
-    "and exits 1 unless F1, F2, F3 and the spread (nodes 11-14) are all present,\n"
-    "READY and report ROLE BHAND.\n";
-
-constexpr std::array<OptionSpec, 3> kOptions{
-    {{"--can", true}, {"--verbose", false}, {"--help", false}}};
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments, std::string& can,
+                                 bool& verbose, ToolOutput output) {
+  cli::CommandLine command_line(
+      "handctl can-probe",
+      "Wakes the hand's pucks (STAT=2), lists every node that answers on IDs 1..31\n"
+      "and exits 1 unless F1, F2, F3 and the spread (nodes 11-14) are all present,\n"
+      "READY and report ROLE BHAND.");
+  add_can_bus_option(command_line.app(), can);
+  command_line.app().add_flag("--verbose", verbose, "print every bring-up step");
+  return command_line.parse(arguments, {output.out, output.err});
+}
 
 std::string_view node_name(std::uint8_t node) {
   switch (node) {
@@ -60,28 +60,17 @@ std::string_view stat_name(std::int32_t stat) {
 
 int can_probe_tool(std::span<const std::string_view> arguments, hal::Clock& clock,
                    const CanBusOpener& open_bus, ToolOutput output) {
-  std::string error;
-  const auto parsed = tools::parse_arguments(arguments, kOptions, error);
-  if (!parsed || !parsed->positionals.empty() || !parsed->value("--can")) {
-    if (parsed && !parsed->positionals.empty()) {
-      error = "unexpected argument '" + parsed->positionals.front() + "'";
-    } else if (parsed && !parsed->has_flag("--help")) {
-      error = "option '--can' is required";
-    }
-    if (parsed && parsed->has_flag("--help")) {
-      std::fputs(std::string(kUsage).c_str(), output.out);
-      return kExitOk;
-    }
-    std::fprintf(output.err, "handctl can-probe: %s\n%s", error.c_str(),
-                 std::string(kUsage).c_str());
-    return kExitUsage;
+  std::string can;
+  bool verbose = false;
+  if (const std::optional<int> exit_code = parse_options(arguments, can, verbose, output)) {
+    return *exit_code;
   }
-  hal::CanBus* bus = open_bus(*parsed->value("--can"), error);
+  std::string error;
+  hal::CanBus* bus = open_bus(can, error);
   if (bus == nullptr) {
     std::fprintf(output.err, "handctl can-probe: %s\n", error.c_str());
-    return kExitFailure;
+    return cli::kExitFailure;
   }
-  const bool verbose = parsed->has_flag("--verbose");
   drivers::barrett::HandSetup setup(
       *bus, clock, {}, [verbose, &output](const drivers::barrett::SetupProgress& progress) {
         if (verbose || progress.status != hal::Status::ok) {
@@ -116,11 +105,11 @@ int can_probe_tool(std::span<const std::string_view> arguments, hal::Clock& cloc
                static_cast<unsigned long long>(counters.bus_off_events));
   if (status != hal::Status::ok) {
     std::fprintf(output.out, "hand incomplete: %s\n", problem.c_str());
-    return kExitFailure;
+    return cli::kExitFailure;
   }
   std::fprintf(output.out, "hand complete: F1, F2, F3 and spread answer (VERS %d)\n",
                setup.hand_table().firmware_version());
-  return kExitOk;
+  return cli::kExitOk;
 }
 
 }  // namespace firmware

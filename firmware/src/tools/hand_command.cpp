@@ -1,43 +1,25 @@
 // handctl hand: one-off bench commands (init = HI, open, close, move
 // DOF=rad,...) after waking and checking the four pucks.
-#include <array>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "drivers/barrett/conversions.hpp"
 #include "drivers/barrett/hand_setup.hpp"
 #include "firmware/can_bringup_tools.hpp"
-#include "tools/command_line.hpp"
+#include "tools/can_bus_option.hpp"
 
 namespace firmware {
 namespace {
 
 namespace barrett = drivers::barrett;
-using tools::kExitFailure;
-using tools::kExitOk;
-using tools::kExitUsage;
-using tools::OptionSpec;
-
-constexpr std::string_view kUsage =
-    "usage: handctl hand --can IFACE|cannelloni:REMOTE_PORT[:LOCAL_PORT] ACTION\n"
-    "ACTION: init                 HI: fingers, then the spread\n"
-    "        open | close         all fingers to OT / CT\n"
-    "        move DOF=rad,...     DOF f1, f2, f3 (inner link, 0..2.443 rad) or spread\n"
-    "                             (0..3.1416 rad); e.g. move f1=1.0,spread=0.5\n";
-
-constexpr std::array<OptionSpec, 3> kOptions{
-    {{"--can", true}, {"--verbose", false}, {"--help", false}}};
-
 constexpr double kFingerMaxRad = 140.0 * std::numbers::pi / 180.0;
 constexpr double kSpreadMaxRad = std::numbers::pi;
-
-int usage_error(std::FILE* err, const std::string& message) {
-  std::fprintf(err, "handctl hand: %s\n%s", message.c_str(), std::string(kUsage).c_str());
-  return kExitUsage;
-}
 
 // "f1=1.0,spread=0.5" -> motor-count targets; error names the bad piece.
 bool parse_move_targets(std::string_view text,
@@ -54,9 +36,11 @@ bool parse_move_targets(std::string_view text,
       return false;
     }
     const std::string_view dof = item.substr(0, equals);
-    const auto value =
-        tools::parse_double("move " + std::string(dof), item.substr(equals + 1), error);
+    const std::string_view number = item.substr(equals + 1);
+    const std::optional<double> value = cli::parse_number(number);
     if (!value) {
+      error = "option 'move " + std::string(dof) + "': '" + std::string(number) +
+              "' is not a finite number";
       return false;
     }
     barrett::Puck puck{};
@@ -97,49 +81,70 @@ bool parse_move_targets(std::string_view text,
   return true;
 }
 
+struct HandOptions {
+  std::string can;
+  bool verbose = false;
+  std::string action;
+  std::vector<std::pair<barrett::Puck, std::int32_t>> targets;  // move's
+};
+
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments, HandOptions& options,
+                                 ToolOutput output) {
+  cli::CommandLine command_line(
+      "handctl hand", "One-off bench commands, after waking and checking the four pucks.");
+  CLI::App& app = command_line.app();
+  add_can_bus_option(app, options.can);
+  app.add_flag("--verbose", options.verbose, "print every bring-up step");
+  app.add_option("ACTION", options.action,
+                 "init: HI, the fingers, then the spread\n"
+                 "open | close: all fingers to OT / CT\n"
+                 "move: to the TARGETS")
+      ->required()
+      ->type_name("")
+      ->check(cli::one_of({"init", "open", "close", "move"}));
+  std::string targets;
+  const CLI::Option* targets_option = app.add_option("TARGETS", targets,
+                                                     "move's DOF=rad,...: f1, f2, f3 (inner link,\n"
+                                                     "0..2.443 rad) or spread (0..3.1416 rad);\n"
+                                                     "e.g. move f1=1.0,spread=0.5")
+                                          ->type_name("");
+  const cli::Streams streams{output.out, output.err};
+  if (const std::optional<int> exit_code = command_line.parse(arguments, streams)) {
+    return exit_code;
+  }
+  if (options.action != "move") {
+    if (targets_option->count() > 0) {
+      return command_line.usage_error("unexpected argument '" + targets + "'", streams);
+    }
+    return std::nullopt;
+  }
+  if (targets_option->count() == 0) {
+    return command_line.usage_error("move takes one argument DOF=rad,...", streams);
+  }
+  std::string error;
+  if (!parse_move_targets(targets, options.targets, error)) {
+    return command_line.usage_error(error, streams);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int hand_tool(std::span<const std::string_view> arguments, hal::Clock& clock,
               const CanBusOpener& open_bus, ToolOutput output) {
+  HandOptions options;
+  if (const std::optional<int> exit_code = parse_options(arguments, options, output)) {
+    return *exit_code;
+  }
+  const std::string& action = options.action;
   std::string error;
-  const auto parsed = tools::parse_arguments(arguments, kOptions, error);
-  if (!parsed) {
-    return usage_error(output.err, error);
-  }
-  if (parsed->has_flag("--help")) {
-    std::fputs(std::string(kUsage).c_str(), output.out);
-    return kExitOk;
-  }
-  if (!parsed->value("--can")) {
-    return usage_error(output.err, "option '--can' is required");
-  }
-  const auto& positionals = parsed->positionals;
-  if (positionals.empty()) {
-    return usage_error(output.err, "an action is required (init, open, close, move)");
-  }
-  const std::string& action = positionals[0];
-  std::vector<std::pair<barrett::Puck, std::int32_t>> targets;
-  if (action == "move") {
-    if (positionals.size() != 2) {
-      return usage_error(output.err, "move takes one argument DOF=rad,...");
-    }
-    if (!parse_move_targets(positionals[1], targets, error)) {
-      return usage_error(output.err, error);
-    }
-  } else if (action == "init" || action == "open" || action == "close") {
-    if (positionals.size() != 1) {
-      return usage_error(output.err, "unexpected argument '" + positionals[1] + "'");
-    }
-  } else {
-    return usage_error(output.err, "unknown action '" + action + "'");
-  }
-
-  hal::CanBus* bus = open_bus(*parsed->value("--can"), error);
+  hal::CanBus* bus = open_bus(options.can, error);
   if (bus == nullptr) {
     std::fprintf(output.err, "handctl hand: %s\n", error.c_str());
-    return kExitFailure;
+    return cli::kExitFailure;
   }
-  const bool verbose = parsed->has_flag("--verbose");
+  const bool verbose = options.verbose;
   barrett::HandSetup setup(
       *bus, clock, {}, [verbose, &output](const barrett::SetupProgress& progress) {
         if (verbose || progress.status != hal::Status::ok) {
@@ -154,7 +159,7 @@ int hand_tool(std::span<const std::string_view> arguments, hal::Clock& clock,
   std::string problem;
   if (setup.bring_up(found, problem) != hal::Status::ok) {
     std::fprintf(output.err, "handctl hand: hand incomplete: %s\n", problem.c_str());
-    return kExitFailure;
+    return cli::kExitFailure;
   }
   hal::Status status = hal::Status::ok;
   if (action == "init") {
@@ -164,12 +169,12 @@ int hand_tool(std::span<const std::string_view> arguments, hal::Clock& clock,
   } else if (action == "close") {
     status = setup.close_hand();
   } else {
-    status = setup.move_to(targets);
+    status = setup.move_to(options.targets);
   }
   const std::string_view status_text = hal::to_string(status);
   std::fprintf(output.out, "hand %s: %.*s\n", action.c_str(), static_cast<int>(status_text.size()),
                status_text.data());
-  return status == hal::Status::ok ? kExitOk : kExitFailure;
+  return status == hal::Status::ok ? cli::kExitOk : cli::kExitFailure;
 }
 
 }  // namespace firmware

@@ -12,35 +12,53 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "firmware/config_parser.hpp"
 #include "firmware/control_loop.hpp"
 #include "firmware/periodic_driver.hpp"
 #include "firmware/realtime_setup.hpp"
-#include "tools/command_line.hpp"
 #include "tools/tools.hpp"
 
 namespace tools {
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: handctl latency --config FILE.yaml [--duration-s S] [--best-effort]\n"
-    "                       [--histogram FILE]\n"
-    "Runs the RT loop over still devices (no hand, tracker or button needed) on\n"
-    "the configuration's rt_loop thread at rt.rate_hz for S seconds (default 10)\n"
-    "and prints the wake-up latency distribution (now - release point, right\n"
-    "after the sleep returns) and the loop's compute time, in microseconds.\n"
-    "--histogram FILE writes the wake-up latencies as cyclictest's --histfile\n"
-    "does (one line per microsecond bin: bin count), for a like-for-like merge.\n";
+struct LatencyOptions {
+  std::string config_path;
+  double duration_s = 10.0;
+  std::string histogram_path;  // empty: no histogram file
+  bool best_effort = false;
+};
 
-constexpr std::array<OptionSpec, 5> kOptions{{{"--config", true},
-                                              {"--duration-s", true},
-                                              {"--histogram", true},
-                                              {"--best-effort", false},
-                                              {"--help", false}}};
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments,
+                                 LatencyOptions& options) {
+  cli::CommandLine command_line(
+      "handctl latency",
+      "Runs the RT loop over still devices (no hand, tracker or button needed) on\n"
+      "the configuration's rt_loop thread at rt.rate_hz and prints the wake-up\n"
+      "latency distribution (now - release point, right after the sleep returns)\n"
+      "and the loop's compute time, in microseconds.");
+  CLI::App& app = command_line.app();
+  app.add_option("--config", options.config_path, "the controller configuration")
+      ->required()
+      ->type_name("FILE.yaml");
+  app.add_option("--duration-s", options.duration_s, "how long to measure (default 10)")
+      ->type_name("S")
+      ->check(cli::number("a number of seconds > 0", [](double value) { return value > 0.0; }));
+  app.add_flag("--best-effort", options.best_effort, "measure even if real-time set-up fails");
+  app.add_option("--histogram", options.histogram_path,
+                 "write the wake-up latencies as cyclictest's\n"
+                 "--histfile does (one line per microsecond\n"
+                 "bin: bin count), for a like-for-like merge")
+      ->type_name("FILE");
+  return command_line.parse(arguments);
+}
 
 // An idle hand: accepts every command, reports its open posture, healthy.
 class StillHand final : public firmware::HandActuator {
@@ -126,42 +144,39 @@ bool write_histogram(const std::string& path, const firmware::DurationHistogram&
   return std::fclose(file) == 0;
 }
 
-}  // namespace
+void print_results(const firmware::ControllerConfig& config, const firmware::PeriodicDriver& driver,
+                   const firmware::ThreadSpec& spec, const firmware::RtSetupReport& report,
+                   bool wake_latency_held, double duration_s) {
+  const firmware::CycleStats& stats = driver.stats();
+  std::printf("handctl latency: %.0f Hz (period %.0f us), thread %.*s %s", config.rate_hz,
+              static_cast<double>(driver.period_ns()) * 1e-3, static_cast<int>(spec.name.size()),
+              spec.name.data(),
+              spec.policy == firmware::SchedulingPolicy::fifo ? "SCHED_FIFO" : "SCHED_OTHER");
+  if (spec.policy == firmware::SchedulingPolicy::fifo) {
+    std::printf(" priority %d", spec.priority);
+  }
+  if (spec.cpu >= 0) {
+    std::printf(" on CPU %d", spec.cpu);
+  }
+  std::printf(", %.1f s\n", duration_s);
+  for (const std::string& failure : report.failures) {
+    std::printf("best effort: %s\n", failure.c_str());
+  }
+  for (const std::string& note : report.notes) {
+    std::printf("note: %s\n", note.c_str());
+  }
+  std::printf("cpu wake-up latency request (/dev/cpu_dma_latency = 0): %s\n",
+              wake_latency_held ? "held" : "not held");
+  std::printf("cycles=%llu overruns=%llu missed_releases=%llu\n",
+              static_cast<unsigned long long>(stats.cycles),
+              static_cast<unsigned long long>(stats.overruns),
+              static_cast<unsigned long long>(stats.missed_releases));
+  print_distribution("wake_latency", stats.wake_latency);
+  print_distribution("compute", stats.compute);
+}
 
-int latency(std::span<const std::string_view> arguments) {
-  std::string error;
-  const auto parsed = parse_arguments(arguments, kOptions, error);
-  if (parsed && parsed->has_flag("--help")) {
-    std::fputs(std::string(kUsage).c_str(), stdout);
-    return kExitOk;
-  }
-  if (parsed && !parsed->value("--config")) {
-    error = "option '--config' is required";
-  }
-  double duration_s = 10.0;
-  if (parsed && error.empty()) {
-    if (const auto text = parsed->value("--duration-s")) {
-      const auto value = parse_double("--duration-s", *text, error);
-      duration_s = value.value_or(0.0);
-      if (value && !(duration_s > 0.0)) {
-        error = "option '--duration-s' must be > 0";
-      }
-    }
-  }
-  if (!parsed || !error.empty()) {
-    std::fprintf(stderr, "handctl latency: %s\n%s", error.c_str(), std::string(kUsage).c_str());
-    return kExitUsage;
-  }
-  const std::string config_path(*parsed->value("--config"));
-  const firmware::ConfigResult loaded = firmware::load_config_file(config_path);
-  if (!loaded.ok()) {
-    std::fprintf(stderr, "handctl latency: %s\n", loaded.error.message().c_str());
-    return kExitUsage;
-  }
-  firmware::ControllerConfig config = *loaded.config;
-  config.watchdogs.max_overruns_per_s = 1'000'000;  // measure overruns, never fault on them
-  const bool best_effort = parsed->has_flag("--best-effort");
-
+// The RT loop on its thread for the duration, then its figures.
+int measure(const firmware::ControllerConfig& config, const LatencyOptions& options) {
   drivers::PosixClock clock;
   StillHand hand(config);
   StillTracker tracker(clock);
@@ -182,13 +197,13 @@ int latency(std::span<const std::string_view> arguments) {
   firmware::lock_process_memory(report);
   firmware::CpuWakeLatencyRequest wake_latency;
   wake_latency.acquire(report);
-  if (!report.ok() && !best_effort) {
+  if (!report.ok() && !options.best_effort) {
     for (const std::string& failure : report.failures) {
       std::fprintf(stderr, "handctl latency: %s\n", failure.c_str());
     }
     std::fputs("handctl latency: real-time set-up failed (--best-effort to measure anyway)\n",
                stderr);
-    return kExitFailure;
+    return cli::kExitFailure;
   }
   lifecycle.arm(clock.now_ns());
   const firmware::ThreadSpec& spec =
@@ -196,51 +211,42 @@ int latency(std::span<const std::string_view> arguments) {
   std::atomic<bool> stop{false};
   firmware::SpecifiedThread rt_thread;
   if (!rt_thread.start(
-          spec, best_effort, [&] { driver->run(stop); }, report)) {
+          spec, options.best_effort, [&] { driver->run(stop); }, report)) {
     for (const std::string& failure : report.failures) {
       std::fprintf(stderr, "handctl latency: %s\n", failure.c_str());
     }
-    return kExitFailure;
+    return cli::kExitFailure;
   }
-  std::this_thread::sleep_for(std::chrono::duration<double>(duration_s));
+  std::this_thread::sleep_for(std::chrono::duration<double>(options.duration_s));
   stop.store(true);
   rt_thread.join();
   munlockall();
 
-  const firmware::CycleStats& stats = driver->stats();
-  std::printf("handctl latency: %.0f Hz (period %.0f us), thread %.*s %s", config.rate_hz,
-              static_cast<double>(driver->period_ns()) * 1e-3, static_cast<int>(spec.name.size()),
-              spec.name.data(),
-              spec.policy == firmware::SchedulingPolicy::fifo ? "SCHED_FIFO" : "SCHED_OTHER");
-  if (spec.policy == firmware::SchedulingPolicy::fifo) {
-    std::printf(" priority %d", spec.priority);
+  print_results(config, *driver, spec, report, wake_latency.held(), options.duration_s);
+  if (!options.histogram_path.empty() &&
+      !write_histogram(options.histogram_path, driver->stats().wake_latency)) {
+    std::fprintf(stderr, "handctl latency: cannot write the histogram to '%s'\n",
+                 options.histogram_path.c_str());
+    return cli::kExitFailure;
   }
-  if (spec.cpu >= 0) {
-    std::printf(" on CPU %d", spec.cpu);
+  return cli::kExitOk;
+}
+
+}  // namespace
+
+int latency(std::span<const std::string_view> arguments) {
+  LatencyOptions options;
+  if (const std::optional<int> exit_code = parse_options(arguments, options)) {
+    return *exit_code;
   }
-  std::printf(", %.1f s\n", duration_s);
-  for (const std::string& failure : report.failures) {
-    std::printf("best effort: %s\n", failure.c_str());
+  const firmware::ConfigResult loaded = firmware::load_config_file(options.config_path);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "handctl latency: %s\n", loaded.error.message().c_str());
+    return cli::kExitUsage;
   }
-  for (const std::string& note : report.notes) {
-    std::printf("note: %s\n", note.c_str());
-  }
-  std::printf("cpu wake-up latency request (/dev/cpu_dma_latency = 0): %s\n",
-              wake_latency.held() ? "held" : "not held");
-  std::printf("cycles=%llu overruns=%llu missed_releases=%llu\n",
-              static_cast<unsigned long long>(stats.cycles),
-              static_cast<unsigned long long>(stats.overruns),
-              static_cast<unsigned long long>(stats.missed_releases));
-  print_distribution("wake_latency", stats.wake_latency);
-  print_distribution("compute", stats.compute);
-  if (const auto path = parsed->value("--histogram")) {
-    if (!write_histogram(std::string(*path), stats.wake_latency)) {
-      std::fprintf(stderr, "handctl latency: cannot write the histogram to '%.*s'\n",
-                   static_cast<int>(path->size()), path->data());
-      return kExitFailure;
-    }
-  }
-  return kExitOk;
+  firmware::ControllerConfig config = *loaded.config;
+  config.watchdogs.max_overruns_per_s = 1'000'000;  // measure overruns, never fault on them
+  return measure(config, options);
 }
 
 }  // namespace tools

@@ -4,12 +4,14 @@
 #include <array>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 #include <string>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "drivers/flock/flock_tracker.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "drivers/linux/termios_serial_port.hpp"
-#include "tools/command_line.hpp"
 #include "tools/tools.hpp"
 
 namespace tools {
@@ -21,30 +23,57 @@ void on_interrupt(int) {
   g_interrupted = 1;
 }
 
-constexpr std::string_view kUsage =
-    "usage: handctl tracker-echo --port DEVICE [--baud B] [--stop-bits 1|2]\n"
-    "         [--format position-angles|position-matrix] [--range-in 36|72|144]\n"
-    "         [--count N] [--timeout-s S] [--no-init] [--json]\n"
-    "Prints 't_s x_m y_m z_m roll_rad pitch_rad yaw_rad' per record (or JSON with\n"
-    "position_m and angles_rad in the Flock's Z, Y, X order), then the counters.\n"
-    "Defaults: 38400 baud 8N2, position-angles, 36 in, count 0 (until the port\n"
-    "closes, --timeout-s without a record, or Ctrl-C), timeout 5 s.\n";
+struct EchoOptions {
+  std::string port_path;
+  drivers::flock::TrackerConfig config;
+  std::uint64_t count = 0;  // 0: until the port closes, a timeout or Ctrl-C
+  double timeout_s = 5.0;
+  bool no_init = false;
+  bool json = false;
+};
 
-constexpr std::array<OptionSpec, 10> kOptions{{{"--port", true},
-                                               {"--baud", true},
-                                               {"--stop-bits", true},
-                                               {"--format", true},
-                                               {"--range-in", true},
-                                               {"--count", true},
-                                               {"--timeout-s", true},
-                                               {"--no-init", false},
-                                               {"--json", false},
-                                               {"--help", false}}};
-
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "handctl tracker-echo: %s\n%.*s", message.c_str(),
-               static_cast<int>(kUsage.size()), kUsage.data());
-  return kExitUsage;
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments,
+                                 EchoOptions& options) {
+  cli::CommandLine command_line(
+      "handctl tracker-echo",
+      "Prints 't_s x_m y_m z_m roll_rad pitch_rad yaw_rad' per record (or JSON with\n"
+      "position_m and angles_rad in the Flock's Z, Y, X order), then the counters.\n"
+      "Stops after --count records, when the port closes, after --timeout-s without\n"
+      "a record, or on Ctrl-C. 8 data bits, no parity.");
+  CLI::App& app = command_line.app();
+  drivers::flock::TrackerConfig& config = options.config;
+  app.add_option("--port", options.port_path, "the tracker's serial port")
+      ->required()
+      ->type_name("DEVICE");
+  app.add_option("--baud", config.serial.baud, "baud rate (default 38400)")
+      ->type_name("B")
+      ->transform(cli::whole_number())
+      ->check(cli::text_check(
+          "one of 1200 2400 4800 9600 19200 38400 57600 115200", [](const std::string& text) {
+            const auto baud = cli::parse_whole_number(text);
+            return baud && *baud <= 115200 &&
+                   drivers::is_supported_baud(static_cast<std::uint32_t>(*baud));
+          }));
+  cli::add_choice(app, "--stop-bits", config.serial.stop_bits,
+                  {{"1", std::uint8_t{1}}, {"2", std::uint8_t{2}}}, "stop bits (default 2)");
+  cli::add_choice(app, "--format", config.format,
+                  {{"position-angles", drivers::flock::RecordFormat::position_angles},
+                   {"position-matrix", drivers::flock::RecordFormat::position_matrix}},
+                  "the record format to ask for (default position-angles)");
+  app.add_option("--range-in", config.conversion.range_in,
+                 "the transmitter's range in inches (default 36)")
+      ->type_name("36|72|144")
+      ->check(cli::number("36, 72 or 144", drivers::flock::is_valid_range_in));
+  app.add_option("--count", options.count, "stop after N records (default 0: no limit)")
+      ->type_name("N")
+      ->transform(cli::whole_number());
+  app.add_option("--timeout-s", options.timeout_s, "give up after S s without a record (default 5)")
+      ->type_name("S")
+      ->check(cli::number("a number of seconds > 0", [](double value) { return value > 0.0; }));
+  app.add_flag("--no-init", options.no_init, "send nothing, only parse what arrives");
+  app.add_flag("--json", options.json, "one JSON object per record");
+  return command_line.parse(arguments);
 }
 
 void print_pose(const drivers::flock::TimedPose& timed, hal::TimeNs start_ns, bool json) {
@@ -83,89 +112,14 @@ void print_counters(const drivers::flock::TrackerCounters& counters, bool json) 
   }
 }
 
-}  // namespace
-
-int tracker_echo(std::span<const std::string_view> arguments) {
-  std::string error;
-  const auto parsed = parse_arguments(arguments, kOptions, error);
-  if (!parsed) {
-    return usage_error(error);
+// Starts streaming (or only listens, --no-init), reporting each start-up
+// step that failed; a missing modem line is a note, not a failure.
+hal::Status start_tracker(drivers::flock::FlockTracker& tracker, const EchoOptions& options) {
+  if (options.no_init) {
+    return tracker.start_listen_only();
   }
-  if (parsed->has_flag("--help")) {
-    std::fputs(std::string(kUsage).c_str(), stdout);
-    return kExitOk;
-  }
-  if (!parsed->positionals.empty()) {
-    return usage_error("unexpected argument '" + parsed->positionals.front() + "'");
-  }
-  const auto port_path = parsed->value("--port");
-  if (!port_path) {
-    return usage_error("option '--port' is required");
-  }
-  drivers::flock::TrackerConfig config;
-  if (const auto baud = parsed->value("--baud")) {
-    const auto value = parse_unsigned("--baud", *baud, error);
-    if (!value) {
-      return usage_error(error);
-    }
-    if (!drivers::is_supported_baud(static_cast<std::uint32_t>(*value))) {
-      return usage_error("option '--baud': " + std::string(*baud) +
-                         " is not one of 1200 2400 4800 9600 19200 38400 57600 115200");
-    }
-    config.serial.baud = static_cast<std::uint32_t>(*value);
-  }
-  if (const auto stop_bits = parsed->value("--stop-bits")) {
-    if (*stop_bits != "1" && *stop_bits != "2") {
-      return usage_error("option '--stop-bits': '" + std::string(*stop_bits) + "' is not 1 or 2");
-    }
-    config.serial.stop_bits = static_cast<std::uint8_t>(*stop_bits == "1" ? 1 : 2);
-  }
-  if (const auto format = parsed->value("--format")) {
-    if (*format == "position-angles") {
-      config.format = drivers::flock::RecordFormat::position_angles;
-    } else if (*format == "position-matrix") {
-      config.format = drivers::flock::RecordFormat::position_matrix;
-    } else {
-      return usage_error("option '--format': '" + std::string(*format) +
-                         "' is not position-angles or position-matrix");
-    }
-  }
-  if (const auto range = parsed->value("--range-in")) {
-    const auto value = parse_double("--range-in", *range, error);
-    if (!value || !drivers::flock::is_valid_range_in(*value)) {
-      return usage_error("option '--range-in': '" + std::string(*range) + "' is not 36, 72 or 144");
-    }
-    config.conversion.range_in = *value;
-  }
-  std::uint64_t count = 0;
-  if (const auto text = parsed->value("--count")) {
-    const auto value = parse_unsigned("--count", *text, error);
-    if (!value) {
-      return usage_error(error);
-    }
-    count = *value;
-  }
-  double timeout_s = 5.0;
-  if (const auto text = parsed->value("--timeout-s")) {
-    const auto value = parse_double("--timeout-s", *text, error);
-    if (!value || *value <= 0) {
-      return usage_error(value ? "option '--timeout-s' must be positive" : error);
-    }
-    timeout_s = *value;
-  }
-  const bool json = parsed->has_flag("--json");
-  const bool init = !parsed->has_flag("--no-init");
-
-  drivers::TermiosSerialPort port;
-  if (port.open(*port_path, error) != hal::Status::ok) {
-    std::fprintf(stderr, "handctl tracker-echo: %s\n", error.c_str());
-    return kExitFailure;
-  }
-  drivers::PosixClock clock;
-  drivers::flock::FlockTracker tracker(port, clock, config);
-  const std::string device(*port_path);
-  const hal::Status started = init ? tracker.start([&device](std::string_view step,
-                                                             hal::Status status) {
+  const std::string& device = options.port_path;
+  return tracker.start([&device](std::string_view step, hal::Status status) {
     if (status == hal::Status::not_supported) {
       std::fprintf(stderr,
                    "handctl tracker-echo: %.*s: not supported on %s (no modem lines, e.g. a "
@@ -176,27 +130,25 @@ int tracker_echo(std::span<const std::string_view> arguments) {
                    static_cast<int>(step.size()), step.data(), device.c_str(),
                    static_cast<int>(hal::to_string(status).size()), hal::to_string(status).data());
     }
-  })
-                                   : tracker.start_listen_only();
-  if (started != hal::Status::ok) {
-    std::fprintf(stderr, "handctl tracker-echo: could not start the tracker on %s\n",
-                 device.c_str());
-    return kExitFailure;
-  }
+  });
+}
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+// Prints records until --count, --timeout-s without one, the port closing or
+// a signal; returns how many it printed, exit_code set to 1 on a read error.
+std::uint64_t echo_records(drivers::flock::FlockTracker& tracker, hal::Clock& clock,
+                           const EchoOptions& options, int& exit_code) {
+  const std::string& device = options.port_path;
+  const std::uint64_t count = options.count;
   const hal::TimeNs start_ns = clock.now_ns();
   hal::TimeNs last_record_ns = start_ns;
-  const auto timeout_ns = static_cast<hal::TimeNs>(timeout_s * 1e9);
+  const auto timeout_ns = static_cast<hal::TimeNs>(options.timeout_s * 1e9);
   std::array<drivers::flock::TimedPose, 16> poses{};
   std::uint64_t printed = 0;
-  int exit_code = kExitOk;
   while (g_interrupted == 0 && (count == 0 || printed < count)) {
     std::size_t got = 0;
     const hal::Status status = tracker.poll_all(poses, got);
     for (std::size_t i = 0; i < got && (count == 0 || printed < count); ++i) {
-      print_pose(poses[i], start_ns, json);
+      print_pose(poses[i], start_ns, options.json);
       ++printed;
       last_record_ns = poses[i].time_ns;
     }
@@ -207,26 +159,54 @@ int tracker_echo(std::span<const std::string_view> arguments) {
     if (status != hal::Status::ok && status != hal::Status::would_block) {
       std::fprintf(stderr, "handctl tracker-echo: reading %s failed: %.*s\n", device.c_str(),
                    static_cast<int>(hal::to_string(status).size()), hal::to_string(status).data());
-      exit_code = kExitFailure;
+      exit_code = cli::kExitFailure;
       break;
     }
     if (got == 0) {
       if (clock.now_ns() - last_record_ns > timeout_ns) {
-        std::fprintf(stderr, "handctl tracker-echo: no record for %.1f s on %s\n", timeout_s,
-                     device.c_str());
+        std::fprintf(stderr, "handctl tracker-echo: no record for %.1f s on %s\n",
+                     options.timeout_s, device.c_str());
         break;
       }
       (void)clock.sleep_until_ns(clock.now_ns() + 1'000'000);
     }
   }
-  if (init) {
+  return printed;
+}
+
+}  // namespace
+
+int tracker_echo(std::span<const std::string_view> arguments) {
+  EchoOptions options;
+  if (const std::optional<int> exit_code = parse_options(arguments, options)) {
+    return *exit_code;
+  }
+  drivers::TermiosSerialPort port;
+  std::string error;
+  if (port.open(options.port_path, error) != hal::Status::ok) {
+    std::fprintf(stderr, "handctl tracker-echo: %s\n", error.c_str());
+    return cli::kExitFailure;
+  }
+  drivers::PosixClock clock;
+  drivers::flock::FlockTracker tracker(port, clock, options.config);
+  if (start_tracker(tracker, options) != hal::Status::ok) {
+    std::fprintf(stderr, "handctl tracker-echo: could not start the tracker on %s\n",
+                 options.port_path.c_str());
+    return cli::kExitFailure;
+  }
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  int exit_code = cli::kExitOk;
+  const std::uint64_t printed = echo_records(tracker, clock, options, exit_code);
+  if (!options.no_init) {
     (void)tracker.stop();
   }
-  print_counters(tracker.counters(), json);
-  if (count > 0 && printed < count) {
+  print_counters(tracker.counters(), options.json);
+  if (options.count > 0 && printed < options.count) {
     std::fprintf(stderr, "handctl tracker-echo: %llu of %llu records\n",
-                 static_cast<unsigned long long>(printed), static_cast<unsigned long long>(count));
-    exit_code = kExitFailure;
+                 static_cast<unsigned long long>(printed),
+                 static_cast<unsigned long long>(options.count));
+    exit_code = cli::kExitFailure;
   }
   return exit_code;
 }
