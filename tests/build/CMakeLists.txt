@@ -18,3 +18,5 @@ hand_include_rule_probe(hal_cannot_include_planner hal_includes_planner.cpp hal
                         "planner/core/pose.hpp")
 hand_include_rule_probe(drivers_cannot_include_planner drivers_includes_planner.cpp drivers
                         "planner/core/pose.hpp")
+hand_include_rule_probe(sim_devices_cannot_include_planner sim_devices_includes_planner.cpp
+                        sim_devices "planner/core/pose.hpp")

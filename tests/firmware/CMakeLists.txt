@@ -30,7 +30,7 @@ hand_add_gtest(firmware_thread_tests
 
 hand_add_gtest(firmware_adapter_tests
   SOURCES adapters_test.cpp
-  LIBRARIES firmware sim drivers
+  LIBRARIES firmware sim_devices drivers
   LABELS integration)
 
 hand_add_gtest(firmware_realtime_run

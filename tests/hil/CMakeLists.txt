@@ -9,15 +9,8 @@ if(CMAKE_CROSSCOMPILING OR HAND_SANITIZERS OR HAND_BUILD_FUZZERS)
   return()
 endif()
 
-# The puck emulator (and tracker simulator) as its own process on a SocketCAN
-# interface. Defined here, not in sim/CMakeLists.txt, because only this test
-# uses it; it is not installed.
-add_executable(handsim-pucks ${PROJECT_SOURCE_DIR}/sim/src/handsim_pucks_main.cpp)
-set_target_properties(handsim-pucks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-# sim_runner: a scenario's scripted user and handsim's object physics (--scenario).
-target_link_libraries(handsim-pucks PRIVATE sim_runner drivers nlohmann_json::nlohmann_json
-                      hand_warnings)
-
+# handsim-pucks (the puck emulator and tracker simulator as their own process)
+# is defined in sim/handsim/.
 add_test(NAME hil.firmware_on_vcan_in_qemu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run-hil.sh
                  $<TARGET_FILE:handctl> $<TARGET_FILE:handsim-pucks> $<TARGET_FILE:drivers_tests>

@@ -2,39 +2,39 @@
 # minutes of wall time) and the scenario file reader (unit).
 hand_add_gtest(scenario_loader_tests
   SOURCES scenario_loader_test.cpp
-  LIBRARIES sim_runner)
+  LIBRARIES sim_session)
 
 # The HIL's scripted user reading handctl's log lines (unit).
 hand_add_gtest(controller_log_view_tests
   SOURCES controller_log_view_test.cpp
-  LIBRARIES sim_runner)
+  LIBRARIES sim_session)
 
 hand_add_gtest(simulated_motor_hand_tests
   SOURCES simulated_motor_hand_test.cpp
-  LIBRARIES sim_runner)
+  LIBRARIES sim_physics)
 
 # handctl.yaml plus the scenario's overlay (short sessions, a few seconds).
 hand_add_gtest(session_config_tests
   SOURCES session_config_test.cpp
-  LIBRARIES sim_runner
+  LIBRARIES sim_session
   LABELS integration
   TIMEOUT 120)
 
 hand_add_gtest(scenario_tests
   SOURCES default_scenario_test.cpp scenario_files_test.cpp
-  LIBRARIES sim_runner
+  LIBRARIES sim_session
   LABELS scenario
   TIMEOUT 300)
 
 hand_add_gtest(scenario_soak_tests
   SOURCES soak_test.cpp
-  LIBRARIES sim_runner
+  LIBRARIES sim_session
   LABELS soak
   TIMEOUT 1800)
 
 # A few seconds of the default session on the real clock (threads, wall time).
 hand_add_gtest(scenario_realtime_tests
   SOURCES realtime_session_test.cpp
-  LIBRARIES sim_runner
+  LIBRARIES sim_session
   LABELS integration
   TIMEOUT 120)

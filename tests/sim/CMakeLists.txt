@@ -9,19 +9,19 @@ hand_add_gtest(sim_tests
     serial_transports_test.cpp
     simulated_clock_test.cpp
     virtual_can_bus_test.cpp
-  LIBRARIES sim drivers)
+  LIBRARIES sim_devices drivers)
 
 hand_add_gtest(sim_threads_tests
   SOURCES
     simulated_clock_threads_test.cpp
     virtual_can_bus_threads_test.cpp
-  LIBRARIES sim Threads::Threads
+  LIBRARIES sim_devices Threads::Threads
   LABELS threads)
 
 if(HAND_BUILD_BENCHMARKS)
   add_executable(sim_bench sim_bench.cpp)
   set_target_properties(sim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
-  target_link_libraries(sim_bench PRIVATE sim drivers benchmark::benchmark hand_warnings)
+  target_link_libraries(sim_bench PRIVATE sim_devices drivers benchmark::benchmark hand_warnings)
   # Smoke run only (labelled bench): proves the binary works, not a timing.
   add_test(NAME sim.bench_smoke COMMAND sim_bench --benchmark_min_time=0.01)
   set_tests_properties(sim.bench_smoke PROPERTIES LABELS bench TIMEOUT 60)

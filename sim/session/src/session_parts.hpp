@@ -2,7 +2,7 @@
 // the report's scenario fields and its controller and planner outcome, the
 // simulated world's placement, the tracker's configuration from the
 // scenario, the user's view of the planner's solutions, and the lift test of
-// an executed grasp. Internal to sim_runner.
+// an executed grasp. Internal to sim_session.
 #pragma once
 
 #include <cmath>

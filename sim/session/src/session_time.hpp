@@ -13,7 +13,7 @@
 // also through the drivers' blocking bring-up) and the controller's, a
 // threaded SimulatedClock on which the real PeriodicDriver sleeps; the
 // controller's clock catches up only after the devices stepped, so both read
-// the same time whenever the loop runs. Internal to sim_runner.
+// the same time whenever the loop runs. Internal to sim_session.
 #pragma once
 
 #include <memory>

@@ -2,7 +2,7 @@
 // file (firmware/config/handctl.yaml unless --config) with the scenario's keys
 // laid over it (its hand/object/rate_hz/seed short forms, then its
 // `controller:` mapping), validated by firmware's parser. No controller
-// figure is restated here. Internal to sim_runner.
+// figure is restated here. Internal to sim_session.
 #pragma once
 
 #include <stdexcept>

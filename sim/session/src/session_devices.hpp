@@ -1,7 +1,7 @@
 // The simulated devices of a handsim session (hand rig, Flock of Birds
 // simulator on a serial pipe, scripted user and command input), wired the
 // same way for lockstep and realtime; the controller assembly gets their
-// host ends (devices()). Internal to sim_runner.
+// host ends (devices()). Internal to sim_session.
 #pragma once
 
 #include <array>

@@ -1,0 +1,27 @@
+# A whole handsim session: the scenario and its scripted user, the hand rig
+# (devices + physics), and the runner that wires the real controller assembly
+# to them, with its report, replay and scene export.
+add_library(sim_session STATIC
+  src/barrett_hand_rig.cpp
+  src/controller_log_view.cpp
+  src/motor_hand_rig.cpp
+  src/pucks_scenario.cpp
+  src/replay_writer.cpp
+  src/scenario_loader.cpp
+  src/scene_export.cpp
+  src/scripted_user.cpp
+  src/session_config.cpp
+  src/session_devices.cpp
+  src/session_parts.cpp
+  src/session_report.cpp
+  src/session_runner.cpp
+  src/session_time.cpp
+  src/simulated_hand_rig.cpp
+  src/text_file_follower.cpp)
+target_include_directories(sim_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# handsim's default configuration: the shipped one of the source tree.
+target_compile_definitions(sim_session PRIVATE
+  HAND_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
+target_link_libraries(sim_session
+  PUBLIC sim_devices sim_physics firmware drivers planner_online planner_closing planner_models
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
