@@ -1,9 +1,7 @@
 // handsim: runs the real firmware and planner against simulated devices
 // (the simulation composition root; the wiring is in session_runner.cpp).
 #include <array>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <span>
@@ -12,6 +10,8 @@
 #include <string_view>
 
 #include "allocation_counter/allocation_counter.hpp"
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "planner/core/direction_text.hpp"
 #include "sim/scenario_loader.hpp"
 #include "sim/session_report.hpp"
@@ -19,29 +19,20 @@
 
 namespace {
 
-constexpr int kExitFailed = 1;  // ran, but the scenario's expectations did not hold
-constexpr int kExitUsage = 2;   // bad command line or scenario file
+constexpr int kExitFailed = cli::kExitFailure;  // ran, but the scenario's expectations did not hold
+constexpr int kExitUsage = cli::kExitUsage;     // bad command line or scenario file
 
-void print_usage(std::FILE* stream) {
-  std::fputs(
-      "usage: handsim run [SCENARIO.yaml] [--config FILE.yaml] [--object PATH_OR_BUILTIN]\n"
-      "                   [--approach-from x,y,z] [--seed N] [--report FILE.json]\n"
-      "                   [--replay FILE.jsonl] [--export-scene FILE.obj] [--realtime] [--quiet]\n"
-      "\n"
-      "Runs a simulated interactive grasping session: the real firmware (RT loop,\n"
-      "interaction state machine, safety envelope, Barrett and Flock drivers) and the\n"
-      "real on-line planner against the simulated hand, tracker and user, in lockstep\n"
-      "on simulated time (deterministic for a seed), or with --realtime on the real\n"
-      "monotonic clock (RT loop and planner on their own threads, best effort; results\n"
-      "vary with thread timing). The controller is configured by handctl's file\n"
-      "(--config; default firmware/config/handctl.yaml of the source tree, else\n"
-      "/etc/handctl/handctl.yaml) with the scenario's keys laid over it. No scenario: the\n"
-      "default one (Barrett hand, built-in cylinder). --object / --approach-from replace the "
-      "scenario's\n"
-      "object and first approach direction (object frame, from the object toward the\n"
-      "hand). Exit 0 when the scenario's expectations hold, 1 when not, 2 on bad input.\n",
-      stream);
-}
+constexpr const char* kRunDescription =
+    "Runs a simulated interactive grasping session: the real firmware (RT loop,\n"
+    "interaction state machine, safety envelope, Barrett and Flock drivers) and the\n"
+    "real on-line planner against the simulated hand, tracker and user, in lockstep\n"
+    "on simulated time (deterministic for a seed), or with --realtime on the real\n"
+    "monotonic clock (RT loop and planner on their own threads, best effort; results\n"
+    "vary with thread timing). The controller is configured by handctl's file\n"
+    "(--config; default firmware/config/handctl.yaml of the source tree, else\n"
+    "/etc/handctl/handctl.yaml) with the scenario's keys laid over it. No scenario: the\n"
+    "default one (Barrett hand, built-in cylinder). Exit 0 when the scenario's\n"
+    "expectations hold, 1 when not, 2 on bad input.";
 
 struct RunArguments {
   std::string scenario_path;
@@ -56,82 +47,51 @@ struct RunArguments {
   bool quiet = false;
 };
 
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-std::array<double, 3> parse_direction(const char* text) {
-  const std::optional<planner::Vector3> direction = planner::parse_direction_text(text);
-  if (!direction) {
-    throw UsageError(std::string("--approach-from: expected x,y,z (not all zero), got '") + text +
-                     "'");
-  }
-  return {direction->x(), direction->y(), direction->z()};
+void add_scenario_overrides(CLI::App& app, RunArguments& run) {
+  app.add_option("--object", run.object,
+                 "replaces the scenario's object (a built-in\nor a mesh file)")
+      ->type_name("PATH_OR_BUILTIN");
+  app.add_option_function<std::string>(
+         "--approach-from",
+         [&run](const std::string& text) {
+           const planner::Vector3 direction = *planner::parse_direction_text(text.c_str());
+           run.approach_from = {direction.x(), direction.y(), direction.z()};
+         },
+         "replaces the first approach direction (object\n"
+         "frame, from the object toward the hand)")
+      ->type_name("x,y,z")
+      ->check(cli::text_check("x,y,z (not all zero)", [](const std::string& text) {
+        return planner::parse_direction_text(text.c_str()).has_value();
+      }));
+  app.add_option_function<std::uint64_t>(
+         "--seed", [&run](std::uint64_t seed) { run.seed = seed; }, "replaces the scenario's seed")
+      ->type_name("N")
+      ->transform(cli::whole_number());
 }
 
-RunArguments parse_run(std::span<char*> arguments) {
-  RunArguments run;
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    const std::string_view flag = arguments[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= arguments.size()) {
-        throw UsageError(std::string(flag) + ": missing value");
-      }
-      return arguments[++i];
-    };
-    if (flag == "--object") {
-      run.object = value();
-    } else if (flag == "--config") {
-      run.config_path = value();
-    } else if (flag == "--approach-from") {
-      run.approach_from = parse_direction(value());
-    } else if (flag == "--seed") {
-      const char* text = value();
-      char* end = nullptr;
-      const unsigned long long seed = std::strtoull(text, &end, 10);
-      if (end == text || *end != '\0' || text[0] == '-') {
-        throw UsageError(std::string("--seed: expected a non-negative integer, got '") + text +
-                         "'");
-      }
-      run.seed = seed;
-    } else if (flag == "--report") {
-      run.report_path = value();
-    } else if (flag == "--replay") {
-      run.replay_path = value();
-    } else if (flag == "--export-scene") {
-      run.export_scene_path = value();
-    } else if (flag == "--realtime") {
-      run.realtime = true;
-    } else if (flag == "--quiet") {
-      run.quiet = true;
-    } else if (!flag.empty() && flag[0] == '-') {
-      throw UsageError("unknown option '" + std::string(flag) + "'");
-    } else if (run.scenario_path.empty()) {
-      run.scenario_path = flag;
-    } else {
-      throw UsageError("more than one scenario file ('" + run.scenario_path + "', '" +
-                       std::string(flag) + "')");
-    }
-  }
-  return run;
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_run(std::span<const std::string_view> arguments, RunArguments& run) {
+  cli::CommandLine command_line("handsim run", kRunDescription);
+  CLI::App& app = command_line.app();
+  app.add_option("SCENARIO.yaml", run.scenario_path, "the scenario (default: the built-in one)")
+      ->type_name("");
+  app.add_option("--config", run.config_path, "handctl's configuration")->type_name("FILE.yaml");
+  add_scenario_overrides(app, run);
+  app.add_option("--report", run.report_path, "write the JSON report here")->type_name("FILE.json");
+  app.add_option("--replay", run.replay_path, "one line per 20 ms of the session")
+      ->type_name("FILE.jsonl");
+  app.add_option("--export-scene", run.export_scene_path,
+                 "the final hand links, object and support")
+      ->type_name("FILE.obj");
+  app.add_flag("--realtime", run.realtime, "on the real clock, not in lockstep");
+  app.add_flag("--quiet", run.quiet, "no progress lines on stderr");
+  return command_line.parse(arguments);
 }
 
-int run_command(std::span<char*> arguments) {
-  RunArguments run;
-  sim::Scenario scenario;
-  try {
-    run = parse_run(arguments);
-    scenario = run.scenario_path.empty() ? sim::default_scenario()
-                                         : sim::load_scenario_file(run.scenario_path);
-  } catch (const UsageError& error) {
-    std::fprintf(stderr, "handsim run: %s\n\n", error.what());
-    print_usage(stderr);
-    return kExitUsage;
-  } catch (const sim::ScenarioError& error) {
-    std::fprintf(stderr, "handsim run: %s\n", error.what());
-    return kExitUsage;
-  }
+// The scenario file (or the default one) with the command line's overrides.
+sim::Scenario scenario_of(const RunArguments& run) {
+  sim::Scenario scenario = run.scenario_path.empty() ? sim::default_scenario()
+                                                     : sim::load_scenario_file(run.scenario_path);
   if (!run.object.empty()) {
     scenario.object = run.object;
   }
@@ -140,6 +100,21 @@ int run_command(std::span<char*> arguments) {
   }
   if (run.seed) {
     scenario.seed = *run.seed;
+  }
+  return scenario;
+}
+
+int run_command(std::span<const std::string_view> arguments) {
+  RunArguments run;
+  if (const std::optional<int> exit_code = parse_run(arguments, run)) {
+    return *exit_code;
+  }
+  sim::Scenario scenario;
+  try {
+    scenario = scenario_of(run);
+  } catch (const sim::ScenarioError& error) {
+    std::fprintf(stderr, "handsim run: %s\n", error.what());
+    return kExitUsage;
   }
 
   sim::SessionOptions options;
@@ -171,25 +146,17 @@ int run_command(std::span<char*> arguments) {
       return kExitUsage;
     }
   }
-  return met ? 0 : kExitFailed;
+  return met ? cli::kExitOk : kExitFailed;
 }
+
+constexpr std::array<cli::Command, 1> kCommands{{
+    {"run", "a simulated interactive grasping session", run_command},
+}};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::span<char*> arguments(argv, static_cast<std::size_t>(argc));
-  if (arguments.size() >= 2) {
-    const std::string_view name = arguments[1];
-    if (name == "--help" || name == "-h" || name == "help") {
-      print_usage(stdout);
-      return 0;
-    }
-    if (name == "run") {
-      return run_command(arguments.subspan(2));
-    }
-    std::fprintf(stderr, "handsim: unknown command '%.*s'\n\n", static_cast<int>(name.size()),
-                 name.data());
-  }
-  print_usage(stderr);
-  return kExitUsage;
+  return cli::run_program("handsim",
+                          "The simulator: the real firmware and planner against simulated devices.",
+                          kCommands, argc, argv);
 }

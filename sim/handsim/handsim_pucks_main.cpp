@@ -22,7 +22,10 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "cli/command_line.hpp"
+#include "cli/validators.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "drivers/linux/socketcan_bus.hpp"
 #include "firmware/config_parser.hpp"
@@ -67,117 +70,67 @@ struct Options {
   std::string report_path;
 };
 
-void print_usage(std::FILE* stream) {
-  std::fputs(
-      "usage: handsim-pucks --can IFACE [--tracker-pty] [--tracker-link PATH]\n"
-      "                     [--silent-after S] [--silent-puck 0..3] [--duration-s S]\n"
-      "                     [--scenario FILE --config FILE --controller-log FILE\n"
-      "                      --report FILE [--input-link PATH]]\n"
-      "  --can IFACE        SocketCAN interface the emulated BH8-282 pucks 11..14 sit on\n"
-      "  --tracker-pty      also run the Flock of Birds simulator on a pseudo-terminal\n"
-      "  --tracker-link P   make P a symbolic link to that pseudo-terminal\n"
-      "  --silent-after S   the chosen puck stops answering S seconds after start\n"
-      "  --silent-puck N    which puck: 0 F1 (default), 1 F2, 2 F3, 3 spread\n"
-      "  --duration-s S     stop after S seconds (default: until SIGINT/SIGTERM)\n"
-      "  --scenario FILE    a handsim scenario's scripted user drives the tracker (needs\n"
-      "                     --tracker-pty), handsim's object physics stops the fingers\n"
-      "  --config FILE      the configuration handctl runs with (world, keys, rate)\n"
-      "  --controller-log F handctl's output, followed to see what the user sees\n"
-      "  --report FILE      JSON: pre-shape, close, lift and the lift test's verdict\n"
-      "  --input-link P     make P a symbolic link to the user's uinput button\n"
-      "SIGUSR1 makes the chosen puck stop answering at once.\n",
-      stream);
+void add_scenario_options(CLI::App& app, Options& options, CLI::Option* tracker) {
+  CLI::Option* scenario = app.add_option("--scenario", options.scenario_path,
+                                         "a handsim scenario's scripted user drives the\n"
+                                         "tracker, handsim's object physics stops the\n"
+                                         "fingers (needs --config, --controller-log,\n"
+                                         "--report and --tracker-pty)")
+                              ->type_name("FILE");
+  CLI::Option* config = app.add_option("--config", options.config_path,
+                                       "the configuration handctl runs with (world,\nkeys, rate)")
+                            ->type_name("FILE");
+  CLI::Option* controller_log =
+      app.add_option("--controller-log", options.controller_log_path,
+                     "handctl's output, followed to see what the\nuser sees")
+          ->type_name("FILE");
+  CLI::Option* report = app.add_option("--report", options.report_path,
+                                       "JSON: pre-shape, close, lift and the lift\ntest's verdict")
+                            ->type_name("FILE");
+  CLI::Option* input_link = app.add_option("--input-link", options.input_link,
+                                           "make PATH a symbolic link to the user's\nuinput button")
+                                ->type_name("PATH");
+  scenario->needs(config)->needs(controller_log)->needs(report)->needs(tracker);
+  for (CLI::Option* option : {config, controller_log, report, input_link}) {
+    option->needs(scenario);
+  }
 }
 
-std::optional<double> parse_seconds(std::string_view option, std::string_view text) {
-  const std::string number(text);
-  char* end = nullptr;
-  const double value = std::strtod(number.c_str(), &end);
-  if (end == number.c_str() || *end != '\0' || !(value >= 0.0)) {
-    std::fprintf(stderr, "handsim-pucks: option '%.*s' needs seconds >= 0, got '%s'\n",
-                 static_cast<int>(option.size()), option.data(), number.c_str());
-    return std::nullopt;
-  }
-  return value;
-}
-
-// nullopt: exit with exit_code.
-std::optional<Options> parse_options(std::span<char*> arguments, int& exit_code) {
-  Options options;
-  exit_code = 2;
-  for (std::size_t index = 1; index < arguments.size(); ++index) {
-    const std::string_view option = arguments[index];
-    if (option == "--help" || option == "-h") {
-      print_usage(stdout);
-      exit_code = 0;
-      return std::nullopt;
-    }
-    if (option == "--tracker-pty") {
-      options.tracker = true;
-      continue;
-    }
-    if (index + 1 >= arguments.size()) {
-      std::fprintf(stderr, "handsim-pucks: option '%.*s' needs a value\n",
-                   static_cast<int>(option.size()), option.data());
-      return std::nullopt;
-    }
-    const std::string_view value = arguments[++index];
-    if (option == "--can") {
-      options.can_interface = std::string(value);
-    } else if (option == "--tracker-link") {
-      options.tracker_link = std::string(value);
-    } else if (option == "--scenario") {
-      options.scenario_path = std::string(value);
-    } else if (option == "--config") {
-      options.config_path = std::string(value);
-    } else if (option == "--controller-log") {
-      options.controller_log_path = std::string(value);
-    } else if (option == "--input-link") {
-      options.input_link = std::string(value);
-    } else if (option == "--report") {
-      options.report_path = std::string(value);
-    } else if (option == "--silent-after" || option == "--duration-s") {
-      const std::optional<double> seconds = parse_seconds(option, value);
-      if (!seconds) {
-        return std::nullopt;
-      }
-      (option == "--duration-s" ? options.duration_s : options.silent_after_s.emplace()) = *seconds;
-    } else if (option == "--silent-puck") {
-      if (value.size() != 1 || value[0] < '0' || value[0] > '3') {
-        std::fputs("handsim-pucks: option '--silent-puck' takes 0, 1, 2 or 3\n", stderr);
-        return std::nullopt;
-      }
-      options.silent_puck = static_cast<std::size_t>(value[0] - '0');
-    } else {
-      std::fprintf(stderr, "handsim-pucks: unknown option '%.*s'\n\n",
-                   static_cast<int>(option.size()), option.data());
-      print_usage(stderr);
-      return std::nullopt;
-    }
-  }
-  if (options.can_interface.empty()) {
-    std::fputs("handsim-pucks: option '--can' is required\n\n", stderr);
-    print_usage(stderr);
-    return std::nullopt;
-  }
-  const bool scenario_mode = !options.scenario_path.empty();
-  if (scenario_mode && (options.config_path.empty() || options.controller_log_path.empty() ||
-                        options.report_path.empty() || !options.tracker)) {
-    std::fputs(
-        "handsim-pucks: --scenario needs --config, --controller-log, --report and "
-        "--tracker-pty\n",
-        stderr);
-    return std::nullopt;
-  }
-  if (!scenario_mode && (!options.config_path.empty() || !options.controller_log_path.empty() ||
-                         !options.report_path.empty() || !options.input_link.empty())) {
-    std::fputs(
-        "handsim-pucks: --config, --controller-log, --report and --input-link belong to "
-        "--scenario\n",
-        stderr);
-    return std::nullopt;
-  }
-  return options;
+// nullopt: parsed; else the exit code.
+std::optional<int> parse_options(std::span<const std::string_view> arguments, Options& options) {
+  cli::CommandLine command_line(
+      "handsim-pucks",
+      "The Barrett puck emulator (BH8-282 pucks 11..14) on a SocketCAN interface,\n"
+      "and optionally the Flock of Birds simulator on a pseudo-terminal, stepped on\n"
+      "the real clock until SIGINT/SIGTERM. SIGUSR1 makes the chosen puck stop\n"
+      "answering at once.");
+  CLI::App& app = command_line.app();
+  const CLI::Validator seconds =
+      cli::number("a number of seconds >= 0", [](double value) { return value >= 0.0; });
+  app.add_option("--can", options.can_interface, "the SocketCAN interface the pucks sit on")
+      ->required()
+      ->type_name("IFACE");
+  CLI::Option* tracker = app.add_flag("--tracker-pty", options.tracker,
+                                      "also run the Flock of Birds simulator on a\n"
+                                      "pseudo-terminal");
+  app.add_option("--tracker-link", options.tracker_link,
+                 "make PATH a symbolic link to that\npseudo-terminal")
+      ->type_name("PATH");
+  app.add_option_function<double>(
+         "--silent-after", [&options](double after_s) { options.silent_after_s = after_s; },
+         "the chosen puck stops answering S seconds\nafter start")
+      ->type_name("S")
+      ->check(seconds);
+  app.add_option("--silent-puck", options.silent_puck,
+                 "which puck: 0 F1 (default), 1 F2, 2 F3,\n3 spread")
+      ->type_name("0..3")
+      ->transform(cli::whole_number(0, 3));
+  app.add_option("--duration-s", options.duration_s,
+                 "stop after S seconds (default: until\nSIGINT/SIGTERM)")
+      ->type_name("S")
+      ->check(seconds);
+  add_scenario_options(app, options, tracker);
+  return command_line.parse(arguments);
 }
 
 // Without a scenario: the wrist held still 0.3 m in front of the
@@ -370,26 +323,26 @@ void run_loop(const Options& options, drivers::PosixClock& clock, hal::TimeNs st
 }  // namespace
 
 int main(int argc, char** argv) {
-  int exit_code = 0;
-  const std::optional<Options> options =
-      parse_options(std::span<char*>(argv, static_cast<std::size_t>(argc)), exit_code);
-  if (!options) {
-    return exit_code;
+  const std::span<char*> raw(argv, static_cast<std::size_t>(argc));
+  const std::vector<std::string_view> arguments(raw.begin() + 1, raw.end());
+  Options options;
+  if (const std::optional<int> exit_code = parse_options(arguments, options)) {
+    return *exit_code;
   }
 
   drivers::PosixClock clock;
   drivers::SocketCanBus bus(clock);
   std::string error;
-  if (bus.open(options->can_interface, error) != hal::Status::ok) {
-    std::fprintf(stderr, "handsim-pucks: CAN interface '%s': %s\n", options->can_interface.c_str(),
+  if (bus.open(options.can_interface, error) != hal::Status::ok) {
+    std::fprintf(stderr, "handsim-pucks: CAN interface '%s': %s\n", options.can_interface.c_str(),
                  error.c_str());
     return 1;
   }
   // The models load before the pucks power up: on a slow guest this takes
   // seconds, which the emulated hand must not spend already running.
   std::unique_ptr<ScenarioMode> scenario;
-  if (!options->scenario_path.empty()) {
-    scenario = start_scenario(*options, clock);
+  if (!options.scenario_path.empty()) {
+    scenario = start_scenario(options, clock);
     if (!scenario) {
       return 1;
     }
@@ -405,36 +358,36 @@ int main(int argc, char** argv) {
       scenario ? scenario->user->wrist() : static_cast<const sim::WristTrajectory&>(still_wrist);
   sim::PtySerialPort pty;
   std::optional<sim::FlockTrackerSimulator> tracker;
-  if (options->tracker) {
+  if (options.tracker) {
     if (pty.open() != hal::Status::ok) {
       std::fprintf(stderr, "handsim-pucks: pseudo-terminal: %s\n", pty.error_message().c_str());
       return 1;
     }
-    if (!options->tracker_link.empty()) {
-      ::unlink(options->tracker_link.c_str());
-      if (::symlink(pty.slave_path().c_str(), options->tracker_link.c_str()) != 0) {
-        std::perror(("handsim-pucks: symlink " + options->tracker_link).c_str());
+    if (!options.tracker_link.empty()) {
+      ::unlink(options.tracker_link.c_str());
+      if (::symlink(pty.slave_path().c_str(), options.tracker_link.c_str()) != 0) {
+        std::perror(("handsim-pucks: symlink " + options.tracker_link).c_str());
         return 1;
       }
     }
     tracker.emplace(pty, wrist, sim::FlockTrackerConfig{});
     std::printf("handsim-pucks: tracker on %s%s%s\n", pty.slave_path().c_str(),
-                options->tracker_link.empty() ? "" : " as ", options->tracker_link.c_str());
+                options.tracker_link.empty() ? "" : " as ", options.tracker_link.c_str());
   }
-  std::printf("handsim-pucks: BH8-282 pucks 11..14 on %s\n", options->can_interface.c_str());
+  std::printf("handsim-pucks: BH8-282 pucks 11..14 on %s\n", options.can_interface.c_str());
   std::fflush(stdout);
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   std::signal(SIGUSR1, on_silence_signal);
-  run_loop(*options, clock, start_ns, hand, tracker, scenario.get());
+  run_loop(options, clock, start_ns, hand, tracker, scenario.get());
   print_counters(hand, tracker);
-  for (const std::string* link : {&options->tracker_link, &options->input_link}) {
+  for (const std::string* link : {&options.tracker_link, &options.input_link}) {
     if (!link->empty()) {
       ::unlink(link->c_str());
     }
   }
-  if (scenario && !write_scenario_report(*scenario, options->report_path)) {
+  if (scenario && !write_scenario_report(*scenario, options.report_path)) {
     return 1;
   }
   return 0;
