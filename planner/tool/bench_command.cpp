@@ -109,20 +109,8 @@ void put(nlohmann::json& report, const char* key, std::optional<double> value,
   }
 }
 
-nlohmann::json run_bench(const BenchOptions& options) {
-  nlohmann::json report;
-  report["missing"] = nlohmann::json::array();
-  report["notes"] = nlohmann::json::object();
-  report["quick"] = options.quick;
-  const std::string model = cpu_model();
-  report["machine"] = {
-      {"nproc", std::thread::hardware_concurrency()},
-      {"cpu_model", model.empty() ? nlohmann::json(nullptr) : nlohmann::json(model)}};
-  // The yardstick of this machine's speed, set beside every absolute figure:
-  // Qhull's epsilon on the same 4-contact grasps (machine.yardstick_*).
-  report["medians"] = nlohmann::json::object();
-  nlohmann::json& medians = report["medians"];
-
+// Epsilon (fast vs Qhull, the machine's yardstick) and stage 1 on one core.
+void add_epsilon_and_stage1(const BenchOptions& options, nlohmann::json& report) {
   // Epsilon: medians over rounds of 16 four-contact grasps.
   const int epsilon_rounds = options.quick ? 3 : 31;
   const planner::quality::EpsilonSpeed epsilon =
@@ -130,7 +118,9 @@ nlohmann::json run_bench(const BenchOptions& options) {
   put(report, "epsilon_fast_us_4c", epsilon.epsilon_fast_us_4c);
   put(report, "epsilon_qhull_us_4c", epsilon.epsilon_qhull_us_4c);
   put(report, "epsilon_speedup_vs_qhull", epsilon.epsilon_speedup_vs_qhull);
-  medians["epsilon"] = {{"rounds", epsilon_rounds}, {"over", "rounds of 16 grasps"}};
+  report["medians"]["epsilon"] = {{"rounds", epsilon_rounds}, {"over", "rounds of 16 grasps"}};
+  // The yardstick of this machine's speed, set beside every absolute figure:
+  // Qhull's epsilon on the same 4-contact grasps (machine.yardstick_*).
   report["machine"]["yardstick_epsilon_qhull_us_4c"] = epsilon.epsilon_qhull_us_4c;
 
   // Stage 1 on one core.
@@ -150,7 +140,9 @@ nlohmann::json run_bench(const BenchOptions& options) {
                               {"mesh_triangles", stage1.mesh_triangles},
                               {"legal_fraction", stage1.legal_fraction},
                               {"ode_query_fraction", stage1.ode_query_fraction}};
+}
 
+void add_stage1_convergence(const BenchOptions& options, nlohmann::json& report) {
   // Stage-1 convergence: steps and CPU time until the first negative-energy
   // candidate (potential force closure), built-in objects x 8 approaches. A
   // run that never gets there counts at the step limit (censored), so the
@@ -178,14 +170,16 @@ nlohmann::json run_bench(const BenchOptions& options) {
   report["stage1_first_negative_runs"] = runs_reached;
   report["notes"]["stage1_first_negative_steps_median"] = convergence_note;
   report["notes"]["stage1_first_negative_ms_median"] = convergence_note;
-  medians["stage1_first_negative"] = {
+  report["medians"]["stage1_first_negative"] = {
       {"runs", convergence.runs},
       {"converged", convergence.converged},
       {"max_steps", convergence.max_steps},
       {"over", "built-in objects x " + std::to_string(convergence_options.directions) +
                    " approach directions"}};
+}
 
 #if GRASP_TOOL_HAS_STAGE2_BENCH
+planner::online::Stage2BenchOptions stage2_bench_options(const BenchOptions& options) {
   planner::online::Stage2BenchOptions stage2_options;
   if (options.quick) {
     stage2_options.objects = {"cylinder"};
@@ -194,7 +188,11 @@ nlohmann::json run_bench(const BenchOptions& options) {
     stage2_options.stage1_steps_per_direction = 300;
     stage2_options.lift_tests_per_run = 1;
   }
-  planner::online::StdThreadExecutor executor;
+  return stage2_options;
+}
+
+void add_stage2_closings(const planner::online::Stage2BenchOptions& stage2_options,
+                         nlohmann::json& report) {
   const planner::online::Stage2Bench stage2 =
       planner::online::measure_stage2_closings(stage2_options);
   put(report, "stage2_closings_per_s",
@@ -215,7 +213,41 @@ nlohmann::json run_bench(const BenchOptions& options) {
   report["stage2_details"] = {{"closings_timed", stage2.stage2_closings_timed},
                               {"closings_per_wall_s", stage2.stage2_closings_per_wall_s},
                               {"force_closure_by_material", materials}};
+}
 
+nlohmann::json user_success_mode_json(const planner::online::UserSuccessMode& mode) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& row : mode.objects) {
+    objects.push_back({{"object", row.name},
+                       {"runs", row.runs},
+                       {"solved", row.solved},
+                       {"valid", row.valid},
+                       {"held", row.held},
+                       {"success_rate", row.success.rate},
+                       {"success_wilson95", {row.success.low, row.success.high}}});
+  }
+  return nlohmann::json{{"seeds", mode.seeds},
+                        {"runs", mode.runs},
+                        {"successes", mode.successes},
+                        {"success_rate", mode.success.rate},
+                        {"success_wilson95", {mode.success.low, mode.success.high}},
+                        {"solved", mode.solved},
+                        {"time_to_first_solution_s_median", mode.time_to_first_solution_s_median},
+                        {"time_to_first_solution_s_p95", mode.time_to_first_solution_s_p95},
+                        {"first_shown_epsilon_median", mode.first_shown_epsilon_median},
+                        {"lift_tests", mode.lift_tests},
+                        {"lift_held", mode.lift_held},
+                        {"solutions_checked", mode.solutions_checked},
+                        {"solutions_invalid", mode.solutions_invalid},
+                        {"deepest_link_depth_mm", 1e3 * mode.deepest_link_depth_m},
+                        {"stage2_closings", mode.stage2_closings},
+                        {"stage2_invalid_posture", mode.stage2_invalid_posture},
+                        {"containment_check_cpu_s", mode.check_cpu_s},
+                        {"objects", objects}};
+}
+
+void add_user_success(const BenchOptions& options, planner::online::StdThreadExecutor& executor,
+                      nlohmann::json& report) {
   // What the user gets (issue 15): random user approaches, the first grasp
   // shown, checked for validity by containment and lift-tested; seeds on
   // and off over the same approaches.
@@ -258,39 +290,9 @@ nlohmann::json run_bench(const BenchOptions& options) {
       seeds_on.runs > 0 ? std::optional<double>(seeds_on.success.rate) : std::nullopt, "no run");
   put(report, "user_success_rate_seeds_off",
       seeds_off.runs > 0 ? std::optional<double>(seeds_off.success.rate) : std::nullopt, "no run");
-  const auto mode_json = [&](const planner::online::UserSuccessMode& mode) {
-    nlohmann::json objects = nlohmann::json::array();
-    for (const auto& row : mode.objects) {
-      objects.push_back({{"object", row.name},
-                         {"runs", row.runs},
-                         {"solved", row.solved},
-                         {"valid", row.valid},
-                         {"held", row.held},
-                         {"success_rate", row.success.rate},
-                         {"success_wilson95", {row.success.low, row.success.high}}});
-    }
-    return nlohmann::json{{"seeds", mode.seeds},
-                          {"runs", mode.runs},
-                          {"successes", mode.successes},
-                          {"success_rate", mode.success.rate},
-                          {"success_wilson95", {mode.success.low, mode.success.high}},
-                          {"solved", mode.solved},
-                          {"time_to_first_solution_s_median", mode.time_to_first_solution_s_median},
-                          {"time_to_first_solution_s_p95", mode.time_to_first_solution_s_p95},
-                          {"first_shown_epsilon_median", mode.first_shown_epsilon_median},
-                          {"lift_tests", mode.lift_tests},
-                          {"lift_held", mode.lift_held},
-                          {"solutions_checked", mode.solutions_checked},
-                          {"solutions_invalid", mode.solutions_invalid},
-                          {"deepest_link_depth_mm", 1e3 * mode.deepest_link_depth_m},
-                          {"stage2_closings", mode.stage2_closings},
-                          {"stage2_invalid_posture", mode.stage2_invalid_posture},
-                          {"containment_check_cpu_s", mode.check_cpu_s},
-                          {"objects", objects}};
-  };
   report["user_success"] = {
-      {"seeds_on", mode_json(seeds_on)},
-      {"seeds_off", mode_json(seeds_off)},
+      {"seeds_on", user_success_mode_json(seeds_on)},
+      {"seeds_off", user_success_mode_json(seeds_off)},
       {"method",
        "per object " + std::to_string(user_options.runs_per_object) +
            " random user approaches (direction level to " +
@@ -303,8 +305,12 @@ nlohmann::json run_bench(const BenchOptions& options) {
            " s whose links reach at most 1 mm into the object (ray-parity containment of link "
            "volume samples every 1.5 mm, exact distance of those inside) and which holds the "
            "lift test; unsolved runs fail; Wilson 95 % intervals"}};
-  medians["time_to_first_solution"] = {{"runs", seeds_on.runs},
-                                       {"over", "random user approaches, seeds on"}};
+  report["medians"]["time_to_first_solution"] = {{"runs", seeds_on.runs},
+                                                 {"over", "random user approaches, seeds on"}};
+}
+
+void add_energy_space_effect(const planner::online::Stage2BenchOptions& stage2_options,
+                             nlohmann::json& report) {
   // Issue 5: the stage-1 energy space's effect on stage 2, same candidate
   // collection as the closing figures (--quick: its tiny counts).
   const planner::online::EnergySpaceComparison spaces =
@@ -336,6 +342,27 @@ nlohmann::json run_bench(const BenchOptions& options) {
            std::to_string(stage2_options.candidates_per_object) +
            " candidates per object, each closed once with the default GraspCheck and material; "
            "rates over converged closings; CPU of the collecting thread"}};
+}
+#endif
+
+nlohmann::json run_bench(const BenchOptions& options) {
+  nlohmann::json report;
+  report["missing"] = nlohmann::json::array();
+  report["notes"] = nlohmann::json::object();
+  report["quick"] = options.quick;
+  const std::string model = cpu_model();
+  report["machine"] = {
+      {"nproc", std::thread::hardware_concurrency()},
+      {"cpu_model", model.empty() ? nlohmann::json(nullptr) : nlohmann::json(model)}};
+  report["medians"] = nlohmann::json::object();
+  add_epsilon_and_stage1(options, report);
+  add_stage1_convergence(options, report);
+#if GRASP_TOOL_HAS_STAGE2_BENCH
+  const planner::online::Stage2BenchOptions stage2_options = stage2_bench_options(options);
+  add_stage2_closings(stage2_options, report);
+  planner::online::StdThreadExecutor executor;
+  add_user_success(options, executor, report);
+  add_energy_space_effect(stage2_options, report);
 #else
   for (const char* key :
        {"stage2_closings_per_s", "time_to_first_solution_s_median", "time_to_first_solution_s_p95",

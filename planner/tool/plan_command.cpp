@@ -267,51 +267,34 @@ nlohmann::json solution_json(const planner::models::HandModel& hand,
   return solution;
 }
 
-int run(const PlanOptions& options) {
-  const planner::models::HandModel hand = planner::models::load_hand(options.hand);
-  planner::models::ObjectModel object =
-      planner::models::load_object_by_name_or_path(options.object, options.object_scale);
-  if (options.density_kg_per_m3 > 0.0) {
-    object.density_kg_per_m3 = options.density_kg_per_m3;
-  }
-  const Vector3 center_Object = object.mass.center_of_mass_m;
-  const Pose X_ObjectWrist = wrist_pose(hand, center_Object, options.approach_from);
-
-  const bool deterministic = options.work_slices > 0;
-  planner::online::SteadyMonotonicClock steady_clock;
-  SliceClock slice_clock;
-  const planner::MonotonicClock& clock =
-      deterministic ? static_cast<const planner::MonotonicClock&>(slice_clock) : steady_clock;
-  planner::LatestValueBox<planner::online::WristPoseInput> wrist_box;
-  planner::LatestValueBox<planner::online::SolutionSnapshot> snapshot_box;
-  planner::online::OnlineGraspPlannerConfig config;
-  config.tester_count = deterministic ? 1 : options.threads;
-  config.seed = options.seed;
-  config.pipeline.deterministic_stage1_steps = kSliceStage1Steps;
-  config.pipeline.deterministic_tests = kSliceTests;
-  planner::online::OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
-                                              X_ObjectWrist);
-  if (deterministic) {
-    // On this thread; the planner's per-thread ODE state is set up by its
-    // first slice and torn down with it, also on this thread.
+// Plans for the time limit on the planner's threads, or the fixed work on
+// this thread (the planner's per-thread ODE state is set up by its first
+// slice and torn down with it, also on this thread).
+void plan(planner::online::OnlineGraspPlanner& planner, SliceClock& slice_clock,
+          const PlanOptions& options) {
+  if (options.work_slices > 0) {
     for (std::size_t slice = 0; slice < options.work_slices; ++slice) {
       planner.run_deterministic_slice();
       slice_clock.advance_ns(static_cast<std::int64_t>(std::llround(kSlice_s * 1e9)));
     }
-  } else {
-    planner::online::StdThreadExecutor executor;
-    if (!planner.start(executor)) {
-      planner.stop();
-      throw std::runtime_error("could not start the planner threads");
-    }
-    std::this_thread::sleep_for(std::chrono::duration<double>(options.time_limit_s));
-    planner.stop();
+    return;
   }
+  planner::online::StdThreadExecutor executor;
+  if (!planner.start(executor)) {
+    planner.stop();
+    throw std::runtime_error("could not start the planner threads");
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(options.time_limit_s));
+  planner.stop();
+}
 
-  const auto counters = planner.pipeline().counters();
-  nlohmann::json report;
+// report["solutions"] (best first) and, with --lift-test, each solution's
+// lift test and the share held; the lift test runs here, on this thread.
+void add_solutions(const planner::models::HandModel& hand,
+                   const planner::models::ObjectModel& object,
+                   const planner::online::OnlineGraspPlanner& planner, const PlanOptions& options,
+                   nlohmann::json& report) {
   nlohmann::json solutions = nlohmann::json::array();
-  // The lift test runs here, after planning, on this thread.
   std::unique_ptr<planner::models::OdeThreadScope> ode;
   std::unique_ptr<planner::closing::LiftTest> lift_test;
   if (options.lift_test) {
@@ -341,6 +324,12 @@ int run(const PlanOptions& options) {
             : nlohmann::json(static_cast<double>(held) / static_cast<double>(solutions.size()));
   }
   report["solutions"] = solutions;
+}
+
+void add_counters(const planner::online::OnlineGraspPlanner& planner, const PlanOptions& options,
+                  nlohmann::json& report) {
+  const auto counters = planner.pipeline().counters();
+  const bool deterministic = options.work_slices > 0;
   // Deterministic: simulated time, a slice's solutions counted at its end.
   report["time_to_first_solution_s"] =
       counters.first_solution_ns >= 0
@@ -361,16 +350,47 @@ int run(const PlanOptions& options) {
   report["candidates_dropped"] = counters.candidates_dropped;
   report["tester_threads"] = deterministic ? 0 : options.threads;
   report["deterministic_work_slices"] = options.work_slices;
+}
+
+int run(const PlanOptions& options) {
+  const planner::models::HandModel hand = planner::models::load_hand(options.hand);
+  planner::models::ObjectModel object =
+      planner::models::load_object_by_name_or_path(options.object, options.object_scale);
+  if (options.density_kg_per_m3 > 0.0) {
+    object.density_kg_per_m3 = options.density_kg_per_m3;
+  }
+  const Vector3 center_Object = object.mass.center_of_mass_m;
+  const Pose X_ObjectWrist = wrist_pose(hand, center_Object, options.approach_from);
+
+  const bool deterministic = options.work_slices > 0;
+  planner::online::SteadyMonotonicClock steady_clock;
+  SliceClock slice_clock;
+  const planner::MonotonicClock& clock =
+      deterministic ? static_cast<const planner::MonotonicClock&>(slice_clock) : steady_clock;
+  planner::LatestValueBox<planner::online::WristPoseInput> wrist_box;
+  planner::LatestValueBox<planner::online::SolutionSnapshot> snapshot_box;
+  planner::online::OnlineGraspPlannerConfig config;
+  config.tester_count = deterministic ? 1 : options.threads;
+  config.seed = options.seed;
+  config.pipeline.deterministic_stage1_steps = kSliceStage1Steps;
+  config.pipeline.deterministic_tests = kSliceTests;
+  planner::online::OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
+                                              X_ObjectWrist);
+  plan(planner, slice_clock, options);
+
+  nlohmann::json report;
+  add_solutions(hand, object, planner, options, report);
+  add_counters(planner, options, report);
   report["object_mass_kg"] = object.mass_kg();
   report["X_ObjectWrist"] = planner::to_row_major(X_ObjectWrist);
   if (options.json) {
     std::printf("%s\n", report.dump(2).c_str());
   } else {
-    std::printf("%zu solutions, %llu closings, first after %s s\n", solutions.size(),
-                static_cast<unsigned long long>(counters.stage2_closings),
+    std::printf("%zu solutions, %llu closings, first after %s s\n", report["solutions"].size(),
+                static_cast<unsigned long long>(planner.pipeline().counters().stage2_closings),
                 report["time_to_first_solution_s"].dump().c_str());
   }
-  return 0;
+  return cli::kExitOk;
 }
 
 }  // namespace
