@@ -28,15 +28,19 @@ targets_with_label() {
 ./toolchain/install-deps.sh
 phase_done "dependencies"
 
-# Formatting is enforced: every C++ source as .clang-format says.
-find firmware hal planner drivers sim tests \( -name '*.cpp' -o -name '*.hpp' \) -print0 |
-  xargs -0 clang-format --dry-run --Werror
+# Formatting first (no build needed): every C++ source as .clang-format says.
+./toolchain/lint.sh --format-only
 phase_done "clang-format check"
 
 cmake --preset host >/dev/null
 cmake --build --preset host
 ctest --preset host -j2 "$@"
 phase_done "host build and tests"
+
+# clang-tidy's curated checks on the product's sources (toolchain/lint.sh;
+# the host build made the compile database and generated headers it reads).
+./toolchain/lint.sh build
+phase_done "lint (clang-format, clang-tidy)"
 
 # ThreadSanitizer: only the executables that hold threads-labelled tests are
 # built; the list comes from the host build.

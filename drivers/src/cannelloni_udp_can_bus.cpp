@@ -11,6 +11,8 @@
 #include <cstring>
 #include <utility>
 
+#include "hal/errno_text.hpp"
+
 namespace drivers {
 
 namespace {
@@ -171,7 +173,7 @@ hal::Status CannelloniUdpCanBus::open(const CannelloniUdpConfig& config) {
   }
   socket_fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (socket_fd_ < 0) {
-    error_message_ = std::string("cannelloni: socket: ") + std::strerror(errno);
+    error_message_ = std::string("cannelloni: socket: ") + hal::errno_text(errno);
     return hal::Status::io_error;
   }
   sockaddr_in bind_address{};
@@ -181,7 +183,7 @@ hal::Status CannelloniUdpCanBus::open(const CannelloniUdpConfig& config) {
   if (::bind(socket_fd_, reinterpret_cast<const sockaddr*>(&bind_address), sizeof bind_address) !=
       0) {
     error_message_ = "cannelloni: bind " + config.local_address + ":" +
-                     std::to_string(config.local_port) + ": " + std::strerror(errno);
+                     std::to_string(config.local_port) + ": " + hal::errno_text(errno);
     return hal::Status::io_error;
   }
   socklen_t length = sizeof bind_address;

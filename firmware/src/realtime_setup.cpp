@@ -14,13 +14,11 @@
 #include <string>
 #include <utility>
 
+#include "hal/errno_text.hpp"
+
 namespace firmware {
 
 namespace {
-
-std::string errno_text(int error_number) {
-  return std::strerror(error_number);
-}
 
 // Leaves room below the pre-faulted region for the frames of the trampoline
 // and of functions called later, so pre-faulting never overflows the stack.
@@ -32,7 +30,7 @@ void lock_process_memory(RtSetupReport& report) {
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
     const int error_number = errno;
     report.failures.push_back(
-        "mlockall(MCL_CURRENT|MCL_FUTURE) failed: " + errno_text(error_number) +
+        "mlockall(MCL_CURRENT|MCL_FUTURE) failed: " + hal::errno_text(error_number) +
         " (needs CAP_IPC_LOCK or a memlock limit; see ulimit -l)");
   }
 }
@@ -62,7 +60,7 @@ bool CpuWakeLatencyRequest::acquire(RtSetupReport& report) {
   if (fd < 0) {
     const int error_number = errno;
     report.notes.push_back(std::string("no CPU wake-up latency request: open ") + kDevice + ": " +
-                           errno_text(error_number) +
+                           hal::errno_text(error_number) +
                            " (idle CPUs may halt; wake-ups pay the exit latency)");
     return false;
   }
@@ -71,7 +69,7 @@ bool CpuWakeLatencyRequest::acquire(RtSetupReport& report) {
     const int error_number = errno;
     ::close(fd);
     report.notes.push_back(std::string("no CPU wake-up latency request: write ") + kDevice + ": " +
-                           errno_text(error_number));
+                           hal::errno_text(error_number));
     return false;
   }
   fd_ = fd;
@@ -128,7 +126,7 @@ bool SpecifiedThread::start(const ThreadSpec& spec, bool best_effort, std::funct
                                     : std::string("SCHED_OTHER")) +
                                (spec.cpu >= 0 ? " on CPU " + std::to_string(spec.cpu) : "");
     report.failures.push_back("thread " + name + ": cannot start with " + wanted + ": " +
-                              errno_text(result) +
+                              hal::errno_text(result) +
                               " (needs CAP_SYS_NICE or an rtprio limit, and the CPU must exist)");
     if (!best_effort) {
       return false;
@@ -140,8 +138,8 @@ bool SpecifiedThread::start(const ThreadSpec& spec, bool best_effort, std::funct
     result = pthread_create(&thread_, &attributes, &SpecifiedThread::trampoline, this);
     pthread_attr_destroy(&attributes);
     if (result != 0) {
-      report.failures.push_back(
-          "thread " + name + ": cannot start even with default attributes: " + errno_text(result));
+      report.failures.push_back("thread " + name + ": cannot start even with default attributes: " +
+                                hal::errno_text(result));
       return false;
     }
   }

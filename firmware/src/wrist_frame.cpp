@@ -8,7 +8,7 @@ planner::Pose tracker_sensor_pose(const hal::WristSample& sample) noexcept {
   for (int row = 0; row < 3; ++row) {
     for (int column = 0; column < 3; ++column) {
       X_TrackerSensor.matrix()(row, column) =
-          sample.rotation[static_cast<std::size_t>(row * 3 + column)];
+          sample.rotation[static_cast<std::size_t>(row) * 3 + static_cast<std::size_t>(column)];
     }
     X_TrackerSensor.matrix()(row, 3) = sample.position_m[static_cast<std::size_t>(row)];
   }

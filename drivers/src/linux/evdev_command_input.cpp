@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hal/errno_text.hpp"
+
 namespace drivers {
 
 static_assert(sizeof(input_event) <= 24, "partial buffer must hold one input_event");
@@ -52,7 +54,7 @@ hal::Status EvdevCommandInput::open(std::string_view device_path, std::string& e
   const std::string path(device_path);
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
-    error = "cannot open input device '" + path + "': " + std::strerror(errno);
+    error = "cannot open input device '" + path + "': " + hal::errno_text(errno);
     return hal::Status::io_error;
   }
   adopt_fd(fd);

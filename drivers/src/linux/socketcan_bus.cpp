@@ -17,15 +17,10 @@
 #include <cstring>
 
 #include "drivers/linux/socketcan_error_frames.hpp"
+#include "hal/errno_text.hpp"
 
 namespace drivers {
-namespace {
-
-std::string errno_text(int error_number) {
-  return std::strerror(error_number);
-}
-
-}  // namespace
+namespace {}  // namespace
 
 SocketCanBus::SocketCanBus(const hal::Clock& clock) noexcept : clock_(clock) {}
 
@@ -51,7 +46,7 @@ hal::Status SocketCanBus::open(std::string_view interface_name, std::string& err
   const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
   if (fd < 0) {
     const int socket_errno = errno;
-    error = "socket(PF_CAN, SOCK_RAW, CAN_RAW) failed: " + errno_text(socket_errno);
+    error = "socket(PF_CAN, SOCK_RAW, CAN_RAW) failed: " + hal::errno_text(socket_errno);
     if (socket_errno == EAFNOSUPPORT || socket_errno == EPROTONOSUPPORT) {
       error +=
           " (this kernel has no SocketCAN support: load can and can_raw, or use "
@@ -62,7 +57,7 @@ hal::Status SocketCanBus::open(std::string_view interface_name, std::string& err
   ifreq request{};
   std::memcpy(request.ifr_name, name.c_str(), name.size() + 1);
   if (::ioctl(fd, SIOCGIFINDEX, &request) < 0) {
-    error = "CAN interface '" + name + "' does not exist (" + errno_text(errno) +
+    error = "CAN interface '" + name + "' does not exist (" + hal::errno_text(errno) +
             "); for a virtual bus: ip link add dev " + name + " type vcan";
     ::close(fd);
     return hal::Status::closed;
@@ -75,7 +70,7 @@ hal::Status SocketCanBus::open(std::string_view interface_name, std::string& err
   }
   const can_err_mask_t error_mask = CAN_ERR_MASK;
   if (::setsockopt(fd, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &error_mask, sizeof(error_mask)) < 0) {
-    error = "CAN interface '" + name + "': enabling error frames failed: " + errno_text(errno);
+    error = "CAN interface '" + name + "': enabling error frames failed: " + hal::errno_text(errno);
     ::close(fd);
     return hal::Status::io_error;
   }
@@ -83,7 +78,7 @@ hal::Status SocketCanBus::open(std::string_view interface_name, std::string& err
   address.can_family = AF_CAN;
   address.can_ifindex = index;
   if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) < 0) {
-    error = "CAN interface '" + name + "': bind failed: " + errno_text(errno);
+    error = "CAN interface '" + name + "': bind failed: " + hal::errno_text(errno);
     ::close(fd);
     return hal::Status::io_error;
   }

@@ -9,6 +9,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "hal/errno_text.hpp"
+
 namespace drivers {
 namespace {
 
@@ -57,7 +59,7 @@ hal::Status TermiosSerialPort::open(std::string_view device_path, std::string& e
   const std::string path(device_path);
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
-    error = "cannot open serial device '" + path + "': " + std::strerror(errno);
+    error = "cannot open serial device '" + path + "': " + hal::errno_text(errno);
     return errno == ENOENT ? hal::Status::closed : hal::Status::io_error;
   }
   if (::isatty(fd) == 0) {

@@ -72,7 +72,10 @@ ModelsDirectorySearch search_models_directory(
 }
 
 ModelsDirectorySearch find_models_directory(std::string_view explicit_dir) {
-  const char* environment = std::getenv(std::string(kModelsDirEnvironmentVariable).c_str());
+  // Configuration time, before any thread of ours starts or anyone calls
+  // setenv: getenv cannot race here.
+  const char* environment = std::getenv(  // NOLINT(concurrency-mt-unsafe)
+      std::string(kModelsDirEnvironmentVariable).c_str());
   return search_models_directory(models_directory_candidates(
       explicit_dir, environment != nullptr ? environment : "", executable_path(), HAND_MODELS_DIR));
 }

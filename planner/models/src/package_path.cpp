@@ -17,7 +17,10 @@ PackagePath PackagePath::default_path(std::string_view explicit_models_dir) {
   } else {
     path.models_problem_ = models.error_message();
   }
-  if (const char* extra = std::getenv("HAND_PACKAGE_PATH"); extra != nullptr) {
+  // Configuration time (hand loading), and nothing in the process calls
+  // setenv: getenv cannot race.
+  if (const char* extra = std::getenv("HAND_PACKAGE_PATH");  // NOLINT(concurrency-mt-unsafe)
+      extra != nullptr) {
     std::stringstream entries(extra);
     std::string entry;
     while (std::getline(entries, entry, ':')) {

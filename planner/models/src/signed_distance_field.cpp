@@ -281,7 +281,7 @@ void SignedDistanceField::build_cell_lists(const std::vector<int>& closest) {
     for (int j = 0; j + 1 < ny_; ++j) {
       for (int i = 0; i + 1 < nx_; ++i, ++cell) {
         // Sorted, distinct, padded with -1: the key of the cell's set.
-        std::array<std::int32_t, 8> set;
+        std::array<std::int32_t, 8> set{};
         set.fill(-1);
         std::size_t count = 0;
         for (int corner = 0; corner < 8; ++corner) {

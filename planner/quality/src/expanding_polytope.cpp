@@ -47,8 +47,8 @@ double factorial(int n) {
 std::size_t max_facets_of_polytope(std::size_t vertex_count, int dimension) noexcept {
   const auto n = static_cast<double>(vertex_count);
   const int d = dimension;
-  if (vertex_count < static_cast<std::size_t>(d + 1)) {
-    return static_cast<std::size_t>(d + 1);
+  if (vertex_count < static_cast<std::size_t>(d) + 1) {
+    return static_cast<std::size_t>(d) + 1;
   }
   // Facets of the cyclic polytope C(n, d), the maximum over simplicial spheres.
   double facets = 0.0;
@@ -137,7 +137,7 @@ bool ExpandingPolytope<D>::make_facet_geometry(Facet& facet) noexcept {
   std::array<Point, D - 1> basis;
   double area = 1.0;
   for (int k = 0; k < D - 1; ++k) {
-    Point edge = vertices_[facet.vertex[static_cast<std::size_t>(k + 1)]] - base;
+    Point edge = vertices_[facet.vertex[static_cast<std::size_t>(k) + 1]] - base;
     const double edge_norm = edge.norm();
     for (int pass = 0; pass < 2; ++pass) {
       for (int j = 0; j < k; ++j) {
@@ -464,14 +464,14 @@ bool ExpandingPolytope<D>::add_vertex(const Point& point, std::int32_t first_vis
         suffix[static_cast<std::size_t>(i)] =
             (static_cast<std::uint64_t>(sorted[static_cast<std::size_t>(i)] >> 8)
              << (16 * (count - 1 - i))) |
-            suffix[static_cast<std::size_t>(i + 1)];
+            suffix[static_cast<std::size_t>(i) + 1];
       }
       std::uint64_t prefix = 0;
       for (int skip = 0; skip < count; ++skip) {
         // (A shift by 64 is undefined: the first key is the suffix alone.)
         const std::uint64_t key = skip == 0 ? suffix[1]
                                             : (prefix << (16 * (count - 1 - skip))) |
-                                                  suffix[static_cast<std::size_t>(skip + 1)];
+                                                  suffix[static_cast<std::size_t>(skip) + 1];
         keys[static_cast<std::size_t>(skip)] =
             LinkEntry{key, id, static_cast<int>(sorted[static_cast<std::size_t>(skip)] & 0xffu)};
         prefix = (prefix << 16) | (sorted[static_cast<std::size_t>(skip)] >> 8);

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "hal/errno_text.hpp"
+
 namespace sim {
 
 PtySerialPort::~PtySerialPort() {
@@ -22,7 +24,7 @@ PtySerialPort::~PtySerialPort() {
 
 hal::Status PtySerialPort::open() noexcept {
   const auto fail = [this](const char* what) {
-    error_message_ = std::string(what) + ": " + std::strerror(errno);
+    error_message_ = std::string(what) + ": " + hal::errno_text(errno);
     return hal::Status::io_error;
   };
   master_fd_ = ::posix_openpt(O_RDWR | O_NOCTTY | O_NONBLOCK);

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "hal/errno_text.hpp"
+
 namespace sim::detail {
 
 namespace {
@@ -57,7 +59,7 @@ void make_world_thread_timely(const firmware::ThreadTable& threads,
     const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
     if (error != 0) {
       failures.push_back("device thread: SCHED_FIFO " + std::to_string(param.sched_priority) +
-                         " refused: " + std::strerror(error));
+                         " refused: " + hal::errno_text(error));
     }
   }
   if (rt.cpu < 0) {
@@ -69,7 +71,7 @@ void make_world_thread_timely(const firmware::ThreadTable& threads,
   const int error = pthread_setaffinity_np(pthread_self(), sizeof set, &set);
   if (error != 0) {
     failures.push_back("device thread: CPU " + std::to_string(rt.cpu) +
-                       " refused: " + std::strerror(error));
+                       " refused: " + hal::errno_text(error));
   }
 }
 

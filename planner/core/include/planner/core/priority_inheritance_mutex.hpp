@@ -10,7 +10,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 
 namespace planner {
 
@@ -46,13 +45,14 @@ class PriorityInheritanceMutex {
  private:
   static void check(int error, const char* operation) noexcept {
     if (error != 0) {
-      std::fprintf(stderr, "PriorityInheritanceMutex: %s failed: %s\n", operation,
-                   std::strerror(error));
+      // The errno number, not its text: strerror is not thread-safe and the
+      // text would allocate on the way to abort.
+      std::fprintf(stderr, "PriorityInheritanceMutex: %s failed: errno %d\n", operation, error);
       std::abort();
     }
   }
 
-  pthread_mutex_t mutex_;
+  pthread_mutex_t mutex_{};
   bool inherits_priority_ = false;
 };
 

@@ -69,9 +69,9 @@ class SignedDistanceField {
     Vector3 a;
     Vector3 ab;
     Vector3 ac;
-    double ab_ab;
-    double ab_ac;
-    double ac_ac;
+    double ab_ab = 0.0;
+    double ab_ac = 0.0;
+    double ac_ac = 0.0;
   };
 
   Vector3 origin_ = Vector3::Zero();

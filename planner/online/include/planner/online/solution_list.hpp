@@ -55,7 +55,7 @@ class SolutionList {
  private:
   struct Entry {
     TestedGrasp grasp;
-    double score;
+    double score = 0.0;
   };
   double score_of(const TestedGrasp& grasp, const Pose& X_ObjectHandNow) const noexcept;
   bool is_duplicate(const TestedGrasp& a, const TestedGrasp& b) const noexcept;

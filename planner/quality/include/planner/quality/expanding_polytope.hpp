@@ -90,19 +90,19 @@ class ExpandingPolytope {
     bool exact = false;  // plane and area from the vertices, not from the pencil
   };
   struct HorizonRidge {
-    std::array<std::uint16_t, D> vertex;  // the new facet's vertices (apex at apex_slot)
-    int apex_slot;
-    std::uint64_t vertex_mask;  // the ridge's D-1 vertices (mask_keys_)
-    std::int32_t outside_facet;
-    int outside_slot;
+    std::array<std::uint16_t, D> vertex{};  // the new facet's vertices (apex at apex_slot)
+    int apex_slot = 0;
+    std::uint64_t vertex_mask = 0;  // the ridge's D-1 vertices (mask_keys_)
+    std::int32_t outside_facet = -1;
+    int outside_slot = 0;
     Point visible_normal;  // plane of the visible facet this ridge bounded
-    double visible_offset;
-    double visible_distance;
+    double visible_offset = 0.0;
+    double visible_distance = 0.0;
   };
   struct LinkEntry {
-    std::uint64_t key;
-    std::int32_t facet;
-    int slot;
+    std::uint64_t key = 0;
+    std::int32_t facet = -1;
+    int slot = 0;
   };
   struct LinkSlot {
     LinkEntry entry;
