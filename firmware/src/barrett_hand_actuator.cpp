@@ -4,17 +4,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "drivers/barrett/frame_codec.hpp"
 #include "drivers/barrett/ids.hpp"
 
 namespace firmware {
 
 namespace barrett = drivers::barrett;
 
-BarrettHandActuator::BarrettHandActuator(barrett::HandLink& link, hal::CanBus& bus,
-                                         const barrett::PropertyTable& table,
+BarrettHandActuator::BarrettHandActuator(barrett::HandLink& link,
                                          const BarrettActuatorConfig& config) noexcept
-    : link_(link), bus_(bus), table_(table), config_(config) {}
+    : link_(link), config_(config) {}
 
 hal::Status BarrettHandActuator::set_position_targets(
     std::span<const double> targets_rad) noexcept {
@@ -39,20 +37,12 @@ hal::Status BarrettHandActuator::set_position_targets(
 
 hal::Status BarrettHandActuator::set_on_pucks(barrett::Property property, std::int32_t value,
                                               bool include_spread) noexcept {
-  const auto property_id = table_.id(property);
-  if (!property_id) {
-    return hal::Status::not_supported;
-  }
-  const barrett::ValueWidth width =
-      barrett::is_32_bit(property) ? barrett::ValueWidth::bits32 : barrett::ValueWidth::bits16;
   hal::Status result = hal::Status::ok;
   for (const barrett::Puck puck : barrett::kAllPucks) {
     if (puck == barrett::Puck::spread && !include_spread) {
       continue;
     }
-    const hal::CanFrame frame = barrett::encode_set(barrett::id_to_node(barrett::node_of(puck)),
-                                                    *property_id, value, width);
-    const hal::Status status = bus_.send(frame, 0);  // try once: never wait on the RT path
+    const hal::Status status = link_.send_property(puck, property, value);
     if (status != hal::Status::ok) {
       result = status;
     }

@@ -58,11 +58,9 @@ bool ControllerAssembly::bring_up_barrett(hal::CanBus& can, hal::Clock& bring_up
     error = "hand initialisation (HI) failed on " + config_.can_interface;
     return false;
   }
-  hand_table_ = setup.hand_table();
-  link_ = std::make_unique<drivers::barrett::HandLink>(can, rt_clock_, hand_table_,
+  link_ = std::make_unique<drivers::barrett::HandLink>(can, rt_clock_, setup.hand_table(),
                                                        drivers::barrett::HandLinkConfig{});
-  barrett_ =
-      std::make_unique<BarrettHandActuator>(*link_, can, hand_table_, BarrettActuatorConfig{});
+  barrett_ = std::make_unique<BarrettHandActuator>(*link_, BarrettActuatorConfig{});
   can_ = &can;
   actuator_ = barrett_.get();
   return true;

@@ -46,8 +46,8 @@ struct HandLoopRig {
     table = setup.hand_table();
     link = std::make_unique<barrett::HandLink>(bus.endpoint(0), clock, table,
                                                barrett::HandLinkConfig{});
-    actuator = std::make_unique<firmware::BarrettHandActuator>(*link, bus.endpoint(0), table,
-                                                               firmware::BarrettActuatorConfig{});
+    actuator =
+        std::make_unique<firmware::BarrettHandActuator>(*link, firmware::BarrettActuatorConfig{});
     loop = std::make_unique<firmware::ControlLoop>(
         config, firmware::ControlLoopPorts{*actuator, tracker, commands, wrist_box, snapshot_box,
                                            telemetry_box, lifecycle, *log});
@@ -171,6 +171,20 @@ TEST(BarrettHandActuator, HostBusOffLatchesABusFault) {
   rig->cycle(-0.3);
   EXPECT_EQ(rig->lifecycle.state(), LifecycleState::fault);
   EXPECT_EQ(rig->lifecycle.fault_reason(), firmware::TransitionReason::actuator_bus_fault);
+}
+
+TEST(BarrettHandActuator, FailedSendsOfTheCloseAndOfTheStreamStartAreCountedByTheLink) {
+  auto rig = std::make_unique<HandLoopRig>();
+  ASSERT_TRUE(rig->brought_up);
+  rig->bus.endpoint(0).inject_state(hal::CanBusState::bus_off);
+  const std::uint64_t before = rig->link->counters().send_failures;
+  EXPECT_EQ(rig->actuator->close_with_torque_stop(0.3), hal::Status::bus_off);
+  // MT, TSTOP and CMD to each of F1..F3: nine frames, none sent.
+  EXPECT_EQ(rig->link->counters().send_failures - before, 9U);
+  // Streaming starts with TSTOP 0 to the four pucks, then MODE PID to the hand.
+  const std::array<double, 4> open{};
+  EXPECT_EQ(rig->actuator->set_position_targets(open), hal::Status::bus_off);
+  EXPECT_EQ(rig->link->counters().send_failures - before, 9U + 5U);
 }
 
 TEST(FlockWristTracker, DeliversDecodedSamplesAndCountsRejectedBytes) {

@@ -101,6 +101,10 @@ hal::Status HandLink::send_joint_torques(const std::array<double, kPuckCount>& j
   return send(encode_packed_torque(id_to_group(kGroupHand), slots));
 }
 
+hal::Status HandLink::send_property(Puck puck, Property property, std::int32_t value) noexcept {
+  return send_set(id_to_node(node_of(puck)), property, value);
+}
+
 hal::Status HandLink::send_mode(Puck puck, Mode mode) noexcept {
   return send_set(id_to_node(node_of(puck)), Property::mode, static_cast<std::int32_t>(mode));
 }

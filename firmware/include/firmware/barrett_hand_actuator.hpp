@@ -1,5 +1,6 @@
 // HandActuator over the Barrett driver's RT API (drivers::barrett::HandLink on
-// a hal::CanBus). DOF order: spread, F1, F2, F3 (handctl.yaml's hand.dofs).
+// a hal::CanBus). Every frame goes through the link, so its counters (send
+// failures) see them all. DOF order: spread, F1, F2, F3 (handctl.yaml's hand.dofs).
 // The hand must have been brought up and homed (HandSetup) and its pucks'
 // TSTOP set for streaming before the loop arms; that is the composition
 // root's job, at configuration time.
@@ -13,7 +14,6 @@
 #include "drivers/barrett/hand_link.hpp"
 #include "drivers/barrett/properties.hpp"
 #include "firmware/ports/hand_actuator.hpp"
-#include "hal/can_bus.hpp"
 
 namespace firmware {
 
@@ -33,10 +33,7 @@ class BarrettHandActuator final : public HandActuator {
  public:
   static constexpr std::size_t kDofCount = 4;
 
-  // bus is the one link talks on (the close command's MT/CMD writes go on it
-  // directly: HandLink has no call for them).
-  BarrettHandActuator(drivers::barrett::HandLink& link, hal::CanBus& bus,
-                      const drivers::barrett::PropertyTable& table,
+  BarrettHandActuator(drivers::barrett::HandLink& link,
                       const BarrettActuatorConfig& config) noexcept;
 
   std::size_t dof_count() const noexcept override { return kDofCount; }
@@ -57,8 +54,6 @@ class BarrettHandActuator final : public HandActuator {
                            bool include_spread) noexcept;
 
   drivers::barrett::HandLink& link_;
-  hal::CanBus& bus_;
-  drivers::barrett::PropertyTable table_;
   BarrettActuatorConfig config_;
   bool in_pid_mode_ = false;
   ActuatorHealth health_ = ActuatorHealth::ok;

@@ -14,7 +14,6 @@
 #include <string>
 
 #include "drivers/barrett/hand_link.hpp"
-#include "drivers/barrett/properties.hpp"
 #include "drivers/flock/flock_tracker.hpp"
 #include "firmware/barrett_hand_actuator.hpp"
 #include "firmware/controller_config.hpp"
@@ -98,7 +97,6 @@ class ControllerAssembly {
   std::unique_ptr<ControllerPlanner> planner_;
 
   hal::CanBus* can_ = nullptr;
-  drivers::barrett::PropertyTable hand_table_{};
   std::unique_ptr<drivers::barrett::HandLink> link_;
   std::unique_ptr<BarrettHandActuator> barrett_;
   HandActuator* actuator_ = nullptr;

@@ -98,6 +98,12 @@ class HandLink {
   // \note real-time safe
   hal::Status send_joint_torques(const std::array<double, kPuckCount>& joint_nm) noexcept;
 
+  // SET of any property to one puck (16 or 32 bits as the property is), e.g.
+  // TSTOP, MT or CMD for a close in the pucks' own mode. not_supported if
+  // the hand's table has no such property.
+  // \note real-time safe
+  hal::Status send_property(Puck puck, Property property, std::int32_t value) noexcept;
+
   // \note real-time safe
   hal::Status send_mode(Puck puck, Mode mode) noexcept;
   // \note real-time safe
