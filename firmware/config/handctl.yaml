@@ -5,7 +5,7 @@
 
 hand:
   # Planner hand model: barrett, human, dlr, robonaut or a .yaml/.urdf path.
-  # Its DOFs must match hand.dofs below in count and order.
+  # Its DOFs must be hand.dofs below, by name and in order (checked at start).
   model: barrett
   # Folder holding hands/ for the built-in models. Default: $HANDCTL_MODELS_DIR,
   # else /usr/share/handctl/models next to the installed binary, else the
@@ -16,8 +16,9 @@ hand:
   max_close_torque_nm: 0.6
   # Planner hand frame in the wrist (tracker-mounting) frame.
   X_WristHand: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
-  # Order matters: targets and feedback use it. Barrett ranges: spread
-  # 0..180 deg, fingers 0..140 deg (inner link).
+  # Order matters: targets and feedback use it. The names are the hand
+  # model's (and the Barrett actuator's). Barrett ranges: spread 0..180 deg,
+  # fingers 0..140 deg (inner link).
   dofs:
     - name: spread
       min_rad: 0.0
@@ -27,21 +28,21 @@ hand:
       max_velocity_rad_s: 1.0
       max_acceleration_rad_s2: 20.0
       max_step_rad: 0.01
-    - name: finger1
+    - name: f1
       min_rad: 0.0
       max_rad: 2.4435
       open_rad: 0.0
       max_velocity_rad_s: 2.0
       max_acceleration_rad_s2: 40.0
       max_step_rad: 0.02
-    - name: finger2
+    - name: f2
       min_rad: 0.0
       max_rad: 2.4435
       open_rad: 0.0
       max_velocity_rad_s: 2.0
       max_acceleration_rad_s2: 40.0
       max_step_rad: 0.02
-    - name: finger3
+    - name: f3
       min_rad: 0.0
       max_rad: 2.4435
       open_rad: 0.0

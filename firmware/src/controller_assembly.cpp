@@ -1,6 +1,7 @@
 // One controller for handctl and handsim; see the header.
 #include "firmware/controller_assembly.hpp"
 
+#include <string_view>
 #include <vector>
 
 #include "drivers/barrett/hand_setup.hpp"
@@ -79,9 +80,12 @@ bool ControllerAssembly::bring_up(const AssemblyDevices& devices, hal::Clock& br
   } else {
     actuator_ = devices.actuator;
   }
-  if (actuator_->dof_count() != config_.dofs.size()) {
-    error = "key 'hand.dofs': the configuration lists " + std::to_string(config_.dofs.size()) +
-            " DOFs, the hand's actuator has " + std::to_string(actuator_->dof_count());
+  std::vector<std::string_view> actuator_dofs;
+  for (std::size_t dof = 0; dof < actuator_->dof_count(); ++dof) {
+    actuator_dofs.push_back(actuator_->dof_name(dof));
+  }
+  error = config_.dof_order_error("the hand's actuator", actuator_dofs);
+  if (!error.empty()) {
     return false;
   }
   // The driver sleeps only in start(); afterwards the RT thread just reads

@@ -26,4 +26,32 @@ InteractionParams ControllerConfig::interaction_params() const noexcept {
   return params;
 }
 
+namespace {
+
+std::string order_of(std::span<const std::string_view> names) {
+  std::string listed = "[";
+  for (std::size_t index = 0; index < names.size(); ++index) {
+    listed += (index == 0 ? "" : ", ") + std::string(names[index]);
+  }
+  return listed + "]";
+}
+
+}  // namespace
+
+std::string ControllerConfig::dof_order_error(std::string_view whose,
+                                              std::span<const std::string_view> names) const {
+  const bool same =
+      std::equal(dofs.begin(), dofs.end(), names.begin(), names.end(),
+                 [](const DofConfig& dof, std::string_view name) { return dof.name == name; });
+  if (same) {
+    return {};
+  }
+  std::vector<std::string_view> configured;
+  for (const DofConfig& dof : dofs) {
+    configured.push_back(dof.name);
+  }
+  return "key 'hand.dofs': the configuration lists " + order_of(configured) + ", " +
+         std::string(whose) + " has " + order_of(names) + " (same names in the same order needed)";
+}
+
 }  // namespace firmware

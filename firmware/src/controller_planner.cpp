@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <exception>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
@@ -80,10 +82,12 @@ std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConf
             problem.what();
     return nullptr;
   }
-  if (built->hand_->dof_count() != config.dofs.size()) {
-    error = "key 'hand.dofs': the hand model '" + config.hand_model + "' has " +
-            std::to_string(built->hand_->dof_count()) + " DOFs, the configuration lists " +
-            std::to_string(config.dofs.size()) + " (same count and order needed)";
+  std::vector<std::string_view> model_dofs;
+  for (const planner::models::Dof& dof : built->hand_->dofs()) {
+    model_dofs.push_back(dof.name);
+  }
+  error = config.dof_order_error("the hand model '" + config.hand_model + "'", model_dofs);
+  if (!error.empty()) {
     return nullptr;
   }
   if (built->hand_->dof_count() > planner::online::kMaxSolutionDofs) {

@@ -31,7 +31,7 @@ class MotorHandRig final : public SimulatedHandRig {
                std::span<const double> tracking_speed_rad_per_s)
       : physics_(hand, object),
         motors_(hand, physics_, link_, tracking_speed_rad_per_s, open_posture(hand)),
-        actuator_(link_, hand.dof_count()) {}
+        actuator_(link_, hand) {}
 
   SteppedDevice& device() noexcept override { return motors_; }
   bool has_can() const noexcept override { return false; }

@@ -3,17 +3,23 @@
 // threaded run behind the RT loop (ControllerSession over port doubles) in
 // which the planner's snapshots reach the loop and the search runs. Whether
 // it finds a grasp in that time is the planner's business (issue 6), so
-// solutions are reported, not asserted, here.
+// solutions are reported, not asserted, here. Also the DOF-order check of
+// bring-up: the configuration against the hand model and the actuator.
 #include "firmware/controller_planner.hpp"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <span>
+#include <string>
 #include <thread>
+#include <utility>
 
 #include "doubles.hpp"
 #include "drivers/linux/posix_clock.hpp"
+#include "firmware/controller_assembly.hpp"
 #include "firmware/controller_session.hpp"
+#include "hal/serial_port.hpp"
 
 namespace {
 
@@ -52,6 +58,51 @@ TEST(ControllerPlanner, DofCountMismatchNamesTheKey) {
   config.dofs.pop_back();
   EXPECT_EQ(firmware::ControllerPlanner::build(config, clock, error), nullptr);
   EXPECT_NE(error.find("key 'hand.dofs'"), std::string::npos) << error;
+}
+
+TEST(ControllerPlanner, SwappedDofOrderNamesBothOrders) {
+  drivers::PosixClock clock;
+  std::string error;
+  firmware::ControllerConfig config = planner_config("barrett", "sphere");
+  std::swap(config.dofs[1], config.dofs[2]);  // same count, f2 before f1
+  EXPECT_EQ(firmware::ControllerPlanner::build(config, clock, error), nullptr);
+  EXPECT_NE(error.find("key 'hand.dofs'"), std::string::npos) << error;
+  EXPECT_NE(error.find("the configuration lists [spread, f2, f1, f3]"), std::string::npos) << error;
+  EXPECT_NE(error.find("the hand model 'barrett' has [spread, f1, f2, f3]"), std::string::npos)
+      << error;
+}
+
+// A tracker port that never answers: bring-up must fail before it is used.
+class SilentSerialPort final : public hal::SerialPort {
+ public:
+  hal::Status configure(const hal::SerialConfig&) noexcept override { return hal::Status::ok; }
+  hal::Status read(std::span<std::uint8_t>, std::size_t& bytes_read) noexcept override {
+    bytes_read = 0;
+    return hal::Status::would_block;
+  }
+  hal::Status write(std::span<const std::uint8_t>, std::size_t& written) noexcept override {
+    written = 0;
+    return hal::Status::would_block;
+  }
+  hal::Status flush() noexcept override { return hal::Status::ok; }
+  hal::Status set_modem_lines(bool, bool) noexcept override { return hal::Status::ok; }
+};
+
+TEST(ControllerAssembly, ActuatorWithAnotherDofOrderFailsBringUpNamingBothOrders) {
+  drivers::PosixClock clock;
+  std::string error;
+  const firmware::ControllerConfig config = planner_config("barrett", "sphere");
+  auto assembly = firmware::ControllerAssembly::create(config, clock, {}, error);
+  ASSERT_NE(assembly, nullptr) << error;
+  firmware_test::FakeHandActuator actuator(4);
+  actuator.dof_names = {"spread", "f1", "f3", "f2"};
+  SilentSerialPort tracker_port;
+  firmware_test::FakeCommandInput commands;
+  EXPECT_FALSE(assembly->bring_up({nullptr, &actuator, tracker_port, commands}, clock, error));
+  EXPECT_NE(error.find("key 'hand.dofs': the configuration lists [spread, f1, f2, f3], the "
+                       "hand's actuator has [spread, f1, f3, f2]"),
+            std::string::npos)
+      << error;
 }
 
 TEST(ControllerPlanner, UnreadableMeshNamesTheKey) {

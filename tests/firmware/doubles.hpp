@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "firmware/controller_config.hpp"
 #include "firmware/ports/hand_actuator.hpp"
@@ -116,6 +117,9 @@ class FakeHandActuator final : public firmware::HandActuator {
   }
 
   std::size_t dof_count() const noexcept override { return dof_count_; }
+  std::string_view dof_name(std::size_t dof) const noexcept override {
+    return dof < dof_count_ ? dof_names[dof] : std::string_view{};
+  }
   hal::Status set_position_targets(std::span<const double> targets_rad) noexcept override {
     record(ActuatorCall::position);
     for (std::size_t dof = 0; dof < dof_count_ && dof < targets_rad.size(); ++dof) {
@@ -164,6 +168,8 @@ class FakeHandActuator final : public firmware::HandActuator {
     total_ = 0;
   }
 
+  // barrett_test_config()'s DOFs, unless a test names others.
+  std::array<std::string_view, firmware::kMaxHandDofs> dof_names{"spread", "f1", "f2", "f3"};
   firmware::ActuatorHealth health_value = firmware::ActuatorHealth::ok;
   hal::Status send_status = hal::Status::ok;
   bool answering = true;
@@ -197,7 +203,7 @@ inline firmware::ControllerConfig barrett_test_config() {
   config.max_close_torque_nm = 0.6;
   const double finger_max_rad = 140.0 * 3.14159265358979323846 / 180.0;
   config.dofs.push_back({"spread", {0.0, 3.14159265358979323846, 1.0, 20.0, 0.01}, 0.0, false});
-  for (const char* name : {"finger1", "finger2", "finger3"}) {
+  for (const char* name : {"f1", "f2", "f3"}) {
     config.dofs.push_back({name, {0.0, finger_max_rad, 2.0, 40.0, 0.02}, 0.0, true});
   }
   return config;

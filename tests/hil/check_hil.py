@@ -34,7 +34,7 @@ COUNTS_PER_RAD = {
     node: 4096 * (17.5 if node == SPREAD_NODE else 125.0) / (2 * math.pi) for node in HAND_NODES
 }
 # The hand's DOF order in handctl.yaml (hand.dofs) and the puck of each.
-DOF_NODES = {"spread": 14, "finger1": 11, "finger2": 12, "finger3": 13}
+DOF_NODES = {"spread": 14, "f1": 11, "f2": 12, "f3": 13}
 # Motor-count ranges: fingers 0..140 deg of the inner link, spread 0..180 deg.
 COUNT_RANGE = {11: (0, 199111), 12: (0, 199111), 13: (0, 199111), 14: (0, 35840)}
 RT_RATE_HZ = 500.0  # firmware/config/handctl.yaml rt.rate_hz
@@ -221,7 +221,7 @@ def check_preshape(frames, limits, armed_s, close_s):
         values = [counts for _, counts in by_node[node]]
         moved[dof] = (max(values) - min(values)) / COUNTS_PER_RAD[node] if values else 0.0
     check(
-        max(moved[f"finger{i}"] for i in (1, 2, 3)) >= 0.1,
+        max(moved[f"f{i}"] for i in (1, 2, 3)) >= 0.1,
         "pre-shape: finger setpoints change before the close (range "
         + ", ".join(f"{dof} {rad:.2f}" for dof, rad in moved.items())
         + " rad)",

@@ -28,7 +28,7 @@ struct MotorBench {
   std::vector<double> speeds = std::vector<double>(hand.dof_count(), 2.0);
   std::vector<double> open = lower_limits();
   sim::SimulatedMotorHand motors{hand, physics, link, speeds, open};
-  sim::SimulatedMotorActuator actuator{link, hand.dof_count()};
+  sim::SimulatedMotorActuator actuator{link, hand};
   hal::TimeNs now_ns = 0;
 
   std::vector<double> lower_limits() const {

@@ -1,6 +1,6 @@
 // HandActuator over the Barrett driver's RT API (drivers::barrett::HandLink on
 // a hal::CanBus). Every frame goes through the link, so its counters (send
-// failures) see them all. DOF order: spread, F1, F2, F3 (handctl.yaml's hand.dofs).
+// failures) see them all. DOFs: spread, f1, f2, f3 (the pucks spread, F1..F3).
 // The hand must have been brought up and homed (HandSetup) and its pucks'
 // TSTOP set for streaming before the loop arms; that is the composition
 // root's job, at configuration time.
@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "drivers/barrett/conversions.hpp"
 #include "drivers/barrett/hand_link.hpp"
@@ -32,11 +33,16 @@ struct BarrettActuatorConfig {
 class BarrettHandActuator final : public HandActuator {
  public:
   static constexpr std::size_t kDofCount = 4;
+  // The DOF names of the planner's Barrett model (models/hands/barrett).
+  static constexpr std::array<std::string_view, kDofCount> kDofNames{"spread", "f1", "f2", "f3"};
 
   BarrettHandActuator(drivers::barrett::HandLink& link,
                       const BarrettActuatorConfig& config) noexcept;
 
   std::size_t dof_count() const noexcept override { return kDofCount; }
+  std::string_view dof_name(std::size_t dof) const noexcept override {
+    return dof < kDofCount ? kDofNames[dof] : std::string_view{};
+  }
   // Switches the pucks to PID once (TSTOP 0 first), then SET P to each.
   hal::Status set_position_targets(std::span<const double> targets_rad) noexcept override;
   // MT = the finger torque limit, TSTOP = close_stall_time_ms, then CMD C

@@ -5,7 +5,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "firmware/interaction.hpp"
@@ -97,6 +99,12 @@ struct ControllerConfig {
   double period_s() const noexcept { return 1.0 / rate_hz; }
   EnvelopeLimits envelope_limits() const noexcept;
   InteractionParams interaction_params() const noexcept;
+  // Targets and feedback are plain arrays, so the hand model and the
+  // actuator must have hand.dofs' DOFs by name, in its order. Empty when
+  // `names` (`whose` DOFs, e.g. "the hand model 'barrett'") are; otherwise
+  // the error, naming the key and both orders.
+  std::string dof_order_error(std::string_view whose,
+                              std::span<const std::string_view> names) const;
 };
 
 }  // namespace firmware

@@ -13,7 +13,9 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
+#include <vector>
 
 #include "drivers/linux/posix_clock.hpp"
 #include "firmware/config_parser.hpp"
@@ -48,10 +50,14 @@ class StillHand final : public firmware::HandActuator {
   explicit StillHand(const firmware::ControllerConfig& config) : dof_count_(config.dofs.size()) {
     for (std::size_t index = 0; index < dof_count_; ++index) {
       feedback_.position_rad[index] = config.dofs[index].open_rad;
+      names_.push_back(config.dofs[index].name);
     }
     feedback_.dof_count = static_cast<std::uint32_t>(dof_count_);
   }
   std::size_t dof_count() const noexcept override { return dof_count_; }
+  std::string_view dof_name(std::size_t dof) const noexcept override {
+    return dof < dof_count_ ? std::string_view(names_[dof]) : std::string_view{};
+  }
   hal::Status set_position_targets(std::span<const double> /*targets_rad*/) noexcept override {
     return hal::Status::ok;
   }
@@ -68,6 +74,7 @@ class StillHand final : public firmware::HandActuator {
 
  private:
   std::size_t dof_count_;
+  std::vector<std::string> names_;
   firmware::HandFeedback feedback_;
 };
 

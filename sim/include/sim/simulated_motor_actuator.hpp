@@ -6,18 +6,24 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "firmware/ports/hand_actuator.hpp"
+#include "planner/models/hand_model.hpp"
 #include "sim/motor_hand_link.hpp"
 
 namespace sim {
 
 class SimulatedMotorActuator final : public firmware::HandActuator {
  public:
-  SimulatedMotorActuator(MotorHandLink& link, std::size_t dof_count) noexcept
-      : link_(link), dof_count_(dof_count) {}
+  // The motors move `hand`'s DOFs, in its order; hand must outlive this.
+  SimulatedMotorActuator(MotorHandLink& link, const planner::models::HandModel& hand) noexcept
+      : link_(link), hand_(hand), dof_count_(hand.dof_count()) {}
 
   std::size_t dof_count() const noexcept override { return dof_count_; }
+  std::string_view dof_name(std::size_t dof) const noexcept override {
+    return dof < dof_count_ ? std::string_view(hand_.dofs()[dof].name) : std::string_view{};
+  }
   // \note real-time safe
   hal::Status set_position_targets(std::span<const double> targets_rad) noexcept override;
   // The simulated motors have no torque model: each DOF closes until one of
@@ -37,6 +43,7 @@ class SimulatedMotorActuator final : public firmware::HandActuator {
   hal::Status send(MotorMode mode, std::span<const double> targets_rad) noexcept;
 
   MotorHandLink& link_;
+  const planner::models::HandModel& hand_;
   std::size_t dof_count_;
   std::uint64_t next_sequence_ = 1;
   std::uint64_t last_state_sequence_ = 0;

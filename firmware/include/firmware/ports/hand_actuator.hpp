@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "firmware/hand_limits.hpp"
 #include "hal/clock.hpp"
@@ -31,8 +32,10 @@ class HandActuator {
  public:
   virtual ~HandActuator() = default;
 
-  // Configuration time: DOFs in the order targets and feedback use.
+  // Configuration time: DOFs in the order targets and feedback use, and the
+  // name of each (bring-up checks them against hand.dofs and the hand model).
   virtual std::size_t dof_count() const noexcept = 0;
+  virtual std::string_view dof_name(std::size_t dof) const noexcept = 0;
 
   // Position targets for every DOF (targets_rad.size() == dof_count()).
   // \note real-time safe
