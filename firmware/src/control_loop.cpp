@@ -46,7 +46,6 @@ void log_selected_grasp(LogRing& log, hal::TimeNs now_ns,
 ControlLoop::ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports) noexcept
     : ports_(ports),
       wrist_frame_(config.mounting),
-      X_WristHand_(config.mounting.X_WristHand),
       envelope_(config.envelope_limits(), config.period_s()),
       interaction_(config.interaction_params()),
       tracker_silent_ns_(seconds_to_ns(config.watchdogs.tracker_silent_s)),
@@ -108,11 +107,11 @@ void ControlLoop::poll_tracker(hal::TimeNs now_ns) noexcept {
       sample_.status == hal::WristSampleStatus::valid) {
     last_sample_ns_ = now_ns;
     have_sample_ = true;
-    X_ObjectWrist_ = wrist_frame_.object_wrist(sample_);
-    planner::online::WristPoseInput& out = ports_.wrist_to_planner.writer_slot();
-    out.X_ObjectWrist = planner::to_row_major(*X_ObjectWrist_);
+    X_ObjectHand_ = wrist_frame_.object_hand(sample_);
+    planner::online::HandPoseInput& out = ports_.hand_to_planner.writer_slot();
+    out.X_ObjectHand = planner::to_row_major(*X_ObjectHand_);
     out.time_ns = sample_.time_ns != 0 ? sample_.time_ns : now_ns;
-    ports_.wrist_to_planner.publish();
+    ports_.hand_to_planner.publish();
   }
   const bool ok = have_sample_ && now_ns - last_sample_ns_ <= tracker_silent_ns_;
   if (ok != tracker_ok_ && have_sample_) {
@@ -190,9 +189,7 @@ void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
 
   InteractionInputs inputs;
   inputs.now_ns = now_ns;
-  if (X_ObjectWrist_) {
-    inputs.X_ObjectHand = *X_ObjectWrist_ * X_WristHand_;
-  }
+  inputs.X_ObjectHand = X_ObjectHand_;
   inputs.tracker_ok = tracker_ok_;
   inputs.snapshot = snapshot_;
   inputs.close_requested = close_requested_;

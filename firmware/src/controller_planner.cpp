@@ -14,14 +14,13 @@ namespace firmware {
 
 namespace {
 
-// Until the first tracker sample arrives the planner searches from a wrist
+// Until the first tracker sample arrives the planner searches from a hand
 // 15 cm from the object's centre along the object's +x axis, approach axis
 // pointing at the centre (grasp-tool plan's default placement).
 constexpr double kStandoffDistance_m = 0.15;
 
-planner::Pose standoff_X_ObjectWrist(const planner::models::HandModel& hand,
-                                     const planner::models::ObjectModel& object,
-                                     const planner::Pose& X_WristHand) {
+planner::Pose standoff_X_ObjectHand(const planner::models::HandModel& hand,
+                                    const planner::models::ObjectModel& object) {
   const planner::Vector3 from_Object = planner::Vector3::UnitX();
   const planner::Vector3 approach_Object = -from_Object;
   planner::Matrix3 R_ObjectApproach;
@@ -31,7 +30,7 @@ planner::Pose standoff_X_ObjectWrist(const planner::models::HandModel& hand,
   planner::Pose X_ObjectHand = planner::Pose::Identity();
   X_ObjectHand.linear() = R_ObjectApproach * hand.X_HandApproach().linear().transpose();
   X_ObjectHand.translation() = object.mass.center_of_mass_m + kStandoffDistance_m * from_Object;
-  return X_ObjectHand * X_WristHand.inverse();
+  return X_ObjectHand;
 }
 
 }  // namespace
@@ -43,7 +42,6 @@ planner::online::OnlineGraspPlannerConfig planner_config_for(const ControllerCon
   planner_config.tester_idle_search = config.planner.tester_idle_search;
   planner_config.pipeline.slice_period_ns =
       static_cast<std::int64_t>(std::llround(config.planner.slice_s * 1e9));
-  planner_config.pipeline.X_WristHand = config.mounting.X_WristHand;
   if (config.planner.lockstep) {
     // One tester lane: the deterministic slice tests with the first one.
     planner_config.tester_count = 1;
@@ -56,7 +54,7 @@ planner::online::OnlineGraspPlannerConfig planner_config_for(const ControllerCon
 
 ControllerPlanner::ControllerPlanner(const hal::Clock& clock)
     : clock_(clock),
-      wrist_box_(std::make_unique<WristPoseBox>()),
+      hand_box_(std::make_unique<HandPoseBox>()),
       snapshot_box_(std::make_unique<SnapshotBox>()) {}
 
 ControllerPlanner::~ControllerPlanner() {
@@ -106,9 +104,8 @@ std::unique_ptr<ControllerPlanner> ControllerPlanner::build(const ControllerConf
   const planner::online::OnlineGraspPlannerConfig planner_config = planner_config_for(config);
   try {
     built->planner_ = std::make_unique<planner::online::OnlineGraspPlanner>(
-        *built->hand_, *built->object_, planner_config, built->clock_, *built->wrist_box_,
-        *built->snapshot_box_,
-        standoff_X_ObjectWrist(*built->hand_, *built->object_, config.mounting.X_WristHand));
+        *built->hand_, *built->object_, planner_config, built->clock_, *built->hand_box_,
+        *built->snapshot_box_, standoff_X_ObjectHand(*built->hand_, *built->object_));
   } catch (const std::exception& problem) {
     error = "planner for hand '" + config.hand_model + "' and object '" + config.object_mesh +
             "': " + problem.what();

@@ -14,7 +14,7 @@ ControllerSession::ControllerSession(const ControllerConfig& config,
       telemetry_box_(std::make_unique<TelemetryBox>()) {
   loop_ = std::make_unique<ControlLoop>(
       config,
-      ControlLoopPorts{devices.actuator, devices.tracker, devices.commands, planner.wrist_box(),
+      ControlLoopPorts{devices.actuator, devices.tracker, devices.commands, planner.hand_box(),
                        planner.snapshot_box(), *telemetry_box_, lifecycle, log});
   driver_ = std::make_unique<PeriodicDriver>(clock, *loop_, lifecycle, log, config.rate_hz,
                                              config.watchdogs.max_overruns_per_s, measurement);

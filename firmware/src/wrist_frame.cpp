@@ -1,4 +1,4 @@
-// Wrist pose in the object frame.
+// Hand pose in the object frame, from the tracked wrist.
 #include "firmware/wrist_frame.hpp"
 
 namespace firmware {
@@ -17,10 +17,10 @@ planner::Pose tracker_sensor_pose(const hal::WristSample& sample) noexcept {
 
 WristFrame::WristFrame(const MountingTransforms& mounting) noexcept
     : X_ObjectTracker_(mounting.X_WorldObject.inverse() * mounting.X_WorldTracker),
-      X_SensorWrist_(mounting.X_SensorWrist) {}
+      X_SensorHand_(mounting.X_SensorWrist * mounting.X_WristHand) {}
 
-planner::Pose WristFrame::object_wrist(const hal::WristSample& sample) const noexcept {
-  return X_ObjectTracker_ * tracker_sensor_pose(sample) * X_SensorWrist_;
+planner::Pose WristFrame::object_hand(const hal::WristSample& sample) const noexcept {
+  return X_ObjectTracker_ * tracker_sensor_pose(sample) * X_SensorHand_;
 }
 
 }  // namespace firmware

@@ -296,14 +296,14 @@ int run(const PlanOptions& options) {
   SliceClock slice_clock;
   const planner::MonotonicClock& clock =
       deterministic ? static_cast<const planner::MonotonicClock&>(slice_clock) : steady_clock;
-  planner::LatestValueBox<planner::online::WristPoseInput> wrist_box;
+  planner::LatestValueBox<planner::online::HandPoseInput> hand_box;
   planner::LatestValueBox<planner::online::SolutionSnapshot> snapshot_box;
   planner::online::OnlineGraspPlannerConfig config;
   config.tester_count = deterministic ? 1 : options.threads;
   config.seed = options.seed;
   config.pipeline.deterministic_stage1_steps = kSliceStage1Steps;
   config.pipeline.deterministic_tests = kSliceTests;
-  planner::online::OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
+  planner::online::OnlineGraspPlanner planner(hand, object, config, clock, hand_box, snapshot_box,
                                               X_ObjectWrist);
   if (deterministic) {
     // On this thread; the planner's per-thread ODE state is set up by its

@@ -11,6 +11,7 @@ hand_add_gtest(firmware_tests
   SOURCES
     config_parser_test.cpp
     control_loop_test.cpp
+    hand_pose_to_planner_test.cpp
     handctl_run_test.cpp
     interaction_test.cpp
     lifecycle_test.cpp

@@ -49,7 +49,7 @@ struct HandLoopRig {
     actuator =
         std::make_unique<firmware::BarrettHandActuator>(*link, firmware::BarrettActuatorConfig{});
     loop = std::make_unique<firmware::ControlLoop>(
-        config, firmware::ControlLoopPorts{*actuator, tracker, commands, wrist_box, snapshot_box,
+        config, firmware::ControlLoopPorts{*actuator, tracker, commands, hand_box, snapshot_box,
                                            telemetry_box, lifecycle, *log});
     lifecycle.configure(clock.now_ns());
     lifecycle.arm(clock.now_ns());
@@ -83,7 +83,7 @@ struct HandLoopRig {
   std::unique_ptr<firmware::BarrettHandActuator> actuator;
   firmware_test::FakeTracker tracker;
   firmware_test::FakeCommandInput commands;
-  firmware::WristPoseBox wrist_box;
+  firmware::HandPoseBox hand_box;
   firmware::SnapshotBox snapshot_box;
   firmware::TelemetryBox telemetry_box;
   std::unique_ptr<firmware::LogRing> log = std::make_unique<firmware::LogRing>();

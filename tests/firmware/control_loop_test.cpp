@@ -32,25 +32,28 @@ TEST(ControlLoop, SendsNothingBeforeTheFirstMotorFeedback) {
   EXPECT_EQ(rig->actuator.count(ActuatorCall::position), 1U);
 }
 
-TEST(ControlLoop, PublishesTheWristPoseInTheObjectFrame) {
+TEST(ControlLoop, PublishesTheHandPoseInTheObjectFrame) {
   firmware::ControllerConfig config = firmware_test::barrett_test_config();
   config.mounting.X_WorldObject.translation() = planner::Vector3(0.5, 0, 0);
   config.mounting.X_WorldTracker.rotate(Eigen::AngleAxisd(M_PI / 2, planner::Vector3::UnitZ()));
   config.mounting.X_SensorWrist.translation() = planner::Vector3(0, 0, 0.1);
+  config.mounting.X_WristHand.translation() = planner::Vector3(0, 0.03, 0);
   auto rig = std::make_unique<LoopRig>(config);
   rig->cycle_with_sample(0.2, 0.0, 0.0);
 
-  const planner::online::WristPoseInput* wrist = rig->wrist_box.read();
-  ASSERT_NE(wrist, nullptr);
+  const planner::online::HandPoseInput* hand = rig->hand_box.read();
+  ASSERT_NE(hand, nullptr);
   hal::WristSample sample;
   sample.position_m = {0.2, 0.0, 0.0};
-  const planner::Pose expected =
-      config.mounting.X_WorldObject.inverse() * config.mounting.X_WorldTracker *
-      firmware::tracker_sensor_pose(sample) * config.mounting.X_SensorWrist;
-  const planner::Pose published = planner::from_row_major(wrist->X_ObjectWrist);
+  const planner::Pose expected = config.mounting.X_WorldObject.inverse() *
+                                 config.mounting.X_WorldTracker *
+                                 firmware::tracker_sensor_pose(sample) *
+                                 config.mounting.X_SensorWrist * config.mounting.X_WristHand;
+  const planner::Pose published = planner::from_row_major(hand->X_ObjectHand);
   EXPECT_TRUE(published.isApprox(expected, 1e-12));
-  // Tracker x maps to world y: the wrist is at (-0.5, 0.2, 0.1) in the object frame.
-  EXPECT_NEAR(published.translation().x(), -0.5, 1e-12);
+  // Tracker x maps to world y: the wrist is at (-0.5, 0.2, 0.1) in the
+  // object frame, the hand 30 mm from it along the sensor's y (world -x).
+  EXPECT_NEAR(published.translation().x(), -0.53, 1e-12);
   EXPECT_NEAR(published.translation().y(), 0.2, 1e-12);
   EXPECT_NEAR(published.translation().z(), 0.1, 1e-12);
 }

@@ -52,7 +52,7 @@ class ScriptedPlanner final : public firmware::PlannerService {
       : clock_(clock),
         pipeline_(pipeline_config(), search_, testers_, clock_, wrist_, snapshots_,
                   planner::Pose::Identity()) {}
-  firmware::WristPoseBox& wrist_box() noexcept override { return wrist_; }
+  firmware::HandPoseBox& hand_box() noexcept override { return wrist_; }
   firmware::SnapshotBox& snapshot_box() noexcept override { return snapshots_; }
   bool start(planner::online::Executor& executor) override { return pipeline_.start(executor); }
   void stop() noexcept override { pipeline_.stop(); }
@@ -65,7 +65,7 @@ class ScriptedPlanner final : public firmware::PlannerService {
     return config;
   }
   firmware::HalMonotonicClock clock_;
-  firmware::WristPoseBox wrist_;
+  firmware::HandPoseBox wrist_;
   firmware::SnapshotBox snapshots_;
   online_test::FakeSearch search_{7};
   online_test::FakeTester tester_{2, 20'000};

@@ -13,8 +13,8 @@ namespace firmware_test {
 struct LoopRig {
   explicit LoopRig(const firmware::ControllerConfig& configuration = barrett_test_config())
       : config(configuration),
-        loop(config, {actuator, tracker, commands, wrist_box, snapshot_box, telemetry_box,
-                      lifecycle, *log}) {
+        loop(config, {actuator, tracker, commands, hand_box, snapshot_box, telemetry_box, lifecycle,
+                      *log}) {
     lifecycle.configure(now_ns);
     lifecycle.arm(now_ns);
   }
@@ -59,7 +59,7 @@ struct LoopRig {
   FakeTracker tracker;
   FakeCommandInput commands;
   FakeHandActuator actuator{4};
-  firmware::WristPoseBox wrist_box;
+  firmware::HandPoseBox hand_box;
   firmware::SnapshotBox snapshot_box;
   firmware::TelemetryBox telemetry_box;
   std::unique_ptr<firmware::LogRing> log = std::make_unique<firmware::LogRing>();

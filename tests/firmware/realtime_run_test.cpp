@@ -58,13 +58,13 @@ TEST(RealtimeRun, FiveHundredHertzOnTheRealClock) {
   StreamingTracker tracker(clock);
   firmware_test::FakeCommandInput commands;
   firmware_test::FakeHandActuator actuator(4);
-  auto wrist_box = std::make_unique<firmware::WristPoseBox>();
+  auto hand_box = std::make_unique<firmware::HandPoseBox>();
   auto snapshot_box = std::make_unique<firmware::SnapshotBox>();
   auto telemetry_box = std::make_unique<firmware::TelemetryBox>();
   auto log = std::make_unique<firmware::LogRing>();
   firmware::Lifecycle lifecycle(*log);
   auto loop = std::make_unique<firmware::ControlLoop>(
-      config, firmware::ControlLoopPorts{actuator, tracker, commands, *wrist_box, *snapshot_box,
+      config, firmware::ControlLoopPorts{actuator, tracker, commands, *hand_box, *snapshot_box,
                                          *telemetry_box, lifecycle, *log});
   auto driver = std::make_unique<firmware::PeriodicDriver>(clock, *loop, lifecycle, *log, 500.0,
                                                            config.watchdogs.max_overruns_per_s);

@@ -103,10 +103,10 @@ int main(int argc, char** argv) {
       const RandomUserApproach drawn = draw_user_approach(object, options, random);
       const UserApproach approach = user_approach(hand, object, drawn.from, drawn.standoff_m,
                                                   drawn.aim_Object, drawn.roll_rad);
-      LatestValueBox<WristPoseInput> wrist_box;
+      LatestValueBox<HandPoseInput> hand_box;
       LatestValueBox<SolutionSnapshot> snapshot_box;
       OnlineGraspPlanner planner(hand, object, user_run_config(options, run, seeds), clock,
-                                 wrist_box, snapshot_box, approach.X_ObjectWrist);
+                                 hand_box, snapshot_box, approach.X_ObjectWrist);
       if (!planner.start(executor)) {
         planner.stop();
         continue;

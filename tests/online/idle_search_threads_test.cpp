@@ -19,11 +19,11 @@ using namespace online_test;
 using namespace std::chrono_literals;
 using planner::LatestValueBox;
 using planner::online::GraspTester;
+using planner::online::HandPoseInput;
 using planner::online::OnlinePlanner;
 using planner::online::OnlinePlannerConfig;
 using planner::online::PreGraspSearch;
 using planner::online::SolutionSnapshot;
-using planner::online::WristPoseInput;
 
 // A stage 1 that never finds anything: every candidate tested must then come
 // from the testers' own searches.
@@ -34,7 +34,7 @@ constexpr std::size_t kNever = std::size_t{1} << 62;
 class IdleSearch : public ::testing::Test {
  protected:
   SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   ThreadExecutor executor;
 };
@@ -51,7 +51,7 @@ TEST_F(IdleSearch, AStarvedTesterTestsWhatItsOwnSearchFinds) {
   std::array<FakeTester, 2> testers{FakeTester(1), FakeTester(1)};
   std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1]};
   std::vector<PreGraspSearch*> idle_pointers{&idle[0], &idle[1]};
-  OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, wrist_box, snapshot_box,
+  OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, hand_box, snapshot_box,
                         wrist_at(0.0), idle_pointers);
   ASSERT_TRUE(planner.start(executor));
   EXPECT_TRUE(wait_until([&] {
@@ -78,7 +78,7 @@ TEST_F(IdleSearch, WithoutIdleSearchesAStarvedTesterTestsNothing) {
   FakeSearch stage1(1, kNever);
   FakeTester tester(1);
   std::vector<GraspTester*> tester_pointers{&tester};
-  OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, wrist_box, snapshot_box,
+  OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, hand_box, snapshot_box,
                         wrist_at(0.0));
   ASSERT_TRUE(planner.start(executor));
   std::this_thread::sleep_for(50ms);
@@ -95,16 +95,16 @@ TEST_F(IdleSearch, FollowsTheWristAndStageOnesRestarts) {
   std::vector<PreGraspSearch*> idle_pointers{&idle};
   OnlinePlannerConfig config = fast_slices();
   config.restart_without_solution_ns = 10'000'000;
-  OnlinePlanner planner(config, stage1, tester_pointers, clock, wrist_box, snapshot_box,
+  OnlinePlanner planner(config, stage1, tester_pointers, clock, hand_box, snapshot_box,
                         wrist_at(0.0), idle_pointers);
   ASSERT_TRUE(planner.start(executor));
   // Restarts are followed only once the first target was: both have happened.
   ASSERT_TRUE(wait_until([&] { return idle.restarts() >= 2; }));
   const std::uint64_t retargets_before_move = idle.retargets();
-  WristPoseInput moved;
+  HandPoseInput moved;
   moved.time_ns = clock.now_ns();
-  moved.X_ObjectWrist = planner::to_row_major(wrist_at(0.1));
-  wrist_box.write(moved);
+  moved.X_ObjectHand = planner::to_row_major(wrist_at(0.1));
+  hand_box.write(moved);
   EXPECT_TRUE(wait_until([&] { return idle.retargets() > retargets_before_move; }));
   planner.stop();
   // Stopped and joined: the idle search's target is safe to read.
@@ -121,7 +121,7 @@ TEST_F(IdleSearch, StopReturnsPromptlyWhileTestersSearch) {
   FakeTester busy(kNever, 20000);
   std::vector<GraspTester*> tester_pointers{&busy};
   std::vector<PreGraspSearch*> idle_pointers{&idle};
-  OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, wrist_box, snapshot_box,
+  OnlinePlanner planner(fast_slices(), stage1, tester_pointers, clock, hand_box, snapshot_box,
                         wrist_at(0.0), idle_pointers);
   ASSERT_TRUE(planner.start(executor));
   ASSERT_TRUE(wait_until([&] { return busy.tested() > 10; }));
@@ -137,15 +137,15 @@ TEST_F(IdleSearch, OneIdleSearchPerTesterAndNeverStageOnesOwn) {
   std::array<FakeTester, 2> testers{FakeTester(1), FakeTester(1)};
   std::vector<GraspTester*> two_testers{&testers[0], &testers[1]};
   const std::vector<PreGraspSearch*> one{&idle};
-  EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, wrist_box, snapshot_box,
+  EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, hand_box, snapshot_box,
                              wrist_at(0.0), one),
                std::invalid_argument);
   const std::vector<PreGraspSearch*> shared{&idle, &stage1};
-  EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, wrist_box, snapshot_box,
+  EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, hand_box, snapshot_box,
                              wrist_at(0.0), shared),
                std::invalid_argument);
   const std::vector<PreGraspSearch*> with_null{&idle, nullptr};
-  EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, wrist_box, snapshot_box,
+  EXPECT_THROW(OnlinePlanner(fast_slices(), stage1, two_testers, clock, hand_box, snapshot_box,
                              wrist_at(0.0), with_null),
                std::invalid_argument);
 }

@@ -14,10 +14,10 @@ namespace {
 using namespace online_test;
 using planner::LatestValueBox;
 using planner::online::GraspTester;
+using planner::online::HandPoseInput;
 using planner::online::OnlinePlanner;
 using planner::online::OnlinePlannerConfig;
 using planner::online::SolutionSnapshot;
-using planner::online::WristPoseInput;
 
 Pose wrist_at(double x_m, double y_m, double z_m) {
   Pose X_ObjectWrist = Pose::Identity();
@@ -28,12 +28,12 @@ Pose wrist_at(double x_m, double y_m, double z_m) {
 struct Rig {
   explicit Rig(std::uint64_t seed, OnlinePlannerConfig config = {})
       : search(seed),
-        planner(config, search, testers, clock, wrist_box, snapshot_box, wrist_at(0, 0, -0.15)) {}
+        planner(config, search, testers, clock, hand_box, snapshot_box, wrist_at(0, 0, -0.15)) {}
   FakeSearch search;
   FakeTester tester{2};
   std::array<GraspTester*, 1> testers{&tester};
   ManualClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlanner planner;
 
@@ -89,17 +89,19 @@ TEST(OnlinePlannerDeterministic, DifferentSeedsGiveDifferentSolutions) {
   EXPECT_NE(a->solutions[0].X_ObjectHand, b->solutions[0].X_ObjectHand);
 }
 
-TEST(OnlinePlannerDeterministic, ReadsTheWristAtEverySliceAndRetargetsTheSearch) {
+TEST(OnlinePlannerDeterministic, ReadsTheHandPoseAtEverySliceAndRetargetsTheSearchToIt) {
   Rig rig(3);
   rig.run_slices(1);
   EXPECT_EQ(rig.search.retargets(), 1u);  // the initial pose, at construction
-  WristPoseInput wrist;
-  wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.3, 0.0, -0.1));
-  wrist.time_ns = 5;
-  rig.wrist_box.write(wrist);
+  Pose X_ObjectHand = wrist_at(0.3, 0.0, -0.1);
+  X_ObjectHand.rotate(Eigen::AngleAxisd(0.3, Vector3::UnitY()));
+  HandPoseInput hand;
+  hand.X_ObjectHand = planner::to_row_major(X_ObjectHand);
+  hand.time_ns = 5;
+  rig.hand_box.write(hand);
   rig.run_slices(1);
   EXPECT_EQ(rig.search.retargets(), 2u);
-  EXPECT_NEAR(rig.search.target().translation().x(), 0.3, 1e-12);
+  EXPECT_TRUE(rig.search.target().isApprox(X_ObjectHand, 1e-12));  // as it came, no mounting
   rig.run_slices(2);  // no new wrist pose: no re-target
   EXPECT_EQ(rig.search.retargets(), 2u);
   EXPECT_EQ(rig.planner.counters().retargets, 1u);
@@ -110,10 +112,10 @@ TEST(OnlinePlannerDeterministic, RerankPutsSolutionsNearTheNewWristFirst) {
   config.deterministic_tests = 8;
   Rig rig(11, config);
   rig.run_slices(3);  // solutions around x = 0
-  WristPoseInput wrist;
-  wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.2, 0.0, -0.15));
+  HandPoseInput wrist;
+  wrist.X_ObjectHand = planner::to_row_major(wrist_at(0.2, 0.0, -0.15));
   wrist.time_ns = 1;
-  rig.wrist_box.write(wrist);
+  rig.hand_box.write(wrist);
   rig.run_slices(4);  // now also solutions around x = 0.2
   const SolutionSnapshot* snapshot = rig.snapshot_box.read();
   ASSERT_NE(snapshot, nullptr);

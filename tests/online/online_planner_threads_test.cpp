@@ -18,10 +18,10 @@ using namespace online_test;
 using namespace std::chrono_literals;
 using planner::LatestValueBox;
 using planner::online::GraspTester;
+using planner::online::HandPoseInput;
 using planner::online::OnlinePlanner;
 using planner::online::OnlinePlannerConfig;
 using planner::online::SolutionSnapshot;
-using planner::online::WristPoseInput;
 
 TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
   FakeSearch search(1, 20);
@@ -29,11 +29,11 @@ TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
                                     FakeTester(2, 20000)};
   std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1], &testers[2]};
   SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlannerConfig config;
   config.slice_period_ns = 20'000'000;
-  OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+  OnlinePlanner planner(config, search, tester_pointers, clock, hand_box, snapshot_box,
                         wrist_at(0.0));
   ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
@@ -52,10 +52,10 @@ TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
       saw_solution = saw_solution || snapshot->solution_count > 0;
       EXPECT_LE(snapshot->solution_count, planner::online::kMaxSolutions);
     }
-    WristPoseInput wrist;
-    wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.001 * (tick % 50)));
+    HandPoseInput wrist;
+    wrist.X_ObjectHand = planner::to_row_major(wrist_at(0.001 * (tick % 50)));
     wrist.time_ns = ++tick;
-    wrist_box.write(wrist);
+    hand_box.write(wrist);
     std::this_thread::sleep_for(2ms);
   }
   planner.stop();
@@ -85,14 +85,14 @@ TEST(OnlinePlannerThreads, StageOneRestartsOnlyWhileNothingIsAccepted) {
     FakeTester tester(testers_accept ? 1 : 1'000'000'000, 2000);
     std::vector<GraspTester*> tester_pointers{&tester};
     SteadyClock clock;
-    LatestValueBox<WristPoseInput> wrist_box;
+    LatestValueBox<HandPoseInput> hand_box;
     LatestValueBox<SolutionSnapshot> snapshot_box;
     OnlinePlannerConfig config;
     config.slice_period_ns = 20'000'000;
     // Accepting: a long period, so a slow first acceptance (TSan, a loaded
     // machine) cannot fire a restart before it.
     config.restart_without_solution_ns = testers_accept ? 200'000'000 : 50'000'000;
-    OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+    OnlinePlanner planner(config, search, tester_pointers, clock, hand_box, snapshot_box,
                           wrist_at(0.0));
     ThreadExecutor executor;
     const auto started = std::chrono::steady_clock::now();
@@ -122,21 +122,21 @@ TEST(OnlinePlannerThreads, StageOneRestartsWhileTheWristOnlyJitters) {
   FakeTester tester(1'000'000'000, 2000);  // accepts nothing
   std::vector<GraspTester*> tester_pointers{&tester};
   SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlannerConfig config;
   config.slice_period_ns = 10'000'000;
   config.restart_without_solution_ns = 50'000'000;
-  OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+  OnlinePlanner planner(config, search, tester_pointers, clock, hand_box, snapshot_box,
                         wrist_at(0.0));
   ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
   const auto deadline = std::chrono::steady_clock::now() + 400ms;
   for (int tick = 0; std::chrono::steady_clock::now() < deadline; ++tick) {
-    WristPoseInput wrist;
-    wrist.X_ObjectWrist = planner::to_row_major(wrist_at(0.0001 * (tick % 10)));
+    HandPoseInput wrist;
+    wrist.X_ObjectHand = planner::to_row_major(wrist_at(0.0001 * (tick % 10)));
     wrist.time_ns = tick + 1;
-    wrist_box.write(wrist);
+    hand_box.write(wrist);
     std::this_thread::sleep_for(5ms);
   }
   planner.stop();
@@ -150,11 +150,11 @@ TEST(OnlinePlannerThreads, StageOneNeverWaitsForStuckTesters) {
   BlockingTester stuck;
   std::array<GraspTester*, 1> testers{&stuck};
   SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlannerConfig config;
   config.slice_period_ns = 10'000'000;
-  OnlinePlanner planner(config, search, testers, clock, wrist_box, snapshot_box, wrist_at(0));
+  OnlinePlanner planner(config, search, testers, clock, hand_box, snapshot_box, wrist_at(0));
   ThreadExecutor executor;
   ASSERT_TRUE(planner.start(executor));
   ASSERT_TRUE(wait_until([&] { return stuck.entered() > 0; }));
@@ -175,10 +175,10 @@ TEST(OnlinePlannerThreads, ShutsDownPromptlyUnderLoad) {
     std::array<FakeTester, 2> testers{FakeTester(3, 50000), FakeTester(3, 50000)};
     std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1]};
     SteadyClock clock;
-    LatestValueBox<WristPoseInput> wrist_box;
+    LatestValueBox<HandPoseInput> hand_box;
     LatestValueBox<SolutionSnapshot> snapshot_box;
     OnlinePlannerConfig config;
-    OnlinePlanner planner(config, search, tester_pointers, clock, wrist_box, snapshot_box,
+    OnlinePlanner planner(config, search, tester_pointers, clock, hand_box, snapshot_box,
                           wrist_at(0));
     ThreadExecutor executor;
     ASSERT_TRUE(planner.start(executor));
@@ -196,11 +196,11 @@ TEST(OnlinePlannerThreads, DestructorStopsARunningPlanner) {
   FakeTester tester(2, 1000);
   std::array<GraspTester*, 1> testers{&tester};
   SteadyClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   ThreadExecutor executor;
   {
-    OnlinePlanner planner(OnlinePlannerConfig{}, search, testers, clock, wrist_box, snapshot_box,
+    OnlinePlanner planner(OnlinePlannerConfig{}, search, testers, clock, hand_box, snapshot_box,
                           wrist_at(0));
     ASSERT_TRUE(planner.start(executor));
     std::this_thread::sleep_for(20ms);

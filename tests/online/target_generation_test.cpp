@@ -16,10 +16,10 @@ namespace {
 using namespace online_test;
 using planner::LatestValueBox;
 using planner::online::GraspTester;
+using planner::online::HandPoseInput;
 using planner::online::OnlinePlanner;
 using planner::online::OnlinePlannerConfig;
 using planner::online::SolutionSnapshot;
-using planner::online::WristPoseInput;
 
 // Emits the candidates asked for with emit() at its next search() call,
 // nothing otherwise, so a test knows which target each was found for.
@@ -50,7 +50,7 @@ class BurstSearch final : public planner::online::PreGraspSearch {
 // One test per slice, every candidate accepted.
 struct Rig {
   explicit Rig(std::size_t candidate_queue_capacity)
-      : planner(config(candidate_queue_capacity), search, testers, clock, wrist_box, snapshot_box,
+      : planner(config(candidate_queue_capacity), search, testers, clock, hand_box, snapshot_box,
                 wrist_at(0.0)) {}
   static OnlinePlannerConfig config(std::size_t candidate_queue_capacity) {
     OnlinePlannerConfig config;
@@ -59,10 +59,10 @@ struct Rig {
     return config;
   }
   void move_wrist_to(double x_m) {
-    WristPoseInput wrist;
-    wrist.X_ObjectWrist = planner::to_row_major(wrist_at(x_m));
+    HandPoseInput wrist;
+    wrist.X_ObjectHand = planner::to_row_major(wrist_at(x_m));
     wrist.time_ns = ++wrist_time_ns;
-    wrist_box.write(wrist);
+    hand_box.write(wrist);
   }
   void run_slice() {
     planner.run_deterministic_slice();
@@ -73,7 +73,7 @@ struct Rig {
   FakeTester tester{1};
   std::array<GraspTester*, 1> testers{&tester};
   ManualClock clock;
-  LatestValueBox<WristPoseInput> wrist_box;
+  LatestValueBox<HandPoseInput> hand_box;
   LatestValueBox<SolutionSnapshot> snapshot_box;
   OnlinePlanner planner;
   std::int64_t wrist_time_ns = 0;

@@ -54,13 +54,13 @@ int main(int argc, char** argv) {
     double worst_mm = 0.0;
     for (int run = 0; run < runs; ++run) {
       const Vector3 from = random_unit(random);
-      planner::LatestValueBox<planner::online::WristPoseInput> wrist_box;
+      planner::LatestValueBox<planner::online::HandPoseInput> hand_box;
       planner::LatestValueBox<planner::online::SolutionSnapshot> snapshot_box;
       planner::online::OnlineGraspPlannerConfig config;
       config.seed = seed * 1000 + static_cast<unsigned>(run);
       const planner::online::UserApproach approach =
           planner::online::user_approach(hand, object, from);
-      planner::online::OnlineGraspPlanner planner(hand, object, config, clock, wrist_box,
+      planner::online::OnlineGraspPlanner planner(hand, object, config, clock, hand_box,
                                                   snapshot_box, approach.X_ObjectWrist);
       for (int s = 0; s < slices; ++s)
         planner.run_deterministic_slice();

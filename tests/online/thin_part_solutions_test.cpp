@@ -42,13 +42,13 @@ TEST(ThinPartSolutions, NoAcceptedGraspHasALinkMoreThanAMillimetreInsideTheSolid
     std::size_t solid_solutions = 0;
     for (int run = 0; run < 3; ++run) {
       const Vector3 from = Vector3(normal(random), normal(random), normal(random)).normalized();
-      planner::LatestValueBox<planner::online::WristPoseInput> wrist_box;
+      planner::LatestValueBox<planner::online::HandPoseInput> hand_box;
       planner::LatestValueBox<planner::online::SolutionSnapshot> snapshot_box;
       planner::online::OnlineGraspPlannerConfig config;
       config.seed = 100 + static_cast<std::uint64_t>(run);
       const planner::online::UserApproach approach =
           planner::online::user_approach(hand, object, from);
-      planner::online::OnlineGraspPlanner planner(hand, object, config, clock, wrist_box,
+      planner::online::OnlineGraspPlanner planner(hand, object, config, clock, hand_box,
                                                   snapshot_box, approach.X_ObjectWrist);
       for (int slice = 0; slice < 6; ++slice) {
         planner.run_deterministic_slice();

@@ -1,5 +1,5 @@
-// One cycle of the RT loop (issue 8): tracker and inputs, wrist pose into the
-// object frame and out to the planner, newest solutions in, interaction state
+// One cycle of the RT loop (issue 8): tracker and inputs, the hand pose in
+// the object frame (from the wrist's) out to the planner, newest solutions in, interaction state
 // machine, safety envelope, motor commands, motor feedback and watchdogs,
 // telemetry. run_cycle() is separate from the periodic driver so lockstep
 // tests and the simulator call it directly with their own time.
@@ -25,7 +25,7 @@
 
 namespace firmware {
 
-using WristPoseBox = planner::LatestValueBox<planner::online::WristPoseInput>;
+using HandPoseBox = planner::LatestValueBox<planner::online::HandPoseInput>;
 using SnapshotBox = planner::LatestValueBox<planner::online::SolutionSnapshot>;
 using TelemetryBox = planner::LatestValueBox<ControlTelemetry>;
 
@@ -33,7 +33,7 @@ struct ControlLoopPorts {
   HandActuator& actuator;
   WristTracker& tracker;
   hal::CommandInput& commands;
-  WristPoseBox& wrist_to_planner;       // RT loop writes
+  HandPoseBox& hand_to_planner;         // RT loop writes
   SnapshotBox& snapshots_from_planner;  // RT loop reads
   TelemetryBox& telemetry;              // RT loop writes
   Lifecycle& lifecycle;
@@ -81,7 +81,6 @@ class ControlLoop {
 
   ControlLoopPorts ports_;
   WristFrame wrist_frame_;
-  planner::Pose X_WristHand_;
   SafetyEnvelope envelope_;
   InteractionStateMachine interaction_;
   hal::TimeNs tracker_silent_ns_;
@@ -91,7 +90,7 @@ class ControlLoop {
 
   // State carried between cycles (RT thread only).
   hal::WristSample sample_{};
-  std::optional<planner::Pose> X_ObjectWrist_;
+  std::optional<planner::Pose> X_ObjectHand_;  // from the newest valid sample
   hal::TimeNs last_sample_ns_ = 0;
   bool have_sample_ = false;
   bool tracker_ok_ = false;

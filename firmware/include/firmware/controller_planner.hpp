@@ -62,7 +62,7 @@ class ControllerPlanner final : public PlannerService {
   ControllerPlanner(const ControllerPlanner&) = delete;
   ControllerPlanner& operator=(const ControllerPlanner&) = delete;
 
-  WristPoseBox& wrist_box() noexcept override { return *wrist_box_; }
+  HandPoseBox& hand_box() noexcept override { return *hand_box_; }
   // What the RT loop reads (the relay's box when relayed).
   SnapshotBox& snapshot_box() noexcept override { return loop_box_ ? *loop_box_ : *snapshot_box_; }
   // Stage 1 and the testers on `executor`; stop() returns within one stage-1
@@ -90,7 +90,7 @@ class ControllerPlanner final : public PlannerService {
   explicit ControllerPlanner(const hal::Clock& clock);
 
   HalMonotonicClock clock_;
-  std::unique_ptr<WristPoseBox> wrist_box_;
+  std::unique_ptr<HandPoseBox> hand_box_;
   std::unique_ptr<SnapshotBox> snapshot_box_;  // the planner writes
   std::unique_ptr<SnapshotBox> loop_box_;      // relayed: the loop reads
   bool lockstep_ = false;

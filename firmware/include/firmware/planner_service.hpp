@@ -13,8 +13,8 @@ namespace firmware {
 class PlannerService {
  public:
   virtual ~PlannerService() = default;
-  // The RT loop writes the wrist pose here and reads the snapshots there.
-  virtual WristPoseBox& wrist_box() noexcept = 0;
+  // The RT loop writes the hand pose here and reads the snapshots there.
+  virtual HandPoseBox& hand_box() noexcept = 0;
   virtual SnapshotBox& snapshot_box() noexcept = 0;
   // Control thread. False: a thread could not start (nothing left running).
   virtual bool start(planner::online::Executor& executor) = 0;

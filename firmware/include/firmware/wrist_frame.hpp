@@ -1,8 +1,10 @@
-// The wrist pose in the object frame, from a tracker sample and the fixed
-// mounting transforms of the configuration:
-//   X_ObjectWrist = X_WorldObject^-1 * X_WorldTracker * X_TrackerSensor * X_SensorWrist
-// The hand frame of the planner's solutions (its +z is the approach
-// direction, as for GraspIt!'s Barrett model) is X_WristHand from the wrist.
+// The user's hand pose in the object frame, from a tracker sample and the
+// fixed mounting transforms of the configuration:
+//   X_ObjectHand = X_WorldObject^-1 * X_WorldTracker * X_TrackerSensor
+//                  * X_SensorWrist * X_WristHand
+// The hand frame is the planner's (its +z is the approach direction, as for
+// GraspIt!'s Barrett model), X_WristHand from the tracked wrist. This is the
+// only place X_WristHand is applied: the planner gets the hand pose.
 #pragma once
 
 #include "hal/wrist_sample.hpp"
@@ -26,11 +28,12 @@ class WristFrame {
   explicit WristFrame(const MountingTransforms& mounting) noexcept;
 
   // \note real-time safe
-  planner::Pose object_wrist(const hal::WristSample& sample) const noexcept;
+  planner::Pose object_hand(const hal::WristSample& sample) const noexcept;
 
  private:
-  planner::Pose X_ObjectTracker_;  // X_WorldObject^-1 * X_WorldTracker, folded once
-  planner::Pose X_SensorWrist_;
+  // Folded once: X_WorldObject^-1 * X_WorldTracker and X_SensorWrist * X_WristHand.
+  planner::Pose X_ObjectTracker_;
+  planner::Pose X_SensorHand_;
 };
 
 }  // namespace firmware

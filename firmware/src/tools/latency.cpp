@@ -173,13 +173,13 @@ int latency(std::span<const std::string_view> arguments) {
   StillHand hand(config);
   StillTracker tracker(clock);
   NoButton button;
-  auto wrist_box = std::make_unique<firmware::WristPoseBox>();
+  auto hand_box = std::make_unique<firmware::HandPoseBox>();
   auto snapshot_box = std::make_unique<firmware::SnapshotBox>();
   auto telemetry_box = std::make_unique<firmware::TelemetryBox>();
   auto log = std::make_unique<firmware::LogRing>();
   firmware::Lifecycle lifecycle(*log);
   auto loop = std::make_unique<firmware::ControlLoop>(
-      config, firmware::ControlLoopPorts{hand, tracker, button, *wrist_box, *snapshot_box,
+      config, firmware::ControlLoopPorts{hand, tracker, button, *hand_box, *snapshot_box,
                                          *telemetry_box, lifecycle, *log});
   auto driver = std::make_unique<firmware::PeriodicDriver>(
       clock, *loop, lifecycle, *log, config.rate_hz, config.watchdogs.max_overruns_per_s);

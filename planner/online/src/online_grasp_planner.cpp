@@ -32,9 +32,9 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
                                        const models::ObjectModel& object,
                                        const OnlineGraspPlannerConfig& config,
                                        const MonotonicClock& clock,
-                                       LatestValueBox<WristPoseInput>& wrist_input,
+                                       LatestValueBox<HandPoseInput>& hand_input,
                                        LatestValueBox<SolutionSnapshot>& snapshot_output,
-                                       const Pose& initial_X_ObjectWrist) {
+                                       const Pose& initial_X_ObjectHand) {
   distance_field_ = std::make_unique<models::SignedDistanceField>(object.mesh);
   clearance_ = std::make_unique<closing::ClearanceField>(object, *distance_field_);
   samples_ =
@@ -60,10 +60,9 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
     }
   }
   OnlinePlannerConfig pipeline_config = config.pipeline;
-  pipeline_config.X_WristHand = config.pipeline.X_WristHand;
   pipeline_config.ranking.approach_axis_Hand = hand.X_HandApproach().linear().col(2);
   pipeline_ = std::make_unique<OnlinePlanner>(pipeline_config, *search_, tester_pointers_, clock,
-                                              wrist_input, snapshot_output, initial_X_ObjectWrist,
+                                              hand_input, snapshot_output, initial_X_ObjectHand,
                                               idle_search_pointers_);
 }
 

@@ -43,19 +43,19 @@ class OnlinePlanner::TesterWorker final : public Worker {
 
 OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& search,
                              std::span<GraspTester* const> testers, const MonotonicClock& clock,
-                             LatestValueBox<WristPoseInput>& wrist_input,
+                             LatestValueBox<HandPoseInput>& hand_input,
                              LatestValueBox<SolutionSnapshot>& snapshot_output,
-                             const Pose& initial_X_ObjectWrist,
+                             const Pose& initial_X_ObjectHand,
                              std::span<PreGraspSearch* const> idle_searches)
     : config_(config),
       search_(search),
       testers_(testers.begin(), testers.end()),
       clock_(clock),
-      wrist_input_(wrist_input),
+      hand_input_(hand_input),
       snapshot_output_(snapshot_output),
       outbox_(config.outbox_capacity),
       solutions_(config.max_solutions, config.ranking),
-      X_ObjectHandNow_(initial_X_ObjectWrist * config.X_WristHand),
+      X_ObjectHandNow_(initial_X_ObjectHand),
       lanes_in_use_(testers.size()),
       tester_scratch_(testers.size()) {
   if (testers_.empty()) {
@@ -150,15 +150,16 @@ void OnlinePlanner::stop() noexcept {
 
 void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
   counters_.slices.fetch_add(1, kRelaxed);
-  if (const WristPoseInput* wrist = wrist_input_.read(); wrist != nullptr) {
-    if (!have_wrist_input_ || wrist->time_ns != last_wrist_.time_ns ||
-        !same_pose(wrist->X_ObjectWrist, last_wrist_.X_ObjectWrist)) {
+  if (const HandPoseInput* hand = hand_input_.read(); hand != nullptr) {
+    if (!have_hand_input_ || hand->time_ns != last_hand_.time_ns ||
+        !same_pose(hand->X_ObjectHand, last_hand_.X_ObjectHand)) {
       const bool moved =
-          !have_wrist_input_ || !same_pose(wrist->X_ObjectWrist, last_wrist_.X_ObjectWrist);
-      last_wrist_ = *wrist;
-      have_wrist_input_ = true;
+          !have_hand_input_ || !same_pose(hand->X_ObjectHand, last_hand_.X_ObjectHand);
+      last_hand_ = *hand;
+      have_hand_input_ = true;
       if (moved) {
-        X_ObjectHandNow_ = from_row_major(last_wrist_.X_ObjectWrist) * config_.X_WristHand;
+        // The box holds the hand pose itself (solution_snapshot.hpp).
+        X_ObjectHandNow_ = from_row_major(last_hand_.X_ObjectHand);
         ++target_generation_;
         outbox_.set_target_generation(target_generation_);
         counters_.retargets.fetch_add(1, kRelaxed);
@@ -226,7 +227,7 @@ bool OnlinePlanner::collect_results() noexcept {
       if (!lane->results.pop(collected_scratch_)) {
         break;
       }
-      // Kept either way (re-ranked by distance to the current wrist), but only
+      // Kept either way (re-ranked by distance to the current hand pose), but only
       // a grasp found for the current approach stops its restarts.
       solution_since_search_start_ =
           solution_since_search_start_ ||

@@ -338,7 +338,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
     const std::size_t lift_held_before = result.lift_held;
     const std::vector<Vector3> directions = bench_approach_directions();
     for (std::size_t d = 0; d < directions.size(); ++d) {
-      LatestValueBox<WristPoseInput> wrist_box;
+      LatestValueBox<HandPoseInput> hand_box;
       LatestValueBox<SolutionSnapshot> snapshot_box;
       OnlineGraspPlannerConfig config;
       config.tester_count =
@@ -359,7 +359,7 @@ void measure_time_to_first_solution(Executor& executor, const Stage2BenchOptions
       }
       elevations_deg.push_back(approach.elevation_deg);
       distances_m.push_back(approach.distance_m);
-      OnlineGraspPlanner planner(hand, object, config, clock, wrist_box, snapshot_box,
+      OnlineGraspPlanner planner(hand, object, config, clock, hand_box, snapshot_box,
                                  approach.X_ObjectWrist);
       if (!planner.start(executor)) {
         planner.stop();

@@ -2,7 +2,7 @@
 // fields, link samples, the annealing search (stage 1), one closing tester
 // per thread (stage 2) and the OnlinePlanner pipeline. The firmware, the
 // simulator and grasp-tool construct this; they hand it threads (Executor),
-// a clock, the wrist-pose input box and the snapshot output box.
+// a clock, the hand-pose input box and the snapshot output box.
 //
 // Construction allocates everything (and builds the object's distance
 // fields, about a second for a built-in object); after start() only the
@@ -62,9 +62,9 @@ class OnlineGraspPlanner {
   // hand and object must outlive the planner; so must clock and the boxes.
   OnlineGraspPlanner(const models::HandModel& hand, const models::ObjectModel& object,
                      const OnlineGraspPlannerConfig& config, const MonotonicClock& clock,
-                     LatestValueBox<WristPoseInput>& wrist_input,
+                     LatestValueBox<HandPoseInput>& hand_input,
                      LatestValueBox<SolutionSnapshot>& snapshot_output,
-                     const Pose& initial_X_ObjectWrist);
+                     const Pose& initial_X_ObjectHand);
   ~OnlineGraspPlanner();
 
   bool start(Executor& executor) { return pipeline_->start(executor); }

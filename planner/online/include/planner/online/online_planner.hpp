@@ -1,7 +1,7 @@
 // The on-line planner (paper §2.2-3): stage 1 (annealing) and N stage-2
 // testers run concurrently; candidates flow through bounded lock-free queues
 // (one single-producer/single-consumer lane per tester, each way);
-// at the start of every planning slice the user's wrist pose is read and the
+// at the start of every planning slice the user's hand pose is read and the
 // search re-targeted; up to K solutions are re-ranked and published as an
 // immutable SolutionSnapshot through a latest-value box the RT loop reads
 // without locks.
@@ -34,7 +34,7 @@
 namespace planner::online {
 
 struct OnlinePlannerConfig {
-  // Wrist pose read and solutions re-ranked at most this far apart.
+  // Hand pose read and solutions re-ranked at most this far apart.
   std::int64_t slice_period_ns = 200'000'000;
   // Stage 1 checks the clock, flushes candidates and collects results after
   // every batch of this many steps.
@@ -56,8 +56,6 @@ struct OnlinePlannerConfig {
   // Each tester's lane of finished solutions back to stage 1.
   std::size_t result_queue_capacity = 8;
   SolutionRanking ranking{};
-  // The hand (palm) frame in the tracked wrist frame (the sensor mount).
-  Pose X_WristHand = Pose::Identity();
   // Threaded mode, with idle searches given: a tester whose lane is empty
   // runs this many steps of its own search before it looks again.
   std::size_t idle_search_steps_per_batch = 25;
@@ -72,7 +70,7 @@ class OnlinePlanner {
  public:
   // `testers` are used one per thread (threaded) or the first only
   // (deterministic). Every reference must outlive the planner.
-  // initial_X_ObjectWrist is used until the first value in wrist_input.
+  // initial_X_ObjectHand is used until the first value in hand_input.
   // `idle_searches`: empty, or one search per tester (each with its own
   // random stream), which that tester runs on its own thread whenever its
   // lane is empty, testing what it finds. Why: on a 2-core machine the one
@@ -82,9 +80,8 @@ class OnlinePlanner {
   // slices do not use it. Allocates all its memory here.
   OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& search,
                 std::span<GraspTester* const> testers, const MonotonicClock& clock,
-                LatestValueBox<WristPoseInput>& wrist_input,
-                LatestValueBox<SolutionSnapshot>& snapshot_output,
-                const Pose& initial_X_ObjectWrist,
+                LatestValueBox<HandPoseInput>& hand_input,
+                LatestValueBox<SolutionSnapshot>& snapshot_output, const Pose& initial_X_ObjectHand,
                 std::span<PreGraspSearch* const> idle_searches = {});
   ~OnlinePlanner();
   OnlinePlanner(const OnlinePlanner&) = delete;
@@ -100,7 +97,7 @@ class OnlinePlanner {
   bool running() const noexcept { return executor_ != nullptr; }
 
   // Deterministic mode (never together with start()): one slice on the
-  // calling thread: read the wrist, run deterministic_stage1_steps search
+  // calling thread: read the hand pose, run deterministic_stage1_steps search
   // steps, test up to deterministic_tests candidates with the first tester,
   // re-rank and publish. The first call runs the stages' begin_thread();
   // destroy the planner on the same thread (it runs their end_thread()).
@@ -169,7 +166,7 @@ class OnlinePlanner {
   PreGraspSearch& search_;
   std::vector<GraspTester*> testers_;
   const MonotonicClock& clock_;
-  LatestValueBox<WristPoseInput>& wrist_input_;
+  LatestValueBox<HandPoseInput>& hand_input_;
   LatestValueBox<SolutionSnapshot>& snapshot_output_;
 
   // Stage-1 thread state.
@@ -177,8 +174,8 @@ class OnlinePlanner {
   SolutionList solutions_;
   TestedGrasp first_shown_{};
   Pose X_ObjectHandNow_;
-  WristPoseInput last_wrist_{};
-  bool have_wrist_input_ = false;
+  HandPoseInput last_hand_{};
+  bool have_hand_input_ = false;
   std::uint64_t target_generation_ = 0;
   std::uint64_t restarts_ = 0;
   // Last restart, or last retarget that moved the hand beyond the

@@ -1,7 +1,9 @@
 // The data the on-line planner and the RT loop exchange (DESIGN.md §2): the
-// wrist pose going to the planner, ranked grasp solutions coming back. Plain
-// fixed-size structs so they fit a LatestValueBox: no pointers, no heap.
-// Poses are row-major 4x4 (planner::to_row_major), in metres, object frame.
+// user's hand pose going to the planner, ranked grasp solutions coming back.
+// Plain fixed-size structs so they fit a LatestValueBox: no pointers, no heap.
+// Every pose in a box is a RowMajorPose (planner::to_row_major), in metres,
+// object frame, in the planner's hand frame: the RT loop applies
+// X_WristHand once, before the box, so the planner never sees the wrist.
 #pragma once
 
 #include <array>
@@ -37,13 +39,14 @@ struct SolutionSnapshot {
   std::array<GraspSolution, kMaxSolutions> solutions{};
 };
 
-struct WristPoseInput {
-  RowMajorPose X_ObjectWrist = kIdentityPose;
+// The user's hand now: the tracked wrist pose times X_WristHand.
+struct HandPoseInput {
+  RowMajorPose X_ObjectHand = kIdentityPose;
   std::int64_t time_ns = 0;  // tracker sample time on the controller's hal::Clock
 };
 
 static_assert(std::is_trivially_copyable_v<GraspSolution>);
 static_assert(std::is_trivially_copyable_v<SolutionSnapshot>);
-static_assert(std::is_trivially_copyable_v<WristPoseInput>);
+static_assert(std::is_trivially_copyable_v<HandPoseInput>);
 
 }  // namespace planner::online
