@@ -119,6 +119,7 @@ hal::Status FlockTracker::poll(hal::WristSample& latest, TrackerPose* latest_pos
   std::array<std::uint8_t, 64> chunk{};
   std::size_t taken = 0;
   bool got_record = false;
+  hal::TimeNs newest_ns = 0;
   while (taken < config_.max_bytes_per_poll) {
     std::size_t bytes_read = 0;
     const hal::Status status = port_.read(chunk, bytes_read);
@@ -135,16 +136,21 @@ hal::Status FlockTracker::poll(hal::WristSample& latest, TrackerPose* latest_pos
     taken += bytes_read;
     for (std::size_t i = 0; i < bytes_read; ++i) {
       if (parser_.push(chunk[i])) {
-        const TrackerPose pose = to_pose(parser_.record(), config_.conversion);
-        latest = to_wrist_sample(pose, clock_.now_ns());
-        if (latest_pose != nullptr) {
-          *latest_pose = pose;
-        }
+        newest_ns = clock_.now_ns();
         got_record = true;
       }
     }
   }
-  return got_record ? hal::Status::ok : hal::Status::would_block;
+  if (!got_record) {
+    return hal::Status::would_block;
+  }
+  // Only the newest record is returned, so only it is converted.
+  const TrackerPose pose = to_pose(parser_.record(), config_.conversion);
+  latest = to_wrist_sample(pose, newest_ns);
+  if (latest_pose != nullptr) {
+    *latest_pose = pose;
+  }
+  return hal::Status::ok;
 }
 
 hal::Status FlockTracker::poll_all(std::span<TimedPose> out, std::size_t& count) noexcept {

@@ -18,7 +18,11 @@ inline constexpr std::size_t kMaxSolutionDofs = 20;
 // GraspIt!'s on-line planner keeps the 10 nearest solutions (graspit-planner.md §1).
 inline constexpr std::size_t kMaxSolutions = 10;
 
+// The one pose type of the boxes: Eigen's Isometry3d is not trivially
+// copyable, this is (converted once on each side: to_row_major before the
+// box, from_row_major after it).
 using RowMajorPose = std::array<double, 16>;
+static_assert(std::is_trivially_copyable_v<RowMajorPose>);
 
 inline constexpr RowMajorPose kIdentityPose{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
