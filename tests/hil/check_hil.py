@@ -4,7 +4,8 @@
 Reads the console log (sections between @@HIL-BEGIN/@@HIL-END markers), the
 guest's /log folder (candump -L logs, handctl's report, the emulator's output
 and its scripted user's report) and the HIL configuration handctl ran with
-(its joint limits), prints one line per check and exits 1 if any fails. Every
+(its safety envelope: joint limits, step, speed and acceleration per DOF, and
+the RT rate), prints one line per check and exits 1 if any fails. Every
 check is about behaviour seen on the kernel's vcan0, in the firmware's own
 output, or in the emulator's physics.
 usage: check_hil.py CONSOLE_LOG LOG_DIR HIL_YAML
@@ -35,6 +36,16 @@ COUNTS_PER_RAD = {
 }
 # The hand's DOF order in handctl.yaml (hand.dofs) and the puck of each.
 DOF_NODES = {"spread": 14, "f1": 11, "f2": 12, "f3": 13}
+# The safety envelope's keys of each hand.dofs entry the checks use.
+LIMIT_KEYS = {"min_rad", "max_rad", "max_velocity_rad_s", "max_acceleration_rad_s2", "max_step_rad"}
+# Setpoints are whole motor counts (rounded): a step may be off by 1 count,
+# a change of step by 2.
+STEP_ROUNDING_COUNTS = 1
+STEP_CHANGE_ROUNDING_COUNTS = 2
+# The acceleration check compares single-cycle steps this many cycles apart
+# (as well as adjacent ones): the bound grows with the distance, the
+# rounding does not, so a sustained excess cannot hide in the rounding.
+ACCELERATION_WINDOW_CYCLES = 10
 # Motor-count ranges: fingers 0..140 deg of the inner link, spread 0..180 deg.
 COUNT_RANGE = {11: (0, 199111), 12: (0, 199111), 13: (0, 199111), 14: (0, 35840)}
 RT_RATE_HZ = 500.0  # firmware/config/handctl.yaml rt.rate_hz
@@ -171,32 +182,41 @@ def check_position_stream(name, frames, start_s, end_s):
 
 
 def read_dof_limits(config_path):
-    """hand.dofs of the HIL configuration: name -> {min_rad, max_rad,
-    max_step_rad}. A small reader of the shipped file's own layout (the host
-    has no YAML module to rely on); a key it cannot find is a failed check."""
-    limits, current, in_dofs = {}, None, False
+    """The safety envelope of the HIL configuration: hand.dofs as name ->
+    {min_rad, max_rad, max_velocity_rad_s, max_acceleration_rad_s2,
+    max_step_rad}, and rt.rate_hz. A small reader of the shipped file's own
+    layout (the host has no YAML module to rely on); a key it cannot find is
+    a failed check."""
+    limits, current, section, in_dofs, rate_hz = {}, None, None, False, None
     for line in config_path.read_text().splitlines():
         text = line.split("#", 1)[0].rstrip()
         if not text:
             continue
-        if text == "  dofs:":
-            in_dofs = True
+        if not text.startswith(" "):
+            section, in_dofs = text.rstrip(":"), False
             continue
-        if in_dofs and not text.startswith("    "):
-            break
+        rate = re.match(r"^  rate_hz: (\S+)$", text)
+        if section == "rt" and rate:
+            rate_hz = float(rate.group(1))
+        if section != "hand":
+            continue
+        if not text.startswith("    "):
+            in_dofs = text == "  dofs:"
+            continue
         name = re.match(r"^    - name: (\S+)$", text)
         if in_dofs and name:
             current = limits.setdefault(name.group(1), {})
             continue
-        value = re.match(r"^      (min_rad|max_rad|max_step_rad): (\S+)$", text)
-        if in_dofs and current is not None and value:
+        value = re.match(r"^      (\w+): (\S+)$", text)
+        if in_dofs and current is not None and value and value.group(1) in LIMIT_KEYS:
             current[value.group(1)] = float(value.group(2))
     for dof in DOF_NODES:
         check(
-            set(limits.get(dof, {})) == {"min_rad", "max_rad", "max_step_rad"},
+            set(limits.get(dof, {})) == LIMIT_KEYS,
             f"{config_path.name}: hand.dofs {dof} limits {limits.get(dof)}",
         )
-    return limits
+    check(rate_hz is not None and rate_hz > 0, f"{config_path.name}: rt.rate_hz {rate_hz}")
+    return limits, rate_hz
 
 
 def packed_positions(frames):
@@ -212,10 +232,40 @@ def packed_positions(frames):
     return found
 
 
-def check_preshape(frames, limits, armed_s, close_s):
-    """SET P between arming and the user's close: the pre-shape."""
-    commands = [c for c in position_commands(frames) if armed_s <= c[0].time_s < close_s]
-    by_node = {node: [(c[0].time_s, c[2]) for c in commands if c[1] == node] for node in HAND_NODES}
+def setpoints_by_cycle(frames, start_s, end_s):
+    """SET P to each hand puck between start_s and end_s: node -> [(cycle,
+    counts)]. Cycles are numbered by the GET P to the hand (0x405) the
+    firmware sends once per RT cycle, after that cycle's setpoints: counting
+    them, not reading candump's stamps, gives exact steps even when a
+    cycle's frames reach candump late. Two setpoints of one puck under one
+    number (a lost request) are one cycle apart, and so are the rest."""
+    cycle, by_node = 0, {node: [] for node in HAND_NODES}
+    for frame in frames:
+        if frame.can_id == HAND_GROUP and frame.data == [PROP_P]:
+            cycle += 1
+            continue
+        written = frame.set_of()
+        if start_s <= frame.time_s < end_s and written and written[0] == PROP_P and frame.can_id in HAND_NODES:
+            by_node[frame.can_id].append((cycle, written[1]))
+    for node, stream in by_node.items():
+        offset, fixed = 0, []
+        for number, counts in stream:
+            number += offset
+            if fixed and number <= fixed[-1][0]:
+                offset += fixed[-1][0] + 1 - number
+                number = fixed[-1][0] + 1
+            fixed.append((number, counts))
+        by_node[node] = fixed
+    return by_node
+
+
+def check_preshape(frames, limits, rate_hz, armed_s, close_s):
+    """SET P between arming and the user's close: the pre-shape, within the
+    configuration's safety envelope (firmware/safety_envelope.hpp: joint
+    limits, per-cycle step, speed and change of speed per cycle)."""
+    by_node = setpoints_by_cycle(frames, armed_s, close_s)
+    count = sum(len(stream) for stream in by_node.values())
+    period_s = 1.0 / rate_hz
     moved = {}
     for dof, node in DOF_NODES.items():
         values = [counts for _, counts in by_node[node]]
@@ -232,29 +282,67 @@ def check_preshape(frames, limits, armed_s, close_s):
         high = limits[dof]["max_rad"] * COUNTS_PER_RAD[node] + 1
         outside += [(dof, counts) for _, counts in by_node[node] if not low <= counts <= high]
     check(
-        bool(commands) and not outside,
-        f"pre-shape: all {len(commands)} setpoints within the configured joint limits"
+        count > 0 and not outside,
+        f"pre-shape: all {count} setpoints within the configured joint limits"
         + (f" (first outside: {outside[0]})" if outside else ""),
     )
-    worst, too_fast = {}, []
+
+    # Steps: (dof, cycle, counts moved, cycles taken) of each pair of setpoints.
+    steps = {dof: [] for dof in DOF_NODES}
     for dof, node in DOF_NODES.items():
-        allowed = limits[dof]["max_step_rad"] * COUNTS_PER_RAD[node]
         stream = by_node[node]
+        for (k0, c0), (k1, c1) in zip(stream, stream[1:]):
+            steps[dof].append((k1, c1 - c0, k1 - k0))
+
+    def check_step_bound(what, key, per_cycle_rad, unit, scale):
+        worst, beyond = {}, []
+        for dof, node in DOF_NODES.items():
+            allowed = per_cycle_rad(limits[dof]) * COUNTS_PER_RAD[node]
+            worst[dof] = 0.0
+            for cycle, moved_counts, cycles in steps[dof]:
+                worst[dof] = max(worst[dof], abs(moved_counts) / COUNTS_PER_RAD[node] / cycles * scale)
+                if abs(moved_counts) > allowed * cycles + STEP_ROUNDING_COUNTS:
+                    beyond.append((dof, cycle, moved_counts, cycles))
+        check(
+            any(steps.values()) and not beyond,
+            f"pre-shape: setpoint {what} within {key} (largest "
+            + ", ".join(f"{dof} {worst[dof]:.4g}/{limits[dof][key]:g}" for dof in DOF_NODES)
+            + f" {unit})"
+            + (f"; first beyond: {beyond[0]}" if beyond else ""),
+        )
+
+    check_step_bound("steps", "max_step_rad", lambda limit: limit["max_step_rad"], "rad per cycle", 1.0)
+    check_step_bound(
+        "speed", "max_velocity_rad_s", lambda limit: limit["max_velocity_rad_s"] * period_s, "rad/s", rate_hz
+    )
+
+    # The envelope changes the speed by at most max_acceleration * period per
+    # cycle, so single-cycle steps n cycles apart differ by at most
+    # n * max_acceleration * period^2.
+    worst, beyond, pairs = {}, [], 0
+    for dof, node in DOF_NODES.items():
+        per_cycle = {cycle: moved_counts for cycle, moved_counts, cycles in steps[dof] if cycles == 1}
         worst[dof] = 0.0
-        for (t0, c0), (t1, c1) in zip(stream, stream[1:]):
-            # Frames of one cycle can reach candump late: a step counts the
-            # cycles between the two stamps, at least one.
-            cycles = max(1, round((t1 - t0) * RT_RATE_HZ))
-            step = abs(c1 - c0)
-            worst[dof] = max(worst[dof], step / COUNTS_PER_RAD[node] / cycles)
-            if step > allowed * cycles + 1:
-                too_fast.append((dof, t1, step, cycles))
+        for cycle, later in per_cycle.items():
+            for apart in (1, ACCELERATION_WINDOW_CYCLES):
+                earlier = per_cycle.get(cycle - apart)
+                if earlier is None:
+                    continue
+                pairs += 1
+                change = abs(later - earlier)
+                allowed = apart * limits[dof]["max_acceleration_rad_s2"] * period_s**2 * COUNTS_PER_RAD[node]
+                if change > allowed + STEP_CHANGE_ROUNDING_COUNTS:
+                    beyond.append((dof, cycle, apart, change))
+                if apart == ACCELERATION_WINDOW_CYCLES:
+                    worst[dof] = max(worst[dof], change / COUNTS_PER_RAD[node] / (apart * period_s**2))
     check(
-        not too_fast,
-        "pre-shape: setpoint steps within max_step_rad per cycle (largest "
-        + ", ".join(f"{dof} {rad:.4f}/{limits[dof]['max_step_rad']}" for dof, rad in worst.items())
-        + " rad)"
-        + (f"; first too large: {too_fast[0]}" if too_fast else ""),
+        pairs > 0 and not beyond,
+        f"pre-shape: setpoint speed changes within max_acceleration_rad_s2 over 1 and "
+        f"{ACCELERATION_WINDOW_CYCLES} cycles, {pairs} step pairs (largest over "
+        f"{ACCELERATION_WINDOW_CYCLES} cycles "
+        + ", ".join(f"{dof} {worst[dof]:.1f}/{limits[dof]['max_acceleration_rad_s2']:g}" for dof in DOF_NODES)
+        + " rad/s^2)"
+        + (f"; first beyond (dof, cycle, cycles apart, counts): {beyond[0]}" if beyond else ""),
     )
 
 
@@ -329,8 +417,8 @@ def check_user(log_dir):
     return user
 
 
-def failures_in_limits(limits):
-    return any(set(limits.get(dof, {})) != {"min_rad", "max_rad", "max_step_rad"} for dof in DOF_NODES)
+def failures_in_limits(limits, rate_hz):
+    return rate_hz is None or any(set(limits.get(dof, {})) != LIMIT_KEYS for dof in DOF_NODES)
 
 
 def check_run(found, log_dir, config_path):
@@ -392,10 +480,10 @@ def check_run(found, log_dir, config_path):
     check_hi("CAN log", frames)
     commands = check_position_stream("CAN log", frames, 0.0, float("inf"))
     user = check_user(log_dir)
-    limits = read_dof_limits(config_path)
+    limits, rate_hz = read_dof_limits(config_path)
     armed_at, close_at = user.get("controller_armed_at"), user.get("first_close_at")
-    if armed_at and close_at and not failures_in_limits(limits):
-        check_preshape(frames, limits, armed_at["unix_s"], close_at["unix_s"])
+    if armed_at and close_at and not failures_in_limits(limits, rate_hz):
+        check_preshape(frames, limits, rate_hz, armed_at["unix_s"], close_at["unix_s"])
         check_close_and_hold(frames, close_at["unix_s"], silent_s)
     # The firmware asks the hand for its positions every cycle, pre-shaping
     # or holding (the hold sends no setpoints): the stream was alive.
