@@ -14,7 +14,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
+#include <vector>
 
 #include "cli/command_line.hpp"
 #include "cli/validators.hpp"
@@ -66,10 +68,14 @@ class StillHand final : public firmware::HandActuator {
   explicit StillHand(const firmware::ControllerConfig& config) : dof_count_(config.dofs.size()) {
     for (std::size_t index = 0; index < dof_count_; ++index) {
       feedback_.position_rad[index] = config.dofs[index].open_rad;
+      names_.push_back(config.dofs[index].name);
     }
     feedback_.dof_count = static_cast<std::uint32_t>(dof_count_);
   }
   std::size_t dof_count() const noexcept override { return dof_count_; }
+  std::string_view dof_name(std::size_t dof) const noexcept override {
+    return dof < dof_count_ ? std::string_view(names_[dof]) : std::string_view{};
+  }
   hal::Status set_position_targets(std::span<const double> /*targets_rad*/) noexcept override {
     return hal::Status::ok;
   }
@@ -86,6 +92,7 @@ class StillHand final : public firmware::HandActuator {
 
  private:
   std::size_t dof_count_;
+  std::vector<std::string> names_;
   firmware::HandFeedback feedback_;
 };
 
@@ -181,13 +188,13 @@ int measure(const firmware::ControllerConfig& config, const LatencyOptions& opti
   StillHand hand(config);
   StillTracker tracker(clock);
   NoButton button;
-  auto wrist_box = std::make_unique<firmware::WristPoseBox>();
+  auto hand_box = std::make_unique<firmware::HandPoseBox>();
   auto snapshot_box = std::make_unique<firmware::SnapshotBox>();
   auto telemetry_box = std::make_unique<firmware::TelemetryBox>();
   auto log = std::make_unique<firmware::LogRing>();
   firmware::Lifecycle lifecycle(*log);
   auto loop = std::make_unique<firmware::ControlLoop>(
-      config, firmware::ControlLoopPorts{hand, tracker, button, *wrist_box, *snapshot_box,
+      config, firmware::ControlLoopPorts{hand, tracker, button, *hand_box, *snapshot_box,
                                          *telemetry_box, lifecycle, *log});
   auto driver = std::make_unique<firmware::PeriodicDriver>(
       clock, *loop, lifecycle, *log, config.rate_hz, config.watchdogs.max_overruns_per_s);
