@@ -29,8 +29,8 @@ add_library(firmware STATIC
 target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(firmware
-  PUBLIC hal drivers planner_core planner_models planner_online Boost::headers Threads::Threads
-         nlohmann_json::nlohmann_json
+  PUBLIC hal drivers planner_core planner_yaml planner_models planner_online Boost::headers
+         Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp hand_warnings)
 
 add_executable(handctl

@@ -1,6 +1,8 @@
 # handctl configuration for the Barrett BH8-282 with a Flock of Birds tracker.
 # Installed to /etc/handctl/handctl.yaml. Units are SI (m, rad, s, N·m);
-# poses are row-major 4x4 lists, X_AB = pose of frame B in frame A.
+# poses are {xyz: [x, y, z], rpy: [roll, pitch, yaw]} (metres, radians; rpy
+# as in URDF: fixed axes, roll about x, then pitch about y, then yaw about z;
+# both keys optional, default 0), X_AB = pose of frame B in frame A.
 # Unknown keys are errors; optional keys show their defaults.
 
 hand:
@@ -15,7 +17,7 @@ hand:
   close_torque_nm: 0.4
   max_close_torque_nm: 0.6
   # Planner hand frame in the wrist (tracker-mounting) frame.
-  X_WristHand: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+  X_WristHand: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
   # Order matters: targets and feedback use it. Barrett ranges: spread
   # 0..180 deg, fingers 0..140 deg (inner link).
   dofs:
@@ -58,7 +60,7 @@ tracker:
   format: position-angles          # or position-matrix
   range_in: 36                     # transmitter range: 36, 72 or 144 inches
   # Wrist frame in the sensor frame (how the bird is mounted on the hand).
-  X_SensorWrist: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+  X_SensorWrist: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
 
 input:
   device: /dev/input/by-id/usb-button-event-kbd
@@ -70,10 +72,10 @@ object:
   # cylinder; they bring their support obstacles) or a mesh file path.
   mesh: mug
   scale: 1.0                       # mesh files only (e.g. 0.001 for millimetres)
-  X_WorldObject: [1, 0, 0, 0.5,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+  X_WorldObject: {xyz: [0.5, 0, 0], rpy: [0, 0, 0]}
 
 # Tracker transmitter in the world frame.
-X_WorldTracker: [1, 0, 0, 0,  0, 1, 0, 0,  0, 0, 1, 0,  0, 0, 0, 1]
+X_WorldTracker: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
 
 rt:
   rate_hz: 500

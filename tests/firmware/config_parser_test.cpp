@@ -34,8 +34,8 @@ std::string minimal(const std::string& extra = "", const std::string& dof_extra 
          "input: {device: /dev/input/event3}\n"
          "object:\n"
          "  mesh: mug\n"
-         "  X_WorldObject: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n"
-         "X_WorldTracker: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]\n" +
+         "  X_WorldObject: {xyz: [0.5, 0, 0]}\n"
+         "X_WorldTracker: {xyz: [0, 0, 0], rpy: [0, 0, 0]}\n" +
          extra;
 }
 
@@ -153,20 +153,39 @@ TEST(ConfigParser, CloseTorqueAboveItsCeilingIsNamed) {
   EXPECT_EQ(error.key, "hand.close_torque_nm");
 }
 
-TEST(ConfigParser, PoseWithWrongLengthIsNamed) {
+TEST(ConfigParser, PosesAreXyzAndRpy) {
   std::string text = minimal();
-  text.replace(text.find("X_WorldTracker: [1,0,0,0"), 24, "X_WorldTracker: [1,1,0,0,0");
-  const auto error = error_of(text);
-  EXPECT_EQ(error.key, "X_WorldTracker");
-  EXPECT_NE(error.problem.find("16 numbers"), std::string::npos);
+  text.replace(text.find("X_WorldObject: {xyz: [0.5, 0, 0]}"), 33,
+               "X_WorldObject: {xyz: [0.5, 0, 0.1], rpy: [0, 0, 1.5707963267948966]}");
+  const firmware::ConfigResult result = firmware::parse_config(text, "test.yaml");
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  const planner::Pose& X = result.config->mounting.X_WorldObject;
+  EXPECT_TRUE(X.translation().isApprox(planner::Vector3(0.5, 0, 0.1)));
+  EXPECT_TRUE((X.linear() * planner::Vector3::UnitX()).isApprox(planner::Vector3::UnitY()));
+  EXPECT_TRUE(result.config->mounting.X_WristHand.isApprox(planner::Pose::Identity()));
 }
 
-TEST(ConfigParser, NonRigidPoseIsNamed) {
+TEST(ConfigParser, TheOldMatrixPoseFormSaysWhatTheSyntaxIsNow) {
   std::string text = minimal();
-  text.replace(text.find("X_WorldTracker: [1,0,0,0"), 24, "X_WorldTracker: [2,0,0,0");
+  text.replace(text.find("X_WorldTracker: {xyz: [0, 0, 0], rpy: [0, 0, 0]}"), 48,
+               "X_WorldTracker: [1,0,0,0, 0,1,0,0, 0,0,1,0, 0,0,0,1]");
   const auto error = error_of(text);
   EXPECT_EQ(error.key, "X_WorldTracker");
-  EXPECT_NE(error.problem.find("orthonormal"), std::string::npos);
+  EXPECT_EQ(error.line, 19);
+  EXPECT_NE(error.problem.find("a pose is now {xyz: [x, y, z], rpy: [roll, pitch, yaw]}"),
+            std::string::npos)
+      << error.problem;
+  EXPECT_NE(error.problem.find("no longer read"), std::string::npos) << error.problem;
+}
+
+TEST(ConfigParser, ABadPosePartIsNamed) {
+  std::string text = minimal();
+  text.replace(text.find("X_WorldTracker: {xyz: [0, 0, 0], rpy: [0, 0, 0]}"), 48,
+               "X_WorldTracker: {xyz: [0, 0, .nan]}");
+  const auto error = error_of(text);
+  EXPECT_EQ(error.key, "X_WorldTracker.xyz[2]");
+  EXPECT_EQ(error.line, 19);
+  EXPECT_NE(error.problem.find("finite"), std::string::npos) << error.problem;
 }
 
 TEST(ConfigParser, BadChoiceIsNamedWithTheChoices) {

@@ -1,7 +1,9 @@
-// Reads handctl's YAML configuration into a validated ControllerConfig.
+// Reads handctl's YAML configuration into a validated ControllerConfig,
+// through the project's checked YAML reader (planner/yaml/checked_yaml.hpp).
 // A bad file gives one error naming the file, the key (dotted path, e.g.
-// "hand.dofs[1].max_rad"), the line and the problem. Unknown keys are errors,
-// so a misspelt key is never silently ignored. Configuration time only.
+// "hand.dofs[1].max_rad"), the line and the problem, in the reader's one
+// format. Unknown keys are errors, so a misspelt key is never silently
+// ignored. Poses are {xyz: [..], rpy: [..]}. Configuration time only.
 #pragma once
 
 #include <optional>
@@ -10,18 +12,13 @@
 #include <string_view>
 
 #include "firmware/controller_config.hpp"
+#include "planner/yaml/yaml_error.hpp"
 
 namespace firmware {
 
-struct ConfigError {
-  std::string source;   // file name, or what the caller called the text
-  std::string key;      // dotted path of the offending key ("" for the whole document)
-  int line = 0;         // 1-based, 0 when unknown
-  std::string problem;  // what is wrong and what is expected
-
-  // "handctl.yaml:12: key 'rt.rate_hz': must be a number in [1, 10000], got 'fast'"
-  std::string message() const;
-};
+// source, key, line, problem; message() is
+// "handctl.yaml:12: key 'rt.rate_hz': must be a number, got 'fast'".
+using ConfigError = planner::yaml::ErrorInfo;
 
 struct ConfigResult {
   std::optional<ControllerConfig> config;
