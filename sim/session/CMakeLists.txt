@@ -24,4 +24,5 @@ target_compile_definitions(sim_session PRIVATE
   HAND_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
 target_link_libraries(sim_session
   PUBLIC sim_devices sim_physics firmware drivers planner_online planner_closing planner_models
+         planner_yaml
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

@@ -1,5 +1,5 @@
 // The scenario reader: every field read, and bad files rejected with the
-// file, the key and the problem.
+// file, the line, the key and the problem.
 #include "sim/scenario_loader.hpp"
 
 #include <gtest/gtest.h>
@@ -44,7 +44,8 @@ TEST(ScenarioLoader, UnknownKeyNamesTheFileAndTheKey) {
     sim::parse_scenario("user: {sped_m_per_s: 0.05}\n", "bad.yaml");
     FAIL() << "no error";
   } catch (const sim::ScenarioError& error) {
-    EXPECT_EQ(error.file(), "bad.yaml");
+    EXPECT_EQ(error.source(), "bad.yaml");
+    EXPECT_EQ(error.line(), 1);
     EXPECT_EQ(error.key(), "user.sped_m_per_s");
     EXPECT_NE(error.problem().find("unknown key"), std::string::npos);
   }
@@ -70,7 +71,8 @@ TEST(ScenarioLoader, MissingFileIsAnError) {
     sim::load_scenario_file("/nonexistent/scenario.yaml");
     FAIL() << "no error";
   } catch (const sim::ScenarioError& error) {
-    EXPECT_EQ(error.file(), "/nonexistent/scenario.yaml");
+    EXPECT_EQ(error.source(), "/nonexistent/scenario.yaml");
+    EXPECT_STREQ(error.what(), "/nonexistent/scenario.yaml: cannot open the file");
   }
 }
 
@@ -79,7 +81,39 @@ TEST(ScenarioLoader, InvalidYamlGivesTheLine) {
     sim::parse_scenario("name: a\nuser: {speed_m_per_s: [\n", "bad.yaml");
     FAIL() << "no error";
   } catch (const sim::ScenarioError& error) {
-    EXPECT_NE(error.problem().find("line"), std::string::npos) << error.problem();
+    EXPECT_GT(error.line(), 1);
+    EXPECT_NE(error.problem().find("not valid YAML"), std::string::npos) << error.problem();
+  }
+}
+
+TEST(ScenarioLoader, TheMessageNamesFileLineAndKey) {
+  try {
+    sim::parse_scenario("name: a\nuser:\n  speed_m_per_s: -1\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_STREQ(error.what(),
+                 "bad.yaml:3: key 'user.speed_m_per_s': must be in [0.001, 1], got -1");
+  }
+}
+
+TEST(ScenarioLoader, ABadListItemIsNamedByItsIndex) {
+  try {
+    sim::parse_scenario("tracker:\n  silences_s: [[1, 2], [3, 2]]\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.key(), "tracker.silences_s[1]");
+    EXPECT_EQ(error.line(), 2);
+    EXPECT_EQ(error.problem(), "end must be after start");
+  }
+}
+
+TEST(ScenarioLoader, CountsMustBeIntegers) {
+  try {
+    sim::parse_scenario("user: {cycles: 2.5}\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.key(), "user.cycles");
+    EXPECT_EQ(error.problem(), "must be an integer, got '2.5'");
   }
 }
 
