@@ -61,7 +61,7 @@ TEST_F(BadInput, MissingHandFile) {
 
 TEST_F(BadInput, MalformedYamlGivesTheLine) {
   const std::string path = write("broken.yaml", "name: x\nurdf: barrett.urdf\ndofs: [\n  {a: 1\n");
-  expect_error([&] { load_hand(path); }, {"broken.yaml:", "malformed YAML"});
+  expect_error([&] { load_hand(path); }, {"broken.yaml:", "not valid YAML"});
 }
 
 TEST_F(BadInput, MalformedUrdfGivesTheLine) {
@@ -88,7 +88,9 @@ TEST_F(BadInput, EigengraspLengthDifferentFromDofCount) {
 TEST_F(BadInput, NanInAVirtualContact) {
   const std::string path =
       barrett_yaml("position: [0.02, 0.0104, 0.0835]", "position: [.nan, 0.0104, 0.0835]");
-  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "not a finite number"});
+  expect_error(
+      [&] { load_hand(path); },
+      {"barrett_edited.yaml:", "key 'virtual_contacts[0].position[0]'", "must be a finite number"});
 }
 
 TEST_F(BadInput, UnknownJointInACoupling) {
@@ -100,32 +102,53 @@ TEST_F(BadInput, UnknownJointInACoupling) {
 TEST_F(BadInput, UnknownFingerDriveType) {
   const std::string path =
       barrett_yaml("finger_drive: {type: self_locking,", "finger_drive: {type: worm_gear,");
-  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "finger_drive.type",
-                                          "'self_locking' or 'backdrivable'", "worm_gear"});
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml:", "key 'finger_drive.type'",
+                "must be one of self_locking, backdrivable, got 'worm_gear'"});
 }
 
 TEST_F(BadInput, NonPositiveFingerDriveTorque) {
   const std::string path = barrett_yaml("joint_torque_nm: 0.5}", "joint_torque_nm: -0.5}");
-  expect_error([&] { load_hand(path); },
-               {"barrett_edited.yaml:", "finger_drive.joint_torque_nm must be > 0", "-0.5"});
+  expect_error(
+      [&] { load_hand(path); },
+      {"barrett_edited.yaml:", "key 'finger_drive.joint_torque_nm': must be > 0 N m, got -0.5"});
 }
 
 TEST_F(BadInput, FingerDriveTorqueThatIsNotANumber) {
   const std::string path = barrett_yaml("joint_torque_nm: 0.5}", "joint_torque_nm: strong}");
   expect_error([&] { load_hand(path); },
-               {"barrett_edited.yaml:", "finger_drive.joint_torque_nm", "expected a number"});
+               {"barrett_edited.yaml:", "key 'finger_drive.joint_torque_nm': must be a number"});
 }
 
 TEST_F(BadInput, UnknownFingerDriveKey) {
   const std::string path = barrett_yaml("joint_torque_nm: 0.5}", "torque: 0.5}");
   expect_error([&] { load_hand(path); },
-               {"barrett_edited.yaml:", "finger_drive: unknown key 'torque'"});
+               {"barrett_edited.yaml:",
+                "key 'finger_drive.torque': unknown key (known: type, joint_torque_nm)"});
 }
 
 TEST_F(BadInput, FingerDriveWithoutType) {
   const std::string path = barrett_yaml("finger_drive: {type: self_locking, joint_torque_nm: 0.5}",
                                         "finger_drive: {joint_torque_nm: 0.5}");
-  expect_error([&] { load_hand(path); }, {"barrett_edited.yaml:", "missing key 'type'"});
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml:", "key 'finger_drive.type': is required but missing"});
+}
+
+TEST_F(BadInput, UnknownTopLevelKeyIsNamedWithTheKnownOnes) {
+  const std::string path = barrett_yaml("fingertip_material: rubber", "fingertip_materail: rubber");
+  expect_error(
+      [&] { load_hand(path); },
+      {"barrett_edited.yaml:", "key 'fingertip_materail': unknown key (known: name, urdf,"});
+}
+
+TEST_F(BadInput, ApproachInTheOldMatrixFormSaysWhatTheSyntaxIsNow) {
+  const std::string path =
+      barrett_yaml("approach: {xyz: [0, 0, 0.0835], rpy: [0, 0, 0]}",
+                   "approach: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0.0835, 0, 0, 0, 1]");
+  expect_error([&] { load_hand(path); },
+               {"barrett_edited.yaml:90: key 'palm.approach': a pose is now {xyz: [x, y, z], "
+                "rpy: [roll, pitch, yaw]}",
+                "no longer read"});
 }
 
 TEST_F(BadInput, ClosingJointWithoutATorqueNamesTheJoint) {

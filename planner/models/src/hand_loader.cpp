@@ -1,20 +1,21 @@
 // URDF (urdfdom, well-formedness checked first with tinyxml2 for a line
-// number) + YAML (yaml-cpp) hand loading.
+// number) + YAML (the checked reader, planner/yaml) hand loading.
 #include "planner/models/hand_loader.hpp"
 
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "planner/models/mesh_loader.hpp"
+#include "planner/yaml/checked_yaml.hpp"
 
 namespace planner::models {
 namespace {
@@ -227,147 +228,59 @@ void default_self_collision_pairs(HandDescription& d, const std::set<std::pair<i
   }
 }
 
-// ---- YAML ----
+// ---- YAML (through the checked reader, planner/yaml) ----
 
-struct YamlContext {
-  std::string path;
+using yaml::Value;
 
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& problem) const {
-    const YAML::Mark mark = node.Mark();
-    std::string where = path;
-    if (mark.line >= 0) {
-      where += ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+constexpr double kAnyFinite = std::numeric_limits<double>::max();
+
+int link_index_of(const Value& node, const HandDescription& d) {
+  const std::string name = node.text();
+  for (std::size_t i = 0; i < d.links.size(); ++i) {
+    if (d.links[i].name == name) {
+      return static_cast<int>(i);
     }
-    throw std::runtime_error(where + ": " + problem);
   }
+  node.fail("unknown link '" + name + "'");
+}
 
-  YAML::Node require(const YAML::Node& node, const char* key) const {
-    if (!node.IsMap()) {
-      fail(node, std::string("expected a map with key '") + key + "'");
+int joint_index_of(const Value& node, const HandDescription& d) {
+  const std::string name = node.text();
+  for (std::size_t i = 0; i < d.joints.size(); ++i) {
+    if (d.joints[i].name == name) {
+      return static_cast<int>(i);
     }
-    const YAML::Node value = node[key];
-    if (!value) {
-      fail(node, std::string("missing key '") + key + "'");
-    }
-    return value;
   }
+  node.fail("unknown joint '" + name + "'");
+}
 
-  double number(const YAML::Node& node, const std::string& what) const {
-    double value = 0.0;
-    try {
-      value = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + ": expected a number");
-    }
-    if (!std::isfinite(value)) {
-      fail(node, what + ": not a finite number");
-    }
-    return value;
-  }
-
-  double number_or(const YAML::Node& map, const char* key, double fallback) const {
-    const YAML::Node value = map[key];
-    return value ? number(value, key) : fallback;
-  }
-
-  std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) {
-      fail(node, what + ": expected a string");
-    }
-    return node.as<std::string>();
-  }
-
-  std::vector<double> numbers(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence()) {
-      fail(node, what + ": expected a list of numbers");
-    }
-    std::vector<double> values;
-    for (const auto& item : node) {
-      values.push_back(number(item, what));
-    }
-    return values;
-  }
-
-  Vector3 vector3(const YAML::Node& node, const std::string& what) const {
-    const auto values = numbers(node, what);
-    if (values.size() != 3) {
-      fail(node, what + ": expected 3 numbers, got " + std::to_string(values.size()));
-    }
-    return Vector3(values[0], values[1], values[2]);
-  }
-
-  // {xyz: [..], rpy: [..]} (URDF convention: fixed-axis roll, pitch, yaw).
-  Pose pose(const YAML::Node& node, const std::string& what) const {
-    Pose X = Pose::Identity();
-    if (const auto xyz = node["xyz"]) {
-      X.translation() = vector3(xyz, what + ".xyz");
-    }
-    if (const auto rpy = node["rpy"]) {
-      const Vector3 angles = vector3(rpy, what + ".rpy");
-      X.linear() = (Eigen::AngleAxisd(angles.z(), Vector3::UnitZ()) *
-                    Eigen::AngleAxisd(angles.y(), Vector3::UnitY()) *
-                    Eigen::AngleAxisd(angles.x(), Vector3::UnitX()))
-                       .toRotationMatrix();
-    }
-    return X;
-  }
-
-  int link(const YAML::Node& node, const HandDescription& d) const {
-    const std::string name = text(node, "link");
-    for (std::size_t i = 0; i < d.links.size(); ++i) {
-      if (d.links[i].name == name) {
-        return static_cast<int>(i);
-      }
-    }
-    fail(node, "unknown link '" + name + "'");
-  }
-
-  int joint(const YAML::Node& node, const HandDescription& d) const {
-    const std::string name = text(node, "joint");
-    for (std::size_t i = 0; i < d.joints.size(); ++i) {
-      if (d.joints[i].name == name) {
-        return static_cast<int>(i);
-      }
-    }
-    fail(node, "unknown joint '" + name + "'");
-  }
-};
-
-void read_dofs(const YamlContext& yaml, const YAML::Node& list, HandDescription& d) {
-  if (!list.IsSequence() || list.size() == 0) {
-    yaml.fail(list, "dofs: expected a non-empty list");
-  }
-  for (const auto& item : list) {
+void read_dofs(const Value& list, HandDescription& d) {
+  for (const Value& item : list.items(1, std::numeric_limits<std::size_t>::max(), "DOFs")) {
+    item.only_keys({"name", "type", "limits", "closing_velocity", "joints"});
     Dof dof;
-    dof.name = yaml.text(yaml.require(item, "name"), "dof name");
-    const std::string type = item["type"] ? yaml.text(item["type"], "dof type") : "rigid";
-    if (type == "rigid") {
-      dof.type = Dof::Type::rigid;
-    } else if (type == "breakaway") {
-      dof.type = Dof::Type::breakaway;
-    } else {
-      yaml.fail(item["type"], "dof type must be 'rigid' or 'breakaway', not '" + type + "'");
-    }
-    const auto limits = yaml.numbers(yaml.require(item, "limits"), "dof limits");
-    if (limits.size() != 2 || !(limits[0] <= limits[1])) {
-      yaml.fail(item["limits"], "dof limits: expected [lower, upper] with lower <= upper");
+    dof.name = item["name"].text();
+    dof.type = item["type"].one_of_or("rigid", {"rigid", "breakaway"}) == "rigid"
+                   ? Dof::Type::rigid
+                   : Dof::Type::breakaway;
+    const Value limits_node = item["limits"];
+    const std::vector<double> limits = limits_node.numbers(2, -kAnyFinite, kAnyFinite);
+    if (!(limits[0] <= limits[1])) {
+      limits_node.fail("must be [lower, upper] with lower <= upper");
     }
     dof.lower = limits[0];
     dof.upper = limits[1];
-    dof.closing_velocity_per_s = yaml.number_or(item, "closing_velocity", 0.0);
-    const YAML::Node joints = yaml.require(item, "joints");
-    if (!joints.IsSequence() || joints.size() == 0) {
-      yaml.fail(joints, "dof '" + dof.name + "': joints: expected a non-empty list");
-    }
-    for (const auto& entry : joints) {
+    dof.closing_velocity_per_s = item["closing_velocity"].number_or(0.0, -100.0, 100.0);
+    for (const Value& entry :
+         item["joints"].items(1, std::numeric_limits<std::size_t>::max(), "joint couplings")) {
+      entry.only_keys(
+          {"joint", "ratio", "offset", "freezes_on_breakaway", "ratio_after_breakaway"});
       JointCoupling coupling;
-      coupling.joint = yaml.joint(yaml.require(entry, "joint"), d);
-      coupling.ratio = yaml.number_or(entry, "ratio", 1.0);
-      coupling.offset = yaml.number_or(entry, "offset", 0.0);
-      coupling.freezes_on_breakaway =
-          entry["freezes_on_breakaway"] && entry["freezes_on_breakaway"].as<bool>();
+      coupling.joint = joint_index_of(entry["joint"], d);
+      coupling.ratio = entry["ratio"].number_or(1.0, -kAnyFinite, kAnyFinite);
+      coupling.offset = entry["offset"].number_or(0.0, -kAnyFinite, kAnyFinite);
+      coupling.freezes_on_breakaway = entry["freezes_on_breakaway"].boolean_or(false);
       coupling.ratio_after_breakaway =
-          yaml.number_or(entry, "ratio_after_breakaway", coupling.ratio);
+          entry["ratio_after_breakaway"].number_or(coupling.ratio, -kAnyFinite, kAnyFinite);
       dof.joints.push_back(coupling);
     }
     d.dofs.push_back(std::move(dof));
@@ -390,45 +303,44 @@ std::pair<double, double> amplitude_range(const HandDescription& d, const std::v
   return {low, high};
 }
 
-void read_eigengrasps(const YamlContext& yaml, const YAML::Node& node, HandDescription& d) {
-  const YAML::Node origin = yaml.require(node, "origin");
-  d.eigengrasps.origin = yaml.numbers(origin, "eigengrasp origin");
-  if (d.eigengrasps.origin.size() != d.dofs.size()) {
-    yaml.fail(origin, "eigengrasp origin has " + std::to_string(d.eigengrasps.origin.size()) +
-                          " values but the hand has " + std::to_string(d.dofs.size()) + " DOFs");
+// One value per DOF ("eigengrasp origin has 3 values but the hand has 4 DOFs").
+std::vector<double> per_dof_values(const Value& node, const HandDescription& d, const char* what) {
+  std::vector<double> values = node.number_list(-kAnyFinite, kAnyFinite);
+  if (values.size() != d.dofs.size()) {
+    node.fail(std::string(what) + " has " + std::to_string(values.size()) +
+              " values but the hand has " + std::to_string(d.dofs.size()) + " DOFs");
   }
+  return values;
+}
+
+void read_eigengrasps(const Value& node, HandDescription& d) {
+  node.only_keys({"origin", "basis"});
+  d.eigengrasps.origin = per_dof_values(node["origin"], d, "eigengrasp origin");
   // GraspIt clamps the origin into the DOF limits; so do we.
   for (std::size_t i = 0; i < d.dofs.size(); ++i) {
     d.eigengrasps.origin[i] = std::clamp(d.eigengrasps.origin[i], d.dofs[i].lower, d.dofs[i].upper);
   }
-  const YAML::Node basis = yaml.require(node, "basis");
-  if (!basis.IsSequence()) {
-    yaml.fail(basis, "eigengrasp basis: expected a list");
-  }
-  for (const auto& item : basis) {
+  for (const Value& item :
+       node["basis"].items(0, std::numeric_limits<std::size_t>::max(), "eigengrasps")) {
+    item.only_keys({"direction", "eigenvalue", "amplitude_limits"});
     Eigengrasp eg;
-    const YAML::Node direction = yaml.require(item, "direction");
-    eg.direction = yaml.numbers(direction, "eigengrasp direction");
-    if (eg.direction.size() != d.dofs.size()) {
-      yaml.fail(direction, "eigengrasp has " + std::to_string(eg.direction.size()) +
-                               " values but the hand has " + std::to_string(d.dofs.size()) +
-                               " DOFs");
-    }
+    const Value direction = item["direction"];
+    eg.direction = per_dof_values(direction, d, "eigengrasp");
     double norm = 0.0;
     for (double value : eg.direction) {
       norm += value * value;
     }
     if (norm < 1e-18) {
-      yaml.fail(direction, "eigengrasp direction is zero");
+      direction.fail("eigengrasp direction is zero");
     }
     for (double& value : eg.direction) {
       value /= std::sqrt(norm);  // GraspIt normalises each eigengrasp
     }
-    eg.eigenvalue = yaml.number_or(item, "eigenvalue", 0.0);
-    if (const auto limits = item["amplitude_limits"]) {
-      const auto values = yaml.numbers(limits, "amplitude_limits");
-      if (values.size() != 2 || !(values[0] <= values[1])) {
-        yaml.fail(limits, "amplitude_limits: expected [min, max] with min <= max");
+    eg.eigenvalue = item["eigenvalue"].number_or(0.0, -kAnyFinite, kAnyFinite);
+    if (const Value limits = item["amplitude_limits"]) {
+      const std::vector<double> values = limits.numbers(2, -kAnyFinite, kAnyFinite);
+      if (!(values[0] <= values[1])) {
+        limits.fail("must be [min, max] with min <= max");
       }
       eg.min_amplitude = values[0];
       eg.max_amplitude = values[1];
@@ -442,125 +354,90 @@ void read_eigengrasps(const YamlContext& yaml, const YAML::Node& node, HandDescr
 // finger_drive: {type: self_locking | backdrivable, joint_torque_nm: N m}.
 // Without the key: backdrivable, each joint's URDF effort (the conservative
 // reading of a hand whose drive nobody described).
-void read_finger_drive(const YamlContext& yaml, const YAML::Node& node, HandDescription& d) {
-  if (!node.IsMap()) {
-    yaml.fail(node, "finger_drive: expected a map with 'type' and optionally 'joint_torque_nm'");
-  }
-  for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
-    if (key != "type" && key != "joint_torque_nm") {
-      yaml.fail(entry.first,
-                "finger_drive: unknown key '" + key + "' (known: type, joint_torque_nm)");
-    }
-  }
-  const YAML::Node type_node = yaml.require(node, "type");
-  const std::string type = yaml.text(type_node, "finger_drive.type");
-  if (type == "self_locking") {
-    d.finger_drive.type = FingerDrive::Type::self_locking;
-  } else if (type == "backdrivable") {
-    d.finger_drive.type = FingerDrive::Type::backdrivable;
-  } else {
-    yaml.fail(type_node,
-              "finger_drive.type must be 'self_locking' or 'backdrivable', not '" + type + "'");
-  }
-  if (const YAML::Node torque = node["joint_torque_nm"]) {
-    const double value = yaml.number(torque, "finger_drive.joint_torque_nm");
+void read_finger_drive(const Value& node, HandDescription& d) {
+  node.only_keys({"type", "joint_torque_nm"});
+  d.finger_drive.type = node["type"].one_of({"self_locking", "backdrivable"}) == "self_locking"
+                            ? FingerDrive::Type::self_locking
+                            : FingerDrive::Type::backdrivable;
+  if (const Value torque = node["joint_torque_nm"]) {
+    const double value = torque.number(-kAnyFinite, kAnyFinite);
     if (!(value > 0.0)) {
-      yaml.fail(torque, "finger_drive.joint_torque_nm must be > 0 N m, not " + torque.Scalar());
+      torque.fail("must be > 0 N m, got " + torque.node().Scalar());
     }
     d.finger_drive.joint_torque_nm = value;
   }
 }
 
-void read_virtual_contacts(const YamlContext& yaml, const YAML::Node& list, HandDescription& d) {
-  if (!list.IsSequence()) {
-    yaml.fail(list, "virtual_contacts: expected a list");
-  }
-  for (const auto& item : list) {
+void read_virtual_contacts(const Value& list, HandDescription& d) {
+  for (const Value& item :
+       list.items(0, std::numeric_limits<std::size_t>::max(), "virtual contacts")) {
+    item.only_keys({"link", "finger", "position", "normal", "friction", "soft"});
     VirtualContact contact;
-    contact.link = yaml.link(yaml.require(item, "link"), d);
-    contact.finger = static_cast<int>(yaml.number_or(item, "finger", -1.0));
-    contact.position_m = yaml.vector3(yaml.require(item, "position"), "virtual contact position");
-    const Vector3 normal = yaml.vector3(yaml.require(item, "normal"), "virtual contact normal");
-    if (normal.norm() < 1e-9) {
-      yaml.fail(item["normal"], "virtual contact normal is zero");
-    }
-    contact.normal = normal.normalized();
-    contact.friction = yaml.number_or(item, "friction", 0.5);
-    contact.soft = item["soft"] && item["soft"].as<bool>();
+    contact.link = link_index_of(item["link"], d);
+    contact.finger = static_cast<int>(item["finger"].integer_or(-1, -1, 63));
+    contact.position_m = item["position"].vector3(-kAnyFinite, kAnyFinite);
+    contact.normal = item["normal"].direction().normalized();
+    contact.friction = item["friction"].number_or(0.5, 0.0, 10.0);
+    contact.soft = item["soft"].boolean_or(false);
     d.virtual_contacts.push_back(contact);
   }
 }
 
+void read_palm(const Value& palm, HandDescription& d) {
+  palm.only_keys({"link", "approach", "material"});
+  d.palm_link = link_index_of(palm["link"], d);
+  if (const Value approach = palm["approach"]) {
+    d.X_HandApproach = approach.pose();
+  }
+  d.palm_material = palm["material"].text_or(d.palm_material);
+}
+
 HandDescription description_from_yaml(const std::string& yaml_path, const PackagePath& packages) {
-  const std::string text = read_file(yaml_path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& error) {
-    throw std::runtime_error(yaml_path + ":" + std::to_string(error.mark.line + 1) + ":" +
-                             std::to_string(error.mark.column + 1) +
-                             ": malformed YAML: " + error.msg);
-  }
-  const YamlContext yaml{yaml_path};
-  if (!root.IsMap()) {
-    yaml.fail(root, "expected a map at the top level");
-  }
+  const Value root = yaml::parse(read_file(yaml_path), yaml_path);
+  root.only_keys({"name", "urdf", "dofs", "eigengrasps", "virtual_contacts", "palm",
+                  "fingertip_material", "finger_drive", "fingertips", "self_collision_ignore"});
   const std::string base_directory = fs::path(yaml_path).parent_path().string();
-  const YAML::Node urdf_node = yaml.require(root, "urdf");
-  const std::string urdf_uri = yaml.text(urdf_node, "urdf");
+  const Value urdf_node = root["urdf"];
+  const std::string urdf_uri = urdf_node.text();
   const auto urdf_path = packages.resolve(urdf_uri, base_directory);
   if (!urdf_path) {
-    yaml.fail(urdf_node, "URDF '" + urdf_uri + "' not found in the package path");
+    urdf_node.fail("URDF '" + urdf_uri + "' not found in the package path");
   }
   HandDescription d = read_urdf(*urdf_path, packages).description;
   d.source = yaml_path;
-  d.name = yaml.text(yaml.require(root, "name"), "name");
-  read_dofs(yaml, yaml.require(root, "dofs"), d);
-  try {
-    if (const auto eigengrasps = root["eigengrasps"]) {
-      read_eigengrasps(yaml, eigengrasps, d);
-    }
-    if (const auto contacts = root["virtual_contacts"]) {
-      read_virtual_contacts(yaml, contacts, d);
-    }
-    if (const auto palm = root["palm"]) {
-      d.palm_link = yaml.link(yaml.require(palm, "link"), d);
-      if (const auto approach = palm["approach"]) {
-        d.X_HandApproach = yaml.pose(approach, "palm.approach");
-      }
-      if (const auto material = palm["material"]) {
-        d.palm_material = yaml.text(material, "palm.material");
-      }
-    }
-    if (const auto material = root["fingertip_material"]) {
-      d.fingertip_material = yaml.text(material, "fingertip_material");
-    }
-    if (const auto drive = root["finger_drive"]) {
-      read_finger_drive(yaml, drive, d);
-    }
-    if (const auto tips = root["fingertips"]) {
-      for (const auto& tip : tips) {
-        d.fingertips.push_back({yaml.link(yaml.require(tip, "link"), d),
-                                yaml.vector3(yaml.require(tip, "point"), "fingertip point")});
-      }
-    }
-    std::set<std::pair<int, int>> ignore;
-    if (const auto pairs = root["self_collision_ignore"]) {
-      for (const auto& pair : pairs) {
-        if (!pair.IsSequence() || pair.size() != 2) {
-          yaml.fail(pair, "self_collision_ignore: expected pairs of link names");
-        }
-        const int a = yaml.link(pair[0], d);
-        const int b = yaml.link(pair[1], d);
-        ignore.insert({std::min(a, b), std::max(a, b)});
-      }
-    }
-    default_self_collision_pairs(d, ignore);
-  } catch (const YAML::Exception& error) {
-    throw std::runtime_error(yaml_path + ":" + std::to_string(error.mark.line + 1) + ": " +
-                             error.msg);
+  d.name = root["name"].text();
+  read_dofs(root["dofs"], d);
+  if (const Value eigengrasps = root["eigengrasps"]) {
+    read_eigengrasps(eigengrasps, d);
   }
+  if (const Value contacts = root["virtual_contacts"]) {
+    read_virtual_contacts(contacts, d);
+  }
+  if (const Value palm = root["palm"]) {
+    read_palm(palm, d);
+  }
+  d.fingertip_material = root["fingertip_material"].text_or(d.fingertip_material);
+  if (const Value drive = root["finger_drive"]) {
+    read_finger_drive(drive, d);
+  }
+  if (const Value tips = root["fingertips"]) {
+    for (const Value& tip : tips.items()) {
+      tip.only_keys({"link", "point"});
+      d.fingertips.push_back(
+          {link_index_of(tip["link"], d), tip["point"].vector3(-kAnyFinite, kAnyFinite)});
+    }
+  }
+  std::set<std::pair<int, int>> ignore;
+  if (const Value pairs = root["self_collision_ignore"]) {
+    for (const Value& pair :
+         pairs.items(0, std::numeric_limits<std::size_t>::max(), "[link, link] pairs")) {
+      const std::vector<Value> links = pair.items(2, 2, "link names");
+      const int a = link_index_of(links[0], d);
+      const int b = link_index_of(links[1], d);
+      ignore.insert({std::min(a, b), std::max(a, b)});
+    }
+  }
+  default_self_collision_pairs(d, ignore);
   return d;
 }
 

@@ -1,7 +1,11 @@
 // Loads hands: a URDF (kinematics, collision geometry, mimic joints) plus a
 // YAML hand description (DOFs and couplings, eigengrasps, virtual contacts,
 // palm and approach frame, materials). Load time only: throws
-// std::runtime_error naming the file, the place and the problem.
+// std::runtime_error naming the file, the place and the problem; a bad
+// hand description throws the checked YAML reader's planner::yaml::Error
+// (a std::runtime_error), "barrett.yaml:12: key 'dofs[1].limits': problem".
+// The approach frame is a pose in the project's one syntax,
+// {xyz: [..], rpy: [..]} (planner/yaml/checked_yaml.hpp).
 #pragma once
 
 #include <string>
