@@ -293,6 +293,16 @@ TEST(ConfigOverlay, AnUnknownOverlaidKeyIsRejectedAsInTheFile) {
   EXPECT_NE(result.error.problem.find("unknown key"), std::string::npos);
 }
 
+TEST(ConfigOverlay, AnUnknownKeyMergedIntoAMappingOfTheFileHasTheOverlaysLine) {
+  const firmware::ConfigOverlay overlay{"name: x\ncontroller:\n  rt: {rate_hzz: 250}\n",
+                                        "scenario.yaml", "controller"};
+  const firmware::ConfigResult result = firmware::parse_config(
+      minimal("rt:\n  rate_hz: 500\n"), "handctl.yaml", std::span(&overlay, 1));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.error.message(),
+            "scenario.yaml:3: key 'controller.rt.rate_hzz': unknown key (known: rate_hz)");
+}
+
 TEST(ConfigOverlay, AnErrorInTheFileItselfStillNamesTheFile) {
   const firmware::ConfigOverlay overlay{"rt: {rate_hz: 250}\n", "scenario.yaml", ""};
   const firmware::ConfigResult result =

@@ -141,7 +141,11 @@ void Value::only_keys(std::initializer_list<std::string_view> known) const {
     }
     const std::string& text = entry.first.Scalar();
     if (std::find(known.begin(), known.end(), text) == known.end()) {
-      const Value unknown = child(entry.first, key_.empty() ? text : key_ + "." + text);
+      // The key's own line; a key merged into another document (handctl's
+      // overlays) has none, its value still has the line it was written on.
+      const int key_line = line_of(entry.first);
+      const Value unknown =
+          child(key_line > 0 ? entry.first : entry.second, key_.empty() ? text : key_ + "." + text);
       unknown.fail("unknown key (known: " + comma_list(known) + ")");
     }
   }
