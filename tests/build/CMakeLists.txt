@@ -20,3 +20,5 @@ hand_include_rule_probe(drivers_cannot_include_planner drivers_includes_planner.
                         "planner/core/pose.hpp")
 hand_include_rule_probe(sim_devices_cannot_include_planner sim_devices_includes_planner.cpp
                         sim_devices "planner/core/pose.hpp")
+hand_include_rule_probe(planner_yaml_cannot_include_firmware planner_yaml_includes_firmware.cpp
+                        planner_yaml "firmware/config_parser.hpp")
