@@ -234,24 +234,24 @@ using yaml::Value;
 
 constexpr double kAnyFinite = std::numeric_limits<double>::max();
 
-int link_index_of(const Value& node, const HandDescription& d) {
+// The index of the link or joint the value names ("unknown link 'x'").
+template <typename Named>
+int index_by_name(const Value& node, const std::vector<Named>& items, const char* what) {
   const std::string name = node.text();
-  for (std::size_t i = 0; i < d.links.size(); ++i) {
-    if (d.links[i].name == name) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].name == name) {
       return static_cast<int>(i);
     }
   }
-  node.fail("unknown link '" + name + "'");
+  node.fail(std::string("unknown ") + what + " '" + name + "'");
+}
+
+int link_index_of(const Value& node, const HandDescription& d) {
+  return index_by_name(node, d.links, "link");
 }
 
 int joint_index_of(const Value& node, const HandDescription& d) {
-  const std::string name = node.text();
-  for (std::size_t i = 0; i < d.joints.size(); ++i) {
-    if (d.joints[i].name == name) {
-      return static_cast<int>(i);
-    }
-  }
-  node.fail("unknown joint '" + name + "'");
+  return index_by_name(node, d.joints, "joint");
 }
 
 void read_dofs(const Value& list, HandDescription& d) {
