@@ -12,29 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "test_support/captured_stream.hpp"
+
 namespace {
 
-// A FILE* whose text the test reads back.
-class CapturedStream {
- public:
-  CapturedStream() : stream_(open_memstream(&buffer_, &size_)) {}
-  CapturedStream(const CapturedStream&) = delete;
-  CapturedStream& operator=(const CapturedStream&) = delete;
-  ~CapturedStream() {
-    std::fclose(stream_);
-    std::free(buffer_);
-  }
-  std::FILE* stream() const { return stream_; }
-  std::string text() {
-    std::fflush(stream_);
-    return {buffer_, size_};
-  }
-
- private:
-  char* buffer_ = nullptr;
-  std::size_t size_ = 0;
-  std::FILE* stream_;
-};
+using test_support::CapturedStream;
 
 struct Parsed {
   std::optional<int> exit_code;

@@ -19,6 +19,7 @@
 #include "sim/simulated_clock.hpp"
 #include "sim/stepped_device.hpp"
 #include "sim/virtual_can_bus.hpp"
+#include "test_support/captured_stream.hpp"
 
 namespace {
 
@@ -71,29 +72,7 @@ class FrameRecorder final : public sim::SteppedDevice {
   std::vector<hal::CanFrame> frames_;
 };
 
-// A FILE* whose text the test reads back after the tool returns.
-class CapturedStream {
- public:
-  CapturedStream() : stream_(open_memstream(&buffer_, &size_)) {}
-  CapturedStream(const CapturedStream&) = delete;
-  CapturedStream& operator=(const CapturedStream&) = delete;
-  ~CapturedStream() {
-    if (stream_ != nullptr) {
-      std::fclose(stream_);
-    }
-    std::free(buffer_);
-  }
-  std::FILE* stream() const { return stream_; }
-  std::string text() {
-    std::fflush(stream_);
-    return {buffer_, size_};
-  }
-
- private:
-  char* buffer_ = nullptr;
-  std::size_t size_ = 0;
-  std::FILE* stream_;
-};
+using test_support::CapturedStream;
 
 struct ToolResult {
   int exit_code = -1;
