@@ -372,6 +372,9 @@ int run(const PlanOptions& options) {
   planner::online::OnlineGraspPlannerConfig config;
   config.tester_count = deterministic ? 1 : options.threads;
   config.seed = options.seed;
+  // The report gives each solution's wrench-space volume; the planner itself
+  // ranks by epsilon alone and leaves the volume out (grasp_check.hpp).
+  config.check.compute_volume = true;
   config.pipeline.deterministic_stage1_steps = kSliceStage1Steps;
   config.pipeline.deterministic_tests = kSliceTests;
   planner::online::OnlineGraspPlanner planner(hand, object, config, clock, hand_box, snapshot_box,

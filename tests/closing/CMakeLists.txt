@@ -3,6 +3,13 @@ hand_add_gtest(closing_tests
     weight_support_test.cpp
   LIBRARIES planner_closing
   TIMEOUT 300)
+# The closer's shipped steps against a fine-step reference on thin parts
+# (about 10 s on the host; integration, so not run under qemu).
+hand_add_gtest(closing_reference_tests
+  SOURCES closing_reference_test.cpp
+  LIBRARIES planner_closing
+  LABELS integration
+  TIMEOUT 300)
 hand_add_gtest(lift_tests
   SOURCES lift_test_test.cpp lift_test_early_stop_test.cpp lift_contact_surface_test.cpp
     lift_drive_test.cpp
@@ -27,3 +34,9 @@ target_link_libraries(lift_diagnostic PRIVATE planner_online hand_warnings)
 add_executable(thin_part_diagnostic thin_part_diagnostic.cpp)
 set_target_properties(thin_part_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(thin_part_diagnostic PRIVATE planner_closing hand_test_support hand_warnings)
+
+# Not a test: every closing verdict of a fixed candidate set and closings per
+# CPU second, to compare two builds of the closer (issue 19).
+add_executable(closing_verdicts closing_verdicts.cpp)
+set_target_properties(closing_verdicts PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+target_link_libraries(closing_verdicts PRIVATE planner_online hand_warnings)

@@ -130,12 +130,14 @@ bool HandCloser::any_link_inside(std::span<const Pose> X_ObjectLink) const noexc
   return false;
 }
 
-double HandCloser::clearance_m(std::size_t link, const Pose& X_ObjectLink) const noexcept {
-  // Any clearance past this gives the same, capped, step.
-  const double enough_m = config_.max_step_motion_m / config_.advancement_fraction;
+double HandCloser::clearance_m(std::size_t link, const Pose& X_ObjectLink,
+                               double enough_m) const noexcept {
+  // Any clearance past the cap gives the same, capped, step.
+  const double cap_m = config_.max_step_motion_m / config_.advancement_fraction;
   return link_clearance_lower_bound_m(
       samples_.link(link), X_ObjectLink,
-      [this](const Vector3& p_Object) { return clearance_.distance(p_Object); }, enough_m);
+      [this](const Vector3& p_Object) { return clearance_.distance(p_Object); },
+      std::min(cap_m, enough_m));
 }
 
 void HandCloser::update_joint_rates() noexcept {
@@ -224,6 +226,17 @@ std::size_t HandCloser::touching_links(std::span<const Pose> X_ObjectLink,
   return touching;
 }
 
+models::LinkMask HandCloser::colliding_links(std::span<const Pose> X_ObjectLink,
+                                             models::LinkMask mask) noexcept {
+  models::LinkMask colliding = 0;
+  for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+    if ((mask & bit(link)) != 0 && world_.hand_collides(X_ObjectLink, bit(link))) {
+      colliding |= bit(link);
+    }
+  }
+  return colliding;
+}
+
 void HandCloser::stop_dofs_driving(std::size_t link, std::span<const double> dofs) noexcept {
   const std::size_t joint_count = hand_.joint_count();
   for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
@@ -270,10 +283,13 @@ void HandCloser::approach(std::span<double> dofs) noexcept {
   double moved_m = 0.0;
   bool touched = false;
   while (moved_m < config_.approach_max_m && !out_of_budget()) {
+    // The nearest link sets the step: each link is only measured as far as
+    // it could beat the nearest so far (exact below that, see
+    // link_clearance_lower_bound_m).
     double clearance = kInfinity;
     for (std::size_t link = 0; link < hand_.link_count(); ++link) {
       if (link_has_samples_[link] != 0) {
-        clearance = std::min(clearance, clearance_m(link, X_ObjectLink_[link]));
+        clearance = std::min(clearance, clearance_m(link, X_ObjectLink_[link], clearance));
       }
     }
     double step_m = std::clamp(clearance * config_.advancement_fraction, config_.min_step_motion_m,
@@ -292,12 +308,15 @@ void HandCloser::approach(std::span<double> dofs) noexcept {
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
       continue;
     }
+    // Bisect on the links that collide at the step's end only (see
+    // close_fingers).
+    const models::LinkMask hit_links = colliding_links(X_ObjectLinkTrial_, all_links);
     double free_m = 0.0;
     double hit_m = step_m;
     while (hit_m - free_m > config_.contact_tolerance_m && !out_of_budget()) {
       const double mid_m = 0.5 * (free_m + hit_m);
       shift(mid_m);
-      (world_.hand_collides(X_ObjectLinkTrial_, all_links) ? hit_m : free_m) = mid_m;
+      (world_.hand_collides(X_ObjectLinkTrial_, hit_links) ? hit_m : free_m) = mid_m;
     }
     shift(hit_m);
     moved_m += hit_m;
@@ -319,6 +338,58 @@ void HandCloser::approach(std::span<double> dofs) noexcept {
   }
 }
 
+double HandCloser::plan_finger_step(std::span<const double> dofs, models::LinkMask mask) noexcept {
+  // One time step for every DOF (the reference's autoGrasp): the longest
+  // that moves each link at most its fraction of clearance. (Per-DOF steps,
+  // each finger held only by its own links, were measured on the
+  // closing_verdicts set: 47 instead of 49 steps per closing, but fingers
+  // meeting each other ended up to 0.19 rad elsewhere; not worth it.)
+  double step_s = kInfinity;
+  double max_speed = 0.0;
+  for (std::size_t link = 0; link < hand_.link_count(); ++link) {
+    if ((mask & bit(link)) == 0) {
+      continue;
+    }
+    const double speed = link_speed_bound(link, X_ObjectLink_);
+    max_speed = std::max(max_speed, speed);
+    if (speed > 0.0) {
+      // Measured only as far as it could shorten the step found so far.
+      const double could_limit_m = step_s * speed / config_.advancement_fraction;
+      const double clearance = std::max(clearance_m(link, X_ObjectLink_[link], could_limit_m), 0.0);
+      step_s = std::min(step_s, clearance * config_.advancement_fraction / speed);
+    }
+  }
+  if (max_speed > 0.0) {
+    step_s = std::clamp(step_s, config_.min_step_motion_m / max_speed,
+                        config_.max_step_motion_m / max_speed);
+  }
+  // Never step past a limit: a DOF that reaches it stops there exactly.
+  for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
+    if (active_[d] == 0) {
+      continue;
+    }
+    const models::Dof& dof = hand_.dofs()[d];
+    const double velocity = dof.closing_velocity_per_s;
+    const double to_limit_s =
+        velocity > 0.0 ? (dof.upper - dofs[d]) / velocity : (dof.lower - dofs[d]) / velocity;
+    step_s = std::min(step_s, to_limit_s);
+  }
+  step_s_ = step_s;
+  return step_s * max_speed;
+}
+
+void HandCloser::advance_fingers(double fraction) noexcept {
+  for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
+    trial_dofs_[d] = base_dofs_[d];
+    if (active_[d] != 0) {
+      const models::Dof& dof = hand_.dofs()[d];
+      trial_dofs_[d] = std::clamp(base_dofs_[d] + dof.closing_velocity_per_s * (step_s_ * fraction),
+                                  dof.lower, dof.upper);
+    }
+  }
+  place(trial_dofs_, X_ObjectLinkTrial_);
+}
+
 void HandCloser::close_fingers(std::span<double> dofs) noexcept {
   const std::size_t dof_count = hand_.dof_count();
   for (std::size_t d = 0; d < dof_count; ++d) {
@@ -331,17 +402,6 @@ void HandCloser::close_fingers(std::span<double> dofs) noexcept {
                       : at_limit      ? DofStop::limit
                                       : DofStop::unfinished;
   }
-  auto advance = [&](double dt_s) {
-    for (std::size_t d = 0; d < dof_count; ++d) {
-      trial_dofs_[d] = base_dofs_[d];
-      if (active_[d] != 0) {
-        const models::Dof& dof = hand_.dofs()[d];
-        trial_dofs_[d] =
-            std::clamp(base_dofs_[d] + dof.closing_velocity_per_s * dt_s, dof.lower, dof.upper);
-      }
-    }
-    place(trial_dofs_, X_ObjectLinkTrial_);
-  };
   while (true) {
     bool any_active = false;
     for (std::size_t d = 0; d < dof_count; ++d) {
@@ -356,49 +416,33 @@ void HandCloser::close_fingers(std::span<double> dofs) noexcept {
     }
     update_joint_rates();
     const models::LinkMask mask = moving_links();
-    double max_speed = 0.0;
-    double dt_s = kInfinity;
-    for (std::size_t link = 0; link < hand_.link_count(); ++link) {
-      if ((mask & bit(link)) == 0) {
-        continue;
-      }
-      const double speed = link_speed_bound(link, X_ObjectLink_);
-      max_speed = std::max(max_speed, speed);
-      if (speed > 0.0) {
-        const double clearance = std::max(clearance_m(link, X_ObjectLink_[link]), 0.0);
-        dt_s = std::min(dt_s, clearance * config_.advancement_fraction / speed);
-      }
-    }
-    if (max_speed > 0.0) {
-      dt_s = std::clamp(dt_s, config_.min_step_motion_m / max_speed,
-                        config_.max_step_motion_m / max_speed);
-    }
-    // Never step past a limit: a DOF that reaches it stops there exactly.
-    for (std::size_t d = 0; d < dof_count; ++d) {
-      if (active_[d] == 0) {
-        continue;
-      }
-      const models::Dof& dof = hand_.dofs()[d];
-      const double velocity = dof.closing_velocity_per_s;
-      const double to_limit_s =
-          velocity > 0.0 ? (dof.upper - dofs[d]) / velocity : (dof.lower - dofs[d]) / velocity;
-      dt_s = std::min(dt_s, to_limit_s);
-    }
+    // The step's largest link motion, to stop the bisection at the tolerance.
+    const double max_motion_m = plan_finger_step(dofs, mask);
     std::copy(dofs.begin(), dofs.end(), base_dofs_.begin());
-    advance(dt_s);
+    advance_fingers(1.0);
     if (mask == 0 || !world_.hand_collides(X_ObjectLinkTrial_, mask)) {
       std::copy(trial_dofs_.begin(), trial_dofs_.end(), dofs.begin());
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
     } else {
-      // Bisect to the first touch, then keep the touching side.
-      double free_s = 0.0;
-      double hit_s = dt_s;
-      while ((hit_s - free_s) * max_speed > config_.contact_tolerance_m && !out_of_budget()) {
-        const double mid_s = 0.5 * (free_s + hit_s);
-        advance(mid_s);
-        (world_.hand_collides(X_ObjectLinkTrial_, mask) ? hit_s : free_s) = mid_s;
+      // Bisect to the first touch along the step, then keep the touching
+      // side. Only the links colliding at the step's end are checked: one
+      // clear at both ends of a step cannot have touched in between unless
+      // something passed wholly through it, which a step no longer than
+      // max_step_motion_m, and within the clearance unless it is the 2 mm
+      // minimum, does not allow (closing_config.hpp; the fine-step reference
+      // test). Most of a closing's collision checks are bisection steps, on
+      // one or two links instead of every moving one.
+      const models::LinkMask hit_links = colliding_links(X_ObjectLinkTrial_, mask);
+      double free_fraction = 0.0;
+      double hit_fraction = 1.0;
+      while ((hit_fraction - free_fraction) * max_motion_m > config_.contact_tolerance_m &&
+             !out_of_budget()) {
+        const double mid_fraction = 0.5 * (free_fraction + hit_fraction);
+        advance_fingers(mid_fraction);
+        (world_.hand_collides(X_ObjectLinkTrial_, hit_links) ? hit_fraction : free_fraction) =
+            mid_fraction;
       }
-      advance(hit_s);
+      advance_fingers(hit_fraction);
       std::copy(trial_dofs_.begin(), trial_dofs_.end(), dofs.begin());
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
       if (touching_links(X_ObjectLink_, mask) > 0) {

@@ -23,8 +23,18 @@ struct ClosingConfig {
   // through thin parts far from the object, where the field is coarse) ...
   double max_step_motion_m = 0.010;
   // ... and never less than this, so a closing near a surface still moves
-  // and the collision check plus bisection finish the job.
-  double min_step_motion_m = 0.0005;
+  // and the collision check plus bisection finish the job. The clearance
+  // bound reaches 0 within about a sample cover (~4 mm at 6 mm spacing) of
+  // the surface, so the last millimetres go at this step; 2 mm instead of
+  // 0.5 mm took the closing_verdicts set (565 closings) from 90 to 49 steps
+  // per closing with no acceptance verdict changed (8 closings capped at
+  // 400 steps now converge; 2 force-closure verdicts at epsilon < 0.01 flip).
+  // Such a step is checked by ODE at its end only: it cannot pass wholly
+  // through anything thicker than 2 mm minus the link's own thickness along
+  // its motion (every link shape of the built-in hands is at least 10 mm
+  // thick), and the fine-step reference test (closing_reference_test.cpp)
+  // finds the same first contacts on thin-part solids.
+  double min_step_motion_m = 0.002;
   // Spacing of the link surface samples the clearance is measured at (links
   // over the per-link point budget get a coarser one); every clearance is
   // reduced by how far the link surface can be from its samples.

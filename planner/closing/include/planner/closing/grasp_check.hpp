@@ -38,7 +38,11 @@ struct GraspCheckConfig {
   // 0.80 (74 and 64 tests, within noise) but doubled the median time to a
   // first solution (0.20 -> 0.41 s) and solved 51 instead of 57 of 96 runs.
   double epsilon_threshold = 0.05;
-  bool compute_volume = true;
+  // The GWS volume of accepted grasps, a second and full hull: about 40 % of
+  // the closing check's instructions on the closing_verdicts set (callgrind,
+  // after the faster closing steps), for a figure nothing ranks or accepts
+  // by. Off in the planner; grasp-tool plan turns it on for its report.
+  bool compute_volume = false;
   std::size_t max_quality_contacts = 16;
   std::size_t max_raw_contacts = 96;
   // Facet pool of the quality solver (~250 bytes each); a grasp needing more

@@ -86,12 +86,22 @@ class HandCloser {
   bool out_of_budget() noexcept;
   bool place(std::span<const double> dofs, std::span<Pose> X_ObjectLink) noexcept;
   bool any_link_inside(std::span<const Pose> X_ObjectLink) const noexcept;
-  double clearance_m(std::size_t link, const Pose& X_ObjectLink) const noexcept;
+  // Lower bound on a link's clearance; exact below enough_m (and below the
+  // step cap), at least that otherwise.
+  double clearance_m(std::size_t link, const Pose& X_ObjectLink, double enough_m) const noexcept;
   void approach(std::span<double> dofs) noexcept;
   void close_fingers(std::span<double> dofs) noexcept;
+  // Sets the time step (step_s_) from the clearances of the links in
+  // `mask` and the DOF limits; returns the largest link motion over it.
+  double plan_finger_step(std::span<const double> dofs, models::LinkMask mask) noexcept;
+  // trial = base + that fraction of the planned step of every active DOF.
+  void advance_fingers(double fraction) noexcept;
   void update_joint_rates() noexcept;
   models::LinkMask moving_links() const noexcept;
   double link_speed_bound(std::size_t link, std::span<const Pose> X_ObjectLink) const noexcept;
+  // The links in `mask` that collide at X_ObjectLink, each checked alone.
+  models::LinkMask colliding_links(std::span<const Pose> X_ObjectLink,
+                                   models::LinkMask mask) noexcept;
   void stop_dofs_driving(std::size_t link, std::span<const double> dofs) noexcept;
   std::size_t touching_links(std::span<const Pose> X_ObjectLink, models::LinkMask mask) noexcept;
 
@@ -123,6 +133,7 @@ class HandCloser {
   std::vector<Pose> X_ObjectLinkTrial_;
   std::vector<models::CollisionContact> contact_scratch_;
   std::vector<std::uint8_t> link_touching_;
+  double step_s_ = 0.0;  // the finger step planned by plan_finger_step()
   std::int64_t deadline_ns_ = 0;
 };
 

@@ -4,8 +4,11 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "planner/core/pose.hpp"
@@ -42,7 +45,10 @@ struct LinkSamples {
 // A lower bound on the distance from the link's surface, at X_ObjectLink, to
 // what `distance` measures (object frame, 1-Lipschitz). A cluster whose
 // sphere bound reaches enough_m is not visited: callers that cap their step
-// treat any value past enough_m alike. \note allocation-free.
+// treat any value past enough_m alike. The result is exact (the minimum over
+// every cluster) whenever it is below enough_m, and at least enough_m
+// otherwise, so a caller that only needs to know whether a link beats a
+// bound it already has may pass that bound as enough_m. \note allocation-free.
 template <typename Distance>
 double link_clearance_lower_bound_m(const LinkSamples& samples, const Pose& X_ObjectLink,
                                     const Distance& distance, double enough_m) noexcept {
@@ -52,18 +58,42 @@ double link_clearance_lower_bound_m(const LinkSamples& samples, const Pose& X_Ob
   if (sphere_bound >= enough_m) {
     return sphere_bound;
   }
+  // Branch and bound over the clusters, nearest sphere bound first: a
+  // cluster's value is never below its sphere bound, so once the next bound
+  // reaches the smallest value found, no later cluster can lower it. Same
+  // minimum as visiting every cluster, with far fewer lookups when one side
+  // of the link faces the object (the closing's common case; callgrind: the
+  // lookups were 41 % of a closing's instructions before this order).
+  constexpr std::size_t kMaxOrderedClusters = 64;
+  const std::size_t count = samples.clusters.size();
+  std::array<std::pair<double, std::uint32_t>, kMaxOrderedClusters> order;
+  const std::size_t ordered = std::min(count, kMaxOrderedClusters);
+  for (std::size_t c = 0; c < ordered; ++c) {
+    const SampleCluster& cluster = samples.clusters[c];
+    order[c] = {distance(X_ObjectLink * cluster.center_Link) - cluster.radius_m,
+                static_cast<std::uint32_t>(c)};
+  }
+  std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(ordered));
   double clearance = std::numeric_limits<double>::infinity();
-  for (const SampleCluster& cluster : samples.clusters) {
-    const double cluster_bound = distance(X_ObjectLink * cluster.center_Link) - cluster.radius_m;
+  const auto visit = [&](const SampleCluster& cluster, double cluster_bound) {
     if (cluster_bound >= enough_m) {
       clearance = std::min(clearance, cluster_bound);
-      continue;
+      return;
     }
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t i = cluster.begin; i < cluster.end; ++i) {
       nearest = std::min(nearest, distance(X_ObjectLink * samples.points_Link[i]));
     }
     clearance = std::min(clearance, std::max(nearest - cluster.cover_m, cluster_bound));
+  };
+  for (std::size_t k = 0; k < ordered && order[k].first < clearance; ++k) {
+    visit(samples.clusters[order[k].second], order[k].first);
+  }
+  // Links with more clusters than the ordered ones (none of the built-in
+  // hands) visit the rest in stored order.
+  for (std::size_t c = ordered; c < count; ++c) {
+    const SampleCluster& cluster = samples.clusters[c];
+    visit(cluster, distance(X_ObjectLink * cluster.center_Link) - cluster.radius_m);
   }
   return std::max(clearance, sphere_bound);
 }
