@@ -226,17 +226,6 @@ std::size_t HandCloser::touching_links(std::span<const Pose> X_ObjectLink,
   return touching;
 }
 
-models::LinkMask HandCloser::colliding_links(std::span<const Pose> X_ObjectLink,
-                                             models::LinkMask mask) noexcept {
-  models::LinkMask colliding = 0;
-  for (std::size_t link = 0; link < hand_.link_count(); ++link) {
-    if ((mask & bit(link)) != 0 && world_.hand_collides(X_ObjectLink, bit(link))) {
-      colliding |= bit(link);
-    }
-  }
-  return colliding;
-}
-
 void HandCloser::stop_dofs_driving(std::size_t link, std::span<const double> dofs) noexcept {
   const std::size_t joint_count = hand_.joint_count();
   for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
@@ -308,15 +297,12 @@ void HandCloser::approach(std::span<double> dofs) noexcept {
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
       continue;
     }
-    // Bisect on the links that collide at the step's end only (see
-    // close_fingers).
-    const models::LinkMask hit_links = colliding_links(X_ObjectLinkTrial_, all_links);
     double free_m = 0.0;
     double hit_m = step_m;
     while (hit_m - free_m > config_.contact_tolerance_m && !out_of_budget()) {
       const double mid_m = 0.5 * (free_m + hit_m);
       shift(mid_m);
-      (world_.hand_collides(X_ObjectLinkTrial_, hit_links) ? hit_m : free_m) = mid_m;
+      (world_.hand_collides(X_ObjectLinkTrial_, all_links) ? hit_m : free_m) = mid_m;
     }
     shift(hit_m);
     moved_m += hit_m;
@@ -424,22 +410,14 @@ void HandCloser::close_fingers(std::span<double> dofs) noexcept {
       std::copy(trial_dofs_.begin(), trial_dofs_.end(), dofs.begin());
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
     } else {
-      // Bisect to the first touch along the step, then keep the touching
-      // side. Only the links colliding at the step's end are checked: one
-      // clear at both ends of a step cannot have touched in between unless
-      // something passed wholly through it, which a step no longer than
-      // max_step_motion_m, and within the clearance unless it is the 2 mm
-      // minimum, does not allow (closing_config.hpp; the fine-step reference
-      // test). Most of a closing's collision checks are bisection steps, on
-      // one or two links instead of every moving one.
-      const models::LinkMask hit_links = colliding_links(X_ObjectLinkTrial_, mask);
+      // Bisect to the first touch along the step, then keep the touching side.
       double free_fraction = 0.0;
       double hit_fraction = 1.0;
       while ((hit_fraction - free_fraction) * max_motion_m > config_.contact_tolerance_m &&
              !out_of_budget()) {
         const double mid_fraction = 0.5 * (free_fraction + hit_fraction);
         advance_fingers(mid_fraction);
-        (world_.hand_collides(X_ObjectLinkTrial_, hit_links) ? hit_fraction : free_fraction) =
+        (world_.hand_collides(X_ObjectLinkTrial_, mask) ? hit_fraction : free_fraction) =
             mid_fraction;
       }
       advance_fingers(hit_fraction);

@@ -99,9 +99,6 @@ class HandCloser {
   void update_joint_rates() noexcept;
   models::LinkMask moving_links() const noexcept;
   double link_speed_bound(std::size_t link, std::span<const Pose> X_ObjectLink) const noexcept;
-  // The links in `mask` that collide at X_ObjectLink, each checked alone.
-  models::LinkMask colliding_links(std::span<const Pose> X_ObjectLink,
-                                   models::LinkMask mask) noexcept;
   void stop_dofs_driving(std::size_t link, std::span<const double> dofs) noexcept;
   std::size_t touching_links(std::span<const Pose> X_ObjectLink, models::LinkMask mask) noexcept;
 
