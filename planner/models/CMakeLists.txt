@@ -21,12 +21,14 @@ add_library(planner_models STATIC
   src/ode_thread.cpp
   src/collision_world.cpp
   src/convex_penetration.cpp
+  src/convex_hull.cpp
+  src/hull_colliders.cpp
   src/ode_cache_warm_up.cpp)
 target_include_directories(planner_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                            PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(planner_models
   PUBLIC planner_core Eigen3::Eigen PkgConfig::ODE
-  PRIVATE ${urdfdom_LIBRARIES} planner_yaml assimp::assimp tinyxml2::tinyxml2 PkgConfig::CCD hand_warnings)
+  PRIVATE ${urdfdom_LIBRARIES} planner_yaml assimp::assimp tinyxml2::tinyxml2 PkgConfig::CCD Qhull::qhull_r hand_warnings)
 # The build tree's models/: only the last fallback of the run-time lookup
 # (models_directory.hpp), so an installed handctl does not depend on it.
 target_compile_definitions(planner_models PRIVATE HAND_MODELS_DIR="${HAND_DATA_DIR}")

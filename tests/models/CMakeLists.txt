@@ -5,6 +5,8 @@ hand_add_gtest(models_tests
     mesh_test.cpp
     mesh_containment_test.cpp
     convex_penetration_test.cpp
+    convex_hull_test.cpp
+    hull_colliders_test.cpp
     object_set_test.cpp
     signed_distance_field_test.cpp
     obstacle_distance_field_test.cpp

@@ -120,6 +120,10 @@ dGeomID make_geom(const ConvexShape& s) {
     case Type::cylinder:
       geom = dCreateCylinder(nullptr, s.radius_m, s.length_m);
       break;
+    case Type::box:
+    case Type::hull:  // not in this table (hull_colliders_test has them)
+      geom = dCreateBox(nullptr, s.box_size_m.x(), s.box_size_m.y(), s.box_size_m.z());
+      break;
   }
   const Vector3 p = s.X_WorldShape.translation();
   dGeomSetPosition(geom, p.x(), p.y(), p.z());
@@ -181,6 +185,9 @@ double extent(const ConvexShape& s, const Vector3& n) {
       return s.radius_m + 0.5 * s.length_m * along;
     case Type::cylinder:
       return 0.5 * s.length_m * along + s.radius_m * std::sqrt(std::max(0.0, 1.0 - along * along));
+    case Type::box:
+    case Type::hull:  // not drawn here
+      break;
   }
   return 0.0;
 }

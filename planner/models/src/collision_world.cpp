@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "planner/models/hull_colliders.hpp"
 #include "planner/models/ode_cache_warm_up.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/primitives.hpp"
@@ -21,8 +22,13 @@ struct TriMeshStore {
   std::vector<dReal> vertices;
   std::vector<dTriIndex> indices;
   dTriMeshDataID data = nullptr;
+  // For the hull colliders (world meshes only, when the hand has hulls).
+  std::unique_ptr<TriangleBvh> bvh;
 
-  explicit TriMeshStore(const TriangleMesh& mesh) {
+  explicit TriMeshStore(const TriangleMesh& mesh, bool with_bvh = false) {
+    if (with_bvh) {
+      bvh = std::make_unique<TriangleBvh>(mesh);
+    }
     for (const auto& v : mesh.vertices_m) {
       vertices.insert(vertices.end(), {v.x(), v.y(), v.z()});
     }
@@ -78,6 +84,10 @@ struct CollisionWorld::Impl {
 
   CollisionWorldOptions options;
   std::vector<std::unique_ptr<TriMeshStore>> meshes;
+  std::vector<std::unique_ptr<HullGeomStore>> hulls;
+  // The world's trimeshes with their trees, for the hull colliders; filled
+  // before any hull geom takes a span of it.
+  std::vector<TrimeshTree> trimesh_trees;
   std::vector<OtherGeom> world;  // object first, then obstacles
   std::vector<LinkGeom> link_geoms;
   std::vector<std::pair<int, int>> link_geom_range;  // per link: [first, last)
@@ -85,9 +95,13 @@ struct CollisionWorld::Impl {
   std::vector<dContactGeom> buffer;
   std::size_t obstacles = 0;
 
-  dGeomID trimesh(const TriangleMesh& mesh) {
-    meshes.push_back(std::make_unique<TriMeshStore>(mesh));
-    return dCreateTriMesh(nullptr, meshes.back()->data, nullptr, nullptr, nullptr);
+  dGeomID trimesh(const TriangleMesh& mesh, bool with_bvh = false) {
+    meshes.push_back(std::make_unique<TriMeshStore>(mesh, with_bvh));
+    const dGeomID geom = dCreateTriMesh(nullptr, meshes.back()->data, nullptr, nullptr, nullptr);
+    if (with_bvh) {
+      trimesh_trees.push_back({geom, meshes.back()->bvh.get()});
+    }
+    return geom;
   }
 
   ~Impl() {
@@ -120,10 +134,15 @@ struct CollisionWorld::Impl {
       // (a box sunk 1-15 mm into the table: 440 of 648 orientations missed;
       // tests/models/collision_world_test, HandCollidesAgreesWithContacts),
       // so the flag is kept only where a trimesh is involved, whose colliders
-      // honour it (it lets them stop at the first triangle).
-      const bool trimesh_pair =
-          dGeomGetClass(geom) == dTriMeshClass || dGeomGetClass(other) == dTriMeshClass;
-      const int pair_flags = trimesh_pair ? flags : (flags & kContactCountMask);
+      // honour it (it lets them stop at the first triangle), and for mesh
+      // hulls, whose colliders (ours) give the same verdict either way.
+      const auto honours_unimportant = [](dGeomID candidate) {
+        const int type = dGeomGetClass(candidate);
+        return type == dTriMeshClass || type == dConvexClass;
+      };
+      const int pair_flags = honours_unimportant(geom) || honours_unimportant(other)
+                                 ? flags
+                                 : (flags & kContactCountMask);
       int count = 0;
       {
         const std::lock_guard<PriorityInheritanceMutex> lock(ode_global_mutex());
@@ -201,7 +220,14 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
   Impl& impl = *impl_;
   impl.options = options;
   impl.buffer.resize(static_cast<std::size_t>(options.max_contacts_per_pair));
-  const dGeomID object_geom = impl.trimesh(object.mesh);
+  bool hand_has_hulls = false;
+  for (const Link& link : hand.links()) {
+    for (const CollisionShape& shape : link.shapes) {
+      hand_has_hulls = hand_has_hulls || (shape.type == CollisionShape::Type::mesh && shape.hull);
+    }
+  }
+  const bool use_hulls = hand_has_hulls && options.mesh_links == MeshLinkCollision::convex_hull;
+  const dGeomID object_geom = impl.trimesh(object.mesh, use_hulls);
   place(object_geom, Pose::Identity());
   impl.world.push_back({object_geom, CollisionContact::Other::object, -1});
   if (options.include_obstacles) {
@@ -212,7 +238,7 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
         geom = dCreateBox(nullptr, obstacle.box_size_m.x(), obstacle.box_size_m.y(),
                           obstacle.box_size_m.z());
       } else {
-        geom = impl.trimesh(make_cylinder(obstacle.radius_m, obstacle.height_m));
+        geom = impl.trimesh(make_cylinder(obstacle.radius_m, obstacle.height_m), use_hulls);
       }
       place(geom, obstacle.X_ObjectObstacle);
       impl.world.push_back({geom, CollisionContact::Other::obstacle, static_cast<int>(i)});
@@ -238,7 +264,12 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
           geom = dCreateCapsule(nullptr, shape.radius_m, shape.length_m);
           break;
         case CollisionShape::Type::mesh:
-          geom = impl.trimesh(*shape.mesh);
+          if (use_hulls && shape.hull) {
+            impl.hulls.push_back(std::make_unique<HullGeomStore>(shape.hull, impl.trimesh_trees));
+            geom = impl.hulls.back()->create_geom();
+          } else {
+            geom = impl.trimesh(*shape.mesh);
+          }
           break;
       }
       impl.link_geoms.push_back({static_cast<int>(link), geom, shape.X_LinkShape});

@@ -7,6 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+
+#include "convex_support.hpp"
+#include "planner/models/hull_colliders.hpp"
 
 namespace planner::models {
 
@@ -22,8 +26,10 @@ void from_vector(const Vector3& v, ccd_vec3_t* out) {
   out->v[2] = v.z();
 }
 
+}  // namespace
+
 // The point of `shape` farthest along `direction` (world frame).
-Vector3 support_point(const ConvexShape& shape, const Vector3& direction_World) {
+Vector3 support_point(const ConvexShape& shape, const Vector3& direction_World) noexcept {
   const Matrix3 R = shape.X_WorldShape.linear();
   const Vector3 d = R.transpose() * direction_World;  // shape frame
   const double norm = d.norm();
@@ -49,21 +55,48 @@ Vector3 support_point(const ConvexShape& shape, const Vector3& direction_World) 
       }
       break;
     }
+    case ConvexShape::Type::box:
+      for (int i = 0; i < 3; ++i) {
+        p[i] = (d[i] >= 0.0 ? 0.5 : -0.5) * shape.box_size_m[i];
+      }
+      break;
+    case ConvexShape::Type::hull: {
+      // Brute force over the vertices: hulls of link meshes hold tens to a
+      // few hundred (Qhull keeps only extreme points).
+      double best = -std::numeric_limits<double>::infinity();
+      for (const Vector3& vertex : shape.points_Shape) {
+        const double along = vertex.dot(d);
+        if (along > best) {
+          best = along;
+          p = vertex;
+        }
+      }
+      break;
+    }
   }
   return shape.X_WorldShape * p;
 }
+
+namespace {
 
 void ccd_support(const void* object, const ccd_vec3_t* direction, ccd_vec3_t* out) {
   from_vector(support_point(*static_cast<const ConvexShape*>(object), to_vector(direction)), out);
 }
 
 void ccd_center(const void* object, ccd_vec3_t* out) {
-  from_vector(static_cast<const ConvexShape*>(object)->X_WorldShape.translation(), out);
+  const auto* shape = static_cast<const ConvexShape*>(object);
+  from_vector(shape->X_WorldShape * shape->center_Shape, out);
 }
 
-// The support point of the Minkowski difference a - b along n.
-Vector3 difference_support(const ConvexShape& a, const ConvexShape& b, const Vector3& n) {
+}  // namespace
+
+Vector3 difference_support(const ConvexShape& a, const ConvexShape& b, const Vector3& n) noexcept {
   return support_point(a, n) - support_point(b, -n);
+}
+
+double penetration_along(const ConvexShape& a, const ConvexShape& b,
+                         const Vector3& separating) noexcept {
+  return separating.dot(difference_support(a, b, separating));
 }
 
 // MPR's depth is measured along the direction its portal converged to from
@@ -77,7 +110,8 @@ Vector3 difference_support(const ConvexShape& a, const ConvexShape& b, const Vec
 // of +-step about axes across n, take the best, halve the step when
 // none helps (eight turns: four stall at the rim, where h is not smooth).
 // Bounded (at most 8 x 80 support pairs per start), no allocation.
-void refine_direction(const ConvexShape& a, const ConvexShape& b, Vector3& n, double& depth) {
+void refine_direction(const ConvexShape& a, const ConvexShape& b, Vector3& n,
+                      double& depth) noexcept {
   double h = n.dot(difference_support(a, b, n));
   double step = 0.3;
   for (int iteration = 0; iteration < 80 && step > 1e-6; ++iteration) {
@@ -107,7 +141,39 @@ void refine_direction(const ConvexShape& a, const ConvexShape& b, Vector3& n, do
   depth = h;
 }
 
-bool shape_of_geom(dGeomID geom, ConvexShape& shape) {
+namespace {
+
+// ODE's collider signature (collision.h dColliderFn), for every pair of
+// shapes shape_of_geom() knows.
+int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, int /*skip*/) {
+  if ((flags & 0xffff) < 1) {
+    return 0;
+  }
+  ConvexShape a;
+  ConvexShape b;
+  if (!shape_of_geom(o1, a) || !shape_of_geom(o2, b)) {
+    return 0;
+  }
+  // CONTACTS_UNIMPORTANT (hand_collides): the verdict is MPR's either way,
+  // so the depth refinement is skipped.
+  std::optional<ConvexContact> found;
+  if ((flags & CONTACTS_UNIMPORTANT) != 0) {
+    if (const std::optional<MprPenetration> mpr = mpr_penetration(a, b)) {
+      found = ConvexContact{mpr->position_m, -mpr->separating, mpr->depth_m};
+    }
+  } else {
+    found = convex_penetration(a, b);
+  }
+  if (!found) {
+    return 0;
+  }
+  write_contact(*found, o1, o2, contact);
+  return 1;
+}
+
+}  // namespace
+
+bool shape_of_geom(dGeomID geom, ConvexShape& shape) noexcept {
   const dReal* position = dGeomGetPosition(geom);
   const dReal* rotation = dGeomGetRotation(geom);  // row-major 3x4
   Pose X = Pose::Identity();
@@ -118,6 +184,7 @@ bool shape_of_geom(dGeomID geom, ConvexShape& shape) {
     X.translation()[row] = position[row];
   }
   shape.X_WorldShape = X;
+  shape.center_Shape = Vector3::Zero();
   dReal radius = 0.0;
   dReal length = 0.0;
   switch (dGeomGetClass(geom)) {
@@ -137,43 +204,44 @@ bool shape_of_geom(dGeomID geom, ConvexShape& shape) {
       shape.radius_m = radius;
       shape.length_m = length;
       return true;
+    case dBoxClass: {
+      shape.type = ConvexShape::Type::box;
+      dVector3 size;
+      dGeomBoxGetLengths(geom, size);
+      shape.box_size_m = Vector3(size[0], size[1], size[2]);
+      return true;
+    }
+    case dConvexClass: {
+      const HullGeomData* hull = hull_geom_data(geom);
+      if (hull == nullptr) {
+        return false;
+      }
+      shape.type = ConvexShape::Type::hull;
+      shape.points_Shape = hull->vertices_Shape;
+      shape.center_Shape = hull->center_Shape;
+      return true;
+    }
     default:
       return false;
   }
 }
 
-// ODE's collider signature (collision.h dColliderFn).
-int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, int /*skip*/) {
-  if ((flags & 0xffff) < 1) {
-    return 0;
-  }
-  ConvexShape a;
-  ConvexShape b;
-  if (!shape_of_geom(o1, a) || !shape_of_geom(o2, b)) {
-    return 0;
-  }
-  const std::optional<ConvexContact> found = convex_penetration(a, b);
-  if (!found) {
-    return 0;
-  }
+void write_contact(const ConvexContact& found, dGeomID o1, dGeomID o2,
+                   dContactGeom* contact) noexcept {
   for (int i = 0; i < 3; ++i) {
-    contact->pos[i] = found->position_m[i];
-    contact->normal[i] = found->normal[i];
+    contact->pos[i] = found.position_m[i];
+    contact->normal[i] = found.normal[i];
   }
   contact->pos[3] = 0.0;
   contact->normal[3] = 0.0;
-  contact->depth = found->depth_m;
+  contact->depth = found.depth_m;
   contact->g1 = o1;
   contact->g2 = o2;
   contact->side1 = -1;
   contact->side2 = -1;
-  return 1;
 }
 
-}  // namespace
-
-std::optional<ConvexContact> convex_penetration(const ConvexShape& a,
-                                                const ConvexShape& b) noexcept {
+std::optional<MprPenetration> mpr_penetration(const ConvexShape& a, const ConvexShape& b) noexcept {
   ccd_t ccd;
   CCD_INIT(&ccd);
   ccd.support1 = ccd_support;
@@ -196,19 +264,34 @@ std::optional<ConvexContact> convex_penetration(const ConvexShape& a,
   if (!(norm > 0.0) || !std::isfinite(depth)) {
     return std::nullopt;
   }
-  separating /= norm;
+  return MprPenetration{to_vector(&position), separating / norm, std::max(0.0, depth)};
+}
+
+std::optional<ConvexContact> convex_penetration(const ConvexShape& a,
+                                                const ConvexShape& b) noexcept {
+  const std::optional<MprPenetration> mpr = mpr_penetration(a, b);
+  if (!mpr) {
+    return std::nullopt;
+  }
+  Vector3 separating = mpr->separating;
   // h has a local minimum per flat face of the difference (a cylinder's
-  // caps), so the search starts from MPR's direction, the centres' line and,
-  // per cylinder, both cap normals and the side's normal toward the other
-  // shape; the smallest depth wins (as a separating-axis test compares
-  // faces).
-  double refined_depth = depth;
+  // caps, a box's faces), so the search starts from MPR's direction, the
+  // centres' line and, per cylinder, both cap normals and the side's normal
+  // toward the other shape, per box its six face normals; the smallest
+  // depth wins (as a separating-axis test compares faces).
+  double refined_depth = mpr->depth_m;
   refine_direction(a, b, separating, refined_depth);
-  const Vector3 centres = b.X_WorldShape.translation() - a.X_WorldShape.translation();
-  std::array<Vector3, 7> starts;
+  const Vector3 centres = b.X_WorldShape * b.center_Shape - a.X_WorldShape * a.center_Shape;
+  std::array<Vector3, 19> starts;
   std::size_t start_count = 0;
   starts[start_count++] = centres;
   for (const ConvexShape* shape : {&a, &b}) {
+    if (shape->type == ConvexShape::Type::box) {
+      for (int axis = 0; axis < 3; ++axis) {
+        starts[start_count++] = shape->X_WorldShape.linear().col(axis);
+        starts[start_count++] = -shape->X_WorldShape.linear().col(axis);
+      }
+    }
     if (shape->type != ConvexShape::Type::cylinder) {
       continue;
     }
@@ -232,7 +315,7 @@ std::optional<ConvexContact> convex_penetration(const ConvexShape& a,
   ConvexContact contact;
   contact.depth_m = std::max(0.0, refined_depth);  // h along the normal reported
   contact.normal = -separating;                    // into a: moving a against b's way out
-  contact.position_m = to_vector(&position);
+  contact.position_m = mpr->position_m;
   return contact;
 }
 
@@ -240,6 +323,12 @@ void register_convex_colliders() noexcept {
   dSetColliderOverride(dCylinderClass, dSphereClass, convex_collider);
   dSetColliderOverride(dCylinderClass, dCapsuleClass, convex_collider);
   dSetColliderOverride(dCylinderClass, dCylinderClass, convex_collider);
+  // Mesh-link hulls (dConvex, hull_colliders.hpp) against every primitive
+  // and each other; ODE's own convex colliders are replaced.
+  for (const int other : {dSphereClass, dBoxClass, dCapsuleClass, dCylinderClass, dConvexClass}) {
+    dSetColliderOverride(dConvexClass, other, convex_collider);
+  }
+  dSetColliderOverride(dConvexClass, dTriMeshClass, hull_trimesh_collider);
 }
 
 }  // namespace planner::models

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/models/convex_hull.hpp"
 #include "planner/models/mesh_loader.hpp"
 #include "planner/yaml/checked_yaml.hpp"
 
@@ -176,6 +177,8 @@ UrdfHand read_urdf(const std::string& path, const PackagePath& packages) {
             vertex = vertex.cwiseProduct(Vector3(mesh.scale.x, mesh.scale.y, mesh.scale.z));
           }
           shape.type = CollisionShape::Type::mesh;
+          shape.hull = std::make_shared<const TriangleMesh>(
+              convex_hull(loaded, *resolved + " (link '" + link.name + "')"));
           shape.mesh = std::make_shared<const TriangleMesh>(std::move(loaded));
           break;
         }

@@ -8,8 +8,14 @@
 // pairs, plus our libccd colliders for the pairs it lacks):
 // - link box / capsule / sphere vs object trimesh: dCollideBTL, dCollideCCTL,
 //   dCollideSTL (OPCODE-based; contacts from the triangles touched);
-// - link trimesh (third-party mesh links) vs object trimesh: the OPCODE
-//   trimesh-trimesh collider (slower; used only for imported hands);
+// - mesh links (imported hands): their convex hulls (dConvex) through our
+//   libccd colliders against the object and obstacle trimeshes (MPR per
+//   triangle the hull's bounds meet), the table box, every link primitive
+//   and each other (hull_colliders.hpp); with
+//   MeshLinkCollision::exact_trimesh the meshes themselves through OPCODE's
+//   trimesh colliders (trimesh-trimesh against the object; several times
+//   slower; a final check where a hull fits its link poorly:
+//   convex_hull.hpp reports the volume excess per link);
 // - link vs table box: box-box (dBoxBox), capsule-box, sphere-box;
 // - cylinder obstacles (stands) become trimeshes so they meet every link
 //   shape through the trimesh colliders above;
@@ -48,8 +54,21 @@ struct CollisionContact {
   int other_index = -1;  // obstacle index or link index; -1 for the object
 };
 
+// How mesh link shapes (imported hands) collide.
+enum class MeshLinkCollision {
+  // Their convex hulls (computed at load, convex_hull.hpp) through the
+  // libccd colliders (hull_colliders.hpp): fast, and exact where the link
+  // is convex; a hull's volume excess per link says how far off it can be.
+  convex_hull,
+  // The meshes themselves through OPCODE's trimesh colliders: exact
+  // surfaces, several times slower; for a final check of a grasp found on
+  // the hulls.
+  exact_trimesh,
+};
+
 struct CollisionWorldOptions {
   int max_contacts_per_pair = 8;
+  MeshLinkCollision mesh_links = MeshLinkCollision::convex_hull;
   bool check_self_collision = true;
   bool include_obstacles = true;
 };

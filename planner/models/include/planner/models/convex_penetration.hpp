@@ -4,8 +4,11 @@
 // so a URDF hand with cylinder links would pass through itself.
 //
 // convex_penetration() runs libccd's Minkowski Portal Refinement (MPR) on
-// two shapes given by their support functions; register_convex_colliders()
-// installs it as ODE's collider for those pairs (dSetColliderOverride), so
+// two shapes given by their support functions (spheres, capsules,
+// cylinders, boxes, and point hulls: mesh-link hulls, triangles);
+// register_convex_colliders() installs it as ODE's collider for those pairs
+// and for mesh-link hulls (dConvex) against everything (hull_colliders.hpp)
+// (dSetColliderOverride), so
 // every dCollide and dSpaceCollide in the process (the collision world,
 // the lift test) uses it. MPR allocates nothing (libccd's GJK/EPA
 // penetration would: its polytope grows on the heap), and its iterations
@@ -27,17 +30,24 @@
 #pragma once
 
 #include <optional>
+#include <span>
 
 #include "planner/core/pose.hpp"
 
 namespace planner::models {
 
 struct ConvexShape {
-  enum class Type { sphere, capsule, cylinder };
+  enum class Type { sphere, capsule, cylinder, box, hull };
   Type type = Type::sphere;
   Pose X_WorldShape = Pose::Identity();  // capsule and cylinder along local z
   double radius_m = 0.0;                 // sphere, capsule, cylinder
   double length_m = 0.0;                 // capsule (without caps), cylinder
+  Vector3 box_size_m = Vector3::Zero();  // box: full edge lengths
+  // hull: its vertices (shape frame; a triangle is a hull of 3), and a point
+  // inside it (MPR starts from the shapes' interior points; a mesh link's
+  // frame origin is often outside its mesh).
+  std::span<const Vector3> points_Shape;
+  Vector3 center_Shape = Vector3::Zero();
 };
 
 struct ConvexContact {
@@ -50,8 +60,9 @@ struct ConvexContact {
 std::optional<ConvexContact> convex_penetration(const ConvexShape& a,
                                                 const ConvexShape& b) noexcept;
 
-// Installs the libccd colliders for cylinder-sphere, cylinder-capsule and
-// cylinder-cylinder in ODE's collider table. Call with ODE initialised and
+// Installs the libccd colliders for cylinder-sphere, cylinder-capsule,
+// cylinder-cylinder and dConvex (mesh hulls) against sphere, box, capsule,
+// cylinder, dConvex and trimesh in ODE's collider table. Call with ODE initialised and
 // no other thread inside ODE (OdeThreadScope does, when ODE's first scope
 // in the process starts). Idempotent.
 void register_convex_colliders() noexcept;

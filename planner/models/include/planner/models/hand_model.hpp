@@ -29,6 +29,9 @@ struct CollisionShape {
   double radius_m = 0.0;                     // sphere, cylinder, capsule
   double length_m = 0.0;                     // cylinder, capsule: along z, without caps
   std::shared_ptr<const TriangleMesh> mesh;  // mesh: in the shape frame, scaled
+  // mesh: its convex hull (convex_hull.hpp), what the collision world
+  // collides unless asked for the exact trimesh.
+  std::shared_ptr<const TriangleMesh> hull;
   Pose X_LinkShape = Pose::Identity();
 };
 
