@@ -20,11 +20,13 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <random>
 
 #include "planner/models/collision_world.hpp"
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
+#include "test_support/allocation_counter.hpp"
 
 namespace planner::models {
 namespace {
@@ -136,22 +138,141 @@ TEST_F(ThirdPartyBarrett, FingertipsAgreeWithOursAfterAligningBaseFrames) {
               worst_joint_m * 1000.0, worst_tip_m * 1000.0);
 }
 
-TEST_F(ThirdPartyBarrett, MeshLinksCollideInOde) {
+TEST_F(ThirdPartyBarrett, MeshLinksCollideInOdeAsHullsAndAsExactTrimeshes) {
   OdeThreadScope ode;
   const ObjectModel book = make_builtin_object("book");
-  CollisionWorld world(*theirs_, book);
-  std::vector<Pose> X_ObjectLink(theirs_->link_count());
-  Pose X_ObjectHand = Pose::Identity();
-  X_ObjectHand.linear() = Eigen::AngleAxisd(std::numbers::pi, Vector3::UnitX()).toRotationMatrix();
-  // Their palm is 60 mm high from its base: 30 mm above the book top it is
-  // clear; 2 mm into it, it collides.
-  X_ObjectHand.translation() = Vector3(0, 0, 0.035 + 0.06 + 0.03);
-  ASSERT_TRUE(theirs_->forward_kinematics(their_dofs({0, 0, 0, 0}), X_ObjectHand, X_ObjectLink));
-  EXPECT_FALSE(world.hand_collides(X_ObjectLink));
-  X_ObjectHand.translation() = Vector3(0, 0, 0.035 + 0.06 - 0.002);
-  ASSERT_TRUE(theirs_->forward_kinematics(their_dofs({0, 0, 0, 0}), X_ObjectHand, X_ObjectLink));
-  EXPECT_TRUE(
-      world.hand_collides(X_ObjectLink, LinkMask{1} << theirs_->link_index("bh_base_link")));
+  for (const MeshLinkCollision mode :
+       {MeshLinkCollision::convex_hull, MeshLinkCollision::exact_trimesh}) {
+    SCOPED_TRACE(mode == MeshLinkCollision::convex_hull ? "hull" : "trimesh");
+    CollisionWorldOptions options;
+    options.mesh_links = mode;
+    CollisionWorld world(*theirs_, book, options);
+    std::vector<Pose> X_ObjectLink(theirs_->link_count());
+    Pose X_ObjectHand = Pose::Identity();
+    X_ObjectHand.linear() =
+        Eigen::AngleAxisd(std::numbers::pi, Vector3::UnitX()).toRotationMatrix();
+    // Their palm is 60 mm high from its base: 30 mm above the book top it is
+    // clear; 2 mm into it, it collides.
+    X_ObjectHand.translation() = Vector3(0, 0, 0.035 + 0.06 + 0.03);
+    ASSERT_TRUE(theirs_->forward_kinematics(their_dofs({0, 0, 0, 0}), X_ObjectHand, X_ObjectLink));
+    EXPECT_FALSE(world.hand_collides(X_ObjectLink));
+    X_ObjectHand.translation() = Vector3(0, 0, 0.035 + 0.06 - 0.002);
+    ASSERT_TRUE(theirs_->forward_kinematics(their_dofs({0, 0, 0, 0}), X_ObjectHand, X_ObjectLink));
+    const LinkMask palm = LinkMask{1} << theirs_->link_index("bh_base_link");
+    EXPECT_TRUE(world.hand_collides(X_ObjectLink, palm));
+    // The palm's face on the book top: upward contacts about 2 mm deep.
+    std::array<CollisionContact, 32> contacts{};
+    const std::size_t count = world.contacts(X_ObjectLink, palm, contacts);
+    ASSERT_GT(count, 0u);
+    if (mode == MeshLinkCollision::convex_hull) {
+      for (std::size_t i = 0; i < count; ++i) {
+        EXPECT_GT(contacts[i].normal.z(), 0.99) << i;
+        EXPECT_NEAR(contacts[i].depth_m, 0.002, 0.0005) << i;
+      }
+    }
+  }
+}
+
+// Random postures around the box's foot (table, object, self-collision).
+class ThirdPartyBarrettOverBox : public ThirdPartyBarrett {
+ protected:
+  void SetUp() override {
+    ThirdPartyBarrett::SetUp();
+    if (IsSkipped()) {
+      return;
+    }
+    X_ObjectLink_.resize(theirs_->link_count());
+  }
+  // false when FK fails.
+  bool random_posture(std::mt19937_64& random) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> normal;
+    std::vector<double> dofs(theirs_->dof_count());
+    for (std::size_t d = 0; d < dofs.size(); ++d) {
+      const Dof& dof = theirs_->dofs()[d];
+      dofs[d] = dof.lower + unit(random) * (dof.upper - dof.lower);
+    }
+    Pose X_ObjectHand = Pose::Identity();
+    X_ObjectHand.linear() =
+        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
+            .normalized()
+            .toRotationMatrix();
+    X_ObjectHand.translation() =
+        Vector3(0.2 * (unit(random) - 0.5), 0.2 * (unit(random) - 0.5), 0.12 * unit(random) - 0.02);
+    return theirs_->forward_kinematics(dofs, X_ObjectHand, X_ObjectLink_);
+  }
+  OdeThreadScope ode_;
+  ObjectModel box_ = make_builtin_object("box");
+  std::vector<Pose> X_ObjectLink_;
+};
+
+TEST_F(ThirdPartyBarrettOverBox, HandCollidesAgreesWithContactsOnRandomPosturesWithHulls) {
+  CollisionWorld world(*theirs_, box_);
+  std::mt19937_64 random(5);
+  std::vector<CollisionContact> contacts(256);
+  std::size_t colliding = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    ASSERT_TRUE(random_posture(random));
+    for (std::size_t link = 0; link < theirs_->link_count(); ++link) {
+      const LinkMask mask = LinkMask{1} << link;
+      const bool any_contact = world.contacts(X_ObjectLink_, mask, contacts) > 0;
+      EXPECT_EQ(world.hand_collides(X_ObjectLink_, mask), any_contact)
+          << "trial " << trial << " link " << theirs_->links()[link].name;
+      colliding += any_contact ? 1 : 0;
+    }
+  }
+  EXPECT_GT(colliding, 200u);
+}
+
+TEST_F(ThirdPartyBarrettOverBox, HullsCollideWhereverTheExactMeshesDo) {
+  // A hull holds its mesh, so every exact (trimesh) collision is a hull
+  // collision too; the converse fails only within the volume excess.
+  CollisionWorld hulls(*theirs_, box_);
+  CollisionWorldOptions exact_options;
+  exact_options.mesh_links = MeshLinkCollision::exact_trimesh;
+  CollisionWorld exact(*theirs_, box_, exact_options);
+  std::mt19937_64 random(7);
+  std::size_t exact_hits = 0;
+  std::size_t hull_only = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    ASSERT_TRUE(random_posture(random));
+    for (std::size_t link = 0; link < theirs_->link_count(); ++link) {
+      const LinkMask mask = LinkMask{1} << link;
+      const bool by_mesh = exact.hand_collides(X_ObjectLink_, mask);
+      const bool by_hull = hulls.hand_collides(X_ObjectLink_, mask);
+      if (by_mesh) {
+        ++exact_hits;
+        EXPECT_TRUE(by_hull) << "trial " << trial << " link " << theirs_->links()[link].name;
+      } else if (by_hull) {
+        ++hull_only;
+      }
+    }
+  }
+  EXPECT_GT(exact_hits, 100u);
+  std::printf("random postures: %zu link collisions by the meshes, %zu more by the hulls only\n",
+              exact_hits, hull_only);
+}
+
+TEST_F(ThirdPartyBarrettOverBox, HullQueriesAllocateNothingAfterWarmUp) {
+  CollisionWorld world(*theirs_, box_);
+  std::array<CollisionContact, 64> contacts{};
+  std::mt19937_64 random(9);
+  ASSERT_TRUE(random_posture(random));
+  (void)world.hand_collides(X_ObjectLink_);
+  (void)world.contacts(X_ObjectLink_, kAllLinks, contacts);
+  std::vector<std::vector<Pose>> postures;
+  for (int i = 0; i < 50; ++i) {
+    ASSERT_TRUE(random_posture(random));
+    postures.push_back(X_ObjectLink_);
+  }
+  const test_support::AllocationScope scope;
+  std::size_t total = 0;
+  for (const auto& X : postures) {
+    total += world.hand_collides(X) ? 1 : 0;
+    total += world.contacts(X, kAllLinks, contacts);
+  }
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_GT(total, 10u);
 }
 
 }  // namespace

@@ -74,7 +74,7 @@ struct CollisionWorld::Impl {
   struct LinkGeom {
     int link;
     dGeomID geom;
-    Pose X_LinkShape;
+    Pose X_LinkGeom;
   };
   struct OtherGeom {
     dGeomID geom;
@@ -115,7 +115,7 @@ struct CollisionWorld::Impl {
 
   void place_links(std::span<const Pose> X_ObjectLink) {
     for (auto& geom : link_geoms) {
-      place(geom.geom, X_ObjectLink[static_cast<std::size_t>(geom.link)] * geom.X_LinkShape);
+      place(geom.geom, X_ObjectLink[static_cast<std::size_t>(geom.link)] * geom.X_LinkGeom);
     }
   }
 
@@ -249,6 +249,7 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
     const int first = static_cast<int>(impl.link_geoms.size());
     for (const CollisionShape& shape : hand.links()[link].shapes) {
       dGeomID geom = nullptr;
+      Pose X_LinkGeom = shape.X_LinkShape;
       switch (shape.type) {
         case CollisionShape::Type::box:
           geom =
@@ -267,12 +268,14 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
           if (use_hulls && shape.hull) {
             impl.hulls.push_back(std::make_unique<HullGeomStore>(shape.hull, impl.trimesh_trees));
             geom = impl.hulls.back()->create_geom();
+            X_LinkGeom =
+                shape.X_LinkShape * Eigen::Translation3d(impl.hulls.back()->center_Shape());
           } else {
             geom = impl.trimesh(*shape.mesh);
           }
           break;
       }
-      impl.link_geoms.push_back({static_cast<int>(link), geom, shape.X_LinkShape});
+      impl.link_geoms.push_back({static_cast<int>(link), geom, X_LinkGeom});
     }
     impl.link_geom_range.emplace_back(first, static_cast<int>(impl.link_geoms.size()));
   }

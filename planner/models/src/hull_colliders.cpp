@@ -177,21 +177,24 @@ const HullGeomData* hull_geom_data(dGeomID geom) noexcept {
 HullGeomStore::HullGeomStore(std::shared_ptr<const TriangleMesh> hull,
                              std::span<const TrimeshTree> trimeshes)
     : hull_(std::move(hull)) {
-  Vector3 mean = Vector3::Zero();
   for (const Vector3& v : hull_->vertices_m) {
-    points_.insert(points_.end(), {v.x(), v.y(), v.z()});
-    mean += v;
+    center_Shape_ += v;
   }
-  mean /= static_cast<double>(std::max<std::size_t>(1, hull_->vertices_m.size()));
+  center_Shape_ /= static_cast<double>(std::max<std::size_t>(1, hull_->vertices_m.size()));
+  for (const Vector3& v : hull_->vertices_m) {
+    vertices_Center_.push_back(v - center_Shape_);
+    points_.insert(points_.end(), {v.x() - center_Shape_.x(), v.y() - center_Shape_.y(),
+                                   v.z() - center_Shape_.z()});
+  }
   for (const auto& triangle : hull_->triangles) {
-    const Vector3& a = hull_->vertices_m[triangle[0]];
+    const Vector3& a = vertices_Center_[triangle[0]];
     const Vector3 normal =
-        (hull_->vertices_m[triangle[1]] - a).cross(hull_->vertices_m[triangle[2]] - a).normalized();
+        (vertices_Center_[triangle[1]] - a).cross(vertices_Center_[triangle[2]] - a).normalized();
     planes_.insert(planes_.end(), {normal.x(), normal.y(), normal.z(), normal.dot(a)});
     polygons_.insert(polygons_.end(), {3u, triangle[0], triangle[1], triangle[2]});
   }
-  data_.vertices_Shape = hull_->vertices_m;
-  data_.center_Shape = mean;
+  data_.vertices_Shape = vertices_Center_;
+  data_.center_Shape = Vector3::Zero();
   data_.trimeshes = trimeshes;
 }
 

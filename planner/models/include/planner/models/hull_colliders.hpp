@@ -121,11 +121,16 @@ class HullGeomStore {
   HullGeomStore& operator=(const HullGeomStore&) = delete;
 
   // A new dConvex geom in no space, owned by the caller (dGeomDestroy).
+  // Its frame is the hull's frame moved to center_Shape() (ODE's dConvex
+  // wants its origin inside): place it at X_WorldShape * translation(center).
   dGeomID create_geom();
+  const Vector3& center_Shape() const noexcept { return center_Shape_; }
 
  private:
   std::shared_ptr<const TriangleMesh> hull_;
-  std::vector<dReal> planes_;  // a, b, c, d per face: a x + b y + c z = d, outward
+  Vector3 center_Shape_ = Vector3::Zero();  // vertex mean: inside the hull
+  std::vector<Vector3> vertices_Center_;    // the hull's, about center_Shape_
+  std::vector<dReal> planes_;               // a, b, c, d per face: a x + b y + c z = d, outward
   std::vector<dReal> points_;
   std::vector<unsigned> polygons_;  // per face: 3, then its vertex indices
   HullGeomData data_;
