@@ -15,6 +15,8 @@ if(HAND_BUILD_BENCHMARKS)
   add_executable(closing_bench closing_bench.cpp)
   set_target_properties(closing_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
   target_link_libraries(closing_bench PRIVATE planner_online benchmark::benchmark Threads::Threads hand_warnings)
+  # The third-party BH8-282 comparison reads ../shared/models in place.
+  target_compile_definitions(closing_bench PRIVATE HAND_SHARED_DIR="${HAND_SHARED_DIR}")
 endif()
 
 # Not a test: per-grasp lift-test breakdown for diagnosing acceptance (issue 6).
@@ -27,3 +29,10 @@ target_link_libraries(lift_diagnostic PRIVATE planner_online hand_warnings)
 add_executable(thin_part_diagnostic thin_part_diagnostic.cpp)
 set_target_properties(thin_part_diagnostic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
 target_link_libraries(thin_part_diagnostic PRIVATE planner_closing hand_test_support hand_warnings)
+
+# The third-party BH8-282 mesh hand (../shared/models) against ours from the
+# same stage-1 candidates (issue 19): needs planner_online's collect_pregrasps.
+hand_add_gtest(third_party_closing_tests
+  SOURCES third_party_closing_test.cpp
+  LIBRARIES planner_online
+  TIMEOUT 600)

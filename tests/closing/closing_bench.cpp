@@ -14,6 +14,7 @@
 
 #include "planner/online/stage2_bench.hpp"
 #include "planner/online/std_thread_executor.hpp"
+#include "third_party_comparison.hpp"
 
 namespace {
 
@@ -21,6 +22,7 @@ using planner::online::Stage2Bench;
 using planner::online::Stage2BenchOptions;
 
 using ThreadExecutor = planner::online::StdThreadExecutor;
+using planner::models::MeshLinkCollision;
 
 void BM_ClosingChecks(benchmark::State& state, const char* object) {
   Stage2BenchOptions options;
@@ -62,6 +64,49 @@ void BM_EnergySpaceEffect(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EnergySpaceEffect)->Iterations(1)->Unit(benchmark::kSecond);
+
+// Issue 19: the third-party BH8-282 mesh hand (../shared/models) closing
+// from our Barrett's stage-1 candidates, its links as convex hulls (libccd)
+// or as exact trimeshes (OPCODE trimesh-trimesh), and ours on the same
+// candidates: time per closing (GraspCheck::check, CPU of this thread) and
+// the force-closure rate. The candidates (collected outside the timing) are the same for the three.
+enum class Closer { ours, bh282_hulls, bh282_trimesh };
+
+void BM_ThirdPartyClosing(benchmark::State& state, const char* object, Closer closer) {
+  if (!third_party::bh282_available()) {
+    state.SkipWithError("the shared third-party models are absent");
+    return;
+  }
+  const third_party::ClosingComparison comparison(object, 48);
+  third_party::ClosingTally tally;
+  for (auto _ : state) {
+    tally = comparison.run(closer != Closer::ours, closer == Closer::bh282_trimesh
+                                                       ? MeshLinkCollision::exact_trimesh
+                                                       : MeshLinkCollision::convex_hull);
+  }
+  state.counters["cpu_ms_per_closing"] = tally.cpu_ms_per_closing();
+  state.counters["closings"] = static_cast<double>(tally.closings);
+  state.counters["converged"] = static_cast<double>(tally.converged);
+  state.counters["fc_rate"] = tally.force_closure_rate();
+}
+BENCHMARK_CAPTURE(BM_ThirdPartyClosing, cylinder_ours, "cylinder", Closer::ours)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThirdPartyClosing, cylinder_bh282_hulls, "cylinder", Closer::bh282_hulls)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThirdPartyClosing, cylinder_bh282_trimesh, "cylinder", Closer::bh282_trimesh)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThirdPartyClosing, mug_ours, "mug", Closer::ours)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThirdPartyClosing, mug_bh282_hulls, "mug", Closer::bh282_hulls)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThirdPartyClosing, mug_bh282_trimesh, "mug", Closer::bh282_trimesh)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_TimeToFirstSolution(benchmark::State& state) {
   Stage2BenchOptions options;

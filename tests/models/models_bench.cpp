@@ -6,8 +6,11 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <filesystem>
 #include <numbers>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "planner/models/collision_world.hpp"
 #include "planner/models/hand_loader.hpp"
@@ -147,6 +150,67 @@ void BM_BarrettMugContacts(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(count);
 }
 BENCHMARK(BM_BarrettMugContacts)->Unit(benchmark::kMicrosecond);
+
+// Issue 19: the third-party BH8-282 mesh hand (../shared/models) against
+// the mug, its links as convex hulls (arg 0, libccd) or exact trimeshes
+// (arg 0 = 1, OPCODE trimesh-trimesh); arg 1: 0 = hand_collides, 1 =
+// contacts(). 64 fixed random postures around the mug (about half touch
+// it or the table); items = postures, so the time per item is one query.
+void BM_Bh282MugCollision(benchmark::State& state) {
+  const std::string shared = std::string(HAND_SHARED_DIR) + "/models";
+  const std::string urdf = shared + "/barrett_hand_description/urdf/bh282.urdf";
+  if (!std::filesystem::exists(urdf)) {
+    state.SkipWithError("the shared third-party models are absent");
+    return;
+  }
+  OdeThreadScope ode;
+  const HandModel hand = load_hand(urdf, PackagePath({shared}));
+  const ObjectModel mug = make_builtin_object("mug");
+  CollisionWorldOptions options;
+  options.mesh_links =
+      state.range(0) == 0 ? MeshLinkCollision::convex_hull : MeshLinkCollision::exact_trimesh;
+  CollisionWorld world(hand, mug, options);
+  std::mt19937_64 random(19);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> normal;
+  std::vector<std::vector<Pose>> postures;
+  for (int i = 0; i < 64; ++i) {
+    std::vector<double> dofs(hand.dof_count());
+    for (std::size_t d = 0; d < dofs.size(); ++d) {
+      dofs[d] = hand.dofs()[d].lower + unit(random) * (hand.dofs()[d].upper - hand.dofs()[d].lower);
+    }
+    Pose X_ObjectHand = Pose::Identity();
+    X_ObjectHand.linear() =
+        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
+            .normalized()
+            .toRotationMatrix();
+    X_ObjectHand.translation() = Vector3(0.16 * (unit(random) - 0.5), 0.16 * (unit(random) - 0.5),
+                                         0.05 + 0.12 * unit(random));
+    std::vector<Pose> X_ObjectLink(hand.link_count());
+    hand.forward_kinematics(dofs, X_ObjectHand, X_ObjectLink);
+    postures.push_back(std::move(X_ObjectLink));
+  }
+  std::array<CollisionContact, 128> contacts{};
+  std::size_t found = 0;
+  for (auto _ : state) {
+    found = 0;
+    for (const std::vector<Pose>& X_ObjectLink : postures) {
+      found += state.range(1) == 0 ? (world.hand_collides(X_ObjectLink) ? 1 : 0)
+                                   : world.contacts(X_ObjectLink, kAllLinks, contacts);
+    }
+    benchmark::DoNotOptimize(found);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 64);
+  state.counters[state.range(1) == 0 ? "colliding_postures" : "contacts"] =
+      static_cast<double>(found);
+}
+BENCHMARK(BM_Bh282MugCollision)
+    ->ArgNames({"trimesh", "contacts"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace planner::models

@@ -9,7 +9,7 @@ GraspCheck::GraspCheck(const models::HandModel& hand, const models::ObjectModel&
                        const ClearanceField& clearance, const LinkSurfaceSamples& samples,
                        const GraspCheckConfig& config, const MonotonicClock* clock)
     : config_(config),
-      world_(hand, object),
+      world_(hand, object, models::CollisionWorldOptions{.mesh_links = config.mesh_links}),
       closer_(hand, clearance, samples, world_, config.closing, clock),
       validity_(hand, clearance, config.validity_resolution_m, 200'000, &object.mesh),
       contact_model_(hand, config.contacts),

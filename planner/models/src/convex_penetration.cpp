@@ -61,16 +61,41 @@ Vector3 support_point(const ConvexShape& shape, const Vector3& direction_World) 
       }
       break;
     case ConvexShape::Type::hull: {
-      // Brute force over the vertices: hulls of link meshes hold tens to a
-      // few hundred (Qhull keeps only extreme points).
-      double best = -std::numeric_limits<double>::infinity();
-      for (const Vector3& vertex : shape.points_Shape) {
-        const double along = vertex.dot(d);
-        if (along > best) {
-          best = along;
-          p = vertex;
+      const std::span<const Vector3> points = shape.points_Shape;
+      if (shape.neighbours.empty() || shape.neighbour_begin.size() != points.size() + 1) {
+        // Brute force (triangles, hulls without their graph).
+        double best = -std::numeric_limits<double>::infinity();
+        for (const Vector3& vertex : points) {
+          const double along = vertex.dot(d);
+          if (along > best) {
+            best = along;
+            p = vertex;
+          }
+        }
+        break;
+      }
+      // Hill climbing on the edge graph from the last support vertex (MPR
+      // and the refinement ask for nearby directions in turn): a few steps
+      // of a vertex's ~6 neighbours instead of all of a 641-vertex hull.
+      std::uint32_t at = shape.support_hint < points.size() ? shape.support_hint : 0;
+      double best = points[at].dot(d);
+      for (std::size_t step = 0; step < points.size(); ++step) {
+        const std::uint32_t from = at;
+        for (std::uint32_t k = shape.neighbour_begin[from]; k < shape.neighbour_begin[from + 1];
+             ++k) {
+          const std::uint32_t next = shape.neighbours[k];
+          const double along = points[next].dot(d);
+          if (along > best) {
+            best = along;
+            at = next;
+          }
+        }
+        if (at == from) {
+          break;
         }
       }
+      shape.support_hint = at;
+      p = points[at];
       break;
     }
   }
@@ -219,6 +244,8 @@ bool shape_of_geom(dGeomID geom, ConvexShape& shape) noexcept {
       shape.type = ConvexShape::Type::hull;
       shape.points_Shape = hull->vertices_Shape;
       shape.center_Shape = hull->center_Shape;
+      shape.neighbour_begin = hull->neighbour_begin;
+      shape.neighbours = hull->neighbours;
       return true;
     }
     default:

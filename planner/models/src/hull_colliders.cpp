@@ -66,6 +66,21 @@ class ContactSink {
   int count_ = 0;
 };
 
+// True when a slab of the hull's 26-sided bound separates it from the
+// triangle (corners in the hull's geom frame).
+bool outside_slabs(const HullGeomData& hull, const std::array<Vector3, 3>& corners_Hull) {
+  for (std::size_t axis = 0; axis < kSlabAxes.size(); ++axis) {
+    const Vector3 direction(kSlabAxes[axis][0], kSlabAxes[axis][1], kSlabAxes[axis][2]);
+    const double a = direction.dot(corners_Hull[0]);
+    const double b = direction.dot(corners_Hull[1]);
+    const double c = direction.dot(corners_Hull[2]);
+    if (std::min({a, b, c}) > hull.slab_high[axis] || std::max({a, b, c}) < hull.slab_low[axis]) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // The hull against one triangle (world frame); nullopt when apart.
 std::optional<ConvexContact> hull_triangle_contact(const ConvexShape& hull,
                                                    const std::array<Vector3, 3>& corners,
@@ -95,16 +110,14 @@ std::optional<ConvexContact> hull_triangle_contact(const ConvexShape& hull,
   if (verdict_only) {
     return contact;
   }
-  // The face normal unless another direction is clearly shallower
-  // (hull_colliders.hpp); MPR's direction is refined only then.
-  Vector3 separating = mpr->separating;
-  double other_depth = penetration_along(hull, triangle, separating);
-  if (face_depth <= other_depth + kFaceNormalPreference_m) {
-    return contact;
-  }
-  refine_direction(hull, triangle, separating, other_depth);
+  // The face normal unless MPR's direction is clearly shallower
+  // (hull_colliders.hpp). MPR's direction is not refined here (a compass
+  // search per touching triangle made contacts() 3x slower than OPCODE's
+  // trimesh-trimesh on deep overlaps); its depth is h along it, so never
+  // shallower than the pair's true penetration.
+  const double other_depth = penetration_along(hull, triangle, mpr->separating);
   if (face_depth > other_depth + kFaceNormalPreference_m) {
-    contact.normal = -separating;
+    contact.normal = -mpr->separating;
     contact.depth_m = std::max(0.0, other_depth);
   }
   return contact;
@@ -183,25 +196,70 @@ HullGeomStore::HullGeomStore(std::shared_ptr<const TriangleMesh> hull,
   center_Shape_ /= static_cast<double>(std::max<std::size_t>(1, hull_->vertices_m.size()));
   for (const Vector3& v : hull_->vertices_m) {
     vertices_Center_.push_back(v - center_Shape_);
-    points_.insert(points_.end(), {v.x() - center_Shape_.x(), v.y() - center_Shape_.y(),
-                                   v.z() - center_Shape_.z()});
   }
+  // The edge graph, for the support function's hill climbing.
+  std::vector<std::vector<std::uint32_t>> adjacent(hull_->vertices_m.size());
   for (const auto& triangle : hull_->triangles) {
-    const Vector3& a = vertices_Center_[triangle[0]];
-    const Vector3 normal =
-        (vertices_Center_[triangle[1]] - a).cross(vertices_Center_[triangle[2]] - a).normalized();
-    planes_.insert(planes_.end(), {normal.x(), normal.y(), normal.z(), normal.dot(a)});
-    polygons_.insert(polygons_.end(), {3u, triangle[0], triangle[1], triangle[2]});
+    for (std::size_t k = 0; k < 3; ++k) {
+      adjacent[triangle[k]].push_back(triangle[(k + 1) % 3]);
+      adjacent[triangle[k]].push_back(triangle[(k + 2) % 3]);
+    }
   }
+  neighbour_begin_.push_back(0);
+  for (std::vector<std::uint32_t>& list : adjacent) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    neighbours_.insert(neighbours_.end(), list.begin(), list.end());
+    neighbour_begin_.push_back(static_cast<std::uint32_t>(neighbours_.size()));
+  }
+  for (std::size_t axis = 0; axis < kSlabAxes.size(); ++axis) {
+    const Vector3 direction(kSlabAxes[axis][0], kSlabAxes[axis][1], kSlabAxes[axis][2]);
+    data_.slab_low[axis] = std::numeric_limits<double>::infinity();
+    data_.slab_high[axis] = -std::numeric_limits<double>::infinity();
+    for (const Vector3& v : vertices_Center_) {
+      data_.slab_low[axis] = std::min(data_.slab_low[axis], direction.dot(v));
+      data_.slab_high[axis] = std::max(data_.slab_high[axis], direction.dot(v));
+    }
+  }
+  // What ODE sees of the geom: the hull's bounding box (about the centre).
+  // ODE uses a dConvex's points only for its AABB (every collider of the
+  // class is ours), recomputed whenever a link moves: 8 corners instead of
+  // up to 641 hull vertices (that loop was 8 % of a mesh-hand closing).
+  const Vector3 low(data_.slab_low[0], data_.slab_low[1], data_.slab_low[2]);
+  const Vector3 high(data_.slab_high[0], data_.slab_high[1], data_.slab_high[2]);
+  for (unsigned corner = 0; corner < 8; ++corner) {
+    points_.insert(points_.end(), {(corner & 1u) != 0 ? high.x() : low.x(),
+                                   (corner & 2u) != 0 ? high.y() : low.y(),
+                                   (corner & 4u) != 0 ? high.z() : low.z()});
+  }
+  for (unsigned axis = 0; axis < 3; ++axis) {
+    const unsigned b = 1u << ((axis + 1) % 3);
+    const unsigned c = 1u << ((axis + 2) % 3);
+    for (const bool upper : {false, true}) {
+      const unsigned side = upper ? 1u << axis : 0u;
+      // Counter-clockwise seen from outside: (b, c) turns positively about
+      // +axis, so the lower face runs the other way.
+      std::array<unsigned, 4> face = {side, side | b, side | b | c, side | c};
+      if (!upper) {
+        std::swap(face[1], face[3]);
+      }
+      Vector3 normal = Vector3::Zero();
+      normal[axis] = upper ? 1.0 : -1.0;
+      planes_.insert(planes_.end(),
+                     {normal.x(), normal.y(), normal.z(), upper ? high[axis] : -low[axis]});
+      polygons_.insert(polygons_.end(), {4u, face[0], face[1], face[2], face[3]});
+    }
+  }
+  data_.neighbour_begin = neighbour_begin_;
+  data_.neighbours = neighbours_;
   data_.vertices_Shape = vertices_Center_;
   data_.center_Shape = Vector3::Zero();
   data_.trimeshes = trimeshes;
 }
 
 dGeomID HullGeomStore::create_geom() {
-  const dGeomID geom = dCreateConvex(
-      nullptr, planes_.data(), static_cast<unsigned>(hull_->triangles.size()), points_.data(),
-      static_cast<unsigned>(hull_->vertices_m.size()), polygons_.data());
+  const dGeomID geom =
+      dCreateConvex(nullptr, planes_.data(), 6, points_.data(), 8, polygons_.data());
   dGeomSetData(geom, &data_);
   return geom;
 }
@@ -215,14 +273,27 @@ int hull_trimesh_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* conta
   }
   const bool verdict_only = (flags & CONTACTS_UNIMPORTANT) != 0;
   ContactSink sink(contacts, verdict_only ? 1 : capacity, skip);
-  dReal aabb[6];
-  dGeomGetAABB(o1, aabb);
-  const Vector3 low_World(aabb[0], aabb[2], aabb[4]);
-  const Vector3 high_World(aabb[1], aabb[3], aabb[5]);
+  // The hull's own world box (six support points, a few climbing steps
+  // each), tighter than ODE's AABB of its bounding box.
+  Vector3 low_World;
+  Vector3 high_World;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vector3 direction = Vector3::Unit(axis);
+    low_World[axis] = support_point(hull, -direction)[axis];
+    high_World[axis] = support_point(hull, direction)[axis];
+  }
   const Pose X_WorldMesh = pose_of_geom(o2);
   const Matrix3& R = X_WorldMesh.linear();
+  const Pose X_HullWorld = hull.X_WorldShape.inverse();
   // Returns false to stop (a verdict found).
   auto test = [&](const std::array<Vector3, 3>& corners, int triangle) {
+    const Vector3 low = corners[0].cwiseMin(corners[1]).cwiseMin(corners[2]);
+    const Vector3 high = corners[0].cwiseMax(corners[1]).cwiseMax(corners[2]);
+    if ((low.array() > high_World.array()).any() || (high.array() < low_World.array()).any() ||
+        outside_slabs(*data, {X_HullWorld * corners[0], X_HullWorld * corners[1],
+                              X_HullWorld * corners[2]})) {
+      return true;
+    }
     const std::optional<ConvexContact> found = hull_triangle_contact(hull, corners, verdict_only);
     if (found) {
       sink.add(*found, o1, o2, triangle);
@@ -257,11 +328,6 @@ int hull_trimesh_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* conta
       std::array<Vector3, 3> corners;
       for (int k = 0; k < 3; ++k) {
         corners[static_cast<std::size_t>(k)] = Vector3(v[k][0], v[k][1], v[k][2]);
-      }
-      const Vector3 low = corners[0].cwiseMin(corners[1]).cwiseMin(corners[2]);
-      const Vector3 high = corners[0].cwiseMax(corners[1]).cwiseMax(corners[2]);
-      if ((low.array() > high_World.array()).any() || (high.array() < low_World.array()).any()) {
-        continue;
       }
       if (!test(corners, t)) {
         break;

@@ -52,6 +52,9 @@ struct GraspCheckConfig {
   // validity_resolution_m, and rejects unless depth + resolution <= limit.
   double max_link_penetration_m = 0.001;
   double validity_resolution_m = 2.5e-4;
+  // How mesh links (imported hands) collide while closing: their convex
+  // hulls (fast) or the exact meshes (models::MeshLinkCollision).
+  models::MeshLinkCollision mesh_links = models::MeshLinkCollision::convex_hull;
 };
 
 struct GraspCheckResult {

@@ -29,6 +29,7 @@
 // stop short).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <span>
 
@@ -48,6 +49,13 @@ struct ConvexShape {
   // frame origin is often outside its mesh).
   std::span<const Vector3> points_Shape;
   Vector3 center_Shape = Vector3::Zero();
+  // hull, optional: its edge graph (vertex i's neighbours are
+  // neighbours[neighbour_begin[i] .. neighbour_begin[i + 1])), so the
+  // support point is found by climbing from the last one instead of over
+  // every vertex (a convex polytope's local maximum is global).
+  std::span<const std::uint32_t> neighbour_begin;
+  std::span<const std::uint32_t> neighbours;
+  mutable std::uint32_t support_hint = 0;
 };
 
 struct ConvexContact {

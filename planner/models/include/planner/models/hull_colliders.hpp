@@ -1,5 +1,6 @@
 // Mesh-link convex hulls in ODE: a dConvex geom per hull whose colliders
-// are ours, on libccd's MPR (registered with the cylinder ones by
+// are ours (ODE itself sees only the hull's bounding box, for the geom's
+// AABB), on libccd's MPR (registered with the cylinder ones by
 // register_convex_colliders(), convex_penetration.hpp), so an imported mesh
 // hand collides at primitive speed instead of through OPCODE's
 // trimesh-trimesh collider:
@@ -13,9 +14,10 @@
 //   asked, the deepest kept when more touch (as ODE's OPCODE colliders);
 //   with CONTACTS_UNIMPORTANT, the first one. The normal is the triangle's
 //   outward normal and the depth how far the hull reaches below its plane,
-//   unless another direction separates the pair by more than
+//   unless MPR's direction separates the pair by more than
 //   kFaceNormalPreference_m less (the hull meets the triangle only at an
-//   edge, from the side): then that direction and its depth.
+//   edge, from the side): then that direction and the depth along it (not
+//   refined to the minimum: at most ~40 % deeper, never shallower).
 // Normals point into geom 1 (the hull), depths are >= 0. Every collide is
 // allocation-free and bounded (MPR and the refinement have iteration caps).
 #pragma once
@@ -104,8 +106,33 @@ struct HullGeomData {
   std::uint32_t tag = kTag;
   std::span<const Vector3> vertices_Shape;
   Vector3 center_Shape = Vector3::Zero();  // vertex mean: inside the hull
+  // The hull's edge graph (ConvexShape::neighbours).
+  std::span<const std::uint32_t> neighbour_begin;
+  std::span<const std::uint32_t> neighbours;
+  // Its extent along the 13 kSlabAxes (shape frame, about center_Shape): a
+  // 26-sided bound that rejects most triangles near the hull before MPR
+  // (a non-touching hand_collides had to run MPR on every triangle inside
+  // the hull's box to prove it apart).
+  std::array<double, 13> slab_low{};
+  std::array<double, 13> slab_high{};
   std::span<const TrimeshTree> trimeshes;
 };
+
+// The axes of HullGeomData's slabs: x, y, z, the six face diagonals and the
+// four body diagonals of a cube (not normalised; only compared).
+inline constexpr std::array<std::array<double, 3>, 13> kSlabAxes = {{{1, 0, 0},
+                                                                     {0, 1, 0},
+                                                                     {0, 0, 1},
+                                                                     {1, 1, 0},
+                                                                     {1, -1, 0},
+                                                                     {1, 0, 1},
+                                                                     {1, 0, -1},
+                                                                     {0, 1, 1},
+                                                                     {0, 1, -1},
+                                                                     {1, 1, 1},
+                                                                     {1, 1, -1},
+                                                                     {1, -1, 1},
+                                                                     {1, -1, -1}}};
 
 // Our data on a dConvex geom made by HullGeomStore; nullptr for any other.
 const HullGeomData* hull_geom_data(dGeomID geom) noexcept;
@@ -130,9 +157,12 @@ class HullGeomStore {
   std::shared_ptr<const TriangleMesh> hull_;
   Vector3 center_Shape_ = Vector3::Zero();  // vertex mean: inside the hull
   std::vector<Vector3> vertices_Center_;    // the hull's, about center_Shape_
-  std::vector<dReal> planes_;               // a, b, c, d per face: a x + b y + c z = d, outward
+  std::vector<std::uint32_t> neighbour_begin_;
+  std::vector<std::uint32_t> neighbours_;
+  // ODE's view of the geom: the hull's bounding box (create_geom()).
+  std::vector<dReal> planes_;  // a, b, c, d per face: a x + b y + c z = d, outward
   std::vector<dReal> points_;
-  std::vector<unsigned> polygons_;  // per face: 3, then its vertex indices
+  std::vector<unsigned> polygons_;  // per face: 4, then its corner indices
   HullGeomData data_;
 };
 
