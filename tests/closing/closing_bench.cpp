@@ -77,7 +77,7 @@ void BM_ThirdPartyClosing(benchmark::State& state, const char* object, Closer cl
     state.SkipWithError("the shared third-party models are absent");
     return;
   }
-  const third_party::ClosingComparison comparison(object, 48);
+  const third_party::ClosingComparison comparison(object, 96);
   third_party::ClosingTally tally;
   for (auto _ : state) {
     tally = comparison.run(closer != Closer::ours, closer == Closer::bh282_trimesh
@@ -87,6 +87,8 @@ void BM_ThirdPartyClosing(benchmark::State& state, const char* object, Closer cl
   state.counters["cpu_ms_per_closing"] = tally.cpu_ms_per_closing();
   state.counters["closings"] = static_cast<double>(tally.closings);
   state.counters["converged"] = static_cast<double>(tally.converged);
+  state.counters["invalid_start"] = static_cast<double>(tally.invalid_start);
+  state.counters["force_closure"] = static_cast<double>(tally.force_closure);
   state.counters["fc_rate"] = tally.force_closure_rate();
 }
 BENCHMARK_CAPTURE(BM_ThirdPartyClosing, cylinder_ours, "cylinder", Closer::ours)

@@ -26,6 +26,7 @@ struct ClosingTally {
   std::size_t converged = 0;
   std::size_t force_closure = 0;  // of the converged
   std::size_t accepted = 0;
+  std::size_t invalid_start = 0;  // the pre-grasp already touched (theirs is not ours)
   double cpu_s = 0.0;  // GraspCheck::check time, this thread
   double force_closure_rate() const {
     return converged > 0 ? static_cast<double>(force_closure) / static_cast<double>(converged)
@@ -83,6 +84,8 @@ class ClosingComparison {
           check.check(X_ObjectHand, pregrasp.dofs_rad);
       tally.cpu_s += thread_cpu_s() - start_s;
       ++tally.closings;
+      tally.invalid_start +=
+          check.closing().status == planner::closing::ClosingStatus::invalid_start ? 1 : 0;
       if (check.closing().status == planner::closing::ClosingStatus::converged) {
         ++tally.converged;
         tally.force_closure += result.force_closure ? 1 : 0;

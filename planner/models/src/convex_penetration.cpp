@@ -179,6 +179,19 @@ int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, in
   if (!shape_of_geom(o1, a) || !shape_of_geom(o2, b)) {
     return 0;
   }
+  if (a.type == ConvexShape::Type::hull || b.type == ConvexShape::Type::hull) {
+    // A mesh hull's own box is much tighter than the AABB ODE's pair test
+    // used (of its bounding box, hull_colliders.hpp): most pairs end here.
+    Vector3 low_a;
+    Vector3 high_a;
+    Vector3 low_b;
+    Vector3 high_b;
+    tight_world_bounds(o1, a, low_a, high_a);
+    tight_world_bounds(o2, b, low_b, high_b);
+    if ((low_a.array() > high_b.array()).any() || (low_b.array() > high_a.array()).any()) {
+      return 0;
+    }
+  }
   // CONTACTS_UNIMPORTANT (hand_collides): the verdict is MPR's either way,
   // so the depth refinement is skipped.
   std::optional<ConvexContact> found;
@@ -189,6 +202,8 @@ int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, in
   } else {
     found = convex_penetration(a, b);
   }
+  keep_support_hint(o1, a);
+  keep_support_hint(o2, b);
   if (!found) {
     return 0;
   }
@@ -246,6 +261,7 @@ bool shape_of_geom(dGeomID geom, ConvexShape& shape) noexcept {
       shape.center_Shape = hull->center_Shape;
       shape.neighbour_begin = hull->neighbour_begin;
       shape.neighbours = hull->neighbours;
+      shape.support_hint = hull->support_hint;
       return true;
     }
     default:

@@ -38,6 +38,15 @@ std::optional<MprPenetration> mpr_penetration(const ConvexShape& a, const Convex
 // made by HullGeom); false for any other geom.
 bool shape_of_geom(dGeomID geom, ConvexShape& shape) noexcept;
 
+// The world box of `geom` (its shape from shape_of_geom): a mesh hull's
+// own, from six support points (tighter than ODE's AABB of its bounding
+// box), else ODE's AABB.
+void tight_world_bounds(dGeomID geom, const ConvexShape& shape, Vector3& low,
+                        Vector3& high) noexcept;
+
+// Keeps a mesh hull's support hint for its next collide.
+void keep_support_hint(dGeomID geom, const ConvexShape& shape) noexcept;
+
 // One ODE contact from ours (normal into o1).
 void write_contact(const ConvexContact& found, dGeomID o1, dGeomID o2,
                    dContactGeom* contact) noexcept;

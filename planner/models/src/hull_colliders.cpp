@@ -179,6 +179,35 @@ void TriangleBvh::build(std::uint32_t node, std::uint32_t begin, std::uint32_t e
   build(left + 1, middle, end, centroids);
 }
 
+void tight_world_bounds(dGeomID geom, const ConvexShape& shape, Vector3& low,
+                        Vector3& high) noexcept {
+  const HullGeomData* data = hull_geom_data(geom);
+  if (data == nullptr || shape.type != ConvexShape::Type::hull) {
+    dReal aabb[6];
+    dGeomGetAABB(geom, aabb);
+    low = Vector3(aabb[0], aabb[2], aabb[4]);
+    high = Vector3(aabb[1], aabb[3], aabb[5]);
+    return;
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const Vector3 direction = Vector3::Unit(axis);
+    const auto k = static_cast<std::size_t>(2 * axis);
+    shape.support_hint = data->bound_hints[k];
+    low[axis] = support_point(shape, -direction)[axis];
+    data->bound_hints[k] = shape.support_hint;
+    shape.support_hint = data->bound_hints[k + 1];
+    high[axis] = support_point(shape, direction)[axis];
+    data->bound_hints[k + 1] = shape.support_hint;
+  }
+  shape.support_hint = data->support_hint;
+}
+
+void keep_support_hint(dGeomID geom, const ConvexShape& shape) noexcept {
+  if (const HullGeomData* data = hull_geom_data(geom)) {
+    data->support_hint = shape.support_hint;
+  }
+}
+
 const HullGeomData* hull_geom_data(dGeomID geom) noexcept {
   if (geom == nullptr || dGeomGetClass(geom) != dConvexClass) {
     return nullptr;
@@ -277,11 +306,7 @@ int hull_trimesh_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* conta
   // each), tighter than ODE's AABB of its bounding box.
   Vector3 low_World;
   Vector3 high_World;
-  for (int axis = 0; axis < 3; ++axis) {
-    const Vector3 direction = Vector3::Unit(axis);
-    low_World[axis] = support_point(hull, -direction)[axis];
-    high_World[axis] = support_point(hull, direction)[axis];
-  }
+  tight_world_bounds(o1, hull, low_World, high_World);
   const Pose X_WorldMesh = pose_of_geom(o2);
   const Matrix3& R = X_WorldMesh.linear();
   const Pose X_HullWorld = hull.X_WorldShape.inverse();
@@ -334,6 +359,7 @@ int hull_trimesh_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* conta
       }
     }
   }
+  keep_support_hint(o1, hull);
   return sink.count();
 }
 

@@ -13,9 +13,14 @@
 //   triangle the hull's bounds meet), the table box, every link primitive
 //   and each other (hull_colliders.hpp); with
 //   MeshLinkCollision::exact_trimesh the meshes themselves through OPCODE's
-//   trimesh colliders (trimesh-trimesh against the object; several times
-//   slower; a final check where a hull fits its link poorly:
-//   convex_hull.hpp reports the volume excess per link);
+//   trimesh colliders (trimesh-trimesh against the object: on the BH8-282
+//   near the mug hand_collides ~15x and contacts() ~2x slower, models_bench
+//   BM_Bh282MugCollision); a final check where a hull fits its link poorly
+//   (a hull can only be larger: convex_hull.hpp reports the volume excess
+//   per link, 19-44 % on the BH8-282);
+// - any link shape wholly inside the object meets no triangle and reports
+//   no contact (as in every trimesh collider); the closer and stage 1 catch
+//   that case with the distance field, not with ODE;
 // - link vs table box: box-box (dBoxBox), capsule-box, sphere-box;
 // - cylinder obstacles (stands) become trimeshes so they meet every link
 //   shape through the trimesh colliders above;
@@ -83,9 +88,9 @@ class CollisionWorld {
 
   // True if any link in `links` touches the object, an obstacle or (with
   // self-collision on) another hand link. Stops at the first contact
-  // (ODE asked for one contact; CONTACTS_UNIMPORTANT only for trimesh
-  // pairs: ODE 0.16's box-box and capsule-box colliders miss deep
-  // penetrations with it).
+  // (ODE asked for one contact; CONTACTS_UNIMPORTANT only for trimesh and
+  // mesh-hull pairs: ODE 0.16's box-box and capsule-box colliders miss deep
+  // penetrations with it; the hull colliders give MPR's verdict either way).
   bool hand_collides(std::span<const Pose> X_ObjectLink, LinkMask links = kAllLinks) noexcept;
 
   // Fills `out` with up to out.size() contacts of the links in `links`;

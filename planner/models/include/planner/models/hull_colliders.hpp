@@ -116,6 +116,12 @@ struct HullGeomData {
   std::array<double, 13> slab_low{};
   std::array<double, 13> slab_high{};
   std::span<const TrimeshTree> trimeshes;
+  // Where the support function's climbing last ended, overall and along
+  // -x, +x, -y, +y, -z, +z (the hull's world box): a link moves little
+  // between two collides, so the next climb is a step or two. Written by
+  // the colliders; a geom belongs to one thread's collision world.
+  mutable std::uint32_t support_hint = 0;
+  mutable std::array<std::uint32_t, 6> bound_hints{};
 };
 
 // The axes of HullGeomData's slabs: x, y, z, the six face diagonals and the
