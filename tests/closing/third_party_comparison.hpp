@@ -27,7 +27,7 @@ struct ClosingTally {
   std::size_t force_closure = 0;  // of the converged
   std::size_t accepted = 0;
   std::size_t invalid_start = 0;  // the pre-grasp already touched (theirs is not ours)
-  double cpu_s = 0.0;  // GraspCheck::check time, this thread
+  double cpu_s = 0.0;             // GraspCheck::check time, this thread
   double force_closure_rate() const {
     return converged > 0 ? static_cast<double>(force_closure) / static_cast<double>(converged)
                          : 0.0;
