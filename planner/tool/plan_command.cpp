@@ -22,6 +22,7 @@
 #include "cli/validators.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/core/direction_text.hpp"
+#include "planner/models/convex_hull.hpp"
 #include "planner/models/hand_loader.hpp"
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
@@ -354,6 +355,12 @@ void add_counters(const planner::online::OnlineGraspPlanner& planner, const Plan
 
 int run(const PlanOptions& options) {
   const planner::models::HandModel hand = planner::models::load_hand(options.hand);
+  // Mesh links collide as their convex hulls: say how well each fits.
+  const std::vector<planner::models::LinkHullFit> fits = planner::models::mesh_hull_fits(hand);
+  if (!fits.empty()) {
+    std::fprintf(stderr, "grasp-tool plan: mesh links collide as convex hulls:\n%s",
+                 planner::models::format_hull_fits(fits).c_str());
+  }
   planner::models::ObjectModel object =
       planner::models::load_object_by_name_or_path(options.object, options.object_scale);
   if (options.density_kg_per_m3 > 0.0) {
