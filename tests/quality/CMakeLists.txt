@@ -10,7 +10,7 @@ hand_add_gtest(quality_tests
 # Thousands of fast-vs-Qhull cross-checks: seconds on the host, minutes under
 # qemu, so they run on the host only (label integration, not unit).
 hand_add_gtest(quality_crosscheck_tests
-  SOURCES fast_vs_qhull_test.cpp
+  SOURCES fast_vs_qhull_test.cpp qhull_epsilon_only_test.cpp
   LIBRARIES planner_quality
   LABELS integration)
 

@@ -2,8 +2,10 @@
 #include "planner/quality/qhull_quality.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -20,6 +22,15 @@ QhullQuality::~QhullQuality() {
 }
 
 QualityResult QhullQuality::epsilon_and_volume(std::span<const double> coordinates, int dimension) {
+  return hull(coordinates, dimension, true);
+}
+
+QualityResult QhullQuality::epsilon(std::span<const double> coordinates, int dimension) {
+  return hull(coordinates, dimension, false);
+}
+
+QualityResult QhullQuality::hull(std::span<const double> coordinates, int dimension,
+                                 bool with_volume) {
   QualityResult result;
   const auto dim = static_cast<std::size_t>(dimension);
   const std::size_t count = dim == 0 ? 0 : coordinates.size() / dim;
@@ -38,12 +49,15 @@ QualityResult QhullQuality::epsilon_and_volume(std::span<const double> coordinat
   scratch_.assign(coordinates.begin(), coordinates.end());
   // Default options: exact pre-merge of coplanar facets (Qx in 5-D and up),
   // no joggle, so facet planes are the true hull planes up to rounding.
-  char options[] = "qhull";
+  // qh_new_qhull takes a writable string.
+  std::array<char, 64> options{};
+  const std::string_view chosen = with_volume ? kDefaultOptions : kEpsilonOnlyOptions;
+  std::copy(chosen.begin(), chosen.end(), options.begin());
   qhT qh_storage;
   qhT* qh = &qh_storage;
   qh_zero(qh, quiet_);
   const int exit_code = qh_new_qhull(qh, dimension, static_cast<int>(count), scratch_.data(), False,
-                                     options, nullptr, quiet_);
+                                     options.data(), nullptr, quiet_);
   if (exit_code != 0) {
     result.status = QualityStatus::not_full_dimensional;
   } else {
@@ -54,9 +68,13 @@ QualityResult QhullQuality::epsilon_and_volume(std::span<const double> coordinat
       // distance inside is -offset.
       nearest = std::min(nearest, -facet->offset);
     }
-    qh_getarea(qh, qh->facet_list);
     result.epsilon = nearest > 0.0 ? nearest : 0.0;
-    result.volume = qh->totvol;
+    if (with_volume) {
+      qh_getarea(qh, qh->facet_list);
+      result.volume = qh->totvol;
+    } else {
+      result.volume = std::numeric_limits<double>::quiet_NaN();
+    }
     result.status = QualityStatus::ok;
   }
   qh_freeqhull(qh, !qh_ALL);

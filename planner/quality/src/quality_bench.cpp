@@ -87,19 +87,48 @@ EpsilonSpeed measure_epsilon_speed(int rounds) {
   const std::vector<std::vector<Wrench>> grasps = sample_grasps(16);
   ExpandingPolytope<6> fast(32);
   QhullQuality qhull;
-  volatile double sink = 0.0;  // keeps the calls from being optimised away
   EpsilonSpeed speed;
+  for (const auto& wrenches : grasps) {
+    const QualityResult fast_result = fast.epsilon_and_volume(wrenches);
+    const QualityResult fast_epsilon = fast.epsilon(wrenches);
+    const QualityResult reference = qhull.epsilon_and_volume<6>(wrenches);
+    const QualityResult fastest = qhull.epsilon<6>(wrenches);
+    const auto relative = [](double value, double truth) {
+      return std::abs(value - truth) / std::max(std::abs(truth), 1e-300);
+    };
+    speed.epsilon_max_relative_difference = std::max(
+        {speed.epsilon_max_relative_difference, relative(fast_result.epsilon, reference.epsilon),
+         relative(fast_epsilon.epsilon, reference.epsilon),
+         relative(fastest.epsilon, reference.epsilon)});
+    speed.volume_max_relative_difference = std::max(speed.volume_max_relative_difference,
+                                                    relative(fast_result.volume, reference.volume));
+  }
+  volatile double sink = 0.0;  // keeps the calls from being optimised away
   speed.epsilon_fast_us_4c = median_us_per_call(rounds, grasps.size(), [&] {
     for (const auto& wrenches : grasps) {
       sink = sink + fast.epsilon(wrenches).epsilon;
     }
   });
+  speed.epsilon_volume_fast_us_4c = median_us_per_call(rounds, grasps.size(), [&] {
+    for (const auto& wrenches : grasps) {
+      sink = sink + fast.epsilon_and_volume(wrenches).volume;
+    }
+  });
   speed.epsilon_qhull_us_4c = median_us_per_call(rounds, grasps.size(), [&] {
     for (const auto& wrenches : grasps) {
-      sink = sink + qhull.epsilon_and_volume<6>(wrenches).epsilon;
+      sink = sink + qhull.epsilon_and_volume<6>(wrenches).volume;
+    }
+  });
+  speed.epsilon_qhull_fastest_us_4c = median_us_per_call(rounds, grasps.size(), [&] {
+    for (const auto& wrenches : grasps) {
+      sink = sink + qhull.epsilon<6>(wrenches).epsilon;
     }
   });
   speed.epsilon_speedup_vs_qhull = speed.epsilon_qhull_us_4c / speed.epsilon_fast_us_4c;
+  speed.epsilon_volume_speedup_vs_qhull =
+      speed.epsilon_qhull_us_4c / speed.epsilon_volume_fast_us_4c;
+  speed.epsilon_speedup_vs_qhull_fastest =
+      speed.epsilon_qhull_fastest_us_4c / speed.epsilon_fast_us_4c;
   return speed;
 }
 
