@@ -19,6 +19,7 @@
 
 #include "cli/command_line.hpp"
 #include "cli/validators.hpp"
+#include "planner/quality/qhull_quality.hpp"
 #include "planner/quality/quality_bench.hpp"
 #include "planner/search/stage1_bench.hpp"
 // Stage 2's measurements arrive with the stage-2 work (issue 6); until its
@@ -118,6 +119,25 @@ void add_epsilon_and_stage1(const BenchOptions& options, nlohmann::json& report)
   put(report, "epsilon_fast_us_4c", epsilon.epsilon_fast_us_4c);
   put(report, "epsilon_qhull_us_4c", epsilon.epsilon_qhull_us_4c);
   put(report, "epsilon_speedup_vs_qhull", epsilon.epsilon_speedup_vs_qhull);
+  // Like for like (issue 19): the same work on both sides, and epsilon alone
+  // with Qhull at its fastest exact options.
+  put(report, "epsilon_volume_fast_us_4c", epsilon.epsilon_volume_fast_us_4c);
+  put(report, "epsilon_volume_speedup_vs_qhull", epsilon.epsilon_volume_speedup_vs_qhull);
+  put(report, "epsilon_qhull_fastest_us_4c", epsilon.epsilon_qhull_fastest_us_4c);
+  put(report, "epsilon_speedup_vs_qhull_fastest", epsilon.epsilon_speedup_vs_qhull_fastest);
+  report["epsilon_details"] = {
+      {"qhull_options_epsilon_and_volume",
+       std::string(planner::quality::QhullQuality::kDefaultOptions) + " + qh_getarea"},
+      {"qhull_options_epsilon_only", planner::quality::QhullQuality::kEpsilonOnlyOptions},
+      {"epsilon_max_relative_difference", epsilon.epsilon_max_relative_difference},
+      {"volume_max_relative_difference", epsilon.volume_max_relative_difference},
+      {"like_for_like",
+       "epsilon_volume_speedup_vs_qhull: both compute epsilon and volume from the whole hull; "
+       "epsilon_speedup_vs_qhull_fastest: epsilon alone on both sides; "
+       "epsilon_speedup_vs_qhull (Qhull epsilon+volume vs fast epsilon) is not like for like"}};
+  report["notes"]["epsilon_speedup_vs_qhull"] =
+      "Qhull epsilon+volume against the fast epsilon alone: not like for like; see "
+      "epsilon_volume_speedup_vs_qhull and epsilon_speedup_vs_qhull_fastest";
   report["medians"]["epsilon"] = {{"rounds", epsilon_rounds}, {"over", "rounds of 16 grasps"}};
   // The yardstick of this machine's speed, set beside every absolute figure:
   // Qhull's epsilon on the same 4-contact grasps (machine.yardstick_*).
@@ -128,11 +148,39 @@ void add_epsilon_and_stage1(const BenchOptions& options, nlohmann::json& report)
   if (options.quick) {
     stage1_options.steps = 1000;
     stage1_options.warm_up_steps = 100;
+    stage1_options.steps_per_approach = 250;
   }
   const planner::search::Stage1Throughput stage1 =
       planner::search::measure_stage1_throughput(stage1_options);
   put(report, "stage1_evals_per_s", stage1.stage1_evals_per_s);
   put(report, "stage1_evals_per_s_mesh", stage1.stage1_evals_per_s_mesh);
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const planner::search::Stage1MeshThroughput& mesh : stage1.meshes) {
+    // Per core: what one core does whatever else runs on the machine.
+    const std::string key = "stage1_evals_per_cpu_s_" + mesh.mesh;
+    put(report, key.c_str(), mesh.evals_per_cpu_s);
+    meshes.push_back({{"mesh", mesh.mesh},
+                      {"triangles", mesh.triangles},
+                      {"convex", mesh.convex},
+                      {"approaches", mesh.approaches},
+                      {"steps", mesh.steps},
+                      {"evaluations", mesh.evaluations},
+                      {"legal", mesh.legal},
+                      {"rejected", mesh.rejected},
+                      {"legal_fraction", number_or_null(mesh.legal_fraction)},
+                      {"evals_per_s", number_or_null(mesh.evals_per_s)},
+                      {"evals_per_cpu_s", number_or_null(mesh.evals_per_cpu_s)},
+                      {"ode_queries", mesh.ode_queries},
+                      {"ode_query_fraction", number_or_null(mesh.ode_query_fraction)}});
+  }
+  report["stage1_meshes"] = meshes;
+  report["notes"]["stage1_meshes"] =
+      "Barrett hand, " + std::to_string(stage1_options.approaches) + " approaches per mesh (" +
+      "45 deg above, azimuths evenly spread), " +
+      std::to_string(stage1_options.steps_per_approach) + " annealing steps each after " +
+      std::to_string(stage1_options.warm_up_steps) +
+      " untimed; an evaluation is a placed hand checked for legality, legal + rejected = "
+      "evaluations; evals_per_cpu_s per second of the measuring thread's CPU time";
   report["stage1_details"] = {{"steps", stage1_options.steps},
                               {"evals_per_cpu_s", stage1.stage1_evals_per_cpu_s},
                               {"evals_per_cpu_s_mesh", stage1.stage1_evals_per_cpu_s_mesh},
@@ -398,6 +446,19 @@ int run_bench_command(std::span<const std::string_view> arguments) {
     if (value.is_number() || value.is_null()) {
       std::printf("%-34s %s\n", key.c_str(), value.dump().c_str());
     }
+  }
+  std::printf("%-12s %9s %6s %10s %10s %8s %10s %10s\n", "stage-1 mesh", "triangles", "convex",
+              "evals", "rejected", "legal", "evals/s", "evals/cpu_s");
+  const auto as_double = [](const nlohmann::json& value) {
+    return value.is_number() ? value.get<double>() : std::nan("");
+  };
+  for (const auto& mesh : report["stage1_meshes"]) {
+    std::printf("%-12s %9zu %6s %10llu %10llu %8.3f %10.0f %10.0f\n",
+                mesh["mesh"].get<std::string>().c_str(), mesh["triangles"].get<std::size_t>(),
+                mesh["convex"].get<bool>() ? "yes" : "no",
+                mesh["evaluations"].get<unsigned long long>(),
+                mesh["rejected"].get<unsigned long long>(), as_double(mesh["legal_fraction"]),
+                as_double(mesh["evals_per_s"]), as_double(mesh["evals_per_cpu_s"]));
   }
   if (!report["missing"].empty()) {
     std::printf("missing: %s\n", report["missing"].dump().c_str());

@@ -24,9 +24,13 @@ fs::path temp_file(const std::string& name) {
 }
 
 TEST(Primitives, AreClosedAndOutwardOriented) {
-  const std::vector<TriangleMesh> meshes = {
-      make_box(Vector3(0.1, 0.2, 0.3)), make_sphere(0.05),     make_cylinder(0.03, 0.1),
-      make_capsule(0.02, 0.1),          make_cone(0.04, 0.12), make_torus(0.05, 0.01)};
+  const std::vector<TriangleMesh> meshes = {make_box(Vector3(0.1, 0.2, 0.3)),
+                                            make_sphere(0.05),
+                                            make_cylinder(0.03, 0.1),
+                                            make_capsule(0.02, 0.1),
+                                            make_cone(0.04, 0.12),
+                                            make_torus(0.05, 0.01),
+                                            make_bowl(0.07, 0.008)};
   for (const auto& mesh : meshes) {
     const MeshTopology topology = check_topology(mesh);
     EXPECT_TRUE(topology.watertight);
@@ -65,6 +69,18 @@ TEST(MassProperties, TorusVolumeIsTwoPiSquaredRr2) {
   const double volume = 2.0 * kPi * kPi * major * minor * minor;
   EXPECT_NEAR(compute_mass_properties(make_torus(major, minor, 96, 48)).volume_m3, volume,
               0.005 * volume);
+}
+
+TEST(MassProperties, BowlVolumeIsTheShellBetweenTwoHemispheres) {
+  const double outer = 0.07;
+  const double wall = 0.008;
+  const double inner = outer - wall;
+  const double volume = 2.0 / 3.0 * kPi * (outer * outer * outer - inner * inner * inner);
+  const TriangleMesh bowl = make_bowl(outer, wall, 96, 32);
+  EXPECT_NEAR(compute_mass_properties(bowl).volume_m3, volume, 0.005 * volume);
+  const Aabb box = bounds(bowl);
+  EXPECT_NEAR(box.min.z(), -outer, 1e-12);
+  EXPECT_NEAR(box.max.z(), 0.0, 1e-12);
 }
 
 TEST(ObjectModel, MaxRadiusIsFarthestVertexFromCentreOfMass) {

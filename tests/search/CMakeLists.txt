@@ -13,6 +13,18 @@ if(TARGET planner_models AND TARGET planner_quality)
     LIBRARIES planner_search)
 endif()
 
+# Verdicts and energies of the stage-1 evaluation against values recorded
+# before its speed-ups (issue 19). Rounding-level differences between
+# compilers or targets (FMA contraction) could move a recorded trajectory,
+# so it runs on the host only (label integration, not unit).
+if(TARGET planner_models AND TARGET planner_quality)
+  hand_add_gtest(search_stage1_golden_tests
+    SOURCES stage1_evaluation_golden_test.cpp
+    LIBRARIES planner_search
+    LABELS integration
+    TIMEOUT 300)
+endif()
+
 # Google Benchmark: stage-1 evaluations per second (primitive and mesh, 3-D
 # and 6-D energy) and annealing convergence over the object set.
 if(HAND_BUILD_BENCHMARKS AND TARGET planner_models AND TARGET planner_quality)

@@ -1,5 +1,6 @@
 // Stage-1 benchmarks (Barrett hand, one core): evaluations (legality +
-// energy) per second against a primitive and a ~4,000-triangle mesh, with the
+// energy) per second against a primitive and a ~4,000-triangle mesh, and
+// per mesh over 4 approaches (cylinder, sphere, mug, airplane, bowl), with the
 // default 3-D and the optional 6-D potential quality, and annealing
 // convergence (steps and time to the first negative-energy candidate) over
 // the built-in objects x 8 approach directions.
@@ -15,6 +16,7 @@ void report_throughput(benchmark::State& state, PotentialQualitySpace space) {
   planner::search::Stage1ThroughputOptions options;
   options.space = space;
   options.steps = space == PotentialQualitySpace::force_3d ? 20000 : 2000;
+  options.steps_per_approach = space == PotentialQualitySpace::force_3d ? 5000 : 500;
   planner::search::Stage1Throughput result;
   for (auto _ : state) {
     result = planner::search::measure_stage1_throughput(options);
@@ -26,6 +28,10 @@ void report_throughput(benchmark::State& state, PotentialQualitySpace space) {
   state.counters["mesh_triangles"] = static_cast<double>(result.mesh_triangles);
   state.counters["legal_fraction"] = result.legal_fraction;
   state.counters["ode_query_fraction"] = result.ode_query_fraction;
+  for (const planner::search::Stage1MeshThroughput& mesh : result.meshes) {
+    state.counters["evals_per_cpu_s_" + mesh.mesh] = mesh.evals_per_cpu_s;
+    state.counters["legal_fraction_" + mesh.mesh] = mesh.legal_fraction;
+  }
 }
 
 void BM_Stage1Evaluations3D(benchmark::State& state) {

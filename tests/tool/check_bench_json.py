@@ -2,17 +2,25 @@
 """Runs `grasp-tool bench --json --quick` and checks its JSON: it parses, has
 every figure key, each figure is a positive number or null and then named in
 "missing", the stage-1 convergence figures say how many runs reached a
-negative energy, and the machine block names the core count."""
+negative energy, every stage-1 mesh counts legal and rejected placements
+that add up, the fast and Qhull epsilons agree, and the machine block names
+the core count."""
 import json
 import subprocess
 import sys
 
+STAGE1_MESHES = ["cylinder", "sphere_mesh", "mug", "airplane", "bowl"]
 FIGURES = [
     "epsilon_fast_us_4c",
     "epsilon_qhull_us_4c",
     "epsilon_speedup_vs_qhull",
+    "epsilon_volume_fast_us_4c",
+    "epsilon_volume_speedup_vs_qhull",
+    "epsilon_qhull_fastest_us_4c",
+    "epsilon_speedup_vs_qhull_fastest",
     "stage1_evals_per_s",
     "stage1_evals_per_s_mesh",
+] + [f"stage1_evals_per_cpu_s_{mesh}" for mesh in STAGE1_MESHES] + [
     "stage1_first_negative_steps_median",
     "stage1_first_negative_ms_median",
     "stage2_closings_per_s",
@@ -23,7 +31,7 @@ FIGURES = [
     "user_success_rate_seeds_off",
 ]
 # Measured by modules that are in the tree: these must be numbers.
-ALWAYS_MEASURED = FIGURES[:5]
+ALWAYS_MEASURED = FIGURES[:9 + len(STAGE1_MESHES)]
 
 
 def main():
@@ -54,6 +62,24 @@ def main():
     for key in ALWAYS_MEASURED:
         if isinstance(report.get(key), (int, float)) and report[key] <= 0:
             failures.append(f"{key} must be > 0, got {report[key]}")
+    meshes = {row.get("mesh"): row for row in report.get("stage1_meshes", [])}
+    for mesh in STAGE1_MESHES:
+        row = meshes.get(mesh)
+        if row is None:
+            failures.append(f"stage1_meshes has no {mesh}")
+            continue
+        counts = [row.get(k) for k in ("evaluations", "legal", "rejected")]
+        if not all(isinstance(v, int) and v >= 0 for v in counts) or counts[0] < 1:
+            failures.append(f"stage1_meshes.{mesh}: evaluations/legal/rejected missing: {row!r}")
+        elif counts[1] + counts[2] != counts[0]:
+            failures.append(f"stage1_meshes.{mesh}: legal + rejected != evaluations: {row!r}")
+        if row.get("approaches", 0) < 2:
+            failures.append(f"stage1_meshes.{mesh}: fewer than 2 approaches")
+    details = report.get("epsilon_details", {})
+    for key in ("epsilon_max_relative_difference", "volume_max_relative_difference"):
+        value = details.get(key)
+        if not isinstance(value, (int, float)) or not value < 1e-6:
+            failures.append(f"epsilon_details.{key}: fast and Qhull disagree: {value!r}")
     runs = report.get("stage1_first_negative_runs")
     if not isinstance(runs, str) or len(runs.split(" of ")) != 2:
         failures.append(f"stage1_first_negative_runs is not 'k of n': {runs!r}")

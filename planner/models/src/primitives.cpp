@@ -120,6 +120,32 @@ TriangleMesh make_cone(double radius_m, double height_m, int segments) {
   return make_lathe({{0.0, -half}, {radius_m, -half}, {0.0, half}}, segments);
 }
 
+TriangleMesh make_bowl(double outer_radius_m, double wall_m, int segments, int quarter_rings) {
+  require_positive(outer_radius_m, "bowl outer radius");
+  require_positive(wall_m, "bowl wall");
+  if (wall_m >= outer_radius_m || quarter_rings < 1) {
+    throw std::invalid_argument("primitive: bowl wall must be below its radius, rings >= 1");
+  }
+  const double inner_radius_m = outer_radius_m - wall_m;
+  // One profile, as the mug's: up the outside, across the rim, down the
+  // inside, so make_lathe's windings face out of the wall.
+  std::vector<std::pair<double, double>> profile;
+  for (int ring = 0; ring <= quarter_rings; ++ring) {  // outer: bottom pole to the rim
+    const double angle = std::numbers::pi / 2.0 * static_cast<double>(ring) / quarter_rings;
+    profile.emplace_back(ring == 0 ? 0.0 : outer_radius_m * std::sin(angle),
+                         -outer_radius_m * std::cos(angle));
+  }
+  for (int ring = quarter_rings; ring >= 0; --ring) {  // inner: the rim down to its pole
+    const double angle = std::numbers::pi / 2.0 * static_cast<double>(ring) / quarter_rings;
+    profile.emplace_back(ring == 0 ? 0.0 : inner_radius_m * std::sin(angle),
+                         -inner_radius_m * std::cos(angle));
+  }
+  // The rim's two ends sit at z = -r cos(pi/2), a rounding error off 0.
+  profile[static_cast<std::size_t>(quarter_rings)].second = 0.0;
+  profile[static_cast<std::size_t>(quarter_rings) + 1].second = 0.0;
+  return make_lathe(profile, segments);
+}
+
 TriangleMesh make_torus(double major_radius_m, double minor_radius_m, int major_segments,
                         int minor_segments) {
   require_positive(major_radius_m, "torus major radius");

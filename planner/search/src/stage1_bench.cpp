@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/models/hand_loader.hpp"
@@ -28,38 +30,82 @@ double thread_cpu_s() {
 }
 
 struct TimedRun {
-  double evals_per_s = 0.0;
-  double evals_per_cpu_s = 0.0;
-  double legal_fraction = 0.0;
-  double ode_query_fraction = 0.0;
+  std::uint64_t steps = 0;
+  std::uint64_t evaluations = 0;
+  std::uint64_t legal = 0;
+  std::uint64_t ode_queries = 0;
+  double elapsed_s = 0.0;
+  double cpu_s = 0.0;
 };
 
 TimedRun time_run(const models::HandModel& hand, const models::ObjectModel& object,
+                  const models::SignedDistanceField& field, int direction, std::size_t steps,
                   const Stage1ThroughputOptions& options) {
-  const models::SignedDistanceField field(object.mesh);
   HandObjectSearchConfig config;
-  config.stage1.seed = options.seed;
+  config.stage1.seed = options.seed + static_cast<std::uint64_t>(direction);
   config.energy.space = options.space;
-  HandObjectSearch search(hand, object, field, bench_reference_pose(object, 0), config);
+  HandObjectSearch search(hand, object, field, bench_reference_pose(object, direction), config);
   search.planner().step(options.warm_up_steps);
   const Stage1Statistics before = search.planner().statistics();
   const HandLegalityStatistics legality_before = search.legality().statistics();
   const auto start = Clock::now();
   const double cpu_start_s = thread_cpu_s();
-  search.planner().step(options.steps);
-  const double cpu_s = thread_cpu_s() - cpu_start_s;
-  const double elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const Stage1Statistics& after = search.planner().statistics();
-  const auto evaluations = static_cast<double>(after.evaluations - before.evaluations);
+  search.planner().step(steps);
   TimedRun run;
-  run.evals_per_s = evaluations / elapsed_s;
-  run.evals_per_cpu_s = evaluations / cpu_s;
-  run.legal_fraction =
-      static_cast<double>(after.legal_evaluations - before.legal_evaluations) / evaluations;
-  run.ode_query_fraction = static_cast<double>(search.legality().statistics().ode_queries -
-                                               legality_before.ode_queries) /
-                           evaluations;
+  run.cpu_s = thread_cpu_s() - cpu_start_s;
+  run.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  const Stage1Statistics& after = search.planner().statistics();
+  run.steps = after.steps - before.steps;
+  run.evaluations = after.evaluations - before.evaluations;
+  run.legal = after.legal_evaluations - before.legal_evaluations;
+  run.ode_queries = search.legality().statistics().ode_queries - legality_before.ode_queries;
   return run;
+}
+
+double ratio(std::uint64_t part, std::uint64_t whole) {
+  return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
+}
+
+// Every approach of one mesh, summed: rates are total evaluations over total
+// time, so an approach with more evaluations weighs more.
+Stage1MeshThroughput time_mesh(const models::HandModel& hand, const models::ObjectModel& object,
+                               bool convex, const Stage1ThroughputOptions& options) {
+  const models::SignedDistanceField field(object.mesh);
+  Stage1MeshThroughput result;
+  result.mesh = object.name;
+  result.triangles = object.mesh.triangles.size();
+  result.convex = convex;
+  result.approaches = std::max(options.approaches, 1);
+  double elapsed_s = 0.0;
+  double cpu_s = 0.0;
+  for (int approach = 0; approach < result.approaches; ++approach) {
+    // bench_reference_pose's directions are 45 deg apart.
+    const int direction = approach * 8 / result.approaches;
+    const TimedRun run =
+        time_run(hand, object, field, direction, options.steps_per_approach, options);
+    result.steps += run.steps;
+    result.evaluations += run.evaluations;
+    result.legal += run.legal;
+    result.ode_queries += run.ode_queries;
+    elapsed_s += run.elapsed_s;
+    cpu_s += run.cpu_s;
+  }
+  result.rejected = result.evaluations - result.legal;
+  result.evals_per_s = static_cast<double>(result.evaluations) / elapsed_s;
+  result.evals_per_cpu_s = static_cast<double>(result.evaluations) / cpu_s;
+  result.legal_fraction = ratio(result.legal, result.evaluations);
+  result.ode_query_fraction = ratio(result.ode_queries, result.evaluations);
+  return result;
+}
+
+// A built-in primitive's table under a generated mesh resting on z = 0.
+models::ObjectModel on_table_of(const models::ObjectModel& primitive, const std::string& name,
+                                models::TriangleMesh mesh) {
+  const models::Aabb bounds = models::bounds(mesh);
+  models::transform_mesh(mesh, Pose(Eigen::Translation3d(0, 0, -bounds.min.z())));
+  models::ObjectModel object = models::make_object(name, std::move(mesh));
+  object.obstacles = primitive.obstacles;
+  return object;
 }
 
 double median(std::vector<double> values) {
@@ -107,28 +153,44 @@ Pose bench_reference_pose(const models::ObjectModel& object, int direction) {
   return X_ObjectHand;
 }
 
+std::vector<Stage1BenchObject> stage1_bench_objects() {
+  const models::ObjectModel cylinder = models::make_builtin_object("cylinder");
+  std::vector<Stage1BenchObject> objects;
+  objects.push_back({cylinder, true});
+  objects.push_back(
+      {on_table_of(cylinder, "sphere_mesh", models::make_sphere(0.05, 64, 32)), true});
+  objects.push_back({models::make_builtin_object("mug"), false});
+  objects.push_back({models::make_builtin_object("airplane"), false});
+  objects.push_back({on_table_of(cylinder, "bowl", models::make_bowl(0.07, 0.008)), false});
+  return objects;
+}
+
 Stage1Throughput measure_stage1_throughput(const Stage1ThroughputOptions& options) {
   const models::OdeThreadScope ode;
   const models::HandModel hand = models::load_hand("barrett");
-  const models::ObjectModel primitive = models::make_builtin_object("cylinder");
-  models::ObjectModel mesh = models::make_object("sphere-mesh", models::make_sphere(0.05, 64, 32));
-  mesh.obstacles = primitive.obstacles;  // the same table below
-  const models::Aabb bounds = models::bounds(mesh.mesh);
-  models::transform_mesh(mesh.mesh, Pose(Eigen::Translation3d(0, 0, -bounds.min.z())));
-  mesh = models::make_object("sphere-mesh", mesh.mesh);
-  mesh.obstacles = primitive.obstacles;
+  const std::vector<Stage1BenchObject> objects = stage1_bench_objects();
+  const models::ObjectModel& primitive = objects[0].object;
+  const models::ObjectModel& sphere = objects[1].object;
 
   Stage1Throughput result;
   result.primitive_triangles = primitive.mesh.triangles.size();
-  result.mesh_triangles = mesh.mesh.triangles.size();
-  const TimedRun primitive_run = time_run(hand, primitive, options);
-  const TimedRun mesh_run = time_run(hand, mesh, options);
+  result.mesh_triangles = sphere.mesh.triangles.size();
+  // The figures quoted since issue 3: one approach (direction 0), options.steps.
+  Stage1ThroughputOptions one_approach = options;
+  one_approach.approaches = 1;
+  one_approach.steps_per_approach = options.steps;
+  const Stage1MeshThroughput primitive_run = time_mesh(hand, primitive, true, one_approach);
+  const Stage1MeshThroughput sphere_run = time_mesh(hand, sphere, true, one_approach);
   result.stage1_evals_per_s = primitive_run.evals_per_s;
-  result.stage1_evals_per_s_mesh = mesh_run.evals_per_s;
+  result.stage1_evals_per_s_mesh = sphere_run.evals_per_s;
   result.stage1_evals_per_cpu_s = primitive_run.evals_per_cpu_s;
-  result.stage1_evals_per_cpu_s_mesh = mesh_run.evals_per_cpu_s;
+  result.stage1_evals_per_cpu_s_mesh = sphere_run.evals_per_cpu_s;
   result.legal_fraction = primitive_run.legal_fraction;
   result.ode_query_fraction = primitive_run.ode_query_fraction;
+
+  for (const Stage1BenchObject& entry : objects) {
+    result.meshes.push_back(time_mesh(hand, entry.object, entry.convex, options));
+  }
   return result;
 }
 

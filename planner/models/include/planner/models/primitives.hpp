@@ -20,6 +20,13 @@ TriangleMesh make_cone(double radius_m, double height_m, int segments = 48);
 TriangleMesh make_torus(double major_radius_m, double minor_radius_m, int major_segments = 48,
                         int minor_segments = 24);
 
+// Thick-walled hemispherical bowl, open side up: the outer and inner
+// hemispheres share the centre at the frame origin, joined by a flat rim at
+// z = 0; the bottom is at z = -outer_radius_m. Concave (the hollow), for
+// tests and benchmarks that need a non-convex solid.
+TriangleMesh make_bowl(double outer_radius_m, double wall_m, int segments = 48,
+                       int quarter_rings = 16);
+
 // Solid of revolution about z from a profile of (radius, z) points listed
 // from the bottom pole to the top pole; the first and last radius must be 0.
 TriangleMesh make_lathe(const std::vector<std::pair<double, double>>& profile_r_z,

@@ -7,7 +7,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
+#include "planner/models/object_model.hpp"
 #include "planner/search/potential_quality_energy.hpp"
 
 namespace planner::search {
@@ -17,6 +19,28 @@ struct Stage1ThroughputOptions {
   std::size_t warm_up_steps = 500;  // not timed
   std::uint64_t seed = 1;
   PotentialQualitySpace space = PotentialQualitySpace::force_3d;
+  // The per-mesh runs (Stage1Throughput::meshes): this many approaches
+  // (bench_reference_pose directions spread evenly round the object), each
+  // timed over steps_per_approach steps after warm_up_steps.
+  int approaches = 4;
+  std::size_t steps_per_approach = 5000;
+};
+
+// Stage 1 against one mesh over several approaches, summed.
+struct Stage1MeshThroughput {
+  std::string mesh;
+  std::size_t triangles = 0;
+  bool convex = false;
+  int approaches = 0;
+  std::uint64_t steps = 0;
+  std::uint64_t evaluations = 0;  // placed hands checked for legality
+  std::uint64_t legal = 0;        // of which legal (the energy ran on these)
+  std::uint64_t rejected = 0;     // of which illegal: evaluations - legal
+  std::uint64_t ode_queries = 0;  // evaluations the cheap tests left to ODE
+  double evals_per_s = 0.0;       // per wall second
+  double evals_per_cpu_s = 0.0;   // per second of this thread's CPU time: one core
+  double legal_fraction = 0.0;
+  double ode_query_fraction = 0.0;
 };
 
 struct Stage1Throughput {
@@ -32,10 +56,25 @@ struct Stage1Throughput {
   std::size_t mesh_triangles = 0;
   double legal_fraction = 0.0;      // of the primitive run's evaluations
   double ode_query_fraction = 0.0;  // evaluations that needed ODE (primitive run)
+  // The primitive and the sphere again, then non-convex solids: the mug
+  // (open cup and handle), the airplane, a thick-walled bowl (make_bowl),
+  // each over options.approaches approaches.
+  std::vector<Stage1MeshThroughput> meshes;
 };
+
+// The meshes of Stage1Throughput::meshes, in that order: the built-in
+// cylinder, a 64 x 32 UV sphere (r 5 cm) and a thick-walled bowl
+// (make_bowl, 14 cm across, 8 mm walls) on the cylinder's table, and the
+// built-in mug and airplane with their supports.
+struct Stage1BenchObject {
+  models::ObjectModel object;
+  bool convex = false;
+};
+std::vector<Stage1BenchObject> stage1_bench_objects();
 
 // The user's wrist 12 cm from the object along the approach, approaching the
 // object's centre from above at 45 degrees, azimuth `direction` x 45 deg.
+// For the mug, direction 0 faces the handle.
 Pose bench_reference_pose(const models::ObjectModel& object, int direction);
 
 Stage1Throughput measure_stage1_throughput(const Stage1ThroughputOptions& options = {});
