@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "test_support/allocation_counter.hpp"
@@ -88,6 +89,31 @@ TEST(ObstacleDistanceField, ContainsOnlyPointsStrictlyInside) {
   EXPECT_TRUE(field.contains(Vector3(0.0, 0.0, -0.02)));
   EXPECT_FALSE(field.contains(Vector3(0.0, 0.0, 0.0)));  // on the cylinder's top cap
   EXPECT_FALSE(field.contains(Vector3(0.5, 0.0, 0.0)));
+}
+
+TEST(ObstacleDistanceField, ContainsIsExactlyANegativeSignedDistance) {
+  // contains() skips the norms of signed_distance(); it must still agree
+  // everywhere, on the surfaces and edges too (points snapped onto them).
+  const std::vector<Obstacle> obstacles = {rotated_box(), cylinder()};
+  const ObstacleDistanceField field(obstacles);
+  std::mt19937 random(84);
+  std::uniform_real_distribution<double> coordinate(-0.3, 1.4);
+  std::uniform_int_distribution<int> snap(0, 5);
+  const std::vector<double> surface_values = {-0.3, -0.2, -0.1, -0.05, 0.0, 0.05, 0.1,
+                                              0.2,  0.3,  0.8,  0.9,   1.1, 1.2};
+  int inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Vector3 p(coordinate(random), coordinate(random) - 0.55, coordinate(random) - 0.55);
+    for (int axis = 0; axis < 3; ++axis) {
+      if (snap(random) == 0) {
+        p[axis] = surface_values[static_cast<std::size_t>(random() % surface_values.size())];
+      }
+    }
+    const bool expected = field.signed_distance(p) < 0.0;
+    ASSERT_EQ(field.contains(p), expected) << p.transpose();
+    inside += expected ? 1 : 0;
+  }
+  EXPECT_GT(inside, 200);
 }
 
 TEST(ObstacleDistanceField, WithoutObstaclesEveryPointIsInfinitelyFar) {

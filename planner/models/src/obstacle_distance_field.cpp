@@ -55,8 +55,18 @@ double ObstacleDistanceField::signed_distance(const Vector3& p_Object) const noe
 }
 
 bool ObstacleDistanceField::contains(const Vector3& p_Object) const noexcept {
+  // signed distance < 0 exactly when every per-axis excess (box) or both the
+  // radial and the axial excess (cylinder) are < 0: the same terms as
+  // shape_signed_distance, without its norms, and the cheap axial test of a
+  // cylinder first (the closing forecast asks this for every box corner at
+  // every step, mostly of points nowhere near the stand).
   return std::any_of(shapes_.begin(), shapes_.end(), [&p_Object](const Shape& shape) {
-    return shape_signed_distance(shape, p_Object) < 0.0;
+    const Vector3 p_Obstacle = shape.X_ObstacleObject * p_Object;
+    if (shape.is_box) {
+      return (p_Obstacle.cwiseAbs() - shape.half_size_m).maxCoeff() < 0.0;
+    }
+    return std::abs(p_Obstacle.z()) - shape.half_size_m.z() < 0.0 &&
+           std::hypot(p_Obstacle.x(), p_Obstacle.y()) - shape.half_size_m.x() < 0.0;
   });
 }
 

@@ -39,7 +39,6 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
       link_dof_(hand.link_count(), -1),
       dofs_(hand.dof_count(), 0.0),
       X_ObjectLink_(hand.link_count(), Pose::Identity()),
-      contacts_(hand.virtual_contacts().size()),
       stops_(hand.dof_count(), SweepStop::not_closing),
       closing_(hand.dof_count(), 0) {
   for (std::size_t d = 0; d < hand.dof_count(); ++d) {
@@ -67,6 +66,8 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
         continue;  // the hands we model use boxes; other shapes are probed by their contacts only
       }
       LinkBox box{link, {}};
+      box.center_Link = shape.X_LinkShape.translation();
+      box.half_diagonal_m = 0.5 * shape.box_size_m.norm();
       for (std::size_t c = 0; c < 8; ++c) {
         const Vector3 sign((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
                            (c & 4) != 0 ? 1.0 : -1.0);
@@ -91,11 +92,14 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
 }
 
 void FingerSweep::check_contacts() noexcept {
-  hand_.virtual_contact_points(X_ObjectLink_, contacts_);
-  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+  // Only the contacts of still-closing DOFs, positions only (the same
+  // product as HandModel::virtual_contact_points).
+  const std::span<const models::VirtualContact> contacts = hand_.virtual_contacts();
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
     const int d = link_dof_[contact_link_[i]];
     if (d >= 0 && closing_[static_cast<std::size_t>(d)] != 0 &&
-        distance_field_.coarse_distance(contacts_[i].position_m) < config_.touch_distance_m) {
+        distance_field_.coarse_distance(X_ObjectLink_[contact_link_[i]] * contacts[i].position_m) <
+            config_.touch_distance_m) {
       closing_[static_cast<std::size_t>(d)] = 0;
       stops_[static_cast<std::size_t>(d)] = SweepStop::object;
     }
@@ -129,9 +133,14 @@ void FingerSweep::check_contacts() noexcept {
       continue;
     }
     const Pose& X_ObjectBoxLink = X_ObjectLink_[box.link];
+    // The obstacle distance is 1-Lipschitz, so a centre farther out than the
+    // half diagonal (plus 1 nm for rounding) clears all eight corners: their
+    // obstacle test is skipped without changing the verdict.
+    const bool near_obstacle =
+        obstacles_.signed_distance(X_ObjectBoxLink * box.center_Link) <= box.half_diagonal_m + 1e-9;
     for (const Vector3& corner_Link : box.corners_Link) {
       const Vector3 corner_Object = X_ObjectBoxLink * corner_Link;
-      if (obstacles_.contains(corner_Object)) {
+      if (near_obstacle && obstacles_.contains(corner_Object)) {
         closing_[d] = 0;
         stops_[d] = SweepStop::obstacle;
         break;

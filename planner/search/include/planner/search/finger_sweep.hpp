@@ -70,6 +70,8 @@ class FingerSweep {
   struct LinkBox {
     std::size_t link = 0;
     std::array<Vector3, 8> corners_Link{};
+    Vector3 center_Link = Vector3::Zero();  // every corner lies half_diagonal_m from it
+    double half_diagonal_m = 0.0;
     // Inscribed capsule along the box's longest edge, for finger-finger tests.
     Vector3 axis_start_Link = Vector3::Zero();
     Vector3 axis_end_Link = Vector3::Zero();
@@ -90,7 +92,6 @@ class FingerSweep {
 
   std::vector<double> dofs_;
   std::vector<Pose> X_ObjectLink_;
-  std::vector<models::SurfacePoint> contacts_;
   std::vector<SweepStop> stops_;
   std::vector<std::uint8_t> closing_;
 };
