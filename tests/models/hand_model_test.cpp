@@ -3,6 +3,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
 
 #include "planner/models/hand_loader.hpp"
 #include "test_support/allocation_counter.hpp"
@@ -73,6 +76,36 @@ TEST(HandModel, UnknownHandNameListsTheBuiltins) {
     FAIL() << "expected an error";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("barrett"), std::string::npos) << error.what();
+  }
+}
+
+TEST(HandModel, UpdatingTheKinematicsEqualsAFullPassBitForBit) {
+  // The closing forecast moves a few joints per step and recomputes only
+  // the links that moved; its poses must be a full pass's exactly.
+  for (const char* name : {"barrett", "human"}) {
+    const HandModel hand = load_hand(name);
+    std::mt19937 random(19);
+    std::uniform_real_distribution<double> value(-0.5, 1.5);
+    std::uniform_int_distribution<std::size_t> pick(0, hand.joint_count() - 1);
+    const Pose X_ObjectHand(Eigen::Translation3d(0.1, -0.2, 0.3) *
+                            Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
+    std::vector<double> joints(hand.joint_count(), 0.2);
+    std::vector<double> previous = joints;
+    std::vector<Pose> updated(hand.link_count(), Pose::Identity());
+    std::vector<Pose> full(hand.link_count(), Pose::Identity());
+    std::vector<std::uint8_t> moved(hand.link_count(), 0);
+    ASSERT_TRUE(hand.forward_kinematics_joints(joints, X_ObjectHand, updated));
+    for (int step = 0; step < 200; ++step) {
+      previous = joints;
+      for (int changes = step % 3; changes > 0; --changes) {  // 0, 1 or 2 joints move
+        joints[pick(random)] = value(random);
+      }
+      ASSERT_TRUE(hand.update_kinematics_joints(joints, previous, updated, moved));
+      ASSERT_TRUE(hand.forward_kinematics_joints(joints, X_ObjectHand, full));
+      for (std::size_t link = 0; link < hand.link_count(); ++link) {
+        ASSERT_TRUE(updated[link].matrix() == full[link].matrix()) << name << " link " << link;
+      }
+    }
   }
 }
 

@@ -273,6 +273,24 @@ bool HandModel::dofs_to_amplitudes(std::span<const double> dof_values,
   return true;
 }
 
+Pose HandModel::child_pose(std::size_t link_index, std::span<const double> joint_values,
+                           std::span<const Pose> X_ObjectLink) const noexcept {
+  const Link& link = d_.links[link_index];
+  Pose X_ObjectChild =
+      X_ObjectLink[static_cast<std::size_t>(link.parent_link)] * link.X_ParentJoint;
+  if (link.joint >= 0) {
+    const Joint& joint = d_.joints[static_cast<std::size_t>(link.joint)];
+    const double q = joint_values[static_cast<std::size_t>(link.joint)];
+    if (joint.type == Joint::Type::revolute) {
+      X_ObjectChild.linear() =
+          X_ObjectChild.linear() * Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
+    } else {
+      X_ObjectChild.translation() += X_ObjectChild.linear() * (joint.axis * q);
+    }
+  }
+  return X_ObjectChild;
+}
+
 bool HandModel::forward_kinematics_joints(std::span<const double> joint_values,
                                           const Pose& X_ObjectHand,
                                           std::span<Pose> X_ObjectLink) const noexcept {
@@ -281,20 +299,30 @@ bool HandModel::forward_kinematics_joints(std::span<const double> joint_values,
   }
   X_ObjectLink[0] = X_ObjectHand;
   for (std::size_t i = 1; i < d_.links.size(); ++i) {
+    X_ObjectLink[i] = child_pose(i, joint_values, X_ObjectLink);
+  }
+  return true;
+}
+
+bool HandModel::update_kinematics_joints(std::span<const double> joint_values,
+                                         std::span<const double> previous_joint_values,
+                                         std::span<Pose> X_ObjectLink,
+                                         std::span<std::uint8_t> moved) const noexcept {
+  if (joint_values.size() != d_.joints.size() || previous_joint_values.size() != d_.joints.size() ||
+      X_ObjectLink.size() != d_.links.size() || moved.size() != d_.links.size()) {
+    return false;
+  }
+  // Parents come before their children (the full pass relies on it too).
+  moved[0] = 0;
+  for (std::size_t i = 1; i < d_.links.size(); ++i) {
     const Link& link = d_.links[i];
-    Pose X_ObjectChild =
-        X_ObjectLink[static_cast<std::size_t>(link.parent_link)] * link.X_ParentJoint;
-    if (link.joint >= 0) {
-      const Joint& joint = d_.joints[static_cast<std::size_t>(link.joint)];
-      const double q = joint_values[static_cast<std::size_t>(link.joint)];
-      if (joint.type == Joint::Type::revolute) {
-        X_ObjectChild.linear() =
-            X_ObjectChild.linear() * Eigen::AngleAxisd(q, joint.axis).toRotationMatrix();
-      } else {
-        X_ObjectChild.translation() += X_ObjectChild.linear() * (joint.axis * q);
-      }
+    const auto joint = static_cast<std::size_t>(link.joint);
+    const bool joint_moved =
+        link.joint >= 0 && !(joint_values[joint] == previous_joint_values[joint]);
+    moved[i] = joint_moved || moved[static_cast<std::size_t>(link.parent_link)] != 0 ? 1 : 0;
+    if (moved[i] != 0) {
+      X_ObjectLink[i] = child_pose(i, joint_values, X_ObjectLink);
     }
-    X_ObjectLink[i] = X_ObjectChild;
   }
   return true;
 }

@@ -38,6 +38,9 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
       obstacles_(object.obstacles),
       link_dof_(hand.link_count(), -1),
       dofs_(hand.dof_count(), 0.0),
+      joints_(hand.joint_count(), 0.0),
+      previous_joints_(hand.joint_count(), 0.0),
+      moved_links_(hand.link_count(), 0),
       X_ObjectLink_(hand.link_count(), Pose::Identity()),
       stops_(hand.dof_count(), SweepStop::not_closing),
       closing_(hand.dof_count(), 0) {
@@ -167,7 +170,8 @@ std::span<const SweepStop> FingerSweep::sweep(std::span<const double> dofs,
     stops_[d] = velocity == 0.0 ? SweepStop::not_closing : SweepStop::limit;
     longest_rad = closing_[d] != 0 ? std::max(longest_rad, remaining) : longest_rad;
   }
-  if (!hand_.forward_kinematics(dofs_, X_ObjectHand, X_ObjectLink_)) {
+  if (!hand_.dofs_to_joints(dofs_, joints_) ||
+      !hand_.forward_kinematics_joints(joints_, X_ObjectHand, X_ObjectLink_)) {
     return stops_;
   }
   // No check at the start: the pre-grasp is legal (clear of everything), and
@@ -185,7 +189,9 @@ std::span<const SweepStop> FingerSweep::sweep(std::span<const double> dofs,
       dofs_[d] = std::clamp(next, dof.lower, dof.upper);
       any = true;
     }
-    if (!any || !hand_.forward_kinematics(dofs_, X_ObjectHand, X_ObjectLink_)) {
+    joints_.swap(previous_joints_);
+    if (!any || !hand_.dofs_to_joints(dofs_, joints_) ||
+        !hand_.update_kinematics_joints(joints_, previous_joints_, X_ObjectLink_, moved_links_)) {
       break;
     }
     check_contacts();

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -216,6 +217,16 @@ class HandModel {
                                  std::span<Pose> X_ObjectLink) const noexcept;
   bool forward_kinematics(std::span<const double> dof_values, const Pose& X_ObjectHand,
                           std::span<Pose> X_ObjectLink) const noexcept;
+  // forward_kinematics_joints after a change of joint values, for loops that
+  // move a few joints at a time: X_ObjectLink must hold the poses of
+  // previous_joint_values (same X_ObjectHand), and only links whose joint
+  // value differs or whose parent moved are recomputed, by the same products
+  // on the same inputs, so the poses equal a full pass bit for bit.
+  // moved: scratch, one entry per link. Allocation-free.
+  bool update_kinematics_joints(std::span<const double> joint_values,
+                                std::span<const double> previous_joint_values,
+                                std::span<Pose> X_ObjectLink,
+                                std::span<std::uint8_t> moved) const noexcept;
 
   // Virtual contacts (one per virtual_contacts() entry) in the frame of the
   // link poses given.
@@ -225,6 +236,10 @@ class HandModel {
   bool fingertip_points(std::span<const Pose> X_ObjectLink, std::span<Vector3> out) const noexcept;
 
  private:
+  // X_ObjectLink of one link from its parent's (already in X_ObjectLink).
+  Pose child_pose(std::size_t link_index, std::span<const double> joint_values,
+                  std::span<const Pose> X_ObjectLink) const noexcept;
+
   HandDescription d_;
   std::vector<int> mimic_order_;          // undriven mimic joints, parents first
   Eigen::MatrixXd amplitude_projection_;  // (E E^T)^-1 E, k x n

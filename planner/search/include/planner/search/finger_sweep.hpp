@@ -91,6 +91,11 @@ class FingerSweep {
   std::vector<std::size_t> contact_link_;  // virtual contact -> link
 
   std::vector<double> dofs_;
+  // Joint values of this step and the last: each step recomputes only the
+  // links that moved (HandModel::update_kinematics_joints).
+  std::vector<double> joints_;
+  std::vector<double> previous_joints_;
+  std::vector<std::uint8_t> moved_links_;
   std::vector<Pose> X_ObjectLink_;
   std::vector<SweepStop> stops_;
   std::vector<std::uint8_t> closing_;
