@@ -38,8 +38,10 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
       obstacles_(object.obstacles),
       link_dof_(hand.link_count(), -1),
       dofs_(hand.dof_count(), 0.0),
+      joints_(hand.joint_count(), 0.0),
+      previous_joints_(hand.joint_count(), 0.0),
+      moved_links_(hand.link_count(), 0),
       X_ObjectLink_(hand.link_count(), Pose::Identity()),
-      contacts_(hand.virtual_contacts().size()),
       stops_(hand.dof_count(), SweepStop::not_closing),
       closing_(hand.dof_count(), 0) {
   for (std::size_t d = 0; d < hand.dof_count(); ++d) {
@@ -67,6 +69,8 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
         continue;  // the hands we model use boxes; other shapes are probed by their contacts only
       }
       LinkBox box{link, {}};
+      box.center_Link = shape.X_LinkShape.translation();
+      box.half_diagonal_m = 0.5 * shape.box_size_m.norm();
       for (std::size_t c = 0; c < 8; ++c) {
         const Vector3 sign((c & 1) != 0 ? 1.0 : -1.0, (c & 2) != 0 ? 1.0 : -1.0,
                            (c & 4) != 0 ? 1.0 : -1.0);
@@ -91,11 +95,14 @@ FingerSweep::FingerSweep(const models::HandModel& hand,
 }
 
 void FingerSweep::check_contacts() noexcept {
-  hand_.virtual_contact_points(X_ObjectLink_, contacts_);
-  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+  // Only the contacts of still-closing DOFs, positions only (the same
+  // product as HandModel::virtual_contact_points).
+  const std::span<const models::VirtualContact> contacts = hand_.virtual_contacts();
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
     const int d = link_dof_[contact_link_[i]];
     if (d >= 0 && closing_[static_cast<std::size_t>(d)] != 0 &&
-        distance_field_.coarse_distance(contacts_[i].position_m) < config_.touch_distance_m) {
+        distance_field_.coarse_distance(X_ObjectLink_[contact_link_[i]] * contacts[i].position_m) <
+            config_.touch_distance_m) {
       closing_[static_cast<std::size_t>(d)] = 0;
       stops_[static_cast<std::size_t>(d)] = SweepStop::object;
     }
@@ -129,9 +136,14 @@ void FingerSweep::check_contacts() noexcept {
       continue;
     }
     const Pose& X_ObjectBoxLink = X_ObjectLink_[box.link];
+    // The obstacle distance is 1-Lipschitz, so a centre farther out than the
+    // half diagonal (plus 1 nm for rounding) clears all eight corners: their
+    // obstacle test is skipped without changing the verdict.
+    const bool near_obstacle =
+        obstacles_.signed_distance(X_ObjectBoxLink * box.center_Link) <= box.half_diagonal_m + 1e-9;
     for (const Vector3& corner_Link : box.corners_Link) {
       const Vector3 corner_Object = X_ObjectBoxLink * corner_Link;
-      if (obstacles_.contains(corner_Object)) {
+      if (near_obstacle && obstacles_.contains(corner_Object)) {
         closing_[d] = 0;
         stops_[d] = SweepStop::obstacle;
         break;
@@ -158,7 +170,8 @@ std::span<const SweepStop> FingerSweep::sweep(std::span<const double> dofs,
     stops_[d] = velocity == 0.0 ? SweepStop::not_closing : SweepStop::limit;
     longest_rad = closing_[d] != 0 ? std::max(longest_rad, remaining) : longest_rad;
   }
-  if (!hand_.forward_kinematics(dofs_, X_ObjectHand, X_ObjectLink_)) {
+  if (!hand_.dofs_to_joints(dofs_, joints_) ||
+      !hand_.forward_kinematics_joints(joints_, X_ObjectHand, X_ObjectLink_)) {
     return stops_;
   }
   // No check at the start: the pre-grasp is legal (clear of everything), and
@@ -176,7 +189,9 @@ std::span<const SweepStop> FingerSweep::sweep(std::span<const double> dofs,
       dofs_[d] = std::clamp(next, dof.lower, dof.upper);
       any = true;
     }
-    if (!any || !hand_.forward_kinematics(dofs_, X_ObjectHand, X_ObjectLink_)) {
+    joints_.swap(previous_joints_);
+    if (!any || !hand_.dofs_to_joints(dofs_, joints_) ||
+        !hand_.update_kinematics_joints(joints_, previous_joints_, X_ObjectLink_, moved_links_)) {
       break;
     }
     check_contacts();

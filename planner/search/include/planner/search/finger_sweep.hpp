@@ -70,6 +70,8 @@ class FingerSweep {
   struct LinkBox {
     std::size_t link = 0;
     std::array<Vector3, 8> corners_Link{};
+    Vector3 center_Link = Vector3::Zero();  // every corner lies half_diagonal_m from it
+    double half_diagonal_m = 0.0;
     // Inscribed capsule along the box's longest edge, for finger-finger tests.
     Vector3 axis_start_Link = Vector3::Zero();
     Vector3 axis_end_Link = Vector3::Zero();
@@ -89,8 +91,12 @@ class FingerSweep {
   std::vector<std::size_t> contact_link_;  // virtual contact -> link
 
   std::vector<double> dofs_;
+  // Joint values of this step and the last: each step recomputes only the
+  // links that moved (HandModel::update_kinematics_joints).
+  std::vector<double> joints_;
+  std::vector<double> previous_joints_;
+  std::vector<std::uint8_t> moved_links_;
   std::vector<Pose> X_ObjectLink_;
-  std::vector<models::SurfacePoint> contacts_;
   std::vector<SweepStop> stops_;
   std::vector<std::uint8_t> closing_;
 };
