@@ -228,11 +228,10 @@ CollisionWorld::CollisionWorld(const HandModel& hand, const ObjectModel& object,
   }
   const bool use_hulls = hand_has_hulls && options.mesh_links == MeshLinkCollision::convex_hull;
   const dGeomID object_geom = impl.trimesh(object.mesh, use_hulls);
-  // OPCODE's temporal coherence for box links: a box that moved little since
-  // its last query reuses the triangles that query touched (still tested
-  // exactly), and a closing queries the same links in small steps. Same
-  // verdicts on the closing_verdicts set, 8 % fewer instructions per check.
-  dGeomTriMeshEnableTC(object_geom, dBoxClass, 1);
+  // Not OPCODE's temporal coherence for box links (dGeomTriMeshEnableTC):
+  // 8 % fewer closing instructions, but its per-box caches of touched
+  // triangles grow whenever a box meets more triangles than before, so the
+  // queries would allocate after warm-up (collision_world_test caught it).
   place(object_geom, Pose::Identity());
   impl.world.push_back({object_geom, CollisionContact::Other::object, -1});
   if (options.include_obstacles) {
