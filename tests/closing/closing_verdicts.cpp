@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   double cpu_s = 0.0;
   std::size_t closings = 0;
   std::size_t steps = 0;
+  std::size_t approach_steps = 0;
   for (const models::BuiltinObjectInfo& info : models::builtin_objects()) {
     const std::string& name = info.name;
     const models::ObjectModel object = models::make_builtin_object(name);
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
         ++closings;
         const closing::ClosingResult& closed = check.closing();
         steps += closed.steps;
+        approach_steps += closed.approach_steps;
         std::printf("%s %ld %zu %d %zu %d %d %d %.6f", name.c_str(), seed, i,
                     static_cast<int>(closed.status), closed.steps, closed.palm_touched ? 1 : 0,
                     result.force_closure ? 1 : 0, result.accepted ? 1 : 0, result.quality.epsilon);
@@ -80,8 +82,10 @@ int main(int argc, char** argv) {
     }
   }
   std::fprintf(stderr,
-               "closings %zu, cpu %.3f s, %.1f closings per CPU s, %.1f steps per closing\n",
+               "closings %zu, cpu %.3f s, %.1f closings per CPU s, %.1f steps per closing "
+               "(%.1f in the approach)\n",
                closings, cpu_s, static_cast<double>(closings) / cpu_s,
-               static_cast<double>(steps) / static_cast<double>(closings));
+               static_cast<double>(steps) / static_cast<double>(closings),
+               static_cast<double>(approach_steps) / static_cast<double>(closings));
   return 0;
 }

@@ -10,7 +10,10 @@ namespace planner::closing {
 ClearanceField::ClearanceField(const models::ObjectModel& object,
                                const models::SignedDistanceField& exact,
                                ClearanceFieldOptions options)
-    : exact_(exact), obstacles_(object.obstacles), cell_size_m_(options.cell_size_m) {
+    : exact_(exact),
+      obstacles_(object.obstacles),
+      cell_size_m_(options.cell_size_m),
+      inverse_cell_size_(1.0 / options.cell_size_m) {
   if (!(options.cell_size_m > 0.0) || !(options.margin_m >= 0.0)) {
     throw std::invalid_argument("ClearanceField: cell size must be > 0 and margin >= 0");
   }
@@ -36,26 +39,40 @@ ClearanceField::ClearanceField(const models::ObjectModel& object,
 }
 
 double ClearanceField::distance(const Vector3& p_Object) const noexcept {
+  // The common case, a point inside the grid, without the clamp, the norm
+  // and the divisions of the general path below (the closer's clearance
+  // bounds read this tens of thousands of times per closing).
+  const double x = (p_Object.x() - origin_.x()) * inverse_cell_size_;
+  const double y = (p_Object.y() - origin_.y()) * inverse_cell_size_;
+  const double z = (p_Object.z() - origin_.z()) * inverse_cell_size_;
+  if (x >= 0.0 && y >= 0.0 && z >= 0.0 && x <= nx_ - 1 && y <= ny_ - 1 && z <= nz_ - 1) {
+    return interpolate(x, y, z);
+  }
   const Vector3 clamped = p_Object.cwiseMax(origin_).cwiseMin(far_corner_);
   const double beyond = (p_Object - clamped).norm();
-  const Vector3 cell = (clamped - origin_) / cell_size_m_;
-  const int i = std::clamp(static_cast<int>(cell.x()), 0, nx_ - 2);
-  const int j = std::clamp(static_cast<int>(cell.y()), 0, ny_ - 2);
-  const int k = std::clamp(static_cast<int>(cell.z()), 0, nz_ - 2);
-  const double fx = cell.x() - i;
-  const double fy = cell.y() - j;
-  const double fz = cell.z() - k;
-  const double c00 = node(i, j, k) * (1 - fx) + node(i + 1, j, k) * fx;
-  const double c10 = node(i, j + 1, k) * (1 - fx) + node(i + 1, j + 1, k) * fx;
-  const double c01 = node(i, j, k + 1) * (1 - fx) + node(i + 1, j, k + 1) * fx;
-  const double c11 = node(i, j + 1, k + 1) * (1 - fx) + node(i + 1, j + 1, k + 1) * fx;
-  const double inside = (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
-  if (beyond == 0.0) {
-    return inside;
-  }
+  const Vector3 cell = (clamped - origin_) * inverse_cell_size_;
+  const double inside = interpolate(cell.x(), cell.y(), cell.z());
   // Past the grid: the obstacles (a large table) are measured exactly, the
   // object through the border value plus the distance to it.
   return std::min(inside + beyond, obstacles_.signed_distance(p_Object));
+}
+
+double ClearanceField::interpolate(double x, double y, double z) const noexcept {
+  const int i = std::min(static_cast<int>(x), nx_ - 2);
+  const int j = std::min(static_cast<int>(y), ny_ - 2);
+  const int k = std::min(static_cast<int>(z), nz_ - 2);
+  const double fx = x - i;
+  const double fy = y - j;
+  const double fz = z - k;
+  const std::size_t row = static_cast<std::size_t>(nx_);
+  const std::size_t slice = row * static_cast<std::size_t>(ny_);
+  const float* corner = &values_[static_cast<std::size_t>(k) * slice +
+                                 static_cast<std::size_t>(j) * row + static_cast<std::size_t>(i)];
+  const double c00 = corner[0] * (1 - fx) + corner[1] * fx;
+  const double c10 = corner[row] * (1 - fx) + corner[row + 1] * fx;
+  const double c01 = corner[slice] * (1 - fx) + corner[slice + 1] * fx;
+  const double c11 = corner[slice + row] * (1 - fx) + corner[slice + row + 1] * fx;
+  return (c00 * (1 - fy) + c10 * fy) * (1 - fz) + (c01 * (1 - fy) + c11 * fy) * fz;
 }
 
 }  // namespace planner::closing

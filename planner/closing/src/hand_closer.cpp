@@ -446,6 +446,7 @@ const ClosingResult& HandCloser::close(const Pose& X_ObjectHand,
                                        std::span<const double> pregrasp_dofs) noexcept {
   result_.status = ClosingStatus::converged;
   result_.steps = 0;
+  result_.approach_steps = 0;
   result_.approach_moved_m = 0.0;
   result_.palm_touched = false;
   result_.breakaway_at.fill(std::nan(""));
@@ -467,6 +468,7 @@ const ClosingResult& HandCloser::close(const Pose& X_ObjectHand,
   }
   if (config_.approach_to_contact) {
     approach(dofs);
+    result_.approach_steps = result_.steps;
   }
   close_fingers(dofs);
   for (std::size_t d = 0; d < dof_count; ++d) {

@@ -45,18 +45,16 @@ class ClearanceField {
   std::size_t node_count() const noexcept { return values_.size(); }
 
  private:
-  double node(int i, int j, int k) const noexcept {
-    return values_[(static_cast<std::size_t>(k) * static_cast<std::size_t>(ny_) +
-                    static_cast<std::size_t>(j)) *
-                       static_cast<std::size_t>(nx_) +
-                   static_cast<std::size_t>(i)];
-  }
+  // Trilinear value at grid coordinates (cells from the origin), each in
+  // [0, n - 1].
+  double interpolate(double x, double y, double z) const noexcept;
 
   const models::SignedDistanceField& exact_;  // must outlive this field
   models::ObstacleDistanceField obstacles_;
   Vector3 origin_ = Vector3::Zero();
   Vector3 far_corner_ = Vector3::Zero();
   double cell_size_m_ = 0.0;
+  double inverse_cell_size_ = 0.0;
   int nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<float> values_;
 };

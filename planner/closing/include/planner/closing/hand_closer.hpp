@@ -61,6 +61,7 @@ struct ClosingResult {
   std::array<double, kMaxClosingDofs> breakaway_at{};
   std::array<DofStop, kMaxClosingDofs> stop{};
   std::size_t steps = 0;
+  std::size_t approach_steps = 0;  // of which the approach's
   double approach_moved_m = 0.0;
   bool palm_touched = false;
 };
