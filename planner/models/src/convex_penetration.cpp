@@ -214,16 +214,7 @@ int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, in
 }  // namespace
 
 bool shape_of_geom(dGeomID geom, ConvexShape& shape) noexcept {
-  const dReal* position = dGeomGetPosition(geom);
-  const dReal* rotation = dGeomGetRotation(geom);  // row-major 3x4
-  Pose X = Pose::Identity();
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) {
-      X.linear()(row, col) = rotation[4 * row + col];
-    }
-    X.translation()[row] = position[row];
-  }
-  shape.X_WorldShape = X;
+  shape.X_WorldShape = pose_of_geom(geom);
   shape.center_Shape = Vector3::Zero();
   dReal radius = 0.0;
   dReal length = 0.0;

@@ -11,6 +11,20 @@
 
 namespace planner::models {
 
+// A placeable geom's pose (ODE keeps rotations row-major, 3x4).
+inline Pose pose_of_geom(dGeomID geom) noexcept {
+  const dReal* position = dGeomGetPosition(geom);
+  const dReal* rotation = dGeomGetRotation(geom);
+  Pose X = Pose::Identity();
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      X.linear()(row, col) = rotation[4 * row + col];
+    }
+    X.translation()[row] = position[row];
+  }
+  return X;
+}
+
 // The point of `shape` farthest along `direction` (world frame).
 Vector3 support_point(const ConvexShape& shape, const Vector3& direction_World) noexcept;
 

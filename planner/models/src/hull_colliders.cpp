@@ -15,19 +15,6 @@ namespace {
 
 constexpr std::uint32_t kLeafTriangles = 4;
 
-Pose pose_of_geom(dGeomID geom) {
-  const dReal* position = dGeomGetPosition(geom);
-  const dReal* rotation = dGeomGetRotation(geom);  // row-major 3x4
-  Pose X = Pose::Identity();
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) {
-      X.linear()(row, col) = rotation[4 * row + col];
-    }
-    X.translation()[row] = position[row];
-  }
-  return X;
-}
-
 // Up to `capacity` contacts, the deepest kept when more come.
 class ContactSink {
  public:
