@@ -45,7 +45,9 @@ target_link_libraries(closing_verdicts PRIVATE planner_online hand_warnings)
 
 # The third-party BH8-282 mesh hand (../shared/models) against ours from the
 # same stage-1 candidates (issue 19): needs planner_online's collect_pregrasps.
+# About 12 s on the host: integration, so not run under qemu.
 hand_add_gtest(third_party_closing_tests
   SOURCES third_party_closing_test.cpp
   LIBRARIES planner_online
+  LABELS integration
   TIMEOUT 600)

@@ -195,7 +195,7 @@ int convex_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* contact, in
   // CONTACTS_UNIMPORTANT (hand_collides): the verdict is MPR's either way,
   // so the depth refinement is skipped.
   std::optional<ConvexContact> found;
-  if ((flags & CONTACTS_UNIMPORTANT) != 0) {
+  if ((static_cast<unsigned>(flags) & CONTACTS_UNIMPORTANT) != 0U) {
     if (const std::optional<MprPenetration> mpr = mpr_penetration(a, b)) {
       found = ConvexContact{mpr->position_m, -mpr->separating, mpr->depth_m};
     }

@@ -178,7 +178,7 @@ void tight_world_bounds(dGeomID geom, const ConvexShape& shape, Vector3& low,
   }
   for (int axis = 0; axis < 3; ++axis) {
     const Vector3 direction = Vector3::Unit(axis);
-    const auto k = static_cast<std::size_t>(2 * axis);
+    const std::size_t k = 2 * static_cast<std::size_t>(axis);
     shape.support_hint = data->bound_hints[k];
     low[axis] = support_point(shape, -direction)[axis];
     data->bound_hints[k] = shape.support_hint;
@@ -287,7 +287,7 @@ int hull_trimesh_collider(dGeomID o1, dGeomID o2, int flags, dContactGeom* conta
   if (capacity < 1 || data == nullptr || !shape_of_geom(o1, hull)) {
     return 0;
   }
-  const bool verdict_only = (flags & CONTACTS_UNIMPORTANT) != 0;
+  const bool verdict_only = (static_cast<unsigned>(flags) & CONTACTS_UNIMPORTANT) != 0U;
   ContactSink sink(contacts, verdict_only ? 1 : capacity, skip);
   // The hull's own world box (six support points, a few climbing steps
   // each), tighter than ODE's AABB of its bounding box.
