@@ -25,6 +25,8 @@ if(HAND_BUILD_BENCHMARKS)
   add_executable(models_bench models_bench.cpp)
   set_target_properties(models_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
   target_link_libraries(models_bench PRIVATE planner_models benchmark::benchmark hand_warnings)
+  # The header-only random postures, not the allocation counter.
+  target_include_directories(models_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include)
   # The BH8-282 mesh-hand benchmark reads ../shared/models in place.
   target_compile_definitions(models_bench PRIVATE HAND_SHARED_DIR="${HAND_SHARED_DIR}")
   # Quick smoke run (not a timing gate): the benchmarks execute and exit 0.

@@ -12,6 +12,7 @@
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "test_support/allocation_counter.hpp"
+#include "test_support/random_posture.hpp"
 
 namespace planner::models {
 namespace {
@@ -142,14 +143,9 @@ TEST_F(BarrettOverBox, HandCollidesAgreesWithContactsOnRandomPosturesIntoTheTabl
   std::size_t colliding = 0;
   for (int trial = 0; trial < 400; ++trial) {
     std::array<double, 4> dofs{};
-    for (std::size_t d = 0; d < 4; ++d) {
-      dofs[d] = hand.dofs()[d].lower + unit(random) * (hand.dofs()[d].upper - hand.dofs()[d].lower);
-    }
+    test_support::random_dofs(hand, random, unit, dofs);
     Pose X_ObjectHand = Pose::Identity();
-    X_ObjectHand.linear() =
-        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
-            .normalized()
-            .toRotationMatrix();
+    X_ObjectHand.linear() = test_support::random_rotation(random, normal);
     // Around the box's foot, where links reach into the table.
     X_ObjectHand.translation() =
         Vector3(0.2 * (unit(random) - 0.5), 0.2 * (unit(random) - 0.5), 0.12 * unit(random) - 0.02);

@@ -17,6 +17,7 @@
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
+#include "test_support/random_posture.hpp"
 
 namespace planner::models {
 namespace {
@@ -176,14 +177,9 @@ void BM_Bh282MugCollision(benchmark::State& state) {
   std::vector<std::vector<Pose>> postures;
   for (int i = 0; i < 64; ++i) {
     std::vector<double> dofs(hand.dof_count());
-    for (std::size_t d = 0; d < dofs.size(); ++d) {
-      dofs[d] = hand.dofs()[d].lower + unit(random) * (hand.dofs()[d].upper - hand.dofs()[d].lower);
-    }
+    test_support::random_dofs(hand, random, unit, dofs);
     Pose X_ObjectHand = Pose::Identity();
-    X_ObjectHand.linear() =
-        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
-            .normalized()
-            .toRotationMatrix();
+    X_ObjectHand.linear() = test_support::random_rotation(random, normal);
     X_ObjectHand.translation() = Vector3(0.16 * (unit(random) - 0.5), 0.16 * (unit(random) - 0.5),
                                          0.05 + 0.12 * unit(random));
     std::vector<Pose> X_ObjectLink(hand.link_count());

@@ -27,6 +27,7 @@
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "test_support/allocation_counter.hpp"
+#include "test_support/random_posture.hpp"
 
 namespace planner::models {
 namespace {
@@ -188,15 +189,9 @@ class ThirdPartyBarrettOverBox : public ThirdPartyBarrett {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::normal_distribution<double> normal;
     std::vector<double> dofs(theirs_->dof_count());
-    for (std::size_t d = 0; d < dofs.size(); ++d) {
-      const Dof& dof = theirs_->dofs()[d];
-      dofs[d] = dof.lower + unit(random) * (dof.upper - dof.lower);
-    }
+    test_support::random_dofs(*theirs_, random, unit, dofs);
     Pose X_ObjectHand = Pose::Identity();
-    X_ObjectHand.linear() =
-        Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
-            .normalized()
-            .toRotationMatrix();
+    X_ObjectHand.linear() = test_support::random_rotation(random, normal);
     X_ObjectHand.translation() =
         Vector3(0.2 * (unit(random) - 0.5), 0.2 * (unit(random) - 0.5), 0.12 * unit(random) - 0.02);
     return theirs_->forward_kinematics(dofs, X_ObjectHand, X_ObjectLink_);
