@@ -8,8 +8,6 @@
 // (SEEDS stage-1 seeds per object; the rest override the ClosingConfig defaults)
 // Line: object seed index status steps palm fc accepted epsilon dofs...
 // Compare two files with tests/closing/compare_verdicts.py.
-#include <time.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -21,17 +19,8 @@
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
+#include "planner/online/bench_support.hpp"
 #include "planner/online/stage2_bench.hpp"
-
-namespace {
-
-double thread_cpu_s() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace planner;
@@ -63,10 +52,10 @@ int main(int argc, char** argv) {
       const std::vector<online::PreGrasp> pregrasps =
           online::collect_pregrasps(hand, object, field, options);
       for (std::size_t i = 0; i < pregrasps.size(); ++i) {
-        const double start_s = thread_cpu_s();
+        const double start_s = online::thread_cpu_s();
         const closing::GraspCheckResult& result =
             check.check(pregrasps[i].X_ObjectHand, pregrasps[i].dofs_rad);
-        cpu_s += thread_cpu_s() - start_s;
+        cpu_s += online::thread_cpu_s() - start_s;
         ++closings;
         const closing::ClosingResult& closed = check.closing();
         steps += closed.steps;

@@ -5,8 +5,6 @@
 // as exact trimeshes. For the closing test and the closing bench.
 #pragma once
 
-#include <time.h>
-
 #include <string>
 #include <vector>
 
@@ -16,6 +14,7 @@
 #include "planner/models/object_set.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
+#include "planner/online/bench_support.hpp"
 #include "planner/online/stage2_bench.hpp"
 #include "third_party_barrett.hpp"
 
@@ -36,12 +35,6 @@ struct ClosingTally {
     return closings > 0 ? 1e3 * cpu_s / static_cast<double>(closings) : 0.0;
   }
 };
-
-inline double thread_cpu_s() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 // Everything one object's comparison needs, built once.
 class ClosingComparison {
@@ -79,10 +72,10 @@ class ClosingComparison {
     for (const planner::online::PreGrasp& pregrasp : pregrasps_) {
       const planner::Pose X_ObjectHand =
           theirs ? theirs_.X_ObjectTheirs(pregrasp.X_ObjectHand) : pregrasp.X_ObjectHand;
-      const double start_s = thread_cpu_s();
+      const double start_s = planner::online::thread_cpu_s();
       const planner::closing::GraspCheckResult& result =
           check.check(X_ObjectHand, pregrasp.dofs_rad);
-      tally.cpu_s += thread_cpu_s() - start_s;
+      tally.cpu_s += planner::online::thread_cpu_s() - start_s;
       ++tally.closings;
       tally.invalid_start +=
           check.closing().status == planner::closing::ClosingStatus::invalid_start ? 1 : 0;
