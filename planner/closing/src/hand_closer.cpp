@@ -324,7 +324,8 @@ void HandCloser::approach(std::span<double> dofs) noexcept {
   }
 }
 
-double HandCloser::plan_finger_step(std::span<const double> dofs, models::LinkMask mask) noexcept {
+HandCloser::FingerStep HandCloser::plan_finger_step(std::span<const double> dofs,
+                                                    models::LinkMask mask) noexcept {
   // One time step for every DOF (the reference's autoGrasp): the longest
   // that moves each link at most its fraction of clearance. (Per-DOF steps,
   // each finger held only by its own links, were measured on the
@@ -360,17 +361,16 @@ double HandCloser::plan_finger_step(std::span<const double> dofs, models::LinkMa
         velocity > 0.0 ? (dof.upper - dofs[d]) / velocity : (dof.lower - dofs[d]) / velocity;
     step_s = std::min(step_s, to_limit_s);
   }
-  step_s_ = step_s;
-  return step_s * max_speed;
+  return {step_s, step_s * max_speed};
 }
 
-void HandCloser::advance_fingers(double fraction) noexcept {
+void HandCloser::advance_fingers(double dt_s) noexcept {
   for (std::size_t d = 0; d < hand_.dof_count(); ++d) {
     trial_dofs_[d] = base_dofs_[d];
     if (active_[d] != 0) {
       const models::Dof& dof = hand_.dofs()[d];
-      trial_dofs_[d] = std::clamp(base_dofs_[d] + dof.closing_velocity_per_s * (step_s_ * fraction),
-                                  dof.lower, dof.upper);
+      trial_dofs_[d] =
+          std::clamp(base_dofs_[d] + dof.closing_velocity_per_s * dt_s, dof.lower, dof.upper);
     }
   }
   place(trial_dofs_, X_ObjectLinkTrial_);
@@ -402,10 +402,9 @@ void HandCloser::close_fingers(std::span<double> dofs) noexcept {
     }
     update_joint_rates();
     const models::LinkMask mask = moving_links();
-    // The step's largest link motion, to stop the bisection at the tolerance.
-    const double max_motion_m = plan_finger_step(dofs, mask);
+    const FingerStep step = plan_finger_step(dofs, mask);
     std::copy(dofs.begin(), dofs.end(), base_dofs_.begin());
-    advance_fingers(1.0);
+    advance_fingers(step.step_s);
     if (mask == 0 || !world_.hand_collides(X_ObjectLinkTrial_, mask)) {
       std::copy(trial_dofs_.begin(), trial_dofs_.end(), dofs.begin());
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
@@ -413,14 +412,14 @@ void HandCloser::close_fingers(std::span<double> dofs) noexcept {
       // Bisect to the first touch along the step, then keep the touching side.
       double free_fraction = 0.0;
       double hit_fraction = 1.0;
-      while ((hit_fraction - free_fraction) * max_motion_m > config_.contact_tolerance_m &&
+      while ((hit_fraction - free_fraction) * step.max_motion_m > config_.contact_tolerance_m &&
              !out_of_budget()) {
         const double mid_fraction = 0.5 * (free_fraction + hit_fraction);
-        advance_fingers(mid_fraction);
+        advance_fingers(step.step_s * mid_fraction);
         (world_.hand_collides(X_ObjectLinkTrial_, mask) ? hit_fraction : free_fraction) =
             mid_fraction;
       }
-      advance_fingers(hit_fraction);
+      advance_fingers(step.step_s * hit_fraction);
       std::copy(trial_dofs_.begin(), trial_dofs_.end(), dofs.begin());
       std::swap(X_ObjectLink_, X_ObjectLinkTrial_);
       if (touching_links(X_ObjectLink_, mask) > 0) {

@@ -92,11 +92,16 @@ class HandCloser {
   double clearance_m(std::size_t link, const Pose& X_ObjectLink, double enough_m) const noexcept;
   void approach(std::span<double> dofs) noexcept;
   void close_fingers(std::span<double> dofs) noexcept;
-  // Sets the time step (step_s_) from the clearances of the links in
-  // `mask` and the DOF limits; returns the largest link motion over it.
-  double plan_finger_step(std::span<const double> dofs, models::LinkMask mask) noexcept;
-  // trial = base + that fraction of the planned step of every active DOF.
-  void advance_fingers(double fraction) noexcept;
+  // One finger step: the time every active DOF advances (the clearances of
+  // the links in `mask`, and the DOF limits), and the largest link motion
+  // over it (the bisection stops at the contact tolerance of that motion).
+  struct FingerStep {
+    double step_s = 0.0;
+    double max_motion_m = 0.0;
+  };
+  FingerStep plan_finger_step(std::span<const double> dofs, models::LinkMask mask) noexcept;
+  // trial = base + dt_s of every active DOF's closing velocity, placed.
+  void advance_fingers(double dt_s) noexcept;
   void update_joint_rates() noexcept;
   models::LinkMask moving_links() const noexcept;
   double link_speed_bound(std::size_t link, std::span<const Pose> X_ObjectLink) const noexcept;
@@ -131,7 +136,6 @@ class HandCloser {
   std::vector<Pose> X_ObjectLinkTrial_;
   std::vector<models::CollisionContact> contact_scratch_;
   std::vector<std::uint8_t> link_touching_;
-  double step_s_ = 0.0;  // the finger step planned by plan_finger_step()
   std::int64_t deadline_ns_ = 0;
 };
 
