@@ -20,6 +20,7 @@
 #include "planner/models/object_model.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "planner/models/signed_distance_field.hpp"
+#include "planner/models/triangle_mesh.hpp"
 #include "thin_part_solids.hpp"
 
 namespace {
@@ -63,9 +64,11 @@ TEST(ClosingReference, EveryBuiltInHandLinkShapeIsThickerThanTheLargestUnchecked
           case Type::capsule:
             thinnest_m = 2.0 * shape.radius_m;
             break;
-          case Type::mesh:
-            thinnest_m = std::numeric_limits<double>::infinity();  // no built-in hand has one
+          case Type::mesh: {  // its box's thinnest side (never below its true thickness)
+            const planner::models::Aabb box = planner::models::bounds(*shape.mesh);
+            thinnest_m = (box.max - box.min).minCoeff();
             break;
+          }
         }
         EXPECT_GT(thinnest_m, 2.0 * step_m) << name << " link " << link.name;
       }
