@@ -39,7 +39,7 @@ struct ClosedCylinderGrasp {
   }
 
   planner::closing::LiftTestResult lift(const planner::closing::LiftTestConfig& config = {}) const {
-    const planner::closing::LiftTest test(rig.hand, rig.object, config);
+    planner::closing::LiftTest test(rig.hand, rig.object, config);
     return test.run(X_ObjectHand, dofs, breakaway_at);
   }
 

@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     if (mass_kg > 0.0) {
       object_lift_config.object_density_kg_per_m3 = mass_kg / object.mass.volume_m3;
     }
-    const planner::closing::LiftTest lift(hand, object, object_lift_config);
+    planner::closing::LiftTest lift(hand, object, object_lift_config);
     if (!quiet) {
       std::printf("object %s: volume %.1f cm^3, mass %.3f kg\n", info.name.c_str(),
                   1e6 * object.mass.volume_m3, lift.object_mass_kg());

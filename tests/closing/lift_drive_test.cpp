@@ -54,7 +54,7 @@ TEST(LiftDrive, ObjectMassIsDensityTimesMeshVolume) {
   EXPECT_DOUBLE_EQ(own.object_mass_kg(), grasp.rig.object.density_kg_per_m3 * volume_m3);
   LiftTestConfig config;
   config.object_density_kg_per_m3 = 2.0 * grasp.rig.object.density_kg_per_m3;
-  const LiftTest twice(grasp.rig.hand, grasp.rig.object, config);
+  LiftTest twice(grasp.rig.hand, grasp.rig.object, config);
   EXPECT_DOUBLE_EQ(twice.object_mass_kg(), 2.0 * own.object_mass_kg());
   config.duration_per_direction_s = 0.05;  // only the mass is looked at
   EXPECT_DOUBLE_EQ(grasp.lift(config).object_mass_kg, 2.0 * own.object_mass_kg());

@@ -13,6 +13,7 @@
 
 #include "closed_cylinder_grasp.hpp"
 #include "closing_fixture.hpp"
+#include "test_support/allocation_counter.hpp"
 
 namespace {
 
@@ -72,7 +73,7 @@ TEST(LiftTest, OneFingerAloneDoesNotHold) {
   EXPECT_FALSE(rig.check->result().force_closure);
   LiftTestConfig config;
   config.stop_when_decided = false;  // every direction, to see which fail
-  const LiftTest test(rig.hand, rig.object, config);
+  LiftTest test(rig.hand, rig.object, config);
   const LiftTestResult result =
       test.run(closing.X_ObjectHand, std::span(closing.dofs.data(), closing.dof_count),
                std::span(closing.breakaway_at.data(), closing.dof_count));
@@ -107,6 +108,47 @@ TEST(LiftTest, SameGraspGivesTheSameResult) {
   EXPECT_EQ(first.displacement_per_direction_m, second.displacement_per_direction_m);
   EXPECT_EQ(first.rotation_per_direction_rad, second.rotation_per_direction_rad);
   EXPECT_EQ(first.simulated_s, second.simulated_s);
+}
+
+// One LiftTest re-posed for grasp after grasp (the planner's hold check):
+// the same verdicts as a fresh test for each and the same motions to a
+// micron and a millidegree (the contact order differs, lift_test.hpp), and
+// no heap allocation once it has run (DESIGN.md §5).
+TEST(LiftTest, ReusedTestGivesFreshResultsWithoutAllocating) {
+  const EnvelopingGrasp enveloping;
+  const ClosedCylinderGrasp fingertips(0.15, 0.06, false);
+  const LiftTestConfig config;
+  const LiftTestResult fresh_enveloping = enveloping.lift(config);
+  const LiftTestResult fresh_fingertips = fingertips.lift(config);
+  LiftTest reused(enveloping.rig.hand, enveloping.rig.object, config);
+  const auto run = [&](const ClosedCylinderGrasp& grasp) {
+    return reused.run(grasp.X_ObjectHand, grasp.dofs, grasp.breakaway_at);
+  };
+  run(fingertips);  // warm-up
+  run(enveloping);
+  LiftTestResult again_enveloping;
+  LiftTestResult again_fingertips;
+  {
+    test_support::AllocationScope scope;
+    again_fingertips = run(fingertips);
+    again_enveloping = run(enveloping);
+    EXPECT_EQ(scope.allocations(), 0u);
+  }
+  for (const auto& [fresh, again] : {std::pair(fresh_enveloping, again_enveloping),
+                                     std::pair(fresh_fingertips, again_fingertips)}) {
+    EXPECT_EQ(fresh.held, again.held);
+    EXPECT_EQ(fresh.directions_run, again.directions_run);
+    for (std::size_t d = 0; d < 6; ++d) {
+      EXPECT_NEAR(fresh.displacement_per_direction_m[d], again.displacement_per_direction_m[d],
+                  1e-6)
+          << d;
+      EXPECT_NEAR(fresh.rotation_per_direction_rad[d], again.rotation_per_direction_rad[d], 2e-5)
+          << d;
+    }
+    EXPECT_EQ(fresh.initial_contact_links, again.initial_contact_links);
+  }
+  EXPECT_TRUE(again_enveloping.held);
+  EXPECT_GT(again_enveloping.simulated_s, 0.5);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ double support_margin(const models::HandModel& hand, closing::WeightSupport& sup
 }
 
 void print_grasp(const models::HandModel& hand, closing::WeightSupport& support,
-                 const closing::LiftTest& lift_test, const char* object, std::size_t run,
+                 closing::LiftTest& lift_test, const char* object, std::size_t run,
                  const char* tag, const TestedGrasp& grasp, std::int64_t started_ns) {
   const std::size_t n = grasp.solution.dof_count;
   const closing::LiftTestResult lift =
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   std::size_t object_index = 0;
   for (const std::string& name : objects_or_builtins(options.objects)) {
     const models::ObjectModel object = models::make_builtin_object(name);
-    const closing::LiftTest lift_test(hand, object, closing::LiftTestConfig{});
+    closing::LiftTest lift_test(hand, object, closing::LiftTestConfig{});
     closing::WeightSupport support(hand, object, kMaxGraspContacts);
     std::mt19937_64 random(options.seed * 7919 + object_index++);
     for (std::size_t run = 0; run < runs; ++run) {

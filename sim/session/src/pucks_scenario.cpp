@@ -241,7 +241,7 @@ nlohmann::json PucksScenario::finish() {
   }
   // The grasp as the emulator's physics left it: the wrist where the user
   // pressed close, the fingers where the pucks stopped on the object.
-  const planner::closing::LiftTest lift_test(s.hand, s.object, planner::closing::LiftTestConfig{});
+  planner::closing::LiftTest lift_test(s.hand, s.object, planner::closing::LiftTestConfig{});
   const std::vector<double> dofs = to_vector(s.posture_at_lift.dofs_rad);
   const std::vector<double> breakaway = to_vector(s.posture_at_lift.breakaway_at_rad);
   const planner::closing::LiftTestResult lift =

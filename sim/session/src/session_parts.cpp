@@ -144,7 +144,7 @@ void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser&
   }
 }
 
-void record_lift(SessionResult& result, const planner::closing::LiftTest& lift_test,
+void record_lift(SessionResult& result, planner::closing::LiftTest& lift_test,
                  const planner::models::HandModel& hand, const planner::Pose& grasp_X_ObjectHand,
                  const HandPosture& posture, bool controller_holding,
                  const planner::online::GraspSolution& executed,

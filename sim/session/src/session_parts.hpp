@@ -80,7 +80,7 @@ void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser&
 // After a lift: did the object come along? The lift test of planner/closing
 // at the executed grasp: the true wrist pose at the close and the simulated
 // hand's final joint angles (breakaway included).
-void record_lift(SessionResult& result, const planner::closing::LiftTest& lift_test,
+void record_lift(SessionResult& result, planner::closing::LiftTest& lift_test,
                  const planner::models::HandModel& hand, const planner::Pose& grasp_X_ObjectHand,
                  const HandPosture& posture, bool controller_holding,
                  const planner::online::GraspSolution& executed,

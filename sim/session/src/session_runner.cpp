@@ -227,7 +227,7 @@ void SessionWorld::after_devices_step(hal::TimeNs now_ns) noexcept {
 
 void SessionWorld::run_lift_tests(const planner::models::HandModel& hand,
                                   const planner::models::ObjectModel& object) {
-  const planner::closing::LiftTest lift_test(hand, object, planner::closing::LiftTestConfig{});
+  planner::closing::LiftTest lift_test(hand, object, planner::closing::LiftTestConfig{});
   for (const PendingLift& lift : lifts_) {
     detail::record_lift(result_, lift_test, hand, lift.grasp_X_ObjectHand, lift.posture,
                         lift.controller_holding, executed_, lift.dofs_stopped_on_object);

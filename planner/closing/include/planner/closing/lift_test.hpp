@@ -28,12 +28,24 @@
 // links are rigid bodies that feel no gravity (the hand holds itself).
 // Object mass: its mesh volume times its density (ObjectModel). Friction per
 // contact from the material pair, as in the closing check. Deterministic:
-// fixed steps, fresh world and reseeded ODE random generator per direction
-// (so one lift test at a time per process). Call on a thread inside a
-// models::OdeThreadScope.
+// fixed steps, and ODE's one global random generator (QuickStep's constraint
+// order) reseeded per direction and saved and restored around every step,
+// which runs under models::ode_global_mutex(), so lift tests on several
+// threads neither race nor change each other's results. Call on a thread
+// inside a models::OdeThreadScope.
+//
+// Memory: the ODE world (object body and trimesh, one body, hinge and geoms
+// per link that can move) is built once in the constructor and re-posed by
+// every run(), so a run allocates nothing once ODE's step arena and contact
+// pool have grown to the largest contact set met (the planner's hold check,
+// planner/online, runs it on a tester thread after arming; DESIGN.md §5).
+// A link a run does not drive (its joint locked by breakaway, or no DOF
+// moves it) is a disabled body with its hinge detached: what touches it
+// meets the static world, as a static geom would.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <span>
 
@@ -186,23 +198,32 @@ struct LiftTestResult {
 
 class LiftTest {
  public:
+  // Builds the ODE world (allocates). Call inside a models::OdeThreadScope;
+  // hand and object must outlive the test.
   LiftTest(const models::HandModel& hand, const models::ObjectModel& object,
            const LiftTestConfig& config);
+  ~LiftTest();
+  LiftTest(const LiftTest&) = delete;
+  LiftTest& operator=(const LiftTest&) = delete;
 
   double object_mass_kg() const noexcept { return object_mass_kg_; }
   bool self_locking() const noexcept { return self_locking_; }
 
   // X_ObjectHand and the closed DOFs (with the breakaway values) of a grasp.
+  // One run at a time per LiftTest (one per thread).
+  // \note allocation-free after warm-up (see above)
   LiftTestResult run(const Pose& X_ObjectHand, std::span<const double> closed_dofs,
-                     std::span<const double> breakaway_at) const;
+                     std::span<const double> breakaway_at) noexcept;
 
  private:
+  struct World;
   const models::HandModel& hand_;
   const models::ObjectModel& object_;
   LiftTestConfig config_;
   GraspContactModel contact_model_;
   double object_mass_kg_ = 0.0;
   bool self_locking_ = false;
+  std::unique_ptr<World> world_;
 };
 
 }  // namespace planner::closing
