@@ -112,6 +112,7 @@ planner:
   seed: 1
   slice_s: 0.2              # wrist pose re-read, solutions re-ranked at most this far apart
   tester_idle_search: true  # testers search on their own while stage 1 has nothing for them
+  hold_check: true  # every accepted grasp is lift-tested before it is offered
 
 threads:
   rt_loop: {policy: fifo, priority: 80, cpu: 0, stack_kib: 256}

@@ -161,13 +161,14 @@ void parse_interaction(const Value& interaction, InteractionParams& p) {
 }
 
 void parse_planner(const Value& planner_node, PlannerSettings& p) {
-  planner_node.only_keys({"tester_threads", "seed", "slice_s", "tester_idle_search"});
+  planner_node.only_keys({"tester_threads", "seed", "slice_s", "tester_idle_search", "hold_check"});
   p.tester_threads = static_cast<std::size_t>(planner_node["tester_threads"].integer_or(
       static_cast<std::int64_t>(p.tester_threads), 1, 64));
   p.seed = static_cast<std::uint64_t>(planner_node["seed"].integer_or(
       static_cast<std::int64_t>(p.seed), 0, std::numeric_limits<std::int32_t>::max()));
   p.slice_s = planner_node["slice_s"].number_or(p.slice_s, 1e-3, 10.0);
   p.tester_idle_search = planner_node["tester_idle_search"].boolean_or(p.tester_idle_search);
+  p.hold_check = planner_node["hold_check"].boolean_or(p.hold_check);
 }
 
 ControllerConfig parse_document(const Value& root) {

@@ -40,6 +40,7 @@ planner::online::OnlineGraspPlannerConfig planner_config_for(const ControllerCon
   planner_config.tester_count = config.planner.tester_threads;
   planner_config.seed = config.planner.seed;
   planner_config.tester_idle_search = config.planner.tester_idle_search;
+  planner_config.hold_check.enabled = config.planner.hold_check;
   planner_config.pipeline.slice_period_ns =
       static_cast<std::int64_t>(std::llround(config.planner.slice_s * 1e9));
   if (config.planner.lockstep) {

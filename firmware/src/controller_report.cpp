@@ -55,6 +55,8 @@ nlohmann::json controller_report_json(const ControllerReport& r) {
       {"stage2_closings", p.stage2_closings},
       {"stage2_capped", p.stage2_capped},
       {"stage2_accepted", p.stage2_accepted},
+      {"stage2_hold_checks", p.stage2_hold_checks},
+      {"stage2_not_held", p.stage2_not_held},
       {"idle_search_steps", p.idle_search_steps},
       {"idle_search_closings", p.idle_search_closings},
       {"snapshots_published", p.snapshots_published},

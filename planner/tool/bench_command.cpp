@@ -290,6 +290,8 @@ nlohmann::json user_success_mode_json(const planner::online::UserSuccessMode& mo
                         {"deepest_link_depth_mm", 1e3 * mode.deepest_link_depth_m},
                         {"stage2_closings", mode.stage2_closings},
                         {"stage2_invalid_posture", mode.stage2_invalid_posture},
+                        {"stage2_hold_checks", mode.stage2_hold_checks},
+                        {"stage2_not_held", mode.stage2_not_held},
                         {"containment_check_cpu_s", mode.check_cpu_s},
                         {"objects", objects}};
 }
@@ -352,7 +354,9 @@ void add_user_success(const BenchOptions& options, planner::online::StdThreadExe
            std::to_string(user_options.time_limit_s) +
            " s whose links reach at most 1 mm into the object (ray-parity containment of link "
            "volume samples every 1.5 mm, exact distance of those inside) and which holds the "
-           "lift test; unsolved runs fail; Wilson 95 % intervals"}};
+           "lift test; the planner's hold check is on, as shipped, so that lift test repeats "
+           "the one the planner ran on the same grasp before showing it (a check of the "
+           "pipeline, not of the physics); unsolved runs fail; Wilson 95 % intervals"}};
   report["medians"]["time_to_first_solution"] = {{"runs", seeds_on.runs},
                                                  {"over", "random user approaches, seeds on"}};
 }

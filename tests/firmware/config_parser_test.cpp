@@ -7,6 +7,8 @@
 #include <span>
 #include <string>
 
+#include "firmware/controller_planner.hpp"
+
 namespace {
 
 const std::string kShippedConfig = std::string(HAND_DATA_DIR) + "/../firmware/config/handctl.yaml";
@@ -128,6 +130,18 @@ TEST(ConfigParser, TesterIdleSearchCanBeTurnedOffAndMustBeABoolean) {
   EXPECT_FALSE(off.config->planner.tester_idle_search);
   const auto error = error_of(minimal("planner:\n  tester_idle_search: sometimes\n"));
   EXPECT_EQ(error.key, "planner.tester_idle_search");
+}
+
+TEST(ConfigParser, HoldCheckIsOnByDefaultAndCanBeTurnedOff) {
+  const firmware::ConfigResult defaults = firmware::parse_config(minimal(), "test.yaml");
+  ASSERT_TRUE(defaults.ok()) << defaults.error.message();
+  EXPECT_TRUE(defaults.config->planner.hold_check);
+  EXPECT_TRUE(firmware::planner_config_for(*defaults.config).hold_check.enabled);
+  const firmware::ConfigResult off =
+      firmware::parse_config(minimal("planner:\n  hold_check: false\n"), "test.yaml");
+  ASSERT_TRUE(off.ok()) << off.error.message();
+  EXPECT_FALSE(firmware::planner_config_for(*off.config).hold_check.enabled);
+  EXPECT_EQ(error_of(minimal("planner:\n  hold_check: 2\n")).key, "planner.hold_check");
 }
 
 TEST(ConfigParser, OutOfRangeIsNamed) {

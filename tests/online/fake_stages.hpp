@@ -132,10 +132,22 @@ class FakeTester final : public planner::online::GraspTester {
 
   std::uint64_t tested() const { return tested_.load(); }
 
+  // The hold check: a grasp holds when fake_holds(its epsilon), which
+  // drops about half of them (checkable from a snapshot's epsilons).
+  static bool fake_holds(double epsilon) { return std::fmod(epsilon * 1e3, 2.0) >= 1.0; }
+  bool check_hold(TestedGrasp& grasp) noexcept override {
+    hold_checks_.fetch_add(1);
+    grasp.hold_checked = true;
+    grasp.held = fake_holds(grasp.solution.epsilon);
+    return grasp.held;
+  }
+  std::uint64_t hold_checks() const { return hold_checks_.load(); }
+
  private:
   std::uint64_t accept_every_;
   std::uint64_t work_iterations_;
   std::atomic<std::uint64_t> tested_{0};
+  std::atomic<std::uint64_t> hold_checks_{0};
 };
 
 // Blocks inside test() until released: a tester stuck on a hard closing.

@@ -53,8 +53,8 @@ double support_margin(const models::HandModel& hand, closing::WeightSupport& sup
 }
 
 void print_grasp(const models::HandModel& hand, closing::WeightSupport& support,
-                 closing::LiftTest& lift_test, const char* object, std::size_t run,
-                 const char* tag, const TestedGrasp& grasp, std::int64_t started_ns) {
+                 closing::LiftTest& lift_test, const char* object, std::size_t run, const char* tag,
+                 const TestedGrasp& grasp, std::int64_t started_ns) {
   const std::size_t n = grasp.solution.dof_count;
   const closing::LiftTestResult lift =
       lift_test.run(from_row_major(grasp.solution.X_ObjectHand),

@@ -160,4 +160,61 @@ TEST(OnlinePlannerDeterministic, SlicesAllocateNothingAfterConstruction) {
   EXPECT_EQ(scope.allocations(), 0u);
 }
 
+OnlinePlannerConfig with_hold_check() {
+  OnlinePlannerConfig config;
+  config.hold_check = true;
+  return config;
+}
+
+// Issue 15: the user is shown only grasps the hold check passed; one that
+// drops leaves the list; a check is asked for only on solutions about to
+// be shown (at most deterministic_hold_checks per slice), not on all.
+TEST(OnlinePlannerDeterministic, HoldCheckShowsOnlyGraspsThatHeld) {
+  Rig rig(7, with_hold_check());
+  std::size_t shown = 0;
+  for (int slice = 0; slice < 20; ++slice) {
+    rig.run_slices(1);
+    const SolutionSnapshot* snapshot = rig.snapshot_box.read();
+    ASSERT_NE(snapshot, nullptr);
+    for (std::uint32_t i = 0; i < snapshot->solution_count; ++i) {
+      EXPECT_TRUE(FakeTester::fake_holds(snapshot->solutions[i].epsilon))
+          << "slice " << slice << " shows a grasp that dropped";
+    }
+    shown += snapshot->solution_count;
+  }
+  EXPECT_GT(shown, 0u);
+  const auto counters = rig.planner.counters();
+  EXPECT_EQ(counters.stage2_hold_checks, rig.tester.hold_checks());
+  EXPECT_LE(counters.stage2_hold_checks, 20u);  // one per slice
+  EXPECT_GT(counters.stage2_not_held, 0u);
+  EXPECT_LT(counters.stage2_not_held, counters.stage2_hold_checks);
+  EXPECT_LT(counters.stage2_hold_checks, counters.stage2_accepted);
+  const auto& first = rig.planner.first_shown();
+  EXPECT_TRUE(first.hold_checked && first.held);
+}
+
+// The same fake without the check shows grasps that drop: the rule above
+// is not one every grasp passes anyway.
+TEST(OnlinePlannerDeterministic, WithoutHoldCheckGraspsThatDropAreShown) {
+  Rig rig(7);
+  rig.run_slices(20);
+  const SolutionSnapshot* snapshot = rig.snapshot_box.read();
+  ASSERT_NE(snapshot, nullptr);
+  std::size_t dropping = 0;
+  for (std::uint32_t i = 0; i < snapshot->solution_count; ++i) {
+    dropping += FakeTester::fake_holds(snapshot->solutions[i].epsilon) ? 0 : 1;
+  }
+  EXPECT_GT(dropping, 0u);
+  EXPECT_EQ(rig.planner.counters().stage2_hold_checks, 0u);
+}
+
+TEST(OnlinePlannerDeterministic, HoldCheckedSlicesAllocateNothingAfterConstruction) {
+  Rig rig(13, with_hold_check());
+  rig.run_slices(1);
+  test_support::AllocationScope scope;
+  rig.run_slices(10);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_GT(rig.planner.counters().stage2_hold_checks, 0u);
+}
+
 }  // namespace

@@ -76,6 +76,44 @@ TEST(OnlinePlannerThreads, TestersRunConcurrentlyAndSolutionsReachTheReader) {
   EXPECT_GE(testers_that_worked, 2u);
 }
 
+// The hold check across threads: stage 1 asks two testers for checks
+// while they also close candidates, verdicts come back on their own lanes,
+// and the reader never sees a grasp that dropped.
+TEST(OnlinePlannerThreads, HoldCheckedSolutionsOnlyReachTheReader) {
+  FakeSearch search(3, 20);
+  std::array<FakeTester, 2> testers{FakeTester(2, 20000), FakeTester(2, 20000)};
+  std::vector<GraspTester*> tester_pointers{&testers[0], &testers[1]};
+  SteadyClock clock;
+  LatestValueBox<HandPoseInput> hand_box;
+  LatestValueBox<SolutionSnapshot> snapshot_box;
+  OnlinePlannerConfig config;
+  config.slice_period_ns = 20'000'000;
+  config.hold_check = true;
+  OnlinePlanner planner(config, search, tester_pointers, clock, hand_box, snapshot_box,
+                        wrist_at(0.0));
+  ThreadExecutor executor;
+  ASSERT_TRUE(planner.start(executor));
+  std::size_t shown = 0;
+  std::size_t shown_dropping = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 400ms;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (const SolutionSnapshot* snapshot = snapshot_box.read(); snapshot != nullptr) {
+      for (std::uint32_t i = 0; i < snapshot->solution_count; ++i) {
+        ++shown;
+        shown_dropping += FakeTester::fake_holds(snapshot->solutions[i].epsilon) ? 0 : 1;
+      }
+    }
+    std::this_thread::sleep_for(2ms);
+  }
+  planner.stop();
+  EXPECT_GT(shown, 0u);
+  EXPECT_EQ(shown_dropping, 0u);
+  const auto counters = planner.counters();
+  EXPECT_EQ(counters.stage2_hold_checks, testers[0].hold_checks() + testers[1].hold_checks());
+  EXPECT_GT(counters.stage2_not_held, 0u);
+  EXPECT_LT(counters.stage2_hold_checks, counters.stage2_accepted);
+}
+
 // Stage 1 restarts while the testers reject everything, at the configured
 // period, and never once a solution has come for the current target.
 TEST(OnlinePlannerThreads, StageOneRestartsOnlyWhileNothingIsAccepted) {

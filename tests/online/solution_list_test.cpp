@@ -70,4 +70,50 @@ TEST(SolutionList, GivesKeptSolutionsUniqueIds) {
   EXPECT_NE(list[0].solution.solution_id, list[1].solution.solution_id);
 }
 
+// With the hold check: nothing is shown before its check passed, checks
+// are asked for best-ranked first, a dropped grasp leaves the list and a
+// held one is not traded for an unchecked near-copy.
+TEST(SolutionList, ShowsOnlyHeldGraspsAndDropsTheOnesThatFailed) {
+  SolutionList list(4, SolutionRanking{});
+  list.set_shown_only_held(true);
+  ASSERT_TRUE(list.offer(grasp_at(0.0, 0.3), hand_at(0, 0)));
+  ASSERT_TRUE(list.offer(grasp_at(0.1, 0.2), hand_at(0, 0)));
+  planner::online::SolutionSnapshot snapshot{};
+  list.fill(snapshot);
+  EXPECT_EQ(snapshot.solution_count, 0u);
+  EXPECT_EQ(list.best_shown(), SolutionList::kNone);
+
+  ASSERT_EQ(list.next_unchecked(), 0u);
+  list.mark_hold_pending(0);
+  ASSERT_EQ(list.next_unchecked(), 1u);
+  TestedGrasp best = list[0];
+  best.hold_checked = true;
+  best.held = false;
+  EXPECT_TRUE(list.apply_hold_verdict(best));
+  EXPECT_EQ(list.size(), 1u);
+  EXPECT_DOUBLE_EQ(list[0].solution.epsilon, 0.2);
+
+  TestedGrasp second = list[0];
+  second.hold_checked = true;
+  second.held = true;
+  EXPECT_TRUE(list.apply_hold_verdict(second));
+  list.fill(snapshot);
+  ASSERT_EQ(snapshot.solution_count, 1u);
+  EXPECT_DOUBLE_EQ(snapshot.solutions[0].epsilon, 0.2);
+  EXPECT_EQ(list.best_shown(), 0u);
+  EXPECT_EQ(list.next_unchecked(), SolutionList::kNone);
+  // Below the grasp shown: not checked; above it: next.
+  ASSERT_TRUE(list.offer(grasp_at(0.3, 0.1), hand_at(0, 0)));
+  EXPECT_EQ(list.next_unchecked(), SolutionList::kNone);
+  ASSERT_TRUE(list.offer(grasp_at(-0.2, 0.4), hand_at(0, 0)));
+  list.rerank(hand_at(-0.2, 0));
+  EXPECT_EQ(list.next_unchecked(), 0u);
+
+  // An unchecked near-copy with a better epsilon does not replace it.
+  EXPECT_FALSE(list.offer(grasp_at(0.1001, 0.25), hand_at(0, 0)));
+  // A verdict on a solution no longer listed changes nothing.
+  EXPECT_FALSE(list.apply_hold_verdict(best));
+  EXPECT_EQ(list.size(), 3u);
+}
+
 }  // namespace

@@ -53,6 +53,11 @@ struct PlannerSettings {
   // the testers share one pinned core it only splits that core between two
   // searches; on their own cores it turns the testers' waiting into search.
   bool tester_idle_search = true;
+  // Every accepted grasp is lift-tested before it is offered
+  // (planner::online::HoldCheckConfig): the pre-shape shown holds in the
+  // simulator's physics. false: grasps go out on force closure and epsilon
+  // alone (faster to a first solution, about a third of them drop).
+  bool hold_check = true;
   double object_scale = 1.0;  // applied to a mesh file (not to a built-in object)
   // Not a configuration key: set by the simulator for lockstep runs. The
   // planner then starts no threads and runs one slice of this fixed work per

@@ -62,20 +62,19 @@ void perturb_candidate(const models::HandModel& hand, const CandidatePreGrasp& c
   }
 }
 
-ClosingGraspTester::ClosingGraspTester(const models::HandModel& hand,
-                                       const models::ObjectModel& object,
-                                       const closing::ClearanceField& clearance,
-                                       const closing::LinkSurfaceSamples& samples,
-                                       const closing::GraspCheckConfig& config,
-                                       const MonotonicClock& clock,
-                                       const GraspRefinementConfig& refinement)
+ClosingGraspTester::ClosingGraspTester(
+    const models::HandModel& hand, const models::ObjectModel& object,
+    const closing::ClearanceField& clearance, const closing::LinkSurfaceSamples& samples,
+    const closing::GraspCheckConfig& config, const MonotonicClock& clock,
+    const GraspRefinementConfig& refinement, const HoldCheckConfig& hold_check)
     : hand_(hand),
       object_(object),
       clearance_(clearance),
       samples_(samples),
       config_(config),
       clock_(clock),
-      refinement_(refinement) {}
+      refinement_(refinement),
+      hold_check_(hold_check) {}
 
 ClosingGraspTester::~ClosingGraspTester() = default;
 
@@ -84,8 +83,12 @@ bool ClosingGraspTester::begin_thread() noexcept {
     ode_ = std::make_unique<models::OdeThreadScope>();
     check_ = std::make_unique<closing::GraspCheck>(hand_, object_, clearance_, samples_, config_,
                                                    &clock_);
+    if (hold_check_.enabled) {
+      lift_test_ = std::make_unique<closing::LiftTest>(hand_, object_, hold_check_.lift);
+    }
     return true;
   } catch (...) {
+    lift_test_.reset();
     check_.reset();
     ode_.reset();
     return false;
@@ -93,6 +96,7 @@ bool ClosingGraspTester::begin_thread() noexcept {
 }
 
 void ClosingGraspTester::end_thread() noexcept {
+  lift_test_.reset();
   check_.reset();
   ode_.reset();
 }
@@ -129,6 +133,21 @@ bool ClosingGraspTester::test(const CandidatePreGrasp& candidate, TestedGrasp& r
     }
   }
   return false;
+}
+
+bool ClosingGraspTester::check_hold(TestedGrasp& grasp) noexcept {
+  grasp.hold_checked = true;
+  if (!lift_test_) {
+    grasp.held = true;
+    return true;
+  }
+  const std::size_t n = grasp.solution.dof_count;
+  const closing::LiftTestResult lift =
+      lift_test_->run(from_row_major(grasp.solution.X_ObjectHand),
+                      std::span<const double>(grasp.solution.closed_dofs_rad.data(), n),
+                      std::span<const double>(grasp.breakaway_at.data(), n));
+  grasp.held = lift.held;
+  return lift.held;
 }
 
 bool ClosingGraspTester::close_and_record(const Pose& X_ObjectHand,

@@ -45,8 +45,9 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
                                               config.search_flow);
   const std::size_t tester_count = std::max<std::size_t>(1, config.tester_count);
   for (std::size_t i = 0; i < tester_count; ++i) {
-    testers_.push_back(std::make_unique<ClosingGraspTester>(
-        hand, object, *clearance_, *samples_, config.check, clock, config.refinement));
+    testers_.push_back(std::make_unique<ClosingGraspTester>(hand, object, *clearance_, *samples_,
+                                                            config.check, clock, config.refinement,
+                                                            config.hold_check));
     tester_pointers_.push_back(testers_.back().get());
     if (config.tester_idle_search) {
       search::HandObjectSearchConfig idle_config = search_config;
@@ -61,6 +62,7 @@ OnlineGraspPlanner::OnlineGraspPlanner(const models::HandModel& hand,
   }
   OnlinePlannerConfig pipeline_config = config.pipeline;
   pipeline_config.ranking.approach_axis_Hand = hand.X_HandApproach().linear().col(2);
+  pipeline_config.hold_check = config.hold_check.enabled;
   pipeline_ = std::make_unique<OnlinePlanner>(pipeline_config, *search_, tester_pointers_, clock,
                                               hand_input, snapshot_output, initial_X_ObjectHand,
                                               idle_search_pointers_);

@@ -57,7 +57,9 @@ OnlinePlanner::OnlinePlanner(const OnlinePlannerConfig& config, PreGraspSearch& 
       solutions_(config.max_solutions, config.ranking),
       X_ObjectHandNow_(initial_X_ObjectHand),
       lanes_in_use_(testers.size()),
-      tester_scratch_(testers.size()) {
+      tester_scratch_(testers.size()),
+      hold_scratch_(testers.size()) {
+  solutions_.set_shown_only_held(config.hold_check);
   if (testers_.empty()) {
     throw std::invalid_argument("OnlinePlanner: at least one stage-2 tester is needed");
   }
@@ -177,6 +179,9 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
   }
   collect_results();
   solutions_.rerank(X_ObjectHandNow_);
+  if (executor_ != nullptr) {
+    request_hold_checks();
+  }
   publish(now_ns);
 }
 
@@ -222,6 +227,10 @@ bool OnlinePlanner::flush_outbox() noexcept {
 bool OnlinePlanner::collect_results() noexcept {
   bool changed = false;
   for (const auto& lane : lanes_) {
+    if (lane->hold_verdicts.pop(collected_scratch_)) {
+      lane->hold_outstanding = false;
+      changed = apply_hold_verdict(collected_scratch_) || changed;
+    }
     // Bounded by the lane's capacity, so a fast tester cannot starve stage 1.
     for (std::size_t i = 0; i < config_.result_queue_capacity; ++i) {
       if (!lane->results.pop(collected_scratch_)) {
@@ -229,14 +238,62 @@ bool OnlinePlanner::collect_results() noexcept {
       }
       // Kept either way (re-ranked by distance to the current hand pose), but only
       // a grasp found for the current approach stops its restarts.
+      // (With the hold check, only a held one: see apply_hold_verdict.)
       solution_since_search_start_ =
           solution_since_search_start_ ||
-          (collected_scratch_.accepted &&
+          (!config_.hold_check && collected_scratch_.accepted &&
            collected_scratch_.target_generation >= search_start_generation_);
       changed = solutions_.offer(collected_scratch_, X_ObjectHandNow_) || changed;
     }
   }
   return changed;
+}
+
+bool OnlinePlanner::apply_hold_verdict(const TestedGrasp& checked) noexcept {
+  counters_.stage2_hold_checks.fetch_add(1, kRelaxed);
+  if (!checked.held) {
+    counters_.stage2_not_held.fetch_add(1, kRelaxed);
+  } else if (checked.target_generation >= search_start_generation_) {
+    solution_since_search_start_ = true;
+  }
+  return solutions_.apply_hold_verdict(checked);
+}
+
+void OnlinePlanner::request_hold_checks() noexcept {
+  if (!config_.hold_check) {
+    return;
+  }
+  for (std::size_t i = 0; i < lanes_in_use_; ++i) {
+    TesterLane& lane = *lanes_[i];
+    if (lane.hold_outstanding) {
+      continue;
+    }
+    const std::size_t rank = solutions_.next_unchecked();
+    if (rank == SolutionList::kNone) {
+      return;
+    }
+    if (!lane.hold_requests.push(solutions_[rank])) {
+      continue;  // cannot happen with one outstanding at most; try the next lane
+    }
+    solutions_.mark_hold_pending(rank);
+    lane.hold_outstanding = true;
+    lane.wakeups.fetch_add(1, std::memory_order_release);
+    lane.wakeups.notify_one();
+  }
+}
+
+bool OnlinePlanner::run_hold_check(std::size_t lane_index) noexcept {
+  TesterLane& lane = *lanes_[lane_index];
+  TestedGrasp& grasp = hold_scratch_[lane_index];
+  if (!lane.hold_requests.pop(grasp)) {
+    return false;
+  }
+  const std::int64_t start_ns = clock_.now_ns();
+  testers_[lane_index]->check_hold(grasp);
+  counters_.stage2_busy_ns.fetch_add(
+      static_cast<std::uint64_t>(std::max<std::int64_t>(0, clock_.now_ns() - start_ns)), kRelaxed);
+  lane.hold_verdicts.push(grasp);  // never full: one check outstanding per lane
+  return true;
 }
 
 void OnlinePlanner::restart_search_if_stuck(std::int64_t now_ns) noexcept {
@@ -259,8 +316,9 @@ void OnlinePlanner::publish(std::int64_t now_ns) noexcept {
   solutions_.fill(snapshot);
   snapshot_output_.publish();
   counters_.snapshots_published.fetch_add(1, kRelaxed);
-  if (solutions_.size() > 0 && counters_.first_solution_ns.load(kRelaxed) < 0) {
-    first_shown_ = solutions_[0];
+  const std::size_t shown = solutions_.best_shown();
+  if (shown != SolutionList::kNone && counters_.first_solution_ns.load(kRelaxed) < 0) {
+    first_shown_ = solutions_[shown];
     counters_.first_solution_ns.store(now_ns, kRelaxed);
   }
 }
@@ -280,6 +338,7 @@ void OnlinePlanner::run_stage1_loop() noexcept {
       flush_outbox();
       const std::int64_t now_ns = clock_.now_ns();
       if (collect_results()) {
+        request_hold_checks();
         publish(now_ns);  // a new solution is shown at once, not at the next slice
       }
       restart_search_if_stuck(now_ns);
@@ -385,6 +444,10 @@ void OnlinePlanner::run_tester_loop(std::size_t lane_index) noexcept {
     if (stop_requested_.load(std::memory_order_acquire)) {
       break;
     }
+    // A hold check first: it decides whether a found grasp is shown.
+    if (run_hold_check(lane_index)) {
+      continue;
+    }
     if (lane.candidates.pop(candidate)) {
       test_one(lane_index, candidate);
       continue;
@@ -449,6 +512,17 @@ void OnlinePlanner::run_deterministic_slice() noexcept {
   }
   if (collect_results()) {
     solutions_.rerank(X_ObjectHandNow_);
+  }
+  // The hold checks on the calling thread, best-ranked unchecked first.
+  for (std::size_t i = 0; config_.hold_check && i < config_.deterministic_hold_checks; ++i) {
+    const std::size_t rank = solutions_.next_unchecked();
+    if (rank == SolutionList::kNone) {
+      break;
+    }
+    TestedGrasp& grasp = hold_scratch_[0];
+    grasp = solutions_[rank];
+    testers_[0]->check_hold(grasp);
+    apply_hold_verdict(grasp);
   }
   publish(clock_.now_ns());
 }

@@ -61,12 +61,17 @@ bool SolutionList::offer(const TestedGrasp& grasp, const Pose& X_ObjectHandNow) 
   const double new_score = score_of(grasp, X_ObjectHandNow);
   for (std::size_t i = 0; i < size_; ++i) {
     if (is_duplicate(entries_[i].grasp, grasp)) {
-      if (grasp.solution.epsilon <= entries_[i].grasp.solution.epsilon) {
+      // A grasp that passed its hold check is not traded for an unchecked
+      // near-copy (which might drop).
+      const bool keep_checked =
+          shown_only_held_ && entries_[i].grasp.hold_checked && !grasp.hold_checked;
+      if (keep_checked || grasp.solution.epsilon <= entries_[i].grasp.solution.epsilon) {
         return false;
       }
       entries_[i].grasp = grasp;
       entries_[i].grasp.solution.solution_id = next_solution_id_++;
       entries_[i].score = new_score;
+      entries_[i].hold_pending = false;
       sort_by_score();
       return true;
     }
@@ -84,8 +89,52 @@ bool SolutionList::offer(const TestedGrasp& grasp, const Pose& X_ObjectHandNow) 
   entries_[slot].grasp = grasp;
   entries_[slot].grasp.solution.solution_id = next_solution_id_++;
   entries_[slot].score = new_score;
+  entries_[slot].hold_pending = false;
   sort_by_score();
   return true;
+}
+
+std::size_t SolutionList::next_unchecked() const noexcept {
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (entries_[i].grasp.hold_checked) {
+      return kNone;  // what ranks below the grasp shown first would not be shown
+    }
+    if (!entries_[i].hold_pending) {
+      return i;
+    }
+  }
+  return kNone;
+}
+
+bool SolutionList::apply_hold_verdict(const TestedGrasp& checked) noexcept {
+  for (std::size_t i = 0; i < size_; ++i) {
+    Entry& entry = entries_[i];
+    if (entry.grasp.solution.solution_id != checked.solution.solution_id) {
+      continue;
+    }
+    if (checked.held) {
+      entry.grasp.hold_checked = true;
+      entry.grasp.held = true;
+      entry.hold_pending = false;
+      return true;
+    }
+    // Dropped: close the gap, keeping the order.
+    for (std::size_t j = i + 1; j < size_; ++j) {
+      entries_[j - 1] = entries_[j];
+    }
+    --size_;
+    return true;
+  }
+  return false;
+}
+
+std::size_t SolutionList::best_shown() const noexcept {
+  for (std::size_t i = 0; i < size_; ++i) {
+    if (shown(entries_[i])) {
+      return i;
+    }
+  }
+  return kNone;
 }
 
 void SolutionList::rerank(const Pose& X_ObjectHandNow) noexcept {
@@ -96,10 +145,13 @@ void SolutionList::rerank(const Pose& X_ObjectHandNow) noexcept {
 }
 
 void SolutionList::fill(SolutionSnapshot& snapshot) const noexcept {
-  snapshot.solution_count = static_cast<std::uint32_t>(size_);
+  std::size_t count = 0;
   for (std::size_t i = 0; i < size_; ++i) {
-    snapshot.solutions[i] = entries_[i].grasp.solution;
+    if (shown(entries_[i])) {
+      snapshot.solutions[count++] = entries_[i].grasp.solution;
+    }
   }
+  snapshot.solution_count = static_cast<std::uint32_t>(count);
 }
 
 }  // namespace planner::online

@@ -64,6 +64,7 @@ OnlineGraspPlannerConfig user_run_config(const UserSuccessOptions& options, std:
   config.tester_count =
       options.tester_threads > 0 ? options.tester_threads : default_tester_count();
   config.seed = options.seed * 1000 + run;
+  config.hold_check.enabled = options.hold_check;
   if (!seeds) {
     config.search.seed_standoffs_m.clear();
   }
@@ -154,6 +155,8 @@ UserSuccessMode measure_user_success(Executor& executor, const UserSuccessOption
       planner.stop();
       const PlannerCountersSnapshot counters = planner.pipeline().counters();
       mode.stage2_invalid_posture += counters.stage2_invalid_posture;
+      mode.stage2_not_held += counters.stage2_not_held;
+      mode.stage2_hold_checks += counters.stage2_hold_checks;
       mode.stage2_closings += counters.stage2_closings;
       const double first_s =
           counters.first_solution_ns < 0

@@ -46,6 +46,8 @@ void record_controller(SessionResult& result, const firmware::ControllerReport& 
   result.stage1_steps = report.planner.pipeline.stage1_steps;
   result.stage2_closings = report.planner.pipeline.stage2_closings;
   result.stage2_accepted = report.planner.pipeline.stage2_accepted;
+  result.stage2_hold_checks = report.planner.pipeline.stage2_hold_checks;
+  result.stage2_not_held = report.planner.pipeline.stage2_not_held;
   result.tracker_records = report.tracker_samples;
   result.tracker_resyncs = report.tracker_resyncs;
   result.tracker_rejected_bytes = report.tracker_rejected_bytes;

@@ -224,12 +224,14 @@ std::string summary_text(const SessionResult& r) {
                 r.fault_reason.c_str());
   text += line;
   std::snprintf(line, sizeof line,
-                "planner: %llu slices, %llu stage-1 steps, %llu closings, %llu accepted   "
-                "%.1f s simulated in %.1f s\n",
+                "planner: %llu slices, %llu stage-1 steps, %llu closings, %llu accepted, "
+                "%llu hold checks (%llu dropped)   %.1f s simulated in %.1f s\n",
                 static_cast<unsigned long long>(r.planner_slices),
                 static_cast<unsigned long long>(r.stage1_steps),
                 static_cast<unsigned long long>(r.stage2_closings),
-                static_cast<unsigned long long>(r.stage2_accepted), r.simulated_s, r.wall_s);
+                static_cast<unsigned long long>(r.stage2_accepted),
+                static_cast<unsigned long long>(r.stage2_hold_checks),
+                static_cast<unsigned long long>(r.stage2_not_held), r.simulated_s, r.wall_s);
   text += line;
   if (r.failed_expectations.empty()) {
     text += "expectations: all met\n";

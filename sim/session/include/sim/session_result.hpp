@@ -91,6 +91,8 @@ struct SessionResult {
   std::uint64_t stage1_steps = 0;
   std::uint64_t stage2_closings = 0;
   std::uint64_t stage2_accepted = 0;
+  std::uint64_t stage2_hold_checks = 0;  // lift tests before showing (planner.hold_check)
+  std::uint64_t stage2_not_held = 0;     // of which dropped
 
   double simulated_s = 0.0;
   double wall_s = 0.0;

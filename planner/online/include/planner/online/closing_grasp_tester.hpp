@@ -21,6 +21,7 @@
 
 #include "planner/closing/clearance_field.hpp"
 #include "planner/closing/grasp_check.hpp"
+#include "planner/closing/lift_test.hpp"
 #include "planner/closing/link_surface_samples.hpp"
 #include "planner/core/monotonic_clock.hpp"
 #include "planner/core/pose.hpp"
@@ -45,6 +46,18 @@ struct GraspRefinementConfig {
   double max_dof_change_rad = 0.15;
 };
 
+// The hold check (issue 15: the pre-shape shown is a grasp that holds): the
+// planner asks for it on the best-ranked solution not yet checked
+// (OnlinePlannerConfig::hold_check), and the tester lift-tests it
+// (closing::LiftTest, the physics the simulator judges a session's grasp
+// by) on its own thread. One lift test is 0.13-0.75 s of CPU on the bench
+// machine (lift_diagnostic) against ~0.3 ms per closing, so it is run only
+// on grasps about to be shown, never on every accepted one.
+struct HoldCheckConfig {
+  bool enabled = false;  // off in the library; the firmware turns it on (planner.hold_check)
+  closing::LiftTestConfig lift{};
+};
+
 // The candidate perturbed as above, drawn from the splitmix64 stream
 // `random_state`: the hand pose into X_ObjectHand, the DOFs into dofs_rad
 // (candidate.dof_count of them). Allocation-free.
@@ -59,12 +72,15 @@ class ClosingGraspTester final : public GraspTester {
                      const closing::ClearanceField& clearance,
                      const closing::LinkSurfaceSamples& samples,
                      const closing::GraspCheckConfig& config, const MonotonicClock& clock,
-                     const GraspRefinementConfig& refinement = {});
+                     const GraspRefinementConfig& refinement = {},
+                     const HoldCheckConfig& hold_check = {});
   ~ClosingGraspTester() override;
 
   bool begin_thread() noexcept override;
   void end_thread() noexcept override;
   bool test(const CandidatePreGrasp& candidate, TestedGrasp& result) noexcept override;
+  // The lift test of HoldCheckConfig; with the check off, every grasp holds.
+  bool check_hold(TestedGrasp& grasp) noexcept override;
 
   // Between begin_thread() and end_thread(), on that thread.
   closing::GraspCheck* check() noexcept { return check_.get(); }
@@ -81,9 +97,11 @@ class ClosingGraspTester final : public GraspTester {
   closing::GraspCheckConfig config_;
   const MonotonicClock& clock_;
   GraspRefinementConfig refinement_;
+  HoldCheckConfig hold_check_;
   std::unique_ptr<models::OdeThreadScope> ode_;
   std::unique_ptr<closing::GraspCheck> check_;
-  TestedGrasp refinement_scratch_{};  // a refinement attempt (TestedGrasp is ~2 kB)
+  std::unique_ptr<closing::LiftTest> lift_test_;  // hold check on: built on the thread
+  TestedGrasp refinement_scratch_{};              // a refinement attempt (TestedGrasp is ~2 kB)
 };
 
 }  // namespace planner::online

@@ -48,6 +48,7 @@ struct OnlineGraspPlannerConfig {
   AnnealingSearchOptions search_flow;
   closing::GraspCheckConfig check;
   GraspRefinementConfig refinement;
+  HoldCheckConfig hold_check;  // off here; the firmware turns it on
   // Threaded mode: each tester searches on its own (an annealing search of
   // its own seed, same target and restarts as stage 1) while stage 1 has no
   // candidate for it (OnlinePlanner's idle searches).

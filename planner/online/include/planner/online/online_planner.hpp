@@ -4,7 +4,11 @@
 // at the start of every planning slice the user's hand pose is read and the
 // search re-targeted; up to K solutions are re-ranked and published as an
 // immutable SolutionSnapshot through a latest-value box the RT loop reads
-// without locks.
+// without locks. With the hold check on, a solution is published only once
+// a tester's check_hold() passed it: stage 1 sends the best-ranked unchecked
+// solution to a tester (one at a time per tester, ahead of its candidates),
+// the verdict comes back on its own lane, and a grasp that drops leaves the
+// list.
 //
 // Threads come from the caller (Executor); time from the caller
 // (MonotonicClock). run_deterministic_slice() runs everything on the calling
@@ -61,9 +65,13 @@ struct OnlinePlannerConfig {
   std::size_t idle_search_steps_per_batch = 25;
   // Each idle search's own sorted candidate buffer.
   std::size_t idle_outbox_capacity = 8;
+  // Publish only solutions whose hold check passed (GraspTester::check_hold;
+  // closing_grasp_tester.hpp). Off: every accepted solution is shown.
+  bool hold_check = false;
   // Deterministic mode: work per run_deterministic_slice().
   std::size_t deterministic_stage1_steps = 200;
   std::size_t deterministic_tests = 4;
+  std::size_t deterministic_hold_checks = 1;  // with hold_check
 };
 
 class OnlinePlanner {
@@ -92,7 +100,8 @@ class OnlinePlanner {
   // be started; call stop() then.
   bool start(Executor& executor);
   // Asks every worker to stop, wakes idle testers and joins the executor.
-  // Returns within about one stage-1 batch plus one closing check. Idempotent.
+  // Returns within about one stage-1 batch plus one closing check (or one
+  // hold check, with it on). Idempotent.
   void stop() noexcept;
   bool running() const noexcept { return executor_ != nullptr; }
 
@@ -112,8 +121,8 @@ class OnlinePlanner {
   // accepted: what stops stage-1 restarts. Same access rule as above.
   bool has_solution_for_current_target() const noexcept { return solution_since_search_start_; }
   const TestedGrasp& solution(std::size_t rank) const noexcept { return solutions_[rank]; }
-  // The grasp the user was first shown: the best-ranked solution of the
-  // first snapshot that held one (what a bench of the user's outcome must
+  // The grasp the user was first shown: the best-ranked shown solution of
+  // the first snapshot that held one (what a bench of the user's outcome must
   // judge, not whatever ranks first at the end). Same access rule as above;
   // meaningful once counters().first_solution_ns >= 0.
   const TestedGrasp& first_shown() const noexcept { return first_shown_; }
@@ -133,10 +142,19 @@ class OnlinePlanner {
   struct TesterLane {
     TesterLane(std::size_t candidate_capacity, std::size_t result_capacity,
                std::size_t idle_capacity)
-        : candidates(candidate_capacity), results(result_capacity), idle_outbox(idle_capacity) {}
+        : candidates(candidate_capacity),
+          results(result_capacity),
+          hold_requests(1),
+          hold_verdicts(1),
+          idle_outbox(idle_capacity) {}
     boost::lockfree::spsc_queue<CandidatePreGrasp> candidates;  // stage 1 -> tester
     boost::lockfree::spsc_queue<TestedGrasp> results;           // tester -> stage 1
-    std::atomic<std::uint64_t> wakeups{0};                      // bumped on push and on stop
+    // Hold checks: at most one outstanding per lane (hold_outstanding, stage
+    // 1's), so neither queue can be full when pushed to.
+    boost::lockfree::spsc_queue<TestedGrasp> hold_requests;  // stage 1 -> tester
+    boost::lockfree::spsc_queue<TestedGrasp> hold_verdicts;  // tester -> stage 1
+    bool hold_outstanding = false;
+    std::atomic<std::uint64_t> wakeups{0};  // bumped on push and on stop
     // Idle search (tester thread only, but for `target`, written by stage 1).
     PreGraspSearch* idle_search = nullptr;
     LatestValueBox<SearchTarget> target;
@@ -149,6 +167,13 @@ class OnlinePlanner {
   std::size_t run_search_batch(std::size_t steps) noexcept;
   bool flush_outbox() noexcept;
   bool collect_results() noexcept;
+  // Stage-1 thread: a verdict into the list; returns whether it changed.
+  bool apply_hold_verdict(const TestedGrasp& checked) noexcept;
+  // Stage-1 thread, threaded mode: sends the best unchecked solutions to
+  // the lanes with no check outstanding.
+  void request_hold_checks() noexcept;
+  // Tester thread: one requested hold check, if any; returns whether it ran.
+  bool run_hold_check(std::size_t lane_index) noexcept;
   void publish(std::int64_t now_ns) noexcept;
   // Threaded mode only (deterministic slices never restart).
   void restart_search_if_stuck(std::int64_t now_ns) noexcept;
@@ -201,6 +226,7 @@ class OnlinePlanner {
   std::vector<std::unique_ptr<Worker>> workers_;
   std::vector<TestedGrasp> tester_scratch_;  // one per tester thread
   TestedGrasp collected_scratch_{};          // stage-1 thread: results popped here
+  std::vector<TestedGrasp> hold_scratch_;    // one per tester thread: a check's grasp
   Executor* executor_ = nullptr;
 };
 

@@ -26,6 +26,10 @@ struct PlannerCountersSnapshot {
   // Would have been accepted, but a link lies inside the object beyond the
   // validity bound (closing::PostureValidity).
   std::uint64_t stage2_invalid_posture = 0;
+  // Would have been accepted, but dropped the object in the hold check's
+  // lift test (HoldCheckConfig); hold_checks counts every lift test run.
+  std::uint64_t stage2_not_held = 0;
+  std::uint64_t stage2_hold_checks = 0;
   std::uint64_t results_dropped = 0;  // solutions lost because the result queue was full
   // Local refinement (GraspRefinementConfig): extra closings of perturbed
   // copies, and accepted grasps that came from one (also in stage2_accepted).
@@ -58,6 +62,8 @@ struct PlannerCounters {
   std::atomic<std::uint64_t> stage2_no_force_closure{0};
   std::atomic<std::uint64_t> stage2_below_threshold{0};
   std::atomic<std::uint64_t> stage2_invalid_posture{0};
+  std::atomic<std::uint64_t> stage2_not_held{0};
+  std::atomic<std::uint64_t> stage2_hold_checks{0};
   std::atomic<std::uint64_t> results_dropped{0};
   std::atomic<std::uint64_t> stage2_refinement_closings{0};
   std::atomic<std::uint64_t> stage2_refined_accepted{0};
@@ -84,6 +90,8 @@ struct PlannerCounters {
     copy.stage2_no_force_closure = stage2_no_force_closure.load(relaxed);
     copy.stage2_below_threshold = stage2_below_threshold.load(relaxed);
     copy.stage2_invalid_posture = stage2_invalid_posture.load(relaxed);
+    copy.stage2_not_held = stage2_not_held.load(relaxed);
+    copy.stage2_hold_checks = stage2_hold_checks.load(relaxed);
     copy.results_dropped = results_dropped.load(relaxed);
     copy.stage2_refinement_closings = stage2_refinement_closings.load(relaxed);
     copy.stage2_refined_accepted = stage2_refined_accepted.load(relaxed);

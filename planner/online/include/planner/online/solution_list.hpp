@@ -1,6 +1,11 @@
 // The planner's current solutions: up to K tested grasps, re-ranked every
 // slice by a score that trades grasp quality against the distance from the
 // user's hand. Fixed capacity; only the stage-1 thread touches it.
+//
+// With the hold check (OnlinePlannerConfig::hold_check), a solution is
+// shown (fill, best_shown) only once its hold check has passed; the
+// planner asks for checks best-ranked first (next_unchecked) and a grasp
+// that drops leaves the list (apply_hold_verdict).
 #pragma once
 
 #include <array>
@@ -39,11 +44,33 @@ class SolutionList {
   // \note real-time safe
   bool offer(const TestedGrasp& grasp, const Pose& X_ObjectHandNow) noexcept;
 
+  // Whether only hold-checked, held solutions are shown (default: all).
+  void set_shown_only_held(bool only_held) noexcept { shown_only_held_ = only_held; }
+
+  // The best-ranked solution whose hold check is neither done nor asked
+  // for and which ranks above every checked one (it would be shown before
+  // them), or kNone; mark_hold_pending(rank) records that it was asked for.
+  // Why not every unchecked one: a lift test costs about 500 closings, and
+  // a grasp ranked below the one shown is never seen unless the hand moves
+  // and re-ranks it up, when it is checked then.
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t next_unchecked() const noexcept;
+  void mark_hold_pending(std::size_t rank) noexcept { entries_[rank].hold_pending = true; }
+  // The verdict on `checked` (its solution_id): held marks the solution
+  // held, dropped removes it. Returns false if the solution has left the
+  // list meanwhile (displaced or replaced by a better duplicate).
+  // \note real-time safe
+  bool apply_hold_verdict(const TestedGrasp& checked) noexcept;
+
+  // The best-ranked solution the user may be shown, or kNone.
+  std::size_t best_shown() const noexcept;
+
   // Re-scores every solution against the hand's current pose, best first.
   // \note real-time safe
   void rerank(const Pose& X_ObjectHandNow) noexcept;
 
-  // Writes the ranked solutions into the snapshot (solutions and count).
+  // Writes the ranked solutions that may be shown into the snapshot
+  // (solutions and count).
   // \note real-time safe
   void fill(SolutionSnapshot& snapshot) const noexcept;
 
@@ -56,7 +83,11 @@ class SolutionList {
   struct Entry {
     TestedGrasp grasp;
     double score = 0.0;
+    bool hold_pending = false;  // its hold check was asked for
   };
+  bool shown(const Entry& entry) const noexcept {
+    return !shown_only_held_ || (entry.grasp.hold_checked && entry.grasp.held);
+  }
   double score_of(const TestedGrasp& grasp, const Pose& X_ObjectHandNow) const noexcept;
   bool is_duplicate(const TestedGrasp& a, const TestedGrasp& b) const noexcept;
   void sort_by_score() noexcept;
@@ -66,6 +97,7 @@ class SolutionList {
   std::array<Entry, kMaxSolutions> entries_{};
   std::size_t size_ = 0;
   std::uint64_t next_solution_id_ = 1;
+  bool shown_only_held_ = false;
 };
 
 }  // namespace planner::online

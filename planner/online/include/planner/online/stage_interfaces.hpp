@@ -43,6 +43,15 @@ class GraspTester {
   // Closes the hand from `candidate` and fills `result` (the closed posture,
   // contacts, quality, closing status). Returns result.accepted. Bounded work.
   virtual bool test(const CandidatePreGrasp& candidate, TestedGrasp& result) noexcept = 0;
+  // The hold check (OnlinePlannerConfig::hold_check): does this accepted
+  // grasp hold the object? Sets grasp.hold_checked and grasp.held and
+  // returns held. Bounded work (one lift test). A tester with no hold model
+  // (the default, the tests' fakes) calls every grasp held.
+  virtual bool check_hold(TestedGrasp& grasp) noexcept {
+    grasp.hold_checked = true;
+    grasp.held = true;
+    return true;
+  }
 };
 
 }  // namespace planner::online

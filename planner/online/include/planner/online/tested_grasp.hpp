@@ -45,6 +45,10 @@ struct TestedGrasp {
   // validity check (a link deeper than the bound inside the object).
   bool invalid_posture = false;
   double deepest_link_penetration_m = 0.0;  // from that check, when it ran
+  // The hold check (GraspTester::check_hold) ran on this accepted grasp,
+  // and its verdict; with the check on, only held grasps are shown.
+  bool hold_checked = false;
+  bool held = false;
   ClosingStatus closing_status = ClosingStatus::kConverged;
   // Extra closings of perturbed copies (GraspRefinementConfig) this test
   // ran, and whether the grasp reported is one of them.

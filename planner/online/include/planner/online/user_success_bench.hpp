@@ -59,6 +59,11 @@ struct UserSuccessOptions {
   double max_link_depth_m = 0.001;  // validity bound
   double check_spacing_m = 0.0015;  // the containment check's sample grid
   bool run_lift_tests = true;
+  // The planner's hold check (HoldCheckConfig), as the firmware ships it.
+  // With it on, the bench's lift test of the first-shown grasp repeats the
+  // planner's own (same physics, same posture): a held verdict then tests
+  // the pipeline (the shown grasp is one that was checked), not the physics.
+  bool hold_check = true;
 };
 
 // One random approach as the bench draws it (direction, aim point, roll,
@@ -109,6 +114,8 @@ struct UserSuccessMode {
   std::size_t solutions_invalid = 0;
   double deepest_link_depth_m = 0.0;
   std::uint64_t stage2_invalid_posture = 0;  // rejected by the planner's own check
+  std::uint64_t stage2_not_held = 0;         // rejected by its hold check
+  std::uint64_t stage2_hold_checks = 0;
   std::uint64_t stage2_closings = 0;
   double check_cpu_s = 0.0;  // the containment checks' CPU (not in the timed runs)
   // The epsilon of each run's first-shown grasp (solved runs), and the
