@@ -2,7 +2,7 @@ hand_add_gtest(online_tests
   SOURCES approach_distance_test.cpp candidate_outbox_test.cpp solution_list_test.cpp
           online_planner_deterministic_test.cpp annealing_search_test.cpp
           user_approach_test.cpp energy_space_effect_test.cpp target_generation_test.cpp
-          grasp_refinement_test.cpp
+          grasp_refinement_test.cpp hold_check_test.cpp
   LIBRARIES planner_online)
 # Minutes under qemu: integration, host only.
 hand_add_gtest(thin_part_solutions_tests

@@ -382,7 +382,6 @@ void LiftTest::World::step(double time_step_s) noexcept {
 LiftTest::LiftTest(const models::HandModel& hand, const models::ObjectModel& object,
                    const LiftTestConfig& config)
     : hand_(hand),
-      object_(object),
       config_(config),
       contact_model_(hand, config.contacts),
       object_mass_kg_(config.object_density_kg_per_m3.value_or(object.density_kg_per_m3) *

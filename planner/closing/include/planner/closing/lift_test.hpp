@@ -218,7 +218,6 @@ class LiftTest {
  private:
   struct World;
   const models::HandModel& hand_;
-  const models::ObjectModel& object_;
   LiftTestConfig config_;
   GraspContactModel contact_model_;
   double object_mass_kg_ = 0.0;
