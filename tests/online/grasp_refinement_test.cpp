@@ -8,13 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "fake_stages.hpp"
-#include "planner/closing/clearance_field.hpp"
-#include "planner/closing/link_surface_samples.hpp"
-#include "planner/models/hand_loader.hpp"
-#include "planner/models/object_model.hpp"
-#include "planner/models/primitives.hpp"
-#include "planner/models/signed_distance_field.hpp"
+#include "cylinder_closing_rig.hpp"
 #include "planner/online/closing_grasp_tester.hpp"
 #include "test_support/allocation_counter.hpp"
 
@@ -27,56 +21,17 @@ namespace closing = planner::closing;
 namespace models = planner::models;
 namespace online = planner::online;
 
-constexpr double kCylinderRadius_m = 0.035;
-constexpr double kBarrettPalmOffset_m = 0.0835;  // wrist to palm face (barrett.urdf)
-
-// The Barrett facing the cylinder's side from +x, palm face 25 mm off, hand
-// x along the cylinder's axis: closes to an enveloping grasp.
-online::CandidatePreGrasp cylinder_candidate(std::uint64_t id) {
-  Pose X_ObjectHand = Pose::Identity();
-  Matrix3 R_ObjectHand;
-  R_ObjectHand.col(0) = Vector3::UnitZ();
-  R_ObjectHand.col(1) = Vector3::UnitY();
-  R_ObjectHand.col(2) = -Vector3::UnitX();
-  X_ObjectHand.linear() = R_ObjectHand;
-  X_ObjectHand.translation() = Vector3(kCylinderRadius_m + 0.025 + kBarrettPalmOffset_m, 0.0, 0.0);
-  // Turned 10 deg about the cylinder's axis and 6 deg across it, off
-  // centre: a generic grasp, not the symmetric one whose palm lies flush.
-  X_ObjectHand.linear() = Eigen::AngleAxisd(0.17, Vector3::UnitZ()).toRotationMatrix() *
-                          Eigen::AngleAxisd(0.10, Vector3::UnitY()).toRotationMatrix() *
-                          X_ObjectHand.linear();
-  X_ObjectHand.translation().y() += 0.008;
-  online::CandidatePreGrasp candidate;
-  candidate.set_X_ObjectHand(X_ObjectHand);
-  candidate.dof_count = 4;
-  candidate.dofs_rad = {0.3, 0.0, 0.0, 0.0};
-  candidate.id = id;
-  return candidate;
-}
+using online_test::cylinder_candidate;
+using online_test::kCylinderRadius_m;
 
 class GraspRefinement : public ::testing::Test {
  protected:
-  GraspRefinement()
-      : hand_(models::load_hand("barrett")),
-        object_(models::make_object("cylinder", models::make_cylinder(kCylinderRadius_m, 0.15))),
-        exact_(object_.mesh),
-        clearance_(object_, exact_),
-        samples_(hand_, closing::GraspCheckConfig{}.closing.sample_spacing_m) {}
-
   // A tester with the given threshold and refinement, set up on this thread.
   std::unique_ptr<online::ClosingGraspTester> tester(double epsilon_threshold,
                                                      const online::GraspRefinementConfig& refine) {
     closing::GraspCheckConfig config;
     config.epsilon_threshold = epsilon_threshold;
-    // The verdicts here must not depend on the machine's speed: under
-    // qemu-user a closing can take longer than the 20 ms default budget, and
-    // a closing stopped by its budget is no force closure (the budget has its
-    // own tests in tests/closing).
-    config.closing.time_budget_ns = 10'000'000'000;
-    auto made = std::make_unique<online::ClosingGraspTester>(hand_, object_, clearance_, samples_,
-                                                             config, clock_, refine);
-    EXPECT_TRUE(made->begin_thread());
-    return made;
+    return rig_.tester(config, refine);
   }
 
   // Epsilon of the candidate's plain closing (threshold 0, no refinement).
@@ -89,12 +44,8 @@ class GraspRefinement : public ::testing::Test {
     return result.solution.epsilon;
   }
 
-  models::HandModel hand_;
-  models::ObjectModel object_;
-  models::SignedDistanceField exact_;
-  closing::ClearanceField clearance_;
-  closing::LinkSurfaceSamples samples_;
-  online_test::SteadyClock clock_;
+  online_test::CylinderClosingRig rig_;
+  const planner::models::HandModel& hand_ = rig_.hand;
 };
 
 double rotation_angle_rad(const Pose& a, const Pose& b) {

@@ -9,82 +9,29 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "fake_stages.hpp"
-#include "planner/closing/clearance_field.hpp"
+#include "cylinder_closing_rig.hpp"
 #include "planner/closing/lift_test.hpp"
-#include "planner/closing/link_surface_samples.hpp"
-#include "planner/models/hand_loader.hpp"
-#include "planner/models/object_model.hpp"
-#include "planner/models/ode_thread.hpp"
-#include "planner/models/primitives.hpp"
-#include "planner/models/signed_distance_field.hpp"
 #include "planner/online/closing_grasp_tester.hpp"
 #include "test_support/allocation_counter.hpp"
 
 namespace {
 
-using planner::Matrix3;
-using planner::Pose;
-using planner::Vector3;
 namespace closing = planner::closing;
 namespace models = planner::models;
 namespace online = planner::online;
 
-constexpr double kCylinderRadius_m = 0.035;
-constexpr double kBarrettPalmOffset_m = 0.0835;  // wrist to palm face (barrett.urdf)
-
-// The Barrett facing the cylinder's side from +x, palm face 25 mm off
-// (plus an along-axis shift per id), fingers open: an enveloping grasp.
-online::CandidatePreGrasp cylinder_candidate(std::uint64_t id) {
-  Matrix3 R_ObjectHand;
-  R_ObjectHand.col(0) = Vector3::UnitZ();
-  R_ObjectHand.col(1) = Vector3::UnitY();
-  R_ObjectHand.col(2) = -Vector3::UnitX();
-  Pose X_ObjectHand = Pose::Identity();
-  X_ObjectHand.linear() =
-      Eigen::AngleAxisd(0.1, Vector3::UnitZ()).toRotationMatrix() * R_ObjectHand;
-  X_ObjectHand.translation() = Vector3(kCylinderRadius_m + 0.025 + kBarrettPalmOffset_m, 0.0,
-                                       0.01 * static_cast<double>(id));
-  online::CandidatePreGrasp candidate;
-  candidate.set_X_ObjectHand(X_ObjectHand);
-  candidate.dof_count = 4;
-  candidate.dofs_rad = {0.3, 0.0, 0.0, 0.0};
-  candidate.id = id;
-  return candidate;
-}
+using online_test::cylinder_candidate;
 
 class HoldCheck : public ::testing::Test {
  protected:
-  HoldCheck()
-      : ode_(),
-        hand_(models::load_hand("barrett")),
-        object_(models::make_object("cylinder", models::make_cylinder(kCylinderRadius_m, 0.15))),
-        exact_(object_.mesh),
-        clearance_(object_, exact_),
-        samples_(hand_, closing::GraspCheckConfig{}.closing.sample_spacing_m) {}
-
   std::unique_ptr<online::ClosingGraspTester> tester(bool hold_check) {
-    closing::GraspCheckConfig config;
-    // Verdicts independent of the machine's speed (qemu-user included).
-    config.closing.time_budget_ns = 10'000'000'000;
     online::HoldCheckConfig hold;
     hold.enabled = hold_check;
-    auto made =
-        std::make_unique<online::ClosingGraspTester>(hand_, object_, clearance_, samples_, config,
-                                                     clock_, online::GraspRefinementConfig{}, hold);
-    EXPECT_TRUE(made->begin_thread());
-    return made;
+    return rig_.tester(closing::GraspCheckConfig{}, online::GraspRefinementConfig{}, hold);
   }
-
-  // This thread's ODE set-up for the fresh LiftTest, outliving it and the
-  // testers' own (a LiftTest must be destroyed before ODE is closed).
-  models::OdeThreadScope ode_;
-  models::HandModel hand_;
-  models::ObjectModel object_;
-  models::SignedDistanceField exact_;
-  closing::ClearanceField clearance_;
-  closing::LinkSurfaceSamples samples_;
-  online_test::SteadyClock clock_;
+  online_test::CylinderClosingRig rig_;
+  const models::HandModel& hand_ = rig_.hand;
+  const models::ObjectModel& object_ = rig_.object;
 };
 
 TEST_F(HoldCheck, AnEnvelopingGraspIsHeldWithTheVerdictOfAFreshLiftTest) {
@@ -114,7 +61,7 @@ TEST_F(HoldCheck, ClosingAndCheckingAllocateNothingAfterTheFirstCheck) {
   online::TestedGrasp again;
   {
     test_support::AllocationScope scope;
-    const bool accepted = checked->test(cylinder_candidate(1), again);
+    const bool accepted = checked->test(cylinder_candidate(0), again);
     if (accepted) {
       checked->check_hold(again);
     }
