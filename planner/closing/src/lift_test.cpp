@@ -141,21 +141,23 @@ LiftTest::World::World(const models::HandModel& hand, const models::ObjectModel&
     : center_Object(object.mass.center_of_mass_m) {
   const std::size_t link_count = hand.link_count();
   const std::size_t joint_count = hand.joint_count();
-  joints.resize(joint_count);
-  X_ObjectLink.resize(link_count, Pose::Identity());
-  torque_sign.resize(joint_count);
-  closing_speed.resize(joint_count);
-  dynamic.resize(link_count);
-  touching.resize(link_count);
-  finger_touching.resize(link_count);
+  // assign, not resize: GCC 12's -O3 (the cross build) sees a null
+  // dereference in resize's value-initialisation that cannot happen.
+  joints.assign(joint_count, 0.0);
+  X_ObjectLink.assign(link_count, Pose::Identity());
+  torque_sign.assign(joint_count, 0.0);
+  closing_speed.assign(joint_count, 0.0);
+  dynamic.assign(link_count, 0);
+  touching.assign(link_count, 0);
+  finger_touching.assign(link_count, 0);
   driven.reserve(link_count);
   bodies.reserve(link_count + 1);
   squeezed_bodies.reserve(link_count + 1);
   squeezed_stops.reserve(link_count);
-  links.resize(link_count);
-  link_tags.resize(link_count);
-  finger_of_link.resize(link_count);
-  closing_torque_nm.resize(joint_count);
+  links.assign(link_count, LinkBody{});
+  link_tags.assign(link_count, GeomTag{});
+  finger_of_link.assign(link_count, -1);
+  closing_torque_nm.assign(joint_count, 0.0);
   for (std::size_t j = 0; j < joint_count; ++j) {
     closing_torque_nm[j] = lift_config.joint_torque_nm.value_or(hand.joint_closing_torque_nm(j));
   }
