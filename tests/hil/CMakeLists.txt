@@ -19,7 +19,7 @@ add_test(NAME hil.firmware_on_vcan_in_qemu
 # RUN_SERIAL: the emulated guest's two vCPUs take both cores; running it
 # beside other tests would slow them and the guest's 10 ms reply deadline.
 set_tests_properties(hil.firmware_on_vcan_in_qemu PROPERTIES
-  LABELS hil TIMEOUT 240 RUN_SERIAL TRUE PROCESSORS 2)
+  LABELS hil TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 2)
 
 # The HIL's scenario in handsim's lockstep on the host (seconds): its user
 # must grasp and hold there too, so a HIL failure points at the guest path.

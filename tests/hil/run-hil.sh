@@ -98,8 +98,11 @@ echo "hil: booting qemu-system-x86_64 (${accel[*]}, -smp 1, no network)"
 # preempt=full: Debian builds PREEMPT_DYNAMIC and boots voluntary preemption;
 # full preemption keeps the FIFO RT loop's wake-up latency low on one vCPU.
 boot_started=$(date +%s)
+# 480 s: the guest's run took 165-180 s of host time at 4d27c5f (its planner
+# waits for a lift test before showing a grasp, seconds under TCG), and a
+# machine on a slow day is about 2x slower.
 set +e
-timeout --kill-after=5 200 qemu-system-x86_64 \
+timeout --kill-after=5 480 qemu-system-x86_64 \
   "${accel[@]}" -cpu max -smp 1 -m 1024 -nic none -no-reboot \
   -nographic -serial mon:stdio -serial "file:$work/archive.b64" \
   -kernel "$cache/vmlinuz" -initrd "$work/initrd.gz" \
@@ -110,7 +113,7 @@ set -e
 echo "hil: guest ran $(($(date +%s) - boot_started)) s (qemu exit $qemu_rc); console log $work/console.log"
 [ $qemu_rc -eq 0 ] || {
   tail -n 40 "$work/console.log"
-  fail "qemu did not finish (exit $qemu_rc; 124 = timed out after 200 s)"
+  fail "qemu did not finish (exit $qemu_rc; 124 = timed out after 480 s)"
 }
 
 mkdir -p "$work/log"
