@@ -1,13 +1,12 @@
 # The DLR hand (12 DOFs, four fingers) on the cylinder, from above, then from
 # the side, on simulated motors (no CAN model): each DOF moves directly and
 # stops where its links touch the cylinder.
-# What is checked, and all that is claimed: a pre-shape is shown, the user
-# closes on it, and the fingers close onto the cylinder and stop there. No
-# hold is claimed: the lift test runs on the executed grasp and, at seed 1,
-# the cylinder slips (7.8 mm but 15.1 degrees with the backdrivable servo
-# drive of lift_test.hpp and the user closing within 0.002 rad of the plan;
-# 8.0 mm, 15.2 degrees at the old 0.05 rad). The box and sphere hold
-# (dlr_box.yaml, dlr_sphere.yaml).
+# What is checked: a pre-shape is shown, the user closes on it, the fingers
+# close onto the cylinder and stop there, and the executed grasp holds the
+# lift test. Since the planner's hold check (planner.hold_check, 4d27c5f) it
+# shows only grasps its lift test held, and seeds 1-5 all hold (before it,
+# seed 1's shown grasp let the cylinder turn 15.1 degrees). The box and
+# sphere hold too (dlr_box.yaml, dlr_sphere.yaml).
 name: dlr-cylinder
 hand: dlr
 object: cylinder
@@ -15,6 +14,7 @@ approaches_from: [[0, 0, 1], [1, 0, 0]]
 seed: 1
 duration_s: 25
 expect:
+  grasp_held: true
   max_time_to_first_preshape_s: 5
   max_time_to_close_s: 12
   min_dofs_stopped_on_object: 4

@@ -3,13 +3,12 @@
 # each DOF directly and stop it where its links touch the cylinder.
 # What is checked, and all that is claimed: the planner shows a pre-shape, the
 # user closes on it, and the fingers close onto the cylinder and stop there
-# (min_dofs_stopped_on_object). No hold is claimed: the lift test runs on
-# the executed grasp (from above, a fingertip grasp) and, at seed 1, the
-# cylinder (0.58 kg) slips (10.2 mm, 12.3 degrees with the user closing
-# within 0.002 rad of the planned wrist angle and pre-shape; 10.1 mm, 10.8
-# degrees at the old 0.05 rad; backdrivable fingers at their URDF torques as
-# servos to 0.05 rad past the closed posture). The lighter sphere and capsule
-# hold (human_sphere.yaml, human_capsule.yaml).
+# (min_dofs_stopped_on_object). No hold is claimed: with the planner's hold
+# check (4d27c5f) seed 1's grasp holds, but of seeds 1-5 only 1 and 3 do
+# (2, 4 and 5 show their first held pre-shape at 11.6-18 s and never close
+# in time). Before the check, seed 1's cylinder (0.58 kg) slipped 10.2 mm,
+# 12.3 degrees. The lighter sphere and capsule hold (human_sphere.yaml,
+# human_capsule.yaml).
 # (On the mug, the planner of
 # 2026-12-13 02:15 showed no pre-shape from above or the side at seed 1; at
 # 01:50 it did.)
