@@ -95,7 +95,6 @@ struct LiftTest::World {
   std::vector<int> finger_of_link;
   std::vector<double> closing_torque_nm;  // per joint, fixed by the hand
   Vector3 center_Object = Vector3::Zero();
-  Matrix3 inertia = Matrix3::Zero();
 
   // Per-run scratch (sized here, refilled by run()).
   std::vector<double> joints;
@@ -130,7 +129,9 @@ struct LiftTest::World {
   // fresh world has none. What is left of earlier runs is the order of the
   // simple space's geom list (a moved geom goes to its front), which orders
   // the contacts: runs of a reused test differ from a fresh test's in the
-  // last bits (microns), not in verdicts (lift_test_test.cpp).
+  // last bits (microns on lift_test_test.cpp's grasps), which can tip a
+  // grasp at a limit (the bench: 4 of 160 first-shown grasps held by the
+  // planner's check dropped in the bench's own LiftTest).
   void forget_history() noexcept;
   void collide_measuring() noexcept;
   void step(double time_step_s) noexcept;
@@ -205,7 +206,7 @@ LiftTest::World::World(const models::HandModel& hand, const models::ObjectModel&
     }
   }
   const double density = object_mass_kg / std::max(object.mass.volume_m3, 1e-9);
-  inertia = object.mass.inertia_per_density_m5 * density;
+  const Matrix3 inertia = object.mass.inertia_per_density_m5 * density;
   object_body = dBodyCreate(world);
   dMass object_mass;
   dMassSetParameters(&object_mass, object_mass_kg, 0, 0, 0, inertia(0, 0), inertia(1, 1),

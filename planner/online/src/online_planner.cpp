@@ -337,8 +337,11 @@ void OnlinePlanner::run_stage1_loop() noexcept {
       run_search_batch(config_.stage1_steps_per_batch);
       flush_outbox();
       const std::int64_t now_ns = clock_.now_ns();
-      if (collect_results()) {
-        request_hold_checks();
+      const bool changed = collect_results();
+      // Every batch: a lane freed by a verdict on a solution that has since
+      // left the list (which changes nothing) gets its next check too.
+      request_hold_checks();
+      if (changed) {
         publish(now_ns);  // a new solution is shown at once, not at the next slice
       }
       restart_search_if_stuck(now_ns);

@@ -50,9 +50,10 @@ struct GraspRefinementConfig {
 // planner asks for it on the best-ranked solution not yet checked
 // (OnlinePlannerConfig::hold_check), and the tester lift-tests it
 // (closing::LiftTest, the physics the simulator judges a session's grasp
-// by) on its own thread. One lift test is 0.13-0.75 s of CPU on the bench
-// machine (lift_diagnostic) against ~0.3 ms per closing, so it is run only
-// on grasps about to be shown, never on every accepted one.
+// by) on its own thread. One lift test takes a median 0.12 s of CPU on the
+// bench machine (8-600 ms over lift_diagnostic's 42 Barrett grasps) against
+// ~0.3 ms per closing, so it is run only on grasps about to be shown, never
+// on every accepted one.
 struct HoldCheckConfig {
   bool enabled = false;  // off in the library; the firmware turns it on (planner.hold_check)
   closing::LiftTestConfig lift{};
