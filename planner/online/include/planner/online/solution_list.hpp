@@ -50,7 +50,7 @@ class SolutionList {
   // The best-ranked solution whose hold check is neither done nor asked
   // for and which ranks above every checked one (it would be shown before
   // them), or kNone; mark_hold_pending(rank) records that it was asked for.
-  // Why not every unchecked one: a lift test costs about 400 closings, and
+  // Why not every unchecked one: a lift test costs about 400-450 closings, and
   // a grasp ranked below the one shown is never seen unless the hand moves
   // and re-ranks it up, when it is checked then.
   static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
