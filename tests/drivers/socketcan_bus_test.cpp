@@ -40,6 +40,23 @@ TEST(SocketCanErrorFrames, ControllerPassiveAndBusOffChangeTheState) {
   EXPECT_EQ(counters.controller_problems, 2u);
 }
 
+TEST(SocketCanErrorFrames, BusOffIsLatchedUntilTheControllerRestarts) {
+  // Found by can_error_frame_fuzz: a controller state report while bus-off
+  // (passive, or back to active) brought the bus back without a restart.
+  hal::CanCounters counters;
+  hal::CanBusState state = hal::CanBusState::bus_off;
+  state = drivers::apply_can_error_frame(CAN_ERR_CRTL, crtl_detail(CAN_ERR_CRTL_TX_PASSIVE), state,
+                                         counters);
+  EXPECT_EQ(state, hal::CanBusState::bus_off);
+  state = drivers::apply_can_error_frame(CAN_ERR_CRTL, crtl_detail(0x40 /* CAN_ERR_CRTL_ACTIVE */),
+                                         state, counters);
+  EXPECT_EQ(state, hal::CanBusState::bus_off);
+  EXPECT_EQ(counters.error_passive_events, 0u);
+  EXPECT_EQ(counters.controller_problems, 2u);
+  state = drivers::apply_can_error_frame(CAN_ERR_RESTARTED, {}, state, counters);
+  EXPECT_EQ(state, hal::CanBusState::error_active);
+}
+
 TEST(SocketCanErrorFrames, ProtocolAckAndOverflowAreCounted) {
   hal::CanCounters counters;
   hal::CanBusState state = hal::CanBusState::error_active;

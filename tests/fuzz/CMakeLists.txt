@@ -1,4 +1,6 @@
-# Fuzz targets for the device parsers. libFuzzer binaries need clang and
+# Fuzz targets for the parsers of bytes from outside: the tracker's records,
+# the hand's CAN frames, cannelloni datagrams, SocketCAN error frames and the
+# text command stream. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
 # run under any compiler as a unit test on seeded random inputs.
 if(COMMAND hand_add_fuzzer)
@@ -10,9 +12,22 @@ if(COMMAND hand_add_fuzzer)
     SOURCES barrett_frame_fuzz.cpp
     LIBRARIES drivers
     SEEDS seeds/barrett_frame)
+  hand_add_fuzzer(cannelloni_datagram_fuzzer
+    SOURCES cannelloni_datagram_fuzz.cpp
+    LIBRARIES drivers
+    SEEDS seeds/cannelloni_datagram)
+  hand_add_fuzzer(can_error_frame_fuzzer
+    SOURCES can_error_frame_fuzz.cpp
+    LIBRARIES drivers
+    SEEDS seeds/can_error_frame)
+  hand_add_fuzzer(text_command_fuzzer
+    SOURCES text_command_fuzz.cpp
+    LIBRARIES drivers
+    SEEDS seeds/text_command)
 endif()
 
 hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
+    cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
   LIBRARIES drivers)
 target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT)

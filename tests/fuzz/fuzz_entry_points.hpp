@@ -10,5 +10,8 @@ namespace hand_fuzz {
 
 int flock_parser_one_input(const std::uint8_t* data, std::size_t size);
 int barrett_frame_one_input(const std::uint8_t* data, std::size_t size);
+int cannelloni_datagram_one_input(const std::uint8_t* data, std::size_t size);
+int can_error_frame_one_input(const std::uint8_t* data, std::size_t size);
+int text_command_one_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace hand_fuzz

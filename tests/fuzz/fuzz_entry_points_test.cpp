@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
 #include <random>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -59,5 +62,81 @@ TEST(FuzzEntryPoints, BarrettFrameDecoderSurvivesRandomFrames) {
       }
     }
     ASSERT_EQ(hand_fuzz::barrett_frame_one_input(bytes.data(), bytes.size()), 0);
+  }
+}
+
+TEST(FuzzEntryPoints, CannelloniDecoderSurvivesRandomAndMutatedDatagrams) {
+  std::mt19937 rng(kSeed + 2);
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<std::uint8_t> bytes = random_bytes(rng, 200);
+    // Most inputs: a well-formed header and frames, then a few bytes flipped,
+    // so both the decoding and the round trip are reached.
+    if (i % 4 != 0 && bytes.size() >= 5) {
+      bytes[0] = 2;
+      bytes[1] = 0;
+      std::size_t pos = 5;
+      std::size_t count = 0;
+      while (pos + 5 + 8 <= bytes.size() && count < 40) {
+        bytes[pos] = static_cast<std::uint8_t>(
+            bytes[pos] & ((rng() % 2) != 0 ? 0x80 : 0x00));  // standard or extended
+        if ((bytes[pos] & 0x80) == 0) {
+          bytes[pos + 1] = 0;
+          bytes[pos + 2] = static_cast<std::uint8_t>(bytes[pos + 2] & 0x07);
+        }
+        const std::uint8_t len = static_cast<std::uint8_t>(rng() % 9);
+        bytes[pos + 4] = len;
+        pos += 5 + len;
+        ++count;
+      }
+      bytes.resize(std::min(bytes.size(), pos));
+      bytes[3] = static_cast<std::uint8_t>(count >> 8);
+      bytes[4] = static_cast<std::uint8_t>(count & 0xFF);
+      if (i % 4 == 3 && !bytes.empty()) {
+        bytes[rng() % bytes.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+      }
+    }
+    ASSERT_EQ(hand_fuzz::cannelloni_datagram_one_input(bytes.data(), bytes.size()), 0);
+  }
+}
+
+TEST(FuzzEntryPoints, CanErrorFrameDecoderKeepsBusOffLatched) {
+  std::mt19937 rng(kSeed + 3);
+  for (int i = 0; i < 3000; ++i) {
+    std::vector<std::uint8_t> bytes = random_bytes(rng, 12 * 30);
+    // Half the inputs: classes from the real bits, CRTL details from the
+    // real ones, so every transition is reached.
+    if (i % 2 == 0) {
+      for (std::size_t f = 0; f + 12 <= bytes.size(); f += 12) {
+        const std::uint32_t bits[] = {0x4, 0x8, 0x20, 0x40, 0x100, 0x44, 0x140};
+        const std::uint32_t error_class = bits[rng() % 7];
+        std::memcpy(&bytes[f], &error_class, sizeof(error_class));
+        const std::uint8_t details[] = {0x01, 0x04, 0x08, 0x10, 0x20, 0x40};
+        bytes[f + 5] = details[rng() % 6];
+      }
+    }
+    ASSERT_EQ(hand_fuzz::can_error_frame_one_input(bytes.data(), bytes.size()), 0);
+  }
+}
+
+TEST(FuzzEntryPoints, TextCommandInputAccountsForEveryLine) {
+  std::mt19937 rng(kSeed + 4);
+  const char* pieces[] = {"close", "open", "stop", "clear_fault", "shutdown", " ",   "\t",
+                          "\r",    "\n",   "\n",   "x",           "clos",     "OPEN"};
+  for (int i = 0; i < 400; ++i) {
+    std::vector<std::uint8_t> bytes;
+    if (i % 3 == 0) {
+      bytes = random_bytes(rng, 600);
+    } else {
+      const std::size_t count = rng() % 120;
+      for (std::size_t p = 0; p < count; ++p) {
+        const std::string_view piece = pieces[rng() % 13];
+        bytes.insert(bytes.end(), piece.begin(), piece.end());
+      }
+      if (i % 3 == 2) {  // an overlong line somewhere
+        bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(rng() % (bytes.size() + 1)),
+                     70 + rng() % 200, 'a');
+      }
+    }
+    ASSERT_EQ(hand_fuzz::text_command_one_input(bytes.data(), bytes.size()), 0);
   }
 }

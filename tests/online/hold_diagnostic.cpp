@@ -6,8 +6,11 @@
 // contact, and the lift verdict with the squeeze's motion and the worst
 // direction. Not a test: the tool behind issue 15's item-5 analysis.
 //
-// usage: [HAND=name] hold_diagnostic [runs_per_object] [seed] [seeds 0|1] [object ...]
+// usage: [HAND=name] [TIME=seconds] hold_diagnostic [runs_per_object] [seed] [seeds 0|1] [object
+// ...]
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
@@ -85,6 +88,9 @@ int main(int argc, char** argv) {
   const bool seeds = argc > 3 ? std::atoi(argv[3]) != 0 : true;
   UserSuccessOptions options;
   options.seed = seed;
+  if (const char* time_s = std::getenv("TIME"); time_s != nullptr) {
+    options.time_limit_s = std::strtod(time_s, nullptr);
+  }
   for (int i = 4; i < argc; ++i) {
     options.objects.emplace_back(argv[i]);
   }
@@ -114,6 +120,29 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::duration<double>(options.time_limit_s));
       planner.stop();
       const PlannerCountersSnapshot counters = planner.pipeline().counters();
+      std::printf(
+          "%-9s %3zu counts elev=%.0fdeg roll=%.0fdeg shown_at=%.3f closings=%llu accepted=%llu "
+          "hold_checks=%llu "
+          "not_held=%llu invalid_start=%llu no_fc=%llu below=%llu capped=%llu queued=%llu "
+          "idle=%llu busy=%.2fs s1steps=%llu\n",
+          name.c_str(), run,
+          std::asin(std::clamp(drawn.from.z(), -1.0, 1.0)) * 180 / std::numbers::pi,
+          drawn.roll_rad * 180 / std::numbers::pi,
+          counters.first_solution_ns < 0
+              ? -1.0
+              : 1e-9 * static_cast<double>(counters.first_solution_ns - counters.started_ns),
+          static_cast<unsigned long long>(counters.stage2_closings),
+          static_cast<unsigned long long>(counters.stage2_accepted),
+          static_cast<unsigned long long>(counters.stage2_hold_checks),
+          static_cast<unsigned long long>(counters.stage2_not_held),
+          static_cast<unsigned long long>(counters.stage2_invalid_start),
+          static_cast<unsigned long long>(counters.stage2_no_force_closure),
+          static_cast<unsigned long long>(counters.stage2_below_threshold),
+          static_cast<unsigned long long>(counters.stage2_capped),
+          static_cast<unsigned long long>(counters.candidates_queued),
+          static_cast<unsigned long long>(counters.idle_search_closings),
+          1e-9 * static_cast<double>(counters.stage2_busy_ns),
+          static_cast<unsigned long long>(counters.stage1_steps));
       if (counters.first_solution_ns < 0) {
         std::printf("%-9s %3zu none   closings=%llu\n", name.c_str(), run,
                     static_cast<unsigned long long>(counters.stage2_closings));

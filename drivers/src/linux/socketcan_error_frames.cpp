@@ -22,8 +22,13 @@ hal::CanBusState apply_can_error_frame(std::uint32_t error_class,
     if ((detail & (CAN_ERR_CRTL_RX_OVERFLOW | CAN_ERR_CRTL_TX_OVERFLOW)) != 0) {
       ++counters.rx_overflows;
     }
-    if ((detail & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) != 0) {
-      if (state != hal::CanBusState::error_passive && state != hal::CanBusState::bus_off) {
+    if (state == hal::CanBusState::bus_off) {
+      // Latched: a bus-off controller is off the bus until it is restarted
+      // (CAN_ERR_RESTARTED, below), so a state report while bus-off (a
+      // stray or corrupt frame) must not bring it back. The fuzz target
+      // can_error_frame_fuzz found CRTL passive and active reports doing so.
+    } else if ((detail & (CAN_ERR_CRTL_RX_PASSIVE | CAN_ERR_CRTL_TX_PASSIVE)) != 0) {
+      if (state != hal::CanBusState::error_passive) {
         ++counters.error_passive_events;
       }
       state = hal::CanBusState::error_passive;
