@@ -1,6 +1,6 @@
 # Fuzz targets for the parsers of bytes from outside: the tracker's records,
-# the hand's CAN frames, cannelloni datagrams, SocketCAN error frames and the
-# text command stream. libFuzzer binaries need clang and
+# the hand's CAN frames, cannelloni datagrams, SocketCAN error frames, the
+# text and evdev command inputs and grasp-tool's contacts JSON. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
 # run under any compiler as a unit test on seeded random inputs.
 if(COMMAND hand_add_fuzzer)
@@ -24,10 +24,19 @@ if(COMMAND hand_add_fuzzer)
     SOURCES text_command_fuzz.cpp
     LIBRARIES drivers
     SEEDS seeds/text_command)
+  hand_add_fuzzer(evdev_command_fuzzer
+    SOURCES evdev_command_fuzz.cpp
+    LIBRARIES drivers
+    SEEDS seeds/evdev_command)
+  hand_add_fuzzer(contacts_json_fuzzer
+    SOURCES contacts_json_fuzz.cpp
+    LIBRARIES planner_quality
+    SEEDS seeds/contacts_json)
 endif()
 
 hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
-  LIBRARIES drivers)
+    contacts_json_fuzz.cpp evdev_command_fuzz.cpp
+  LIBRARIES drivers planner_quality)
 target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT)

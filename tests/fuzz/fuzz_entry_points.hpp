@@ -13,5 +13,7 @@ int barrett_frame_one_input(const std::uint8_t* data, std::size_t size);
 int cannelloni_datagram_one_input(const std::uint8_t* data, std::size_t size);
 int can_error_frame_one_input(const std::uint8_t* data, std::size_t size);
 int text_command_one_input(const std::uint8_t* data, std::size_t size);
+int contacts_json_one_input(const std::uint8_t* data, std::size_t size);
+int evdev_command_one_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace hand_fuzz

@@ -4,10 +4,14 @@
 #include "fuzz_entry_points.hpp"
 
 #include <gtest/gtest.h>
+#include <linux/input.h>
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cstring>
 #include <random>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -138,5 +142,72 @@ TEST(FuzzEntryPoints, TextCommandInputAccountsForEveryLine) {
       }
     }
     ASSERT_EQ(hand_fuzz::text_command_one_input(bytes.data(), bytes.size()), 0);
+  }
+}
+
+TEST(FuzzEntryPoints, ContactsJsonReaderSurvivesRandomAndMutatedDocuments) {
+  std::mt19937 rng(kSeed + 5);
+  std::uniform_real_distribution<double> coordinate(-0.05, 0.05);
+  const char* values[] = {"0",  "-1", "1e308", "1e-320", "\"x\"", "null",
+                          "[]", "{}", "[1,2]", "true",   "NaN",   "0.5"};
+  for (int i = 0; i < 600; ++i) {
+    std::string text;
+    if (i % 5 == 0) {
+      const std::vector<std::uint8_t> bytes = random_bytes(rng, 300);
+      text.assign(bytes.begin(), bytes.end());
+    } else {
+      // A grasp of 1-6 contacts with unit normals, then one field replaced,
+      // or the text cut short.
+      text = "{\"center\": [0, 0, 0], \"torque_scale_m\": 0.05, \"contacts\": [";
+      const std::size_t contacts = 1 + rng() % 6;
+      for (std::size_t c = 0; c < contacts; ++c) {
+        Eigen::Vector3d normal(coordinate(rng), coordinate(rng), coordinate(rng));
+        normal = normal.norm() > 1e-6 ? normal.normalized() : Eigen::Vector3d::UnitZ();
+        text += (c > 0 ? ", " : "") + std::string("{\"position\": [") +
+                std::to_string(coordinate(rng)) + ", " + std::to_string(coordinate(rng)) + ", " +
+                std::to_string(coordinate(rng)) + "], \"normal\": [" + std::to_string(normal.x()) +
+                ", " + std::to_string(normal.y()) + ", " + std::to_string(normal.z()) +
+                "], \"friction\": 0.5}";
+      }
+      text += "]}";
+      if (i % 5 == 1) {
+        const std::size_t at = text.find("0.05");
+        text.replace(at, 4, values[rng() % 12]);
+      } else if (i % 5 == 2) {
+        text.resize(rng() % text.size());
+      } else if (i % 5 == 3) {
+        text[rng() % text.size()] = static_cast<char>(rng() % 128);
+      }
+    }
+    ASSERT_EQ(hand_fuzz::contacts_json_one_input(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                                 text.size()),
+              0);
+  }
+}
+
+TEST(FuzzEntryPoints, EvdevCommandInputAccountsForEveryKeyPress) {
+  std::mt19937 rng(kSeed + 6);
+  const std::uint16_t codes[] = {KEY_SPACE, KEY_ENTER, KEY_ESC, BTN_LEFT, BTN_RIGHT, KEY_A, 0};
+  for (int i = 0; i < 400; ++i) {
+    std::vector<std::uint8_t> bytes;
+    if (i % 3 == 0) {
+      bytes = random_bytes(rng, 24 * 50);
+    } else {
+      // Well-formed records: presses, releases, repeats and sync reports of
+      // mapped and unmapped keys, sometimes a cut-off record at the end.
+      const std::size_t count = rng() % 60;
+      for (std::size_t r = 0; r < count; ++r) {
+        input_event record{};
+        record.type = (rng() % 4) != 0 ? EV_KEY : EV_SYN;
+        record.code = codes[rng() % 7];
+        record.value = static_cast<std::int32_t>(rng() % 3);
+        const auto* raw = reinterpret_cast<const std::uint8_t*>(&record);
+        bytes.insert(bytes.end(), raw, raw + sizeof(record));
+      }
+      if (i % 3 == 2 && !bytes.empty()) {
+        bytes.resize(bytes.size() - 1 - rng() % 10);
+      }
+    }
+    ASSERT_EQ(hand_fuzz::evdev_command_one_input(bytes.data(), bytes.size()), 0);
   }
 }

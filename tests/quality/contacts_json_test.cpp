@@ -62,6 +62,14 @@ TEST(ContactsJson, NotJsonIsReported) {
   EXPECT_THAT(error_of("{\"center\": [0, 0"), HasSubstr("grasp.json: not valid JSON"));
 }
 
+TEST(ContactsJson, ANumberPastDoubleRangeIsReportedNotThrown) {
+  // Found by contacts_json_fuzz: nlohmann's out_of_range escaped the reader.
+  const ContactsParse parse =
+      parse_contacts_json(R"({"center": [0, 0, 1e6666666], "contacts": []})", "grasp.json");
+  EXPECT_FALSE(parse.grasp.has_value());
+  EXPECT_EQ(parse.error.rfind("grasp.json: not valid JSON: ", 0), 0u) << parse.error;
+}
+
 TEST(ContactsJson, BadFieldsAreNamed) {
   EXPECT_THAT(error_of(good_with("\"center\": [0.0, 0.01, 0.0]", "\"center\": [0.0, 0.01]")),
               HasSubstr("grasp.json: center: must be an array of 3 numbers"));

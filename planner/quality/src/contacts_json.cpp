@@ -192,7 +192,10 @@ ContactsParse parse_contacts_json(std::string_view text, std::string_view source
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {
+    // parse_error, and also out_of_range for a number past double's range
+    // ("1e999"), which escaped as an uncaught exception before
+    // (contacts_json_fuzz found it).
     parse.error = std::string(source) + ": not valid JSON: " + error.what();
     return parse;
   }
@@ -200,6 +203,10 @@ ContactsParse parse_contacts_json(std::string_view text, std::string_view source
     parse.grasp = read_grasp(root);
   } catch (const FieldError& error) {
     parse.error = std::string(source) + ": " + error.field + ": " + error.problem;
+  } catch (const json::exception& error) {
+    // Every value is type-checked before it is read; this is the net under
+    // those checks, so a missed one is an error message, not a crash.
+    parse.error = std::string(source) + ": unreadable value: " + error.what();
   }
   return parse;
 }
