@@ -1,18 +1,27 @@
 # firmware/: the controller (lifecycle, RT loop, interaction state machine,
 # safety envelope, configuration) and the hardware composition root handctl.
+# The configuration reader on its own: what it needs is the YAML reader and
+# headers, so the fuzz preset (clang) builds it without the planner.
+add_library(firmware_config STATIC
+  src/config_parser.cpp
+  src/controller_config.cpp
+  src/key_names.cpp)
+target_include_directories(firmware_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/planner/online/include)
+target_link_libraries(firmware_config
+  PUBLIC hal planner_core planner_yaml
+  PRIVATE yaml-cpp hand_warnings)
+
 add_library(firmware STATIC
   src/barrett_hand_actuator.cpp
-  src/config_parser.cpp
   src/control_loop.cpp
   src/controller_assembly.cpp
-  src/controller_config.cpp
   src/controller_planner.cpp
   src/controller_report.cpp
   src/controller_session.cpp
   src/duration_histogram.cpp
   src/handctl_run.cpp
   src/interaction.cpp
-  src/key_names.cpp
   src/lifecycle.cpp
   src/log_format.cpp
   src/logger_thread.cpp
@@ -28,7 +37,8 @@ add_library(firmware STATIC
 target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(firmware
-  PUBLIC hal drivers planner_core planner_yaml planner_models planner_online Boost::headers
+  PUBLIC firmware_config hal drivers planner_core planner_yaml planner_models planner_online
+         Boost::headers
          Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE hand_cli yaml-cpp hand_warnings)
 

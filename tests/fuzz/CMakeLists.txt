@@ -1,6 +1,7 @@
 # Fuzz targets for the parsers of bytes from outside: the tracker's records,
 # the hand's CAN frames, cannelloni datagrams, SocketCAN error frames, the
-# text and evdev command inputs and grasp-tool's contacts JSON. libFuzzer binaries need clang and
+# text and evdev command inputs, handctl's configuration and grasp-tool's
+# contacts JSON. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
 # run under any compiler as a unit test on seeded random inputs.
 if(COMMAND hand_add_fuzzer)
@@ -28,6 +29,10 @@ if(COMMAND hand_add_fuzzer)
     SOURCES evdev_command_fuzz.cpp
     LIBRARIES drivers
     SEEDS seeds/evdev_command)
+  hand_add_fuzzer(controller_config_fuzzer
+    SOURCES controller_config_fuzz.cpp
+    LIBRARIES firmware_config
+    SEEDS seeds/controller_config)
   hand_add_fuzzer(contacts_json_fuzzer
     SOURCES contacts_json_fuzz.cpp
     LIBRARIES planner_quality
@@ -37,6 +42,7 @@ endif()
 hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
-    contacts_json_fuzz.cpp evdev_command_fuzz.cpp
-  LIBRARIES drivers planner_quality)
-target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT)
+    contacts_json_fuzz.cpp evdev_command_fuzz.cpp controller_config_fuzz.cpp
+  LIBRARIES drivers planner_quality firmware_config)
+target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT
+  HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

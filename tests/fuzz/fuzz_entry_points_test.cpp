@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <string>
 #include <string_view>
@@ -210,4 +211,60 @@ TEST(FuzzEntryPoints, EvdevCommandInputAccountsForEveryKeyPress) {
     }
     ASSERT_EQ(hand_fuzz::evdev_command_one_input(bytes.data(), bytes.size()), 0);
   }
+}
+
+TEST(FuzzEntryPoints, ControllerConfigReaderSurvivesMutatedConfigurations) {
+  // The shipped configuration, with values replaced, lines dropped or the
+  // text cut short: most mutants fail with a message, some still parse.
+  std::ifstream file(std::string(HAND_SOURCE_DIR) + "/firmware/config/handctl.yaml");
+  ASSERT_TRUE(file.good());
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(file, line);) {
+    lines.push_back(line);
+  }
+  ASSERT_GT(lines.size(), 20u);
+  std::mt19937 rng(kSeed + 7);
+  const char* values[] = {"0",
+                          "-1",
+                          "1e308",
+                          ".nan",
+                          ".inf",
+                          "x",
+                          "[]",
+                          "{}",
+                          "[1, 2]",
+                          "~",
+                          "999999999999999999999",
+                          "0.0001",
+                          "&a",
+                          "*a",
+                          "'"};
+  for (int i = 0; i < 300; ++i) {
+    std::string text;
+    for (const std::string& line : lines) {
+      const std::size_t colon = line.find(':');
+      if (rng() % 12 == 0) {
+        continue;  // a dropped line
+      }
+      if (colon != std::string::npos && rng() % 10 == 0) {
+        text += line.substr(0, colon + 1) + " " + values[rng() % 15] + "\n";
+      } else {
+        text += line + "\n";
+      }
+    }
+    if (i % 7 == 0) {
+      text.resize(rng() % (text.size() + 1));
+    }
+    ASSERT_EQ(hand_fuzz::controller_config_one_input(
+                  reinterpret_cast<const std::uint8_t*>(text.data()), text.size()),
+              0);
+  }
+  // The unchanged file parses (the property checks ran on a real config).
+  std::string whole;
+  for (const std::string& line : lines) {
+    whole += line + "\n";
+  }
+  ASSERT_EQ(hand_fuzz::controller_config_one_input(
+                reinterpret_cast<const std::uint8_t*>(whole.data()), whole.size()),
+            0);
 }
