@@ -26,7 +26,8 @@ function(hand_add_gtest name)
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-# hand_add_fuzzer(<name> SOURCES ... LIBRARIES ... [SEEDS <folder>])
+# hand_add_fuzzer(<name> SOURCES ... LIBRARIES ... [SEEDS <folder>]
+#                 [TIMEOUT_S <per-input limit, default 10>] [ENVIRONMENT VAR=value ...])
 # A libFuzzer target, built only in the host-fuzz preset (HAND_BUILD_FUZZERS,
 # clang). Its test fuzzes for a bounded 20 s (label fuzz); new inputs and any
 # crash reproducer go to the build tree, never into the SEEDS folder.
@@ -37,7 +38,10 @@ function(hand_add_fuzzer name)
   if(NOT HAND_BUILD_FUZZERS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "SEEDS" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "SEEDS;TIMEOUT_S" "SOURCES;LIBRARIES;ENVIRONMENT" ${ARGN})
+  if(NOT ARG_TIMEOUT_S)
+    set(ARG_TIMEOUT_S 10)
+  endif()
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "hand_add_fuzzer(${name}): no SOURCES given")
   endif()
@@ -57,9 +61,12 @@ function(hand_add_fuzzer name)
     list(APPEND corpora ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SEEDS})
   endif()
   add_test(NAME fuzz.${name}
-           COMMAND ${name} -max_total_time=20 -timeout=10 -rss_limit_mb=2048
+           COMMAND ${name} -max_total_time=20 -timeout=${ARG_TIMEOUT_S} -rss_limit_mb=2048
                    -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}. ${corpora})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 90)
+  if(ARG_ENVIRONMENT)
+    set_tests_properties(fuzz.${name} PROPERTIES ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
 endfunction()
 
 add_subdirectory(support)

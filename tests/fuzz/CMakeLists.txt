@@ -1,7 +1,7 @@
 # Fuzz targets for the parsers of bytes from outside: the tracker's records,
 # the hand's CAN frames, cannelloni datagrams, SocketCAN error frames, the
-# text and evdev command inputs, handctl's configuration and grasp-tool's
-# contacts JSON. libFuzzer binaries need clang and
+# text and evdev command inputs, handctl's configuration, hand descriptions,
+# mesh files and grasp-tool's contacts JSON. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
 # run under any compiler as a unit test on seeded random inputs.
 if(COMMAND hand_add_fuzzer)
@@ -33,6 +33,20 @@ if(COMMAND hand_add_fuzzer)
     SOURCES controller_config_fuzz.cpp
     LIBRARIES firmware_config
     SEEDS seeds/controller_config)
+  hand_add_fuzzer(hand_description_fuzzer
+    SOURCES hand_description_fuzz.cpp
+    LIBRARIES planner_models
+    SEEDS seeds/hand_description)
+  # Each input forks a child that reads the file first (mesh_loader.cpp), so
+  # this target runs at about 15 inputs per second. Assimp leaks on some
+  # malformed files (1.4 kB per file, at load time only, not ours to fix):
+  # leak detection is off for it. A hang is the child's 20 s limit.
+  hand_add_fuzzer(mesh_file_fuzzer
+    SOURCES mesh_file_fuzz.cpp
+    LIBRARIES planner_models
+    SEEDS seeds/mesh_file
+    TIMEOUT_S 30
+    ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
   hand_add_fuzzer(contacts_json_fuzzer
     SOURCES contacts_json_fuzz.cpp
     LIBRARIES planner_quality
@@ -43,6 +57,7 @@ hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
     contacts_json_fuzz.cpp evdev_command_fuzz.cpp controller_config_fuzz.cpp
-  LIBRARIES drivers planner_quality firmware_config)
+    hand_description_fuzz.cpp mesh_file_fuzz.cpp
+  LIBRARIES drivers planner_quality firmware_config planner_models)
 target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT
   HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -26,6 +28,20 @@ std::vector<std::uint8_t> random_bytes(std::mt19937& rng, std::size_t max_size) 
   std::vector<std::uint8_t> bytes(size_dist(rng));
   for (auto& byte : bytes) {
     byte = static_cast<std::uint8_t>(byte_dist(rng));
+  }
+  return bytes;
+}
+
+// A whole file (empty if unreadable), without iostreams (gcc 12 -O2 warns
+// of a null dereference inside istreambuf_iterator).
+std::vector<std::uint8_t> read_bytes(const std::string& path) {
+  std::vector<std::uint8_t> bytes;
+  if (std::FILE* file = std::fopen(path.c_str(), "rb"); file != nullptr) {
+    std::array<std::uint8_t, 4096> chunk{};
+    for (std::size_t got; (got = std::fread(chunk.data(), 1, chunk.size(), file)) > 0;) {
+      bytes.insert(bytes.end(), chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(got));
+    }
+    std::fclose(file);
   }
   return bytes;
 }
@@ -267,4 +283,43 @@ TEST(FuzzEntryPoints, ControllerConfigReaderSurvivesMutatedConfigurations) {
   ASSERT_EQ(hand_fuzz::controller_config_one_input(
                 reinterpret_cast<const std::uint8_t*>(whole.data()), whole.size()),
             0);
+}
+
+TEST(FuzzEntryPoints, HandDescriptionAndMeshReadersSurviveMutatedFiles) {
+  // The shipped Barrett description and the mesh seeds, with bytes changed
+  // or cut short; a few of each (every mesh read forks a checking child).
+  const std::vector<std::uint8_t> description_bytes =
+      read_bytes(std::string(HAND_SOURCE_DIR) + "/tests/fuzz/seeds/hand_description/barrett.yaml");
+  ASSERT_FALSE(description_bytes.empty());
+  const std::string description(description_bytes.begin(), description_bytes.end());
+  std::mt19937 rng(kSeed + 8);
+  for (int i = 0; i < 40; ++i) {
+    std::string text = description;
+    if (i % 3 == 0) {
+      text.resize(rng() % (text.size() + 1));
+    } else if (i > 0) {
+      for (int flips = 0; flips < 3; ++flips) {
+        text[rng() % text.size()] = "0-:[]{} x\n"[rng() % 10];
+      }
+    }
+    ASSERT_EQ(hand_fuzz::hand_description_one_input(
+                  reinterpret_cast<const std::uint8_t*>(text.data()), text.size()),
+              0);
+  }
+  for (const char* seed :
+       {"tetrahedron_obj", "tetrahedron_stl", "tetrahedron_off", "tetrahedron_ply"}) {
+    const std::vector<std::uint8_t> bytes =
+        read_bytes(std::string(HAND_SOURCE_DIR) + "/tests/fuzz/seeds/mesh_file/" + seed);
+    ASSERT_FALSE(bytes.empty()) << seed;
+    for (int i = 0; i < 6; ++i) {
+      std::vector<std::uint8_t> mutated = bytes;
+      if (i > 0) {
+        mutated[1 + rng() % (mutated.size() - 1)] = static_cast<std::uint8_t>(rng() % 256);
+      }
+      if (i == 5) {
+        mutated.resize(1 + rng() % mutated.size());
+      }
+      ASSERT_EQ(hand_fuzz::mesh_file_one_input(mutated.data(), mutated.size()), 0) << seed;
+    }
+  }
 }

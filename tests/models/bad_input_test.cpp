@@ -185,6 +185,23 @@ TEST_F(BadInput, MeshWithNoTriangles) {
   expect_error([&] { load_object(path); }, {"empty.obj"});
 }
 
+// Found by mesh_file_fuzz (tests/fuzz/seeds/mesh_file/assimp_*): Debian's
+// Assimp 5.2 never returned on this PLY header, and aborted (ai_assert in
+// its triangulation) on this OFF file, taking the process with it.
+TEST_F(BadInput, PlyHeaderWithoutAnEndIsRefusedBeforeAssimpSeesIt) {
+  const std::string path = write("unended.ply", "ply\nformat ascii 1.0\n0 0\n\nf 1 3 elem2\nf 1");
+  expect_error([&] { load_object(path); }, {"unended.ply", "PLY header line 3"});
+}
+
+TEST_F(BadInput, MeshThatCrashesAssimpIsAnErrorNotACrash) {
+  std::string off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1";
+  off += '\x01';
+  off += std::string(73, '\0');
+  off += " 3\n3 0 3 2\n3 1 2";
+  const std::string path = write("assert.off", off);
+  expect_error([&] { load_object(path); }, {"assert.off", "the reader (Assimp) crashed on it"});
+}
+
 TEST_F(BadInput, MeshWithNan) {
   TriangleMesh mesh;
   mesh.vertices_m = {Vector3(0, 0, 0), Vector3(std::nan(""), 0, 0), Vector3(0, 1, 0)};

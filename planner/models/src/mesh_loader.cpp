@@ -4,11 +4,19 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
+#include <cerrno>
+#include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace planner::models {
 namespace {
@@ -60,6 +68,127 @@ TriangleMesh weld(const TriangleMesh& raw) {
   return welded;
 }
 
+std::string lower_case(std::string text) {
+  for (char& c : text) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return text;
+}
+
+// Assimp 5.2's PLY reader never returns on some headers that do not end
+// (mesh_file_fuzz found a 41-byte file, "ply / format ascii 1.0 / 0 0 / ...",
+// that hung grasp-tool plan). So a file that is PLY, by its extension or by
+// its first bytes (Assimp also picks a reader by content), must have a whole
+// header in the format's own keywords before Assimp sees it.
+void check_ply_header(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::string line;
+  const auto next_line = [&]() -> bool {
+    if (!std::getline(file, line)) {
+      return false;
+    }
+    if (!line.empty() && line.back() == '\r') {
+      line.pop_back();
+    }
+    return true;
+  };
+  const bool named_ply = lower_case(std::filesystem::path(path).extension().string()) == ".ply";
+  if (!next_line() || line != "ply") {
+    if (named_ply) {
+      throw std::runtime_error(path + ": not a PLY file (its first line is not 'ply')");
+    }
+    return;  // not PLY
+  }
+  if (!next_line() || (line != "format ascii 1.0" && line != "format binary_little_endian 1.0" &&
+                       line != "format binary_big_endian 1.0")) {
+    throw std::runtime_error(path +
+                             ": PLY header: the second line must be 'format ascii 1.0' "
+                             "or a binary format 1.0");
+  }
+  constexpr int kMaxHeaderLines = 1000;
+  bool has_vertices = false;
+  for (int number = 3; number <= kMaxHeaderLines; ++number) {
+    if (!next_line()) {
+      throw std::runtime_error(path + ": PLY header has no 'end_header' line");
+    }
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header") {
+      if (!has_vertices) {
+        throw std::runtime_error(path + ": PLY header declares no 'element vertex'");
+      }
+      return;
+    }
+    if (keyword == "element") {
+      std::string name;
+      long long count = -1;
+      if (!(words >> name >> count) || count < 0) {
+        throw std::runtime_error(path + ": PLY header line " + std::to_string(number) +
+                                 ": 'element' needs a name and a count");
+      }
+      has_vertices = has_vertices || name == "vertex";
+    } else if (keyword != "property" && keyword != "comment" && keyword != "obj_info") {
+      throw std::runtime_error(path + ": PLY header line " + std::to_string(number) +
+                               ": unknown keyword '" + keyword + "'");
+    }
+  }
+  throw std::runtime_error(path + ": PLY header longer than " + std::to_string(kMaxHeaderLines) +
+                           " lines");
+}
+
+constexpr unsigned int kImportSteps = aiProcess_Triangulate | aiProcess_SortByPType;
+
+// Assimp aborts on some malformed files (an ai_assert in its triangulation
+// step on a 138-byte OFF file, found by mesh_file_fuzz) and may never
+// return on others, and neither can be caught in this process. So a mesh is
+// first read by a child process, with a time limit; only a file the child
+// read to the end is read here. Configuration time only (a fork per mesh,
+// about a millisecond). Where fork fails, the file is read here unguarded.
+void read_in_child_first(const std::string& path) {
+  const pid_t child = ::fork();
+  if (child < 0) {
+    return;
+  }
+  if (child == 0) {
+    // Die by the signal, whatever handlers the process had (a fuzzer's, a
+    // crash reporter's), so the parent sees the crash for what it is.
+    for (const int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) {
+      std::signal(signal_number, SIG_DFL);
+    }
+    Assimp::Importer importer;
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    const aiScene* scene = importer.ReadFile(path, kImportSteps);
+    ::_exit(scene != nullptr ? 0 : 1);
+  }
+  constexpr int kLimit_ms = 20'000;
+  int status = 0;
+  for (int waited_ms = 0;; ++waited_ms) {
+    const pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child) {
+      break;
+    }
+    if (done < 0 && errno != EINTR) {
+      return;  // not ours to wait for (a SIGCHLD handler took it): read here
+    }
+    if (waited_ms >= kLimit_ms) {
+      ::kill(child, SIGKILL);
+      ::waitpid(child, &status, 0);
+      throw std::runtime_error(path + ": cannot read mesh: the reader (Assimp) did not finish in " +
+                               std::to_string(kLimit_ms / 1000) + " s; is the file malformed?");
+    }
+    ::usleep(1000);
+  }
+  // Exit 0: read; 1: Assimp's own error, which the read below reports.
+  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 1)) {
+    const std::string how = WIFSIGNALED(status)
+                                ? "signal " + std::to_string(WTERMSIG(status))
+                                : "exit status " + std::to_string(WEXITSTATUS(status));
+    throw std::runtime_error(path + ": cannot read mesh: the reader (Assimp) crashed on it (" +
+                             how + "); is the file malformed?");
+  }
+}
+
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path, double scale) {
@@ -69,10 +198,12 @@ TriangleMesh load_mesh(const std::string& path, double scale) {
   if (!(scale > 0.0) || !std::isfinite(scale)) {
     throw std::runtime_error(path + ": mesh scale must be positive and finite");
   }
+  check_ply_header(path);
+  read_in_child_first(path);
   Assimp::Importer importer;
   // Assimp's Collada reader would otherwise rotate Z-up files to Y-up.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(path, kImportSteps);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::runtime_error(path + ": cannot read mesh: " + importer.GetErrorString());
   }
