@@ -1,13 +1,18 @@
 # A whole handsim session: the scenario and its scripted user, the hand rig
 # (devices + physics), and the runner that wires the real controller assembly
 # to them, with its report, replay and scene export.
+# The scenario reader on its own (the YAML reader and scenario.hpp), so the
+# fuzz preset (clang) builds it without the planner.
+add_library(sim_scenario STATIC src/scenario_loader.cpp)
+target_include_directories(sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sim_scenario PUBLIC planner_yaml PRIVATE yaml-cpp hand_warnings)
+
 add_library(sim_session STATIC
   src/barrett_hand_rig.cpp
   src/controller_log_view.cpp
   src/motor_hand_rig.cpp
   src/pucks_scenario.cpp
   src/replay_writer.cpp
-  src/scenario_loader.cpp
   src/scene_export.cpp
   src/scripted_user.cpp
   src/session_config.cpp
@@ -23,6 +28,6 @@ target_include_directories(sim_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(sim_session PRIVATE
   HAND_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
 target_link_libraries(sim_session
-  PUBLIC sim_devices sim_physics firmware drivers planner_online planner_closing planner_models
-         planner_yaml
+  PUBLIC sim_scenario sim_devices sim_physics firmware drivers planner_online planner_closing
+         planner_models planner_yaml
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

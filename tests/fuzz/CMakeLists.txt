@@ -1,7 +1,7 @@
 # Fuzz targets for the parsers of bytes from outside: the tracker's records,
 # the hand's CAN frames, cannelloni datagrams, SocketCAN error frames, the
-# text and evdev command inputs, handctl's configuration, hand descriptions,
-# mesh files and grasp-tool's contacts JSON. libFuzzer binaries need clang and
+# text and evdev command inputs, handctl's configuration, handsim's
+# scenarios, hand descriptions, mesh files and grasp-tool's contacts JSON. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
 # run under any compiler as a unit test on seeded random inputs.
 if(COMMAND hand_add_fuzzer)
@@ -47,6 +47,10 @@ if(COMMAND hand_add_fuzzer)
     SEEDS seeds/mesh_file
     TIMEOUT_S 30
     ENVIRONMENT ASAN_OPTIONS=detect_leaks=0)
+  hand_add_fuzzer(scenario_fuzzer
+    SOURCES scenario_fuzz.cpp
+    LIBRARIES sim_scenario
+    SEEDS seeds/scenario)
   hand_add_fuzzer(contacts_json_fuzzer
     SOURCES contacts_json_fuzz.cpp
     LIBRARIES planner_quality
@@ -57,7 +61,7 @@ hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
     contacts_json_fuzz.cpp evdev_command_fuzz.cpp controller_config_fuzz.cpp
-    hand_description_fuzz.cpp mesh_file_fuzz.cpp
-  LIBRARIES drivers planner_quality firmware_config planner_models)
+    hand_description_fuzz.cpp mesh_file_fuzz.cpp scenario_fuzz.cpp
+  LIBRARIES drivers planner_quality firmware_config planner_models sim_scenario)
 target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT
   HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

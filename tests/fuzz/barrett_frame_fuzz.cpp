@@ -9,15 +9,10 @@
 #include "drivers/barrett/frame_codec.hpp"
 #include "drivers/barrett/hand_link.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition) {
-  if (!condition) {
-    std::abort();
-  }
-}
 
 // Frame from 11 bytes: id (2), flags/dlc (1), data (8).
 hal::CanFrame frame_from(const std::uint8_t* bytes) {

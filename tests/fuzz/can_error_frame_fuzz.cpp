@@ -12,16 +12,10 @@
 
 #include "drivers/linux/socketcan_error_frames.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition, int line = __builtin_LINE()) {
-  if (!condition) {
-    std::fprintf(stderr, "can_error_frame_fuzz: check at line %d failed\n", line);
-    std::abort();
-  }
-}
 
 // linux/can/error.h (../shared/reference/devices.md): error classes, and the
 // controller's passive bits in data[1].

@@ -11,15 +11,10 @@
 
 #include "drivers/linux/cannelloni_udp_can_bus.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition) {
-  if (!condition) {
-    std::abort();
-  }
-}
 
 bool same_frame(const hal::CanFrame& a, const hal::CanFrame& b) {
   if (a.id != b.id || a.dlc != b.dlc || a.extended != b.extended || a.remote != b.remote) {

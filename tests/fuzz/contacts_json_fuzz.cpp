@@ -11,18 +11,12 @@
 #include <string_view>
 
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 #include "planner/quality/contacts_json.hpp"
 #include "planner/quality/grasp_quality.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition, int line = __builtin_LINE()) {
-  if (!condition) {
-    std::fprintf(stderr, "contacts_json_fuzz: check at line %d failed\n", line);
-    std::abort();
-  }
-}
 
 bool finite(const planner::Vector3& v) {
   return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());

@@ -12,16 +12,10 @@
 
 #include "firmware/config_parser.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition, int line = __builtin_LINE()) {
-  if (!condition) {
-    std::fprintf(stderr, "controller_config_fuzz: check at line %d failed\n", line);
-    std::abort();
-  }
-}
 
 bool positive(double value) {
   return std::isfinite(value) && value > 0.0;

@@ -17,36 +17,18 @@
 #include "drivers/linux/evdev_command_input.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
-namespace {
-
-void check(bool condition, int line = __builtin_LINE()) {
-  if (!condition) {
-    std::fprintf(stderr, "evdev_command_fuzz: check at line %d failed\n", line);
-    std::abort();
-  }
-}
-
-}  // namespace
-
 int evdev_command_one_input(const std::uint8_t* data, std::size_t size) {
-  if (size > 60000) {  // a pipe holds 64 KiB; the input is written whole first
+  if (size > kMaxPipedInput) {  // a pipe holds 64 KiB; the input is written whole first
     return 0;
   }
-  int fds[2] = {-1, -1};
-  check(::pipe(fds) == 0);
-  std::size_t written = 0;
-  while (written < size) {
-    const ssize_t n = ::write(fds[1], data + written, size - written);
-    check(n > 0);
-    written += static_cast<std::size_t>(n);
-  }
-  ::close(fds[1]);
+  const int read_fd = pipe_holding(data, size);
   const drivers::PosixClock clock;
   const drivers::KeyMap key_map = drivers::default_key_map();
   drivers::EvdevCommandInput input(clock, key_map);
-  input.adopt_fd(fds[0]);  // closed by the input
+  input.adopt_fd(read_fd);  // closed by the input
   std::vector<hal::UserCommand> received;
   // Each poll reads at most 8 records: bounded, whatever the input.
   for (std::size_t polls = 0; polls < size / 8 + 16; ++polls) {

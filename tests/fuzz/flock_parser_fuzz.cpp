@@ -10,18 +10,9 @@
 #include "drivers/flock/pose_conversion.hpp"
 #include "drivers/flock/record_parser.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
-namespace {
-
-void check(bool condition) {
-  if (!condition) {
-    std::abort();
-  }
-}
-
-}  // namespace
-
 int flock_parser_one_input(const std::uint8_t* data, std::size_t size) {
   if (size < 1) {
     return 0;

@@ -18,5 +18,6 @@ int evdev_command_one_input(const std::uint8_t* data, std::size_t size);
 int controller_config_one_input(const std::uint8_t* data, std::size_t size);
 int hand_description_one_input(const std::uint8_t* data, std::size_t size);
 int mesh_file_one_input(const std::uint8_t* data, std::size_t size);
+int scenario_one_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace hand_fuzz

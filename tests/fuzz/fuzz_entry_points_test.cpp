@@ -323,3 +323,30 @@ TEST(FuzzEntryPoints, HandDescriptionAndMeshReadersSurviveMutatedFiles) {
     }
   }
 }
+
+TEST(FuzzEntryPoints, ScenarioReaderSurvivesMutatedScenarios) {
+  std::mt19937 rng(kSeed + 9);
+  const char* values[] = {"0", "-1", "1e308", ".nan", ".inf", "x", "[]", "{}", "[1, 2]", "~", "4"};
+  for (const char* seed : {"fault_bus_off.yaml", "fault_tracker_noise.yaml", "barrett_mug.yaml"}) {
+    const std::vector<std::uint8_t> bytes =
+        read_bytes(std::string(HAND_SOURCE_DIR) + "/tests/fuzz/seeds/scenario/" + seed);
+    ASSERT_FALSE(bytes.empty()) << seed;
+    const std::string original(bytes.begin(), bytes.end());
+    for (int i = 0; i < 60; ++i) {
+      std::string text = original;
+      if (i > 0) {
+        // Replace what follows one colon with another value.
+        const std::size_t colon = text.find(':', rng() % text.size());
+        if (colon != std::string::npos) {
+          const std::size_t end = text.find('\n', colon);
+          text.replace(colon + 1, (end == std::string::npos ? text.size() : end) - colon - 1,
+                       std::string(" ") + values[rng() % 11]);
+        }
+      }
+      ASSERT_EQ(hand_fuzz::scenario_one_input(reinterpret_cast<const std::uint8_t*>(text.data()),
+                                              text.size()),
+                0)
+          << seed;
+    }
+  }
+}

@@ -18,17 +18,11 @@
 #include <vector>
 
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 #include "planner/models/hand_loader.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition, int line = __builtin_LINE()) {
-  if (!condition) {
-    std::fprintf(stderr, "hand_description_fuzz: check at line %d failed\n", line);
-    std::abort();
-  }
-}
 
 // A folder of this process's own with the URDF the descriptions name.
 const std::filesystem::path& work_folder() {

@@ -16,20 +16,10 @@
 #include <string>
 
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 #include "planner/models/mesh_loader.hpp"
 
 namespace hand_fuzz {
-namespace {
-
-void check(bool condition, int line = __builtin_LINE()) {
-  if (!condition) {
-    std::fprintf(stderr, "mesh_file_fuzz: check at line %d failed\n", line);
-    std::abort();
-  }
-}
-
-}  // namespace
-
 int mesh_file_one_input(const std::uint8_t* data, std::size_t size) {
   if (size < 1) {
     return 0;

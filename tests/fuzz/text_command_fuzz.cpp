@@ -15,15 +15,10 @@
 #include "drivers/linux/posix_clock.hpp"
 #include "drivers/linux/text_command_input.hpp"
 #include "fuzz_entry_points.hpp"
+#include "fuzz_support.hpp"
 
 namespace hand_fuzz {
 namespace {
-
-void check(bool condition) {
-  if (!condition) {
-    std::abort();
-  }
-}
 
 struct Expected {
   std::vector<hal::UserCommand> commands;
@@ -82,20 +77,12 @@ Expected split_lines(std::string_view stream) {
 
 int text_command_one_input(const std::uint8_t* data, std::size_t size) {
   // A pipe holds 64 KiB; the input is written whole before it is read.
-  if (size > 60000) {
+  if (size > kMaxPipedInput) {
     return 0;
   }
-  int fds[2] = {-1, -1};
-  check(::pipe(fds) == 0);
-  std::size_t written = 0;
-  while (written < size) {
-    const ssize_t n = ::write(fds[1], data + written, size - written);
-    check(n > 0);
-    written += static_cast<std::size_t>(n);
-  }
-  ::close(fds[1]);
+  const int read_fd = pipe_holding(data, size);
   const drivers::PosixClock clock;
-  drivers::TextCommandInput input(clock, fds[0]);
+  drivers::TextCommandInput input(clock, read_fd);
   std::vector<hal::UserCommand> received;
   hal::Status status = hal::Status::ok;
   // Each poll reads at most 1 KiB: bounded, whatever the input.
@@ -108,7 +95,7 @@ int text_command_one_input(const std::uint8_t* data, std::size_t size) {
       received.push_back(event.command);
     }
   }
-  ::close(fds[0]);
+  ::close(read_fd);
   check(status == hal::Status::closed);
   const Expected expected =
       split_lines(std::string_view(reinterpret_cast<const char*>(data), size));

@@ -175,6 +175,15 @@ TEST(CheckedYamlDirection, TheZeroVectorIsRefusedAndOthersAreKeptAsWritten) {
   expect_error([&] { root["nan"].direction(); }, 3, "nan[1]", "must be a finite number");
 }
 
+TEST(CheckedYamlDirection, ADirectionWithoutAFiniteLengthIsRefused) {
+  // Each component finite, the length (its square overflows) not:
+  // normalised, such a direction is NaN or zero.
+  const Value root = doc("huge: [1e308, 1e308, 0]\nlong: [1e200, 0, 0]\nbig: [1e150, 0, 0]\n");
+  expect_error([&] { root["huge"].direction(); }, 1, "huge", "finite length");
+  expect_error([&] { root["long"].direction(); }, 2, "long", "finite length");
+  EXPECT_EQ(root["big"].direction(), planner::Vector3(1e150, 0, 0));
+}
+
 TEST(CheckedYamlPose, BothKeysAreOptionalAndDefaultToZero) {
   const Value root = doc("a: {}\nb: {xyz: [1, 2, 3]}\nc: {rpy: [0, 0, 1.5707963267948966]}\n");
   EXPECT_TRUE(root["a"].pose().isApprox(planner::Pose::Identity()));

@@ -282,6 +282,12 @@ Vector3 Value::direction() const {
   if (value.norm() < 1e-9) {
     fail("must be a direction, got the zero vector");
   }
+  // [1e308, 1e308, 0] or [1e200, 0, 0] has no finite length as computed
+  // (the squares overflow): normalised, it is NaN or zero. Found while
+  // writing scenario_fuzz's properties: accepted as an approach direction.
+  if (!std::isfinite(value.norm())) {
+    fail("must be a direction of finite length");
+  }
   return value;
 }
 
