@@ -63,14 +63,7 @@ int evdev_command_one_input(const std::uint8_t* data, std::size_t size) {
   check(counters.unmapped_keys == unmapped);
   check(counters.short_reads == (size % sizeof(input_event) != 0 ? 1u : 0u));
   check(received.size() + counters.dropped_commands == expected.size());
-  std::size_t next = 0;
-  for (const hal::UserCommand command : received) {
-    while (next < expected.size() && expected[next] != command) {
-      ++next;
-    }
-    check(next < expected.size());
-    ++next;
-  }
+  check_in_order_subset(received, expected);
   return 0;
 }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 namespace hand_fuzz {
 
@@ -37,6 +38,20 @@ inline int pipe_holding(const std::uint8_t* data, std::size_t size) {
   }
   ::close(fds[1]);
   return fds[0];
+}
+
+// `received` is `expected` in order with some left out (what a full queue
+// dropped), nothing added.
+template <typename T>
+void check_in_order_subset(const std::vector<T>& received, const std::vector<T>& expected) {
+  std::size_t next = 0;
+  for (const T& item : received) {
+    while (next < expected.size() && expected[next] != item) {
+      ++next;
+    }
+    check(next < expected.size());
+    ++next;
+  }
 }
 
 }  // namespace hand_fuzz

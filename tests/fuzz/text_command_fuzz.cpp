@@ -106,14 +106,7 @@ int text_command_one_input(const std::uint8_t* data, std::size_t size) {
   check(counters.overlong_lines == expected.overlong);
   check(received.size() + counters.dropped_commands == counters.commands);
   // What came out is the commands in order, less the dropped ones.
-  std::size_t next = 0;
-  for (const hal::UserCommand command : received) {
-    while (next < expected.commands.size() && expected.commands[next] != command) {
-      ++next;
-    }
-    check(next < expected.commands.size());
-    ++next;
-  }
+  check_in_order_subset(received, expected.commands);
   return 0;
 }
 
