@@ -1,7 +1,8 @@
 # Fuzz targets for the parsers of bytes from outside: the tracker's records,
 # the hand's CAN frames, cannelloni datagrams, SocketCAN error frames, the
 # text and evdev command inputs, handctl's configuration, handsim's
-# scenarios, hand descriptions, mesh files and grasp-tool's contacts JSON. libFuzzer binaries need clang and
+# scenarios, hand descriptions, URDF files, mesh files and grasp-tool's
+# contacts JSON. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
 # run under any compiler as a unit test on seeded random inputs.
 if(COMMAND hand_add_fuzzer)
@@ -41,6 +42,10 @@ if(COMMAND hand_add_fuzzer)
   # this target runs at about 15 inputs per second. Assimp leaks on some
   # malformed files (1.4 kB per file, at load time only, not ours to fix):
   # leak detection is off for it. A hang is the child's 20 s limit.
+  hand_add_fuzzer(urdf_fuzzer
+    SOURCES urdf_fuzz.cpp
+    LIBRARIES planner_models
+    SEEDS seeds/urdf)
   hand_add_fuzzer(mesh_file_fuzzer
     SOURCES mesh_file_fuzz.cpp
     LIBRARIES planner_models
@@ -61,7 +66,7 @@ hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
     contacts_json_fuzz.cpp evdev_command_fuzz.cpp controller_config_fuzz.cpp
-    hand_description_fuzz.cpp mesh_file_fuzz.cpp scenario_fuzz.cpp
+    hand_description_fuzz.cpp mesh_file_fuzz.cpp scenario_fuzz.cpp urdf_fuzz.cpp
   LIBRARIES drivers planner_quality firmware_config planner_models sim_scenario)
 target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT
   HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,5 +19,6 @@ int controller_config_one_input(const std::uint8_t* data, std::size_t size);
 int hand_description_one_input(const std::uint8_t* data, std::size_t size);
 int mesh_file_one_input(const std::uint8_t* data, std::size_t size);
 int scenario_one_input(const std::uint8_t* data, std::size_t size);
+int urdf_one_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace hand_fuzz

@@ -350,3 +350,21 @@ TEST(FuzzEntryPoints, ScenarioReaderSurvivesMutatedScenarios) {
     }
   }
 }
+
+TEST(FuzzEntryPoints, UrdfReaderSurvivesMutatedUrdfs) {
+  const std::vector<std::uint8_t> bytes =
+      read_bytes(std::string(HAND_SOURCE_DIR) + "/tests/fuzz/seeds/urdf/barrett.urdf");
+  ASSERT_FALSE(bytes.empty());
+  std::mt19937 rng(kSeed + 10);
+  for (int i = 0; i < 60; ++i) {
+    std::vector<std::uint8_t> mutated = bytes;
+    if (i % 3 == 0) {
+      mutated.resize(rng() % (mutated.size() + 1));
+    } else if (i > 0) {
+      for (int flips = 0; flips < 4; ++flips) {
+        mutated[rng() % mutated.size()] = static_cast<std::uint8_t>("0-.e<>/\" x"[rng() % 10]);
+      }
+    }
+    ASSERT_EQ(hand_fuzz::urdf_one_input(mutated.data(), mutated.size()), 0);
+  }
+}
