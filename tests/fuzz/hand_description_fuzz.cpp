@@ -20,6 +20,7 @@
 #include "fuzz_entry_points.hpp"
 #include "fuzz_support.hpp"
 #include "planner/models/hand_loader.hpp"
+#include "usable_hand.hpp"
 
 namespace hand_fuzz {
 namespace {
@@ -56,21 +57,7 @@ int hand_description_one_input(const std::uint8_t* data, std::size_t size) {
     return 0;
   }
   check(hand->dof_count() >= 1);
-  for (const planner::models::Dof& dof : hand->dofs()) {
-    check(std::isfinite(dof.lower) && std::isfinite(dof.upper) && dof.lower <= dof.upper);
-  }
-  std::vector<planner::Pose> X_HandLink(hand->link_count());
-  for (const double fraction : {0.0, 0.5, 1.0}) {
-    std::vector<double> dofs;
-    for (const planner::models::Dof& dof : hand->dofs()) {
-      dofs.push_back(dof.lower + fraction * (dof.upper - dof.lower));
-    }
-    if (hand->forward_kinematics(dofs, planner::Pose::Identity(), X_HandLink)) {
-      for (const planner::Pose& pose : X_HandLink) {
-        check(pose.matrix().allFinite());
-      }
-    }
-  }
+  check_usable_hand(*hand);
   return 0;
 }
 
