@@ -7,8 +7,13 @@
 # (executions, edges covered, peak memory). A crash leaves its input in
 # build/host-fuzz/campaigns/TARGET/ and the script fails: add that input to
 # tests/fuzz/seeds/<target>/ once fixed, as a regression seed.
+# Each input may take 30 s (the mesh target's child read has a 20 s limit).
+# The environment passes through: mesh_file_fuzzer wants
+# ASAN_OPTIONS=detect_leaks=0, as its CI test sets (Assimp leaks on some
+# malformed files).
 #   usage: toolchain/fuzz-campaign.sh TARGET SECONDS [JOBS]
 #   e.g.   toolchain/fuzz-campaign.sh cannelloni_datagram_fuzzer 3600
+#          ASAN_OPTIONS=detect_leaks=0 toolchain/fuzz-campaign.sh mesh_file_fuzzer 3600
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 2 ] || ! [[ $2 =~ ^[0-9]+$ ]]; then
@@ -34,5 +39,5 @@ parallel=()
 # Several jobs: libFuzzer forks them and writes each one's log to fuzz-N.log.
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
 echo "fuzz-campaign: $target for $seconds s ($jobs job(s)), corpus $work/corpus"
-"build/host-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+"build/host-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
   -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$work/" "${corpora[@]}"

@@ -130,8 +130,8 @@ struct LiftTest::World {
   // simple space's geom list (a moved geom goes to its front), which orders
   // the contacts: runs of a reused test differ from a fresh test's in the
   // last bits (microns on lift_test_test.cpp's grasps), which can tip a
-  // grasp at a limit (the bench: 4 of 160 first-shown grasps held by the
-  // planner's check dropped in the bench's own LiftTest).
+  // grasp at a limit (the bench at dddb4fa, seeds on: 3 of 157 first-shown
+  // grasps held by the planner's check dropped in the bench's own LiftTest).
   void forget_history() noexcept;
   void collide_measuring() noexcept;
   void step(double time_step_s) noexcept;

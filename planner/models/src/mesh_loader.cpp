@@ -137,14 +137,21 @@ void check_ply_header(const std::string& path) {
                            " lines");
 }
 
-constexpr unsigned int kImportSteps = aiProcess_Triangulate | aiProcess_SortByPType;
+// The one way this project asks Assimp for a scene (the child's check and
+// the read proper must see the same file the same way).
+const aiScene* import_scene(Assimp::Importer& importer, const std::string& path) {
+  // Assimp's Collada reader would otherwise rotate Z-up files to Y-up.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  return importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+}
 
 // Assimp aborts on some malformed files (an ai_assert in its triangulation
 // step on a 138-byte OFF file, found by mesh_file_fuzz) and may never
 // return on others, and neither can be caught in this process. So a mesh is
 // first read by a child process, with a time limit; only a file the child
-// read to the end is read here. Configuration time only (a fork per mesh,
-// about a millisecond). Where fork fails, the file is read here unguarded.
+// read to the end is read here. Configuration time only: a fork and a
+// second read of each mesh (their cost is not measured). Where fork fails,
+// the file is read here unguarded.
 void read_in_child_first(const std::string& path) {
   const pid_t child = ::fork();
   if (child < 0) {
@@ -157,9 +164,7 @@ void read_in_child_first(const std::string& path) {
       std::signal(signal_number, SIG_DFL);
     }
     Assimp::Importer importer;
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const aiScene* scene = importer.ReadFile(path, kImportSteps);
-    ::_exit(scene != nullptr ? 0 : 1);
+    ::_exit(import_scene(importer, path) != nullptr ? 0 : 1);
   }
   constexpr int kLimit_ms = 20'000;
   int status = 0;
@@ -201,9 +206,7 @@ TriangleMesh load_mesh(const std::string& path, double scale) {
   check_ply_header(path);
   read_in_child_first(path);
   Assimp::Importer importer;
-  // Assimp's Collada reader would otherwise rotate Z-up files to Y-up.
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, kImportSteps);
+  const aiScene* scene = import_scene(importer, path);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw std::runtime_error(path + ": cannot read mesh: " + importer.GetErrorString());
   }

@@ -50,8 +50,8 @@ struct GraspRefinementConfig {
 // planner asks for it on the best-ranked solution not yet checked
 // (OnlinePlannerConfig::hold_check), and the tester lift-tests it
 // (closing::LiftTest, the physics the simulator judges a session's grasp
-// by) on its own thread. One lift test takes a median 0.12-0.14 s of CPU on
-// the bench machine (8-700 ms over lift_diagnostic's 42 Barrett grasps) against
+// by) on its own thread. One lift test takes a median 0.14 s of CPU on the
+// bench machine (9-700 ms over lift_diagnostic's 42 Barrett grasps, dddb4fa) against
 // ~0.3 ms per closing, so it is run only on grasps about to be shown, never
 // on every accepted one.
 struct HoldCheckConfig {
