@@ -99,6 +99,7 @@ void ControlLoop::run_cycle(hal::TimeNs now_ns) noexcept {
   telemetry_.tracker_ok = tracker_ok_;
   telemetry_.tracker = ports_.tracker.counters();
   telemetry_.rejected_targets = envelope_.rejected_targets();
+  telemetry_.rejected_solutions = interaction_.rejected_solutions();
   ports_.telemetry.write(telemetry_);
 }
 

@@ -165,6 +165,7 @@ ControllerReport ControllerAssembly::live_report() const {
   r.close_refused = telemetry.close_refused;
   r.last_close_latency_ns = telemetry.last_close_latency_ns;
   r.rejected_targets = telemetry.rejected_targets;
+  r.rejected_solutions = telemetry.rejected_solutions;
   r.recoveries = telemetry.recoveries;
   r.recoveries_refused = telemetry.recoveries_refused;
   r.solutions_seen_by_loop = telemetry.solution_count;

@@ -21,6 +21,8 @@ InteractionParams ControllerConfig::interaction_params() const noexcept {
   for (std::size_t dof = 0; dof < params.dof_count; ++dof) {
     params.open_posture_rad[dof] = dofs[dof].open_rad;
     params.opens_with_distance[dof] = dofs[dof].opens_with_distance;
+    params.selection.min_rad[dof] = dofs[dof].limits.min_rad;
+    params.selection.max_rad[dof] = dofs[dof].limits.max_rad;
   }
   params.close_torque_nm = close_torque_nm;
   return params;

@@ -137,13 +137,26 @@ void ControllerPlanner::run_deterministic_slice() noexcept {
   planner_->run_deterministic_slice();
 }
 
-bool ControllerPlanner::relay_newest(planner::online::SolutionSnapshot& seen) noexcept {
+bool ControllerPlanner::take_newest(planner::online::SolutionSnapshot& seen) noexcept {
   const planner::online::SolutionSnapshot* fresh = snapshot_box_->read();
   if (loop_box_ == nullptr || fresh == nullptr || fresh->sequence == seen.sequence) {
     return false;
   }
   seen = *fresh;
-  loop_box_->write(seen);
+  return true;
+}
+
+void ControllerPlanner::relay_to_loop(const planner::online::SolutionSnapshot& snapshot) noexcept {
+  if (loop_box_ != nullptr) {
+    loop_box_->write(snapshot);
+  }
+}
+
+bool ControllerPlanner::relay_newest(planner::online::SolutionSnapshot& seen) noexcept {
+  if (!take_newest(seen)) {
+    return false;
+  }
+  relay_to_loop(seen);
   return true;
 }
 

@@ -38,6 +38,7 @@ nlohmann::json controller_report_json(const ControllerReport& r) {
                           {"close_refused", r.close_refused},
                           {"last_close_latency_ns", r.last_close_latency_ns},
                           {"rejected_targets", r.rejected_targets},
+                          {"rejected_solutions", r.rejected_solutions},
                           {"recoveries", r.recoveries},
                           {"recoveries_refused", r.recoveries_refused}};
   const planner::online::PlannerCountersSnapshot& p = r.planner.pipeline;

@@ -14,18 +14,32 @@ ApproachDistance approach_distance(const planner::Pose& X_ObjectHandNow,
       {params.angle_scale_rad, params.lateral_scale_m});
 }
 
-bool solution_is_usable(const planner::online::GraspSolution& solution,
-                        std::size_t hand_dof_count) noexcept {
-  if (solution.dof_count != hand_dof_count || hand_dof_count > planner::online::kMaxSolutionDofs) {
+bool solution_is_usable(const planner::online::GraspSolution& solution, std::size_t hand_dof_count,
+                        const SelectionParams& params) noexcept {
+  constexpr double kRangeTolerance_rad = 1e-6;
+  constexpr double kRotationTolerance = 1e-6;
+  if (solution.dof_count != hand_dof_count || hand_dof_count > planner::online::kMaxSolutionDofs ||
+      hand_dof_count > kMaxHandDofs) {
     return false;
   }
   for (std::size_t dof = 0; dof < hand_dof_count; ++dof) {
-    if (!std::isfinite(solution.pregrasp_dofs_rad[dof])) {
-      return false;
+    for (const double value : {solution.pregrasp_dofs_rad[dof], solution.closed_dofs_rad[dof]}) {
+      // NaN fails both comparisons' negation: it is not inside any range.
+      if (!(value >= params.min_rad[dof] - kRangeTolerance_rad &&
+            value <= params.max_rad[dof] + kRangeTolerance_rad)) {
+        return false;
+      }
     }
   }
-  return std::all_of(solution.X_ObjectHand.begin(), solution.X_ObjectHand.end(),
-                     [](double value) { return std::isfinite(value); });
+  if (!std::all_of(solution.X_ObjectHand.begin(), solution.X_ObjectHand.end(),
+                   [](double value) { return std::isfinite(value); })) {
+    return false;
+  }
+  const planner::Pose pose = planner::from_row_major(solution.X_ObjectHand);
+  const planner::Matrix3 rotation = pose.linear();
+  return (rotation.transpose() * rotation - planner::Matrix3::Identity()).cwiseAbs().maxCoeff() <=
+             kRotationTolerance &&
+         rotation.determinant() > 0.0;
 }
 
 std::optional<Selection> SolutionSelector::select(const planner::online::SolutionSnapshot& snapshot,
@@ -34,9 +48,12 @@ std::optional<Selection> SolutionSelector::select(const planner::online::Solutio
       std::min<std::size_t>(snapshot.solution_count, planner::online::kMaxSolutions);
   std::optional<Selection> best;
   std::optional<Selection> current;
+  const bool new_snapshot = counted_sequence_ != snapshot.sequence;
+  counted_sequence_ = snapshot.sequence;
   for (std::size_t index = 0; index < count; ++index) {
     const planner::online::GraspSolution& solution = snapshot.solutions[index];
-    if (!solution_is_usable(solution, hand_dof_count_)) {
+    if (!solution_is_usable(solution, hand_dof_count_, params_)) {
+      rejected_solutions_ += new_snapshot ? 1 : 0;
       continue;
     }
     const ApproachDistance distance =

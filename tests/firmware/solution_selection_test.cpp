@@ -106,3 +106,48 @@ TEST(SolutionSelector, IgnoresUnusableSolutions) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SolutionSelector, IgnoresPosturesOutsideTheJointRangesAndPosesThatAreNotRotations) {
+  firmware::SelectionParams params;
+  for (std::size_t dof = 0; dof < 4; ++dof) {
+    params.min_rad[dof] = 0.0;
+    params.max_rad[dof] = 2.0;
+  }
+  auto inside = solution_at(1, 0, 0, 0, 0.9, {});
+  inside.pregrasp_dofs_rad = {0.0, 1.0, 2.0, 2.0 + 1e-7};  // rounding is allowed
+  inside.closed_dofs_rad = inside.pregrasp_dofs_rad;
+  EXPECT_TRUE(firmware::solution_is_usable(inside, 4, params));
+
+  auto past_limit = inside;
+  past_limit.pregrasp_dofs_rad[2] = 2.01;
+  EXPECT_FALSE(firmware::solution_is_usable(past_limit, 4, params));
+  auto closed_below = inside;
+  closed_below.closed_dofs_rad[0] = -0.01;
+  EXPECT_FALSE(firmware::solution_is_usable(closed_below, 4, params));
+  auto huge = inside;
+  huge.pregrasp_dofs_rad[1] = 1e300;
+  EXPECT_FALSE(firmware::solution_is_usable(huge, 4, params));
+  auto scaled = inside;
+  scaled.X_ObjectHand[0] = 2.0;  // not a rotation
+  EXPECT_FALSE(firmware::solution_is_usable(scaled, 4, params));
+  auto mirrored = inside;
+  mirrored.X_ObjectHand[0] = -1.0;  // orthonormal, determinant -1
+  EXPECT_FALSE(firmware::solution_is_usable(mirrored, 4, params));
+
+  firmware::SolutionSelector selector(params, 4);
+  auto snapshot = snapshot_of({past_limit, huge, inside});
+  snapshot.sequence = 1;
+  const auto chosen = selector.select(snapshot, hand_at(0, 0, -0.1));
+  ASSERT_TRUE(chosen.has_value());
+  EXPECT_EQ(chosen->solution_id, 1U);
+  EXPECT_EQ(selector.rejected_solutions(), 2U);
+  (void)selector.select(snapshot, hand_at(0, 0, -0.1));  // the same snapshot again
+  EXPECT_EQ(selector.rejected_solutions(), 2U);
+  snapshot.sequence = 2;
+  (void)selector.select(snapshot, hand_at(0, 0, -0.1));
+  EXPECT_EQ(selector.rejected_solutions(), 4U);
+}
+
+}  // namespace

@@ -77,6 +77,12 @@ class ControllerPlanner final : public PlannerService {
   // `seen` and the loop's box if it is newer than `seen`; true if it was.
   // \note real-time safe
   bool relay_newest(planner::online::SolutionSnapshot& seen) noexcept;
+  // The two halves of relay_newest(), for a simulator that injects faults
+  // between the planner and the loop: the newest snapshot into `seen` if it
+  // is newer (true), and any snapshot into the loop's box.
+  // \note real-time safe
+  bool take_newest(planner::online::SolutionSnapshot& seen) noexcept;
+  void relay_to_loop(const planner::online::SolutionSnapshot& snapshot) noexcept;
   void stop() noexcept override;
   bool running() const noexcept;
 

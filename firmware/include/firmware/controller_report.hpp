@@ -41,6 +41,7 @@ struct ControllerReport {
   std::uint64_t close_refused = 0;
   std::int64_t last_close_latency_ns = -1;
   std::uint64_t rejected_targets = 0;
+  std::uint64_t rejected_solutions = 0;
   std::uint64_t recoveries = 0;
   std::uint64_t recoveries_refused = 0;
 

@@ -69,6 +69,9 @@ class InteractionStateMachine {
   InteractionOutputs step(const InteractionInputs& inputs) noexcept;
 
   InteractionState state() const noexcept { return state_; }
+  // Planner solutions not followed because they were unusable (see
+  // solution_is_usable), once per snapshot.
+  std::uint64_t rejected_solutions() const noexcept { return selector_.rejected_solutions(); }
 
  private:
   void fill_open_posture(std::span<const double> setpoint, HandCommand& command) const noexcept;

@@ -4,15 +4,26 @@
 // the choice does not flicker. Solutions beyond max_distance are dropped.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
+#include "firmware/hand_limits.hpp"
 #include "planner/core/pose.hpp"
 #include "planner/online/approach_distance.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
+
+namespace detail {
+constexpr std::array<double, kMaxHandDofs> filled(double value) noexcept {
+  std::array<double, kMaxHandDofs> values{};
+  values.fill(value);
+  return values;
+}
+}  // namespace detail
 
 struct SelectionParams {
   // An angle of pi/4 or 50 mm sideways counts as distance 1 (the reference's).
@@ -21,6 +32,12 @@ struct SelectionParams {
   double max_distance = 1.0;    // farther solutions are dropped (the reference's cut-off)
   double hysteresis = 0.1;      // a new choice must be nearer by this much
   double tie_tolerance = 0.02;  // distances closer than this are ties: higher epsilon wins
+  // The joint ranges: a solution with a posture outside them is not the
+  // planner's (a corrupted or foreign output) and is not followed.
+  std::array<double, kMaxHandDofs> min_rad =
+      detail::filled(-std::numeric_limits<double>::infinity());
+  std::array<double, kMaxHandDofs> max_rad =
+      detail::filled(std::numeric_limits<double>::infinity());
 };
 
 // The reference's measure (planner/online's distance_outside_approach, the
@@ -32,10 +49,12 @@ ApproachDistance approach_distance(const planner::Pose& X_ObjectHandNow,
                                    const planner::Pose& X_ObjectHandSolution,
                                    const SelectionParams& params) noexcept;
 
-// A usable solution: DOF count matching the hand, finite postures and pose.
+// A usable solution: DOF count matching the hand, postures finite and inside
+// the joint ranges (1e-6 rad of rounding allowed), a finite pose whose
+// rotation is a rotation.
 // \note real-time safe
-bool solution_is_usable(const planner::online::GraspSolution& solution,
-                        std::size_t hand_dof_count) noexcept;
+bool solution_is_usable(const planner::online::GraspSolution& solution, std::size_t hand_dof_count,
+                        const SelectionParams& params) noexcept;
 
 struct Selection {
   std::size_t index = 0;  // into SolutionSnapshot::solutions
@@ -55,10 +74,15 @@ class SolutionSelector {
 
   void forget() noexcept { current_id_.reset(); }
 
+  // Solutions found unusable, counted once per snapshot sequence.
+  std::uint64_t rejected_solutions() const noexcept { return rejected_solutions_; }
+
  private:
   SelectionParams params_;
   std::size_t hand_dof_count_;
   std::optional<std::uint64_t> current_id_;
+  std::optional<std::uint64_t> counted_sequence_;
+  std::uint64_t rejected_solutions_ = 0;
 };
 
 }  // namespace firmware

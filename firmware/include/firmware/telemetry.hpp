@@ -30,6 +30,7 @@ struct ControlTelemetry {
   std::uint64_t close_commands = 0;
   std::uint64_t close_refused = 0;
   std::uint64_t rejected_targets = 0;
+  std::uint64_t rejected_solutions = 0;  // unusable planner solutions (interaction)
   std::uint64_t actuator_command_failures = 0;
   std::uint64_t recoveries = 0;          // faults cleared and re-armed by the user's gesture
   std::uint64_t recoveries_refused = 0;  // gestures while the failed device was still lost
