@@ -1,6 +1,7 @@
 # The simulated devices behind the hal/ interfaces; they need hal only.
 add_library(sim_devices STATIC
   src/barrett_hand_emulator.cpp
+  src/barrett_motion_audit.cpp
   src/barrett_puck_protocol.cpp
   src/device_stepping_clock.cpp
   src/flock_record_encoder.cpp
@@ -10,6 +11,7 @@ add_library(sim_devices STATIC
   src/scripted_command_input.cpp
   src/serial_pipe.cpp
   src/simulated_clock.cpp
+  src/uart_misread.cpp
   src/uinput_button.cpp
   src/virtual_can_bus.cpp)
 target_include_directories(sim_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

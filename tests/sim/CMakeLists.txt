@@ -3,11 +3,13 @@ hand_add_gtest(sim_tests
     allocation_free_steps_test.cpp
     bad_input_survival_test.cpp
     barrett_hand_emulator_test.cpp
+    barrett_motion_audit_test.cpp
     cannelloni_udp_can_bus_test.cpp
     flock_tracker_simulator_test.cpp
     scripted_command_input_test.cpp
     serial_transports_test.cpp
     simulated_clock_test.cpp
+    uart_misread_test.cpp
     virtual_can_bus_test.cpp
   LIBRARIES sim_devices drivers)
 

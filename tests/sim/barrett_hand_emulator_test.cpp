@@ -450,3 +450,38 @@ TEST(BarrettHandEmulator, TstopZeroKeepsTheMoveGoing) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(BarrettHandEmulatorFaults, ASlowPuckAnswersAfterItsDelayAndTheOthersAtOnce) {
+  sim_test::EmulatorBench bench;
+  bench.wake_all();
+  bench.emulator.set_reply_delay(1, 5 * sim_test::kMs);  // F2
+  bench.send(0x400, {5});                                // GET STAT to every puck
+  std::vector<hal::CanFrame> replies = bench.run_for(sim_test::kMs);
+  ASSERT_EQ(replies.size(), 3U);  // F1, F3, spread
+  for (const hal::CanFrame& reply : replies) {
+    EXPECT_NE(reply.id, 0x586U);
+  }
+  // The request was handled at the first 1 ms step: its reply is due 5 ms later.
+  EXPECT_TRUE(bench.run_for(4 * sim_test::kMs).empty());
+  replies = bench.run_for(sim_test::kMs);
+  ASSERT_EQ(replies.size(), 1U);
+  EXPECT_EQ(replies[0].id, 0x586U);
+  // Delay 0 again: at once.
+  bench.emulator.set_reply_delay(1, 0);
+  EXPECT_EQ(bench.exchange(12, {5}).size(), 1U);
+}
+
+TEST(BarrettHandEmulatorFaults, AFullDelayLineDropsRepliesAndCountsThem) {
+  sim_test::EmulatorBench bench;
+  bench.wake_all();
+  bench.emulator.set_reply_delay(0, 1000 * sim_test::kMs);
+  for (std::size_t i = 0; i < sim::BarrettHandEmulator::kMaxDelayedReplies + 5; ++i) {
+    bench.send(11, {5});
+  }
+  bench.run_for(sim_test::kMs);
+  EXPECT_EQ(bench.emulator.counters().delayed_replies_dropped, 5U);
+}
+
+}  // namespace

@@ -110,6 +110,10 @@ void BarrettHandEmulator::set_puck_silent(std::size_t puck_index, bool silent) n
   pucks_[puck_index].silent = silent;
 }
 
+void BarrettHandEmulator::set_reply_delay(std::size_t puck_index, hal::TimeNs delay_ns) noexcept {
+  pucks_[puck_index].reply_delay_ns = std::max<hal::TimeNs>(0, delay_ns);
+}
+
 void BarrettHandEmulator::set_firmware_version(std::size_t puck_index,
                                                std::uint16_t version) noexcept {
   pucks_[puck_index].properties[prop::VERS] = version;
@@ -127,6 +131,8 @@ void BarrettHandEmulator::step(hal::TimeNs now_ns) noexcept {
   if (bus_off_) {
     return;
   }
+  now_ns_ = now_ns;
+  send_due_replies(now_ns);
   hal::CanFrame frame;
   for (std::size_t i = 0; i < config_.max_frames_per_step; ++i) {
     if (bus_.receive(frame) != hal::Status::ok) {
@@ -424,8 +430,8 @@ void BarrettHandEmulator::set_mode(Puck& puck, Mode mode) noexcept {
 
 void BarrettHandEmulator::reply_property(const Puck& puck, std::uint8_t property_id) noexcept {
   const auto index = static_cast<std::size_t>(puck.node - kFirstHandNode);
-  send(encode_property_frame(puck_to_group_id(puck.node, kGroupPropertyReply), property_id,
-                             property(index, property_id)));
+  send_reply(puck, encode_property_frame(puck_to_group_id(puck.node, kGroupPropertyReply),
+                                         property_id, property(index, property_id)));
 }
 
 void BarrettHandEmulator::reply_position(const Puck& puck) noexcept {
@@ -440,7 +446,32 @@ void BarrettHandEmulator::reply_position(const Puck& puck) noexcept {
                                  &frame.data[3]);
     frame.dlc = 6;
   }
-  send(frame);
+  send_reply(puck, frame);
+}
+
+void BarrettHandEmulator::send_reply(const Puck& puck, const hal::CanFrame& frame) noexcept {
+  if (puck.reply_delay_ns == 0) {
+    send(frame);
+    return;
+  }
+  // One delay for all slow pucks keeps the line in due order; a later call
+  // with a shorter delay only sends some replies a little late.
+  if (delayed_count_ == delayed_.size()) {
+    ++counters_.delayed_replies_dropped;
+    return;
+  }
+  delayed_[delayed_count_++] = {now_ns_ + puck.reply_delay_ns, frame};
+}
+
+void BarrettHandEmulator::send_due_replies(hal::TimeNs now_ns) noexcept {
+  std::size_t sent = 0;
+  while (sent < delayed_count_ && delayed_[sent].due_ns <= now_ns) {
+    send(delayed_[sent].frame);
+    ++sent;
+  }
+  std::copy(delayed_.begin() + static_cast<std::ptrdiff_t>(sent),
+            delayed_.begin() + static_cast<std::ptrdiff_t>(delayed_count_), delayed_.begin());
+  delayed_count_ -= sent;
 }
 
 void BarrettHandEmulator::send(const hal::CanFrame& frame) noexcept {

@@ -4,9 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/uart_misread.hpp"
+
 namespace sim {
 
 namespace {
+
+// A record read at the wrong baud rate may come out longer than it went in.
+constexpr std::size_t kMaxWrittenBytes = 8 * kMaxFlockRecordBytes;
 
 constexpr std::uint8_t kPoint = 'B';
 constexpr std::uint8_t kStream = '@';
@@ -66,10 +71,29 @@ double FlockTrackerSimulator::range_in() const noexcept {
   return position_scaling_ == 1 ? 72.0 : 36.0;
 }
 
+namespace {
+
+template <typename Windows>
+bool inside(const Windows& windows, hal::TimeNs now_ns) noexcept {
+  return std::any_of(windows.begin(), windows.end(), [now_ns](const TrackerWindow& w) {
+    return now_ns >= w.start_ns && now_ns < w.end_ns;
+  });
+}
+
+}  // namespace
+
 bool FlockTrackerSimulator::silenced(hal::TimeNs now_ns) const noexcept {
-  return std::any_of(
-      config_.silences.begin(), config_.silences.end(),
-      [now_ns](const TrackerSilence& s) { return now_ns >= s.start_ns && now_ns < s.end_ns; });
+  return inside(config_.silences, now_ns);
+}
+
+void FlockTrackerSimulator::write_garbage() noexcept {
+  std::uint8_t noise[kMaxFlockRecordBytes];
+  const std::size_t size = std::min(config_.garbage_bytes_per_record, sizeof noise);
+  for (std::size_t i = 0; i < size; ++i) {
+    noise[i] = static_cast<std::uint8_t>(random_() & 0xFFu);
+  }
+  counters_.garbage_bytes += size;
+  write_bytes(noise, size, false);
 }
 
 void FlockTrackerSimulator::step(hal::TimeNs now_ns) noexcept {
@@ -251,15 +275,27 @@ void FlockTrackerSimulator::emit_record(hal::TimeNs sample_time_ns, hal::TimeNs 
     }
     pose.rotation = rotation_from_zyx_angles(angles);
   }
+  if (inside(config_.garbage, now_ns)) {
+    write_garbage();
+  }
   std::uint8_t record[kMaxFlockRecordBytes];
   const std::size_t size = encode_flock_record(format_, pose, range_in(), record);
+  if (inside(config_.wrong_baud, now_ns)) {
+    std::uint8_t misread[kMaxWrittenBytes];
+    const std::size_t misread_size =
+        uart_misread({record, size}, config_.wrong_baud_ratio, misread);
+    ++counters_.misread_records;
+    write_bytes(misread, misread_size, true);
+    ++counters_.records_sent;
+    return;
+  }
   write_bytes(record, size, true);
   ++counters_.records_sent;
 }
 
 void FlockTrackerSimulator::write_bytes(const std::uint8_t* bytes, std::size_t size,
                                         bool may_drop) noexcept {
-  std::uint8_t kept[kMaxFlockRecordBytes];
+  std::uint8_t kept[kMaxWrittenBytes];
   std::size_t kept_size = 0;
   for (std::size_t i = 0; i < size && kept_size < sizeof kept; ++i) {
     if (may_drop && config_.byte_drop_probability > 0.0 &&

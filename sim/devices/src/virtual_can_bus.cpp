@@ -90,6 +90,7 @@ void VirtualCanEndpoint::inject_state(hal::CanBusState state) noexcept {
   if (previous == state) {
     return;
   }
+  counters_.error_frames.fetch_add(1, std::memory_order_relaxed);
   if (state == hal::CanBusState::bus_off) {
     counters_.bus_off_events.fetch_add(1, std::memory_order_relaxed);
   } else if (state == hal::CanBusState::error_passive) {
@@ -105,6 +106,7 @@ hal::CanCounters VirtualCanEndpoint::counters() const noexcept {
   result.rx_overflows = counters_.rx_overflows.load(std::memory_order_relaxed);
   result.bus_off_events = counters_.bus_off_events.load(std::memory_order_relaxed);
   result.error_passive_events = counters_.error_passive_events.load(std::memory_order_relaxed);
+  result.error_frames = counters_.error_frames.load(std::memory_order_relaxed);
   return result;
 }
 

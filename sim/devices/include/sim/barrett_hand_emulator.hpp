@@ -56,12 +56,15 @@ struct BarrettEmulatorCounters {
   std::uint64_t frames_ignored = 0;    // not for a hand puck, from another puck, remote
   std::uint64_t frames_malformed = 0;  // bad DLC, unknown property, SET byte 1 not 0
   std::uint64_t replies_sent = 0;
-  std::uint64_t send_failures = 0;  // the bus refused a reply (full, bus-off)
-  std::uint64_t stall_stops = 0;    // moves ended by TSTOP
+  std::uint64_t send_failures = 0;            // the bus refused a reply (full, bus-off)
+  std::uint64_t stall_stops = 0;              // moves ended by TSTOP
+  std::uint64_t delayed_replies_dropped = 0;  // a slow puck's delay line was full
 };
 
 class BarrettHandEmulator final : public SteppedDevice {
  public:
+  static constexpr std::size_t kMaxDelayedReplies = 64;
+
   BarrettHandEmulator(hal::CanBus& bus, const BarrettEmulatorConfig& config,
                       hal::TimeNs power_up_ns = 0) noexcept;
 
@@ -76,6 +79,9 @@ class BarrettHandEmulator final : public SteppedDevice {
   void set_puck_silent(std::size_t puck_index, bool silent) noexcept;
   // The VERS the puck reports (the emulator keeps the VERS >= 132 table).
   void set_firmware_version(std::size_t puck_index, std::uint16_t version) noexcept;
+  // A slow puck: its replies go out delay_ns after the request (0: at once).
+  // Up to kMaxDelayedReplies replies wait; more are dropped (counted).
+  void set_reply_delay(std::size_t puck_index, hal::TimeNs delay_ns) noexcept;
   // The emulator's CAN controller is bus-off: it neither reads nor sends.
   void set_bus_off(bool bus_off) noexcept { bus_off_ = bus_off; }
 
@@ -106,6 +112,7 @@ class BarrettHandEmulator final : public SteppedDevice {
     bool at_open_stop = false;
     hal::TimeNs stop_reached_ns = 0;
     bool silent = false;
+    hal::TimeNs reply_delay_ns = 0;
     hal::TimeNs stalled_since_ns = -1;  // -1: moving or not asked to
     FingerContact contact;
   };
@@ -125,6 +132,14 @@ class BarrettHandEmulator final : public SteppedDevice {
   void set_mode(Puck& puck, barrett::Mode mode) noexcept;
   bool is_member(const Puck& puck, std::uint8_t group) const noexcept;
   void send(const hal::CanFrame& frame) noexcept;
+  // A reply of this puck: now, or into the delay line of a slow puck.
+  void send_reply(const Puck& puck, const hal::CanFrame& frame) noexcept;
+  void send_due_replies(hal::TimeNs now_ns) noexcept;
+
+  struct DelayedReply {
+    hal::TimeNs due_ns = 0;
+    hal::CanFrame frame;
+  };
 
   hal::CanBus& bus_;
   BarrettEmulatorConfig config_;
@@ -133,6 +148,9 @@ class BarrettHandEmulator final : public SteppedDevice {
   std::array<Puck, barrett::kPuckCount> pucks_;
   FingerContactHook* contact_hook_ = nullptr;
   bool bus_off_ = false;
+  hal::TimeNs now_ns_ = 0;                                  // of the step handling frames
+  std::array<DelayedReply, kMaxDelayedReplies> delayed_{};  // in due order
+  std::size_t delayed_count_ = 0;
   BarrettEmulatorCounters counters_;
 };
 

@@ -29,7 +29,7 @@ class WristTrajectory {
   virtual TrackerPose sensor_pose_at(hal::TimeNs time_ns) const noexcept = 0;
 };
 
-struct TrackerSilence {
+struct TrackerWindow {
   hal::TimeNs start_ns = 0;
   hal::TimeNs end_ns = 0;  // exclusive
 };
@@ -45,7 +45,14 @@ struct FlockTrackerConfig {
   double angle_noise_rad = 0.0;             // standard deviation per Z/Y/X angle
   double byte_drop_probability = 0.0;
   std::uint64_t seed = 1;
-  boost::container::static_vector<TrackerSilence, 8> silences;  // no bytes at all in these
+  boost::container::static_vector<TrackerWindow, 8> silences;  // no bytes at all in these
+  // Random bytes (a noisy line) before each record in these windows.
+  boost::container::static_vector<TrackerWindow, 8> garbage;
+  std::size_t garbage_bytes_per_record = 8;
+  // In these windows the host's UART runs at wrong_baud_ratio times the
+  // unit's baud rate: the host reads what uart_misread() makes of the bytes.
+  boost::container::static_vector<TrackerWindow, 8> wrong_baud;
+  double wrong_baud_ratio = 1.0;
   // After RTS drops (end of a reset) the unit ignores input this long.
   hal::TimeNs reset_boot_ns = 1'000'000'000;
 };
@@ -54,8 +61,10 @@ struct FlockTrackerCounters {
   std::uint64_t records_sent = 0;
   std::uint64_t records_silenced = 0;
   std::uint64_t bytes_sent = 0;
-  std::uint64_t bytes_dropped = 0;  // dropped on purpose (fault injection)
-  std::uint64_t bytes_refused = 0;  // the port had no room
+  std::uint64_t bytes_dropped = 0;    // dropped on purpose (fault injection)
+  std::uint64_t garbage_bytes = 0;    // random bytes sent on purpose
+  std::uint64_t misread_records = 0;  // records sent through the wrong-baud model
+  std::uint64_t bytes_refused = 0;    // the port had no room
   std::uint64_t commands = 0;
   std::uint64_t unknown_command_bytes = 0;
   std::uint64_t records_skipped = 0;  // more records due in one step than it emits
@@ -93,6 +102,7 @@ class FlockTrackerSimulator final : public SteppedDevice {
   void emit_record(hal::TimeNs sample_time_ns, hal::TimeNs now_ns) noexcept;
   void write_bytes(const std::uint8_t* bytes, std::size_t size, bool may_drop) noexcept;
   bool silenced(hal::TimeNs now_ns) const noexcept;
+  void write_garbage() noexcept;
 
   void discard_input() noexcept;
 

@@ -49,7 +49,7 @@ class VirtualCanEndpoint final : public hal::CanBus {
   void set_receive_own(bool enabled) noexcept { receive_own_ = enabled; }
 
   // Forces the controller state for fault tests; counts the transition as
-  // SocketCAN's error frames would. Any thread.
+  // SocketCAN's error frames would (one error frame per change). Any thread.
   void inject_state(hal::CanBusState state) noexcept;
 
   std::size_t index() const noexcept { return index_; }
@@ -68,6 +68,7 @@ class VirtualCanEndpoint final : public hal::CanBus {
     std::atomic<std::uint64_t> rx_overflows{0};
     std::atomic<std::uint64_t> bus_off_events{0};
     std::atomic<std::uint64_t> error_passive_events{0};
+    std::atomic<std::uint64_t> error_frames{0};
   };
 
   VirtualCanBus& bus_;
