@@ -17,6 +17,7 @@ add_library(sim_session STATIC
   src/scripted_user.cpp
   src/session_config.cpp
   src/session_devices.cpp
+  src/session_monitor.cpp
   src/session_parts.cpp
   src/session_report.cpp
   src/session_runner.cpp

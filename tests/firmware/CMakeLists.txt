@@ -34,6 +34,14 @@ hand_add_gtest(firmware_adapter_tests
   LIBRARIES firmware sim_devices drivers
   LABELS integration)
 
+# 10^6 hostile planner outputs through the loop, the Barrett driver and a bus
+# analyser (about 20 s; longer under the sanitizers).
+hand_add_gtest(envelope_property_tests
+  SOURCES envelope_property_test.cpp
+  LIBRARIES firmware sim_devices drivers
+  LABELS integration
+  TIMEOUT 900)
+
 hand_add_gtest(firmware_realtime_run
   SOURCES realtime_run_test.cpp
   LIBRARIES firmware drivers

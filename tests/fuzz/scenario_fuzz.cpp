@@ -39,10 +39,21 @@ int scenario_one_input(const std::uint8_t* data, std::size_t size) {
   check(scenario.tracker.byte_drop_probability >= 0.0 &&
         scenario.tracker.byte_drop_probability <= 1.0);
   check(scenario.tracker.position_noise_m >= 0.0 && scenario.tracker.position_noise_m <= 0.1);
-  for (const auto& silence : scenario.tracker.silences_s) {
-    check(std::isfinite(silence[0]) && silence[0] >= 0.0 && silence[1] > silence[0]);
+  for (const auto* windows : {&scenario.tracker.silences_s, &scenario.tracker.garbage_s,
+                              &scenario.tracker.wrong_baud_s}) {
+    check(windows->size() <= 8);  // the simulator's fixed capacity
+    for (const auto& window : *windows) {
+      check(std::isfinite(window[0]) && window[0] >= 0.0 && window[1] > window[0]);
+    }
   }
-  check(scenario.can.silent_puck <= 3);
+  check(std::isfinite(scenario.tracker.wrong_baud_ratio) &&
+        scenario.tracker.wrong_baud_ratio > 0.0);
+  check(scenario.can.silent_puck <= 3 && scenario.can.late_puck <= 3);
+  check(scenario.can.late_reply_s >= 0.0 && scenario.can.late_reply_s <= 1.0);
+  check(scenario.can.error_burst_count >= 1 && scenario.can.foreign_frame_count >= 1);
+  if (scenario.expect.max_reaction_s) {
+    check(*scenario.expect.max_reaction_s >= 0.0);
+  }
   return 0;
 }
 

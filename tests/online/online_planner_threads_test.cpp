@@ -95,8 +95,12 @@ TEST(OnlinePlannerThreads, HoldCheckedSolutionsOnlyReachTheReader) {
   ASSERT_TRUE(planner.start(executor));
   std::size_t shown = 0;
   std::size_t shown_dropping = 0;
-  const auto deadline = std::chrono::steady_clock::now() + 400ms;
-  while (std::chrono::steady_clock::now() < deadline) {
+  // At least 400 ms, and on a loaded machine until a hold check has dropped
+  // a grasp (at most 10 s): the claim needs one drop to be tested.
+  const auto start = std::chrono::steady_clock::now();
+  while (
+      std::chrono::steady_clock::now() < start + 400ms ||
+      (planner.counters().stage2_not_held == 0 && std::chrono::steady_clock::now() < start + 10s)) {
     if (const SolutionSnapshot* snapshot = snapshot_box.read(); snapshot != nullptr) {
       for (std::uint32_t i = 0; i < snapshot->solution_count; ++i) {
         ++shown;

@@ -26,6 +26,23 @@ hand_add_gtest(scenario_tests
   LABELS scenario
   TIMEOUT 300)
 
+# The soak's one-minute version on the real clock (about 70 s of wall time).
+hand_add_gtest(scenario_realtime_soak_tests
+  SOURCES realtime_soak_test.cpp
+  LIBRARIES sim_session
+  LABELS integration
+  TIMEOUT 300)
+
+# One lockstep session per fault, judged by the bus analyser (label
+# scenario, about 1 s of wall time per row).
+hand_add_gtest(fault_matrix_tests
+  SOURCES fault_matrix_test.cpp
+  LIBRARIES sim_session
+  LABELS scenario
+  TIMEOUT 300)
+target_compile_definitions(fault_matrix_tests PRIVATE
+  HAND_CONFIG_FILE="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
+
 hand_add_gtest(scenario_soak_tests
   SOURCES soak_test.cpp
   LIBRARIES sim_session

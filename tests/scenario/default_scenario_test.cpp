@@ -61,10 +61,12 @@ TEST(DefaultScenario, SameSeedGivesTheSameSession) {
   EXPECT_EQ(first.stage1_steps, second.stage1_steps);
 }
 
-// What is measured on the host's clock: wall time and the cycles' compute.
+// What is measured on the host: wall time, the cycles' compute, the
+// process's resident memory (the second run starts with the first's heap).
 nlohmann::json without_host_times(const sim::SessionResult& result) {
   nlohmann::json report = nlohmann::json::parse(sim::report_json(result));
   report.erase("wall_s");
+  report.erase("memory");
   report["rt"].erase("compute_ns");
   report["rt"].erase("compute_over_period");
   return report;

@@ -1,7 +1,10 @@
 // The Barrett hand rig: the puck emulator with its finger-contact physics on
 // the virtual CAN bus; the controller assembly brings the host end up with
-// the real Barrett driver (HandSetup, HandLink, BarrettHandActuator).
+// the real Barrett driver (HandSetup, HandLink, BarrettHandActuator). A third
+// endpoint is the bus analyser (BarrettMotionAudit) and the source of
+// frames from foreign IDs.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "sim/barrett_hand_emulator.hpp"
+#include "sim/barrett_motion_audit.hpp"
 #include "sim/bus_load_meter.hpp"
 #include "sim/hand_object_physics.hpp"
 #include "sim/simulated_hand_rig.hpp"
@@ -19,18 +23,54 @@ namespace sim {
 namespace {
 
 constexpr double kCanBitRate = 1'000'000.0;
+constexpr std::size_t kHostEndpoint = 0;
+constexpr std::size_t kEmulatorEndpoint = 1;
+constexpr std::size_t kAnalyserEndpoint = 2;
+// The configuration's envelope for the bus analyser (DOFs spread, f1, f2,
+// f3; pucks F1, F2, F3, spread).
+MotionAuditLimits audit_limits(const firmware::ControllerConfig& config) {
+  const firmware::EnvelopeLimits envelope = config.envelope_limits();
+  std::array<JointEnvelope, barrett::kPuckCount> per_puck{};
+  for (std::size_t puck = 0; puck < barrett::kPuckCount && envelope.dof_count == 4; ++puck) {
+    const firmware::DofLimits& dof = envelope.dofs[puck == barrett::kSpreadIndex ? 0 : puck + 1];
+    per_puck[puck] = {dof.min_rad, dof.max_rad,
+                      std::min(dof.max_velocity_rad_s * config.period_s(), dof.max_step_rad)};
+  }
+  return motion_audit_limits(per_puck, config.max_close_torque_nm, config.period_s());
+}
 
-class BarrettHandRig final : public SimulatedHandRig {
+// IDs no hand puck sends from, with what the host must do: ignore them.
+struct ForeignFrame {
+  std::uint32_t id;
+  std::uint8_t dlc;
+  bool extended;
+  bool remote;
+};
+constexpr std::array<ForeignFrame, 6> kForeignFrames{{
+    {0x426, 4, false, false},     // property reply from node 1 (a WAM puck)
+    {0x543, 6, false, false},     // position reply from node 10 (the safety puck)
+    {0x563, 0, false, true},      // a remote frame on F1's position-reply ID
+    {0x1234567, 8, true, false},  // an extended frame
+    {0x7FF, 8, false, false},     // node 31 to group 31
+    {0x5E6, 2, false, false},     // property reply from node 15, short
+}};
+
+class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
  public:
-  BarrettHandRig(const planner::models::HandModel& hand, const planner::models::ObjectModel& object)
-      : bus_(2),
-        host_bus_(bus_.endpoint(0)),
-        emulator_(bus_.endpoint(1), BarrettEmulatorConfig{}),
-        physics_(hand, object) {
+  BarrettHandRig(const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
+                 const firmware::ControllerConfig& config)
+      : bus_(3),
+        host_bus_(bus_.endpoint(kHostEndpoint)),
+        emulator_(bus_.endpoint(kEmulatorEndpoint), BarrettEmulatorConfig{}),
+        physics_(hand, object),
+        audit_(audit_limits(config)) {
     emulator_.set_contact_hook(&physics_);
   }
 
-  SteppedDevice& device() noexcept override { return emulator_; }
+  // The emulator, then the analyser reads what went over the bus: frames
+  // carry the time of the device step that saw them (at most one 1 ms tick
+  // after they were sent, so reaction times are rounded up).
+  SteppedDevice& device() noexcept override { return *this; }
   bool has_can() const noexcept override { return true; }
   hal::CanBus* can_bus() noexcept override { return &host_bus_; }
 
@@ -70,6 +110,27 @@ class BarrettHandRig final : public SimulatedHandRig {
     bus_.endpoint(0).inject_state(hal::CanBusState::error_active);
     return true;
   }
+  bool set_puck_reply_delay(std::size_t puck, hal::TimeNs delay_ns) noexcept override {
+    emulator_.set_reply_delay(puck, delay_ns);
+    return true;
+  }
+  bool inject_bus_state(hal::CanBusState state) noexcept override {
+    bus_.endpoint(kHostEndpoint).inject_state(state);
+    return true;
+  }
+  bool send_foreign_frame(std::uint64_t index) noexcept override {
+    const ForeignFrame& foreign = kForeignFrames[index % kForeignFrames.size()];
+    hal::CanFrame frame;
+    frame.id = foreign.id;
+    frame.dlc = foreign.dlc;
+    frame.extended = foreign.extended;
+    frame.remote = foreign.remote;
+    for (std::size_t i = 0; i < frame.dlc && !frame.remote; ++i) {
+      frame.data[i] = static_cast<std::uint8_t>(0x5A ^ (index * 31 + i));
+    }
+    return bus_.endpoint(kAnalyserEndpoint).send(frame, 0) == hal::Status::ok;
+  }
+  void mark_fault(hal::TimeNs at_ns) noexcept override { audit_.mark(at_ns); }
   void mark_arm_time() noexcept override { bits_at_arm_ = host_bus_.bits(); }
 
   void finish(SessionResult& result, double run_s) const override {
@@ -77,6 +138,7 @@ class BarrettHandRig final : public SimulatedHandRig {
     result.can_bus_load =
         run_s > 0.0 ? static_cast<double>(host_bus_.bits() - bits_at_arm_) / (kCanBitRate * run_s)
                     : 0.0;
+    result.bus_audit = audit_.figures();
     result.motors_stopped = true;
     for (std::size_t puck = 0; puck < barrett::kPuckCount; ++puck) {
       if (puck != silent_puck_ && emulator_.property(puck, barrett::prop::MODE) !=
@@ -87,19 +149,29 @@ class BarrettHandRig final : public SimulatedHandRig {
   }
 
  private:
+  void step(hal::TimeNs now_ns) noexcept override {
+    emulator_.step(now_ns);
+    hal::CanFrame frame;
+    while (bus_.endpoint(kAnalyserEndpoint).receive(frame) == hal::Status::ok) {
+      (void)audit_.record(frame, now_ns);
+    }
+  }
+
   VirtualCanBus bus_;
   BusLoadMeter host_bus_;
   BarrettHandEmulator emulator_;
   HandObjectPhysics physics_;
+  BarrettMotionAudit audit_;
   std::uint64_t bits_at_arm_ = 0;
   std::size_t silent_puck_ = barrett::kPuckCount;  // none
 };
 
 }  // namespace
 
-std::unique_ptr<SimulatedHandRig> make_barrett_hand_rig(
-    const planner::models::HandModel& hand, const planner::models::ObjectModel& object) {
-  return std::make_unique<BarrettHandRig>(hand, object);
+std::unique_ptr<SimulatedHandRig> make_barrett_hand_rig(const planner::models::HandModel& hand,
+                                                        const planner::models::ObjectModel& object,
+                                                        const firmware::ControllerConfig& config) {
+  return std::make_unique<BarrettHandRig>(hand, object, config);
 }
 
 }  // namespace sim

@@ -56,8 +56,14 @@ void check_fits(const Scenario& scenario, const firmware::ControllerConfig& conf
   if (!scenario.controller_overlay_text.empty()) {
     fail("a controller: overlay cannot reach handctl; change its configuration file instead");
   }
-  if (scenario.can.puck_silent_at_s || scenario.can.bus_off_at_s ||
-      !scenario.tracker.silences_s.empty() || scenario.user.cycles != 1 ||
+  const CanFaults& can = scenario.can;
+  const bool can_faults = can.puck_silent_at_s || can.bus_off_at_s || can.puck_late_at_s ||
+                          can.error_passive_at_s || can.error_burst_at_s || can.foreign_frames_at_s;
+  const TrackerFaults& tracker = scenario.tracker;
+  const bool tracker_faults =
+      !tracker.silences_s.empty() || !tracker.garbage_s.empty() || !tracker.wrong_baud_s.empty();
+  const bool planner_faults = scenario.planner.corrupt_at_s || scenario.planner.stall_at_s;
+  if (can_faults || tracker_faults || planner_faults || scenario.user.cycles != 1 ||
       !scenario.user.recovery_gestures_at_s.empty()) {
     fail(
         "faults, recovery gestures and soak cycles are not run by handsim-pucks "

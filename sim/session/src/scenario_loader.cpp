@@ -65,8 +65,13 @@ void read_user(const Value& node, UserBehaviour& user) {
   }
 }
 
+std::optional<double> optional_time(const Value& node) {
+  return node ? std::optional<double>(node.number(0.0, kBig)) : std::nullopt;
+}
+
 void read_planner(const Value& node, PlannerWork& work) {
-  node.only_keys({"slice_s", "stage1_steps_per_slice", "tests_per_slice"});
+  node.only_keys({"slice_s", "stage1_steps_per_slice", "tests_per_slice", "corrupt_at_s",
+                  "corrupt_with", "stall_at_s"});
   if (const Value slice = node["slice_s"]) {
     work.slice_s = slice.number(0.002, 5.0);
   }
@@ -74,45 +79,73 @@ void read_planner(const Value& node, PlannerWork& work) {
       node["stage1_steps_per_slice"].integer_or(work.stage1_steps_per_slice, 1, 1'000'000));
   work.tests_per_slice = static_cast<std::uint32_t>(
       node["tests_per_slice"].integer_or(work.tests_per_slice, 0, 10000));
+  work.corrupt_at_s = optional_time(node["corrupt_at_s"]);
+  if (const Value with = node["corrupt_with"]) {
+    const std::string kind = with.one_of({"nan", "inf", "huge", "out_of_range"});
+    work.corrupt_with = kind == "nan"    ? PlannerCorruption::nan
+                        : kind == "inf"  ? PlannerCorruption::inf
+                        : kind == "huge" ? PlannerCorruption::huge
+                                         : PlannerCorruption::out_of_range;
+  }
+  work.stall_at_s = optional_time(node["stall_at_s"]);
+}
+
+// [start_s, end_s] pairs, at most 8.
+void read_windows(const Value& node, std::vector<std::array<double, 2>>& windows) {
+  if (!node) {
+    return;
+  }
+  for (const Value& window : node.items(0, 8, "[start_s, end_s] pairs")) {
+    const std::vector<double> pair = window.numbers(2, 0.0, kBig);
+    if (pair[1] <= pair[0]) {
+      window.fail("end must be after start");
+    }
+    windows.push_back({pair[0], pair[1]});
+  }
 }
 
 void read_tracker(const Value& node, TrackerFaults& tracker) {
-  node.only_keys({"position_noise_m", "angle_noise_rad", "byte_drop_probability", "silences_s"});
+  node.only_keys({"position_noise_m", "angle_noise_rad", "byte_drop_probability", "silences_s",
+                  "garbage_s", "wrong_baud_s", "wrong_baud_ratio"});
   tracker.position_noise_m = node["position_noise_m"].number_or(tracker.position_noise_m, 0.0, 0.1);
   tracker.angle_noise_rad = node["angle_noise_rad"].number_or(tracker.angle_noise_rad, 0.0, 1.0);
   tracker.byte_drop_probability =
       node["byte_drop_probability"].number_or(tracker.byte_drop_probability, 0.0, 1.0);
-  if (const Value silences = node["silences_s"]) {
-    for (const Value& silence : silences.items(0, 8, "[start_s, end_s] pairs")) {
-      const std::vector<double> pair = silence.numbers(2, 0.0, kBig);
-      if (pair[1] <= pair[0]) {
-        silence.fail("end must be after start");
-      }
-      tracker.silences_s.push_back({pair[0], pair[1]});
-    }
-  }
-}
-
-std::optional<double> optional_time(const Value& node) {
-  return node ? std::optional<double>(node.number(0.0, kBig)) : std::nullopt;
+  read_windows(node["silences_s"], tracker.silences_s);
+  read_windows(node["garbage_s"], tracker.garbage_s);
+  read_windows(node["wrong_baud_s"], tracker.wrong_baud_s);
+  tracker.wrong_baud_ratio =
+      node["wrong_baud_ratio"].number_or(tracker.wrong_baud_ratio, 0.01, 100.0);
 }
 
 void read_can(const Value& node, CanFaults& can) {
-  node.only_keys(
-      {"puck_silent_at_s", "silent_puck", "bus_off_at_s", "puck_back_at_s", "bus_recovered_at_s"});
+  node.only_keys({"puck_silent_at_s", "silent_puck", "bus_off_at_s", "puck_back_at_s",
+                  "bus_recovered_at_s", "puck_late_at_s", "late_puck", "late_reply_s",
+                  "error_passive_at_s", "error_burst_at_s", "error_burst_count",
+                  "foreign_frames_at_s", "foreign_frame_count"});
   can.puck_silent_at_s = optional_time(node["puck_silent_at_s"]);
   can.silent_puck =
       static_cast<std::uint32_t>(node["silent_puck"].integer_or(can.silent_puck, 0, 3));
   can.bus_off_at_s = optional_time(node["bus_off_at_s"]);
   can.puck_back_at_s = optional_time(node["puck_back_at_s"]);
   can.bus_recovered_at_s = optional_time(node["bus_recovered_at_s"]);
+  can.puck_late_at_s = optional_time(node["puck_late_at_s"]);
+  can.late_puck = static_cast<std::uint32_t>(node["late_puck"].integer_or(can.late_puck, 0, 3));
+  can.late_reply_s = node["late_reply_s"].number_or(can.late_reply_s, 0.0, 1.0);
+  can.error_passive_at_s = optional_time(node["error_passive_at_s"]);
+  can.error_burst_at_s = optional_time(node["error_burst_at_s"]);
+  can.error_burst_count = static_cast<std::uint32_t>(
+      node["error_burst_count"].integer_or(can.error_burst_count, 1, 100000));
+  can.foreign_frames_at_s = optional_time(node["foreign_frames_at_s"]);
+  can.foreign_frame_count = static_cast<std::uint32_t>(
+      node["foreign_frame_count"].integer_or(can.foreign_frame_count, 1, 1000000));
 }
 
 void read_expect(const Value& node, Expectations& expect) {
   node.only_keys({"grasp_held", "max_time_to_first_preshape_s", "max_time_to_close_s", "lifecycle",
                   "fault_reason", "min_close_refused", "max_allocations_after_arm", "max_overruns",
                   "min_grasps_held", "motors_stopped", "min_dofs_stopped_on_object", "recoveries",
-                  "recoveries_refused"});
+                  "recoveries_refused", "max_reaction_s", "max_rss_growth_kib", "rss_warm_up_s"});
   if (const Value stopped = node["motors_stopped"]) {
     expect.motors_stopped = stopped.boolean();
   }
@@ -144,6 +177,13 @@ void read_expect(const Value& node, Expectations& expect) {
   count("recoveries_refused", expect.recoveries_refused);
   if (const Value dofs = node["min_dofs_stopped_on_object"]) {
     expect.min_dofs_stopped_on_object = static_cast<std::uint32_t>(dofs.integer(0, 64));
+  }
+  if (const Value growth = node["max_rss_growth_kib"]) {
+    expect.max_rss_growth_kib = growth.number(0.0, kBig);
+  }
+  expect.rss_warm_up_s = node["rss_warm_up_s"].number_or(expect.rss_warm_up_s, 0.0, kBig);
+  if (const Value reaction = node["max_reaction_s"]) {
+    expect.max_reaction_s = reaction.number(0.0, kBig);
   }
   if (const Value held = node["min_grasps_held"]) {
     expect.min_grasps_held = static_cast<std::uint32_t>(held.integer(0, 1'000'000));

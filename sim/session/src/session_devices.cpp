@@ -11,7 +11,7 @@ SessionDevices::SessionDevices(const Scenario& scenario, const planner::models::
                                const firmware::ControllerConfig& config, const hal::Clock& rt_clock)
     : hand_(hand),
       object_(object),
-      rig_(make_hand_rig(hand, object, tracking_speeds(config))),
+      rig_(make_hand_rig(hand, object, config)),
       commands_(rt_clock, 256),
       user_(scenario.user, approach_directions(scenario), world, commands_),
       pipe_(8192),

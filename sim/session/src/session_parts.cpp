@@ -78,9 +78,15 @@ FlockTrackerConfig tracker_config_for(const Scenario& scenario) {
   config.position_noise_m = scenario.tracker.position_noise_m;
   config.angle_noise_rad = scenario.tracker.angle_noise_rad;
   config.byte_drop_probability = scenario.tracker.byte_drop_probability;
-  for (const auto& silence : scenario.tracker.silences_s) {
-    config.silences.push_back({kArmTimeNs + to_ns(silence[0]), kArmTimeNs + to_ns(silence[1])});
-  }
+  auto windows = [](const std::vector<std::array<double, 2>>& from, auto& to) {
+    for (const auto& window : from) {
+      to.push_back({kArmTimeNs + to_ns(window[0]), kArmTimeNs + to_ns(window[1])});
+    }
+  };
+  windows(scenario.tracker.silences_s, config.silences);
+  windows(scenario.tracker.garbage_s, config.garbage);
+  windows(scenario.tracker.wrong_baud_s, config.wrong_baud);
+  config.wrong_baud_ratio = scenario.tracker.wrong_baud_ratio;
   return config;
 }
 
@@ -92,16 +98,11 @@ std::vector<planner::Vector3> approach_directions(const Scenario& scenario) {
   return approaches;
 }
 
-std::vector<double> tracking_speeds(const firmware::ControllerConfig& config) {
-  std::vector<double> speeds;
-  for (const firmware::DofConfig& dof : config.dofs) {
-    speeds.push_back(dof.limits.max_velocity_rad_s);
-  }
-  return speeds;
-}
-
 void check_faults_fit(const Scenario& scenario, const SimulatedHandRig& rig) {
-  if (!rig.has_can() && (scenario.can.puck_silent_at_s || scenario.can.bus_off_at_s)) {
+  const CanFaults& can = scenario.can;
+  if (!rig.has_can() &&
+      (can.puck_silent_at_s || can.bus_off_at_s || can.puck_late_at_s || can.error_passive_at_s ||
+       can.error_burst_at_s || can.foreign_frames_at_s)) {
     throw std::runtime_error("scenario '" + scenario.name + "' (" + scenario.source +
                              "): can faults need a CAN hand; '" + scenario.hand +
                              "' runs on simulated motors");
@@ -170,6 +171,22 @@ void record_lift(SessionResult& result, planner::closing::LiftTest& lift_test,
         lift_test.run(planner::from_row_major(executed.X_ObjectHand),
                       std::span<const double>(executed.closed_dofs_rad.data(), executed.dof_count),
                       no_breakaway));
+  }
+}
+
+void record_reaction(SessionResult& result) {
+  if (!result.bus_audit || !result.bus_audit->mark_ns) {
+    return;
+  }
+  const MotionAuditFigures& audit = *result.bus_audit;
+  const hal::TimeNs mark_ns = *audit.mark_ns;
+  result.reaction_s =
+      audit.last_motion_after_mark_ns ? to_s(*audit.last_motion_after_mark_ns - mark_ns) : 0.0;
+  if (audit.last_motion_before_mark_ns) {
+    result.last_motion_before_fault_s = to_s(*audit.last_motion_before_mark_ns - kArmTimeNs);
+  }
+  if (audit.first_stop_after_mark_ns) {
+    result.first_stop_after_fault_s = to_s(*audit.first_stop_after_mark_ns - kArmTimeNs);
   }
 }
 

@@ -60,10 +60,6 @@ FlockTrackerConfig tracker_config_for(const Scenario& scenario);
 
 std::vector<planner::Vector3> approach_directions(const Scenario& scenario);
 
-// The simulated motors track targets as fast as the safety envelope lets
-// the firmware command them.
-std::vector<double> tracking_speeds(const firmware::ControllerConfig& config);
-
 // Throws std::runtime_error when the scenario injects CAN faults into a hand
 // without a CAN model.
 void check_faults_fit(const Scenario& scenario, const SimulatedHandRig& rig);
@@ -85,5 +81,9 @@ void record_lift(SessionResult& result, planner::closing::LiftTest& lift_test,
                  const HandPosture& posture, bool controller_holding,
                  const planner::online::GraspSolution& executed,
                  std::optional<std::uint32_t> dofs_stopped_on_object);
+
+// From the bus analyser's figures: the reaction time to the first injected
+// fault and the times around it, from arming.
+void record_reaction(SessionResult& result);
 
 }  // namespace sim::detail

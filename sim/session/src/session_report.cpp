@@ -93,6 +93,25 @@ bool check_expectations(const Expectations& expect, SessionResult& result) {
   };
   exact("recoveries", expect.recoveries, result.controller.recoveries);
   exact("recoveries_refused", expect.recoveries_refused, result.controller.recoveries_refused);
+  if (expect.max_reaction_s) {
+    if (!result.reaction_s) {
+      failed.push_back("reaction_s: not measured (no fault injected, or a hand without CAN)");
+    } else if (*result.reaction_s > *expect.max_reaction_s) {
+      failed.push_back("reaction_s: expected <= " + format("%.3f", *expect.max_reaction_s) +
+                       ", got " + format("%.3f", *result.reaction_s));
+    }
+  }
+  if (expect.max_rss_growth_kib) {
+    const std::optional<double>& growth = result.monitor.rss_growth_after_warm_up_kib;
+    if (!growth) {
+      failed.push_back("rss_growth_kib: not measured (the run ended before " +
+                       format("%.0f", expect.rss_warm_up_s) + " s, or no /proc)");
+    } else if (*growth > *expect.max_rss_growth_kib) {
+      failed.push_back("rss_growth_kib after " + format("%.0f", expect.rss_warm_up_s) +
+                       " s: expected <= " + format("%.0f", *expect.max_rss_growth_kib) + ", got " +
+                       format("%.0f", *growth));
+    }
+  }
   if (expect.motors_stopped && *expect.motors_stopped != result.motors_stopped) {
     failed.push_back(std::string("motors_stopped: expected ") +
                      (*expect.motors_stopped ? "true" : "false") + ", got " +
@@ -123,6 +142,41 @@ std::string report_json(const SessionResult& r) {
   if (r.has_can) {
     report["can"]["bus_load"] = r.can_bus_load;
   }
+  if (r.bus_audit) {
+    const MotionAuditFigures& audit = *r.bus_audit;
+    report["can"]["analyser"] = {{"host_frames", audit.host_frames},
+                                 {"motion_frames", audit.motion_frames},
+                                 {"stop_frames", audit.stop_frames},
+                                 {"position_setpoints", audit.p_setpoints},
+                                 {"setpoints_out_of_range", audit.p_out_of_range},
+                                 {"setpoint_steps_over_limit", audit.p_step_over_limit},
+                                 {"max_setpoint_step_counts", audit.max_p_step_counts},
+                                 {"close_torque_over_limit", audit.mt_over_limit},
+                                 {"motion_after_stop", audit.motion_after_stop}};
+  }
+  {
+    const SessionMonitorFigures& monitor = r.monitor;
+    nlohmann::json samples = nlohmann::json::array();
+    for (std::size_t i = 0; i < monitor.memory.size(); i += 10) {  // every 10 s
+      samples.push_back({monitor.memory[i].at_s, monitor.memory[i].rss_kib});
+    }
+    double max_kib = 0.0;
+    for (const MemorySample& sample : monitor.memory) {
+      max_kib = std::max(max_kib, sample.rss_kib);
+    }
+    report["memory"] = {
+        {"rss_kib_first", monitor.memory.empty() ? nlohmann::json(nullptr)
+                                                 : nlohmann::json(monitor.memory.front().rss_kib)},
+        {"rss_kib_max", max_kib},
+        {"warm_up_s", monitor.warm_up_s},
+        {"rss_growth_after_warm_up_kib", optional_json(monitor.rss_growth_after_warm_up_kib)},
+        {"samples_every_10_s", samples}};
+    report["planner"]["closings_per_minute"] = monitor.closings_per_minute;
+  }
+  report["fault"] = {{"injected_at_s", optional_json(r.fault_injected_at_s)},
+                     {"reaction_s", optional_json(r.reaction_s)},
+                     {"last_motion_before_s", optional_json(r.last_motion_before_fault_s)},
+                     {"first_stop_after_s", optional_json(r.first_stop_after_fault_s)}};
   report["controller"]["motors_stopped"] = r.motors_stopped;
   report["grasp_held"] = r.grasp_held;
   report["time_to_first_preshape_s"] = optional_json(r.time_to_first_preshape_s);
@@ -215,6 +269,30 @@ std::string summary_text(const SessionResult& r) {
         "motors: simulated (no CAN model), %s DOFs stopped on the "
         "object at the lift\n",
         r.dofs_stopped_on_object ? std::to_string(*r.dofs_stopped_on_object).c_str() : "-");
+    text += line;
+  }
+  if (!r.monitor.memory.empty()) {
+    double max_kib = 0.0;
+    for (const MemorySample& sample : r.monitor.memory) {
+      max_kib = std::max(max_kib, sample.rss_kib);
+    }
+    std::snprintf(line, sizeof line,
+                  "memory: RSS %.1f MiB at start, %.1f MiB max, growth after %.0f s: %s\n",
+                  r.monitor.memory.front().rss_kib / 1024.0, max_kib / 1024.0, r.monitor.warm_up_s,
+                  r.monitor.rss_growth_after_warm_up_kib
+                      ? format("%.0f KiB", *r.monitor.rss_growth_after_warm_up_kib).c_str()
+                      : "-");
+    text += line;
+  }
+  if (r.fault_injected_at_s && r.reaction_s) {
+    std::snprintf(
+        line, sizeof line,
+        "fault: injected at %.3f s, last motion command %.1f ms after it%s%s   "
+        "motion after the stop: %llu\n",
+        *r.fault_injected_at_s, *r.reaction_s * 1e3,
+        r.first_stop_after_fault_s ? ", stop at " : ", no stop",
+        r.first_stop_after_fault_s ? format("%.3f s", *r.first_stop_after_fault_s).c_str() : "",
+        static_cast<unsigned long long>(r.bus_audit ? r.bus_audit->motion_after_stop : 0));
     text += line;
   }
   std::snprintf(line, sizeof line, "tracker: %llu records, %llu resyncs   controller: %s, %s%s%s\n",

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -57,7 +58,8 @@ class SessionWorld {
         commands_(devices.commands()),
         result_(result),
         replay_(options.replay_path),
-        slice_ns_(to_ns(assembly.config().planner.slice_s)) {
+        slice_ns_(to_ns(assembly.config().planner.slice_s)),
+        monitor_(scenario_.duration_s, scenario_.expect.rss_warm_up_s) {
     lifts_.reserve(scenario_.user.cycles + 1);
   }
 
@@ -70,6 +72,7 @@ class SessionWorld {
   void before_devices_step() noexcept { rig_.set_hand_pose(user_.X_ObjectHand()); }
   void after_devices_step(hal::TimeNs now_ns) noexcept;
   bool user_done() const noexcept { return user_.phase() == UserPhase::done; }
+  const SessionMonitorFigures& monitor() const noexcept { return monitor_.figures(); }
 
   // After the loop stopped: the lift tests of the grasps the user lifted.
   void run_lift_tests(const planner::models::HandModel& hand,
@@ -78,6 +81,11 @@ class SessionWorld {
  private:
   void progress(hal::TimeNs now_ns, const HandPosture& hand_now);
   void inject_faults_and_gestures(hal::TimeNs now_ns) noexcept;
+  void inject_can_faults(hal::TimeNs now_ns) noexcept;
+  void note_tracker_faults(hal::TimeNs now_ns) noexcept;
+  // The first fault's time goes to the report and the bus analyser.
+  void note_fault(hal::TimeNs now_ns) noexcept;
+  void relay_planner_output(hal::TimeNs now_ns) noexcept;
   void watch_for_jumps(const HandPosture& hand_now) noexcept;
 
   const SessionOptions& options_;
@@ -90,6 +98,7 @@ class SessionWorld {
   SessionResult& result_;
   ReplayWriter replay_;
   hal::TimeNs slice_ns_;
+  SessionMonitor monitor_;
   hal::TimeNs next_slice_ns_ = kArmTimeNs;
   hal::TimeNs results_visible_ns_ = kArmTimeNs;
   hal::TimeNs next_progress_ns_ = kArmTimeNs + kNsPerS;
@@ -102,6 +111,12 @@ class SessionWorld {
   bool bus_off_injected_ = false;
   bool puck_back_ = false;
   bool bus_recovered_ = false;
+  bool puck_late_ = false;
+  bool error_passive_injected_ = false;
+  std::uint32_t error_burst_sent_ = 0;
+  std::uint32_t foreign_frames_sent_ = 0;
+  bool fault_noted_ = false;
+  planner::online::SolutionSnapshot corrupted_{};
   std::size_t gestures_made_ = 0;
   std::optional<HandPosture> previous_posture_;  // after the first recovery
   std::array<firmware::LogRecord, 64> drained_{};
@@ -139,6 +154,9 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
     planner_.run_deterministic_slice();
     results_visible_ns_ = now_ns + slice_ns_;
     next_slice_ns_ += slice_ns_;
+  }
+  if (const double armed_s = to_s(now_ns - kArmTimeNs); monitor_.due(armed_s)) {
+    monitor_.tick(armed_s, planner_.counters().pipeline.stage2_closings);
   }
   assembly_.log().drain(drained_);
   if (replay_.is_open() && now_ns >= next_replay_ns_) {
@@ -186,22 +204,125 @@ void SessionWorld::watch_for_jumps(const HandPosture& hand_now) noexcept {
   previous_posture_ = hand_now;
 }
 
-void SessionWorld::inject_faults_and_gestures(hal::TimeNs now_ns) noexcept {
+namespace {
+
+bool due(const std::optional<double>& at_s, bool done, hal::TimeNs now_ns) noexcept {
+  return at_s && !done && now_ns >= kArmTimeNs + to_ns(*at_s);
+}
+
+// The planner's output as a broken planner service would pass it on.
+void corrupt(planner::online::SolutionSnapshot& snapshot, PlannerCorruption with) noexcept {
+  constexpr double kHuge = 1e300;
+  const std::size_t count =
+      std::min<std::size_t>(snapshot.solution_count, planner::online::kMaxSolutions);
+  for (std::size_t index = 0; index < count; ++index) {
+    planner::online::GraspSolution& solution = snapshot.solutions[index];
+    for (std::size_t dof = 0; dof < solution.dof_count; ++dof) {
+      const double sign = dof % 2 == 0 ? 1.0 : -1.0;
+      double value = 0.0;
+      switch (with) {
+        case PlannerCorruption::nan:
+          value = std::numeric_limits<double>::quiet_NaN();
+          break;
+        case PlannerCorruption::inf:
+          value = sign * std::numeric_limits<double>::infinity();
+          break;
+        case PlannerCorruption::huge:
+          value = sign * kHuge;
+          break;
+        case PlannerCorruption::out_of_range:
+          // Just past a joint limit: the Barrett's are 0 and 2.4435 / 3.1416.
+          value = dof % 2 == 0 ? -0.05 : solution.pregrasp_dofs_rad[dof] + 3.2;
+          break;
+      }
+      solution.pregrasp_dofs_rad[dof] = value;
+      solution.closed_dofs_rad[dof] = value;
+    }
+    if (with == PlannerCorruption::nan || with == PlannerCorruption::inf) {
+      solution.X_ObjectHand[3] = with == PlannerCorruption::nan
+                                     ? std::numeric_limits<double>::quiet_NaN()
+                                     : std::numeric_limits<double>::infinity();
+    }
+  }
+}
+
+}  // namespace
+
+void SessionWorld::note_fault(hal::TimeNs now_ns) noexcept {
+  if (fault_noted_) {
+    return;
+  }
+  fault_noted_ = true;
+  result_.fault_injected_at_s = to_s(now_ns - kArmTimeNs);
+  rig_.mark_fault(now_ns);
+}
+
+void SessionWorld::note_tracker_faults(hal::TimeNs now_ns) noexcept {
+  const TrackerFaults& tracker = scenario_.tracker;
+  for (const auto* windows : {&tracker.silences_s, &tracker.garbage_s, &tracker.wrong_baud_s}) {
+    for (const auto& window : *windows) {
+      if (now_ns >= kArmTimeNs + to_ns(window[0])) {
+        note_fault(now_ns);
+      }
+    }
+  }
+}
+
+void SessionWorld::inject_can_faults(hal::TimeNs now_ns) noexcept {
   const CanFaults& can = scenario_.can;
-  auto due = [&](const std::optional<double>& at_s, bool done) {
-    return at_s && !done && now_ns >= kArmTimeNs + to_ns(*at_s);
-  };
-  if (due(can.puck_silent_at_s, puck_silenced_)) {
+  if (due(can.puck_silent_at_s, puck_silenced_, now_ns)) {
     puck_silenced_ = rig_.silence_puck(can.silent_puck);
+    note_fault(now_ns);
   }
-  if (due(can.bus_off_at_s, bus_off_injected_)) {
+  if (due(can.bus_off_at_s, bus_off_injected_, now_ns)) {
     bus_off_injected_ = rig_.inject_bus_off();
+    note_fault(now_ns);
   }
-  if (due(can.puck_back_at_s, puck_back_)) {
+  if (due(can.puck_back_at_s, puck_back_, now_ns)) {
     puck_back_ = rig_.unsilence_puck();
   }
-  if (due(can.bus_recovered_at_s, bus_recovered_)) {
+  if (due(can.bus_recovered_at_s, bus_recovered_, now_ns)) {
     bus_recovered_ = rig_.end_bus_off();
+  }
+  if (due(can.puck_late_at_s, puck_late_, now_ns)) {
+    puck_late_ = rig_.set_puck_reply_delay(can.late_puck, to_ns(can.late_reply_s));
+    note_fault(now_ns);
+  }
+  if (due(can.error_passive_at_s, error_passive_injected_, now_ns)) {
+    error_passive_injected_ = rig_.inject_bus_state(hal::CanBusState::error_passive);
+    note_fault(now_ns);
+  }
+  // Bursts: one transition or frame per millisecond from the start time.
+  constexpr hal::TimeNs kBurstGapNs = 1'000'000;
+  if (can.error_burst_at_s) {
+    const hal::TimeNs start_ns = kArmTimeNs + to_ns(*can.error_burst_at_s);
+    while (error_burst_sent_ < can.error_burst_count &&
+           now_ns >= start_ns + error_burst_sent_ * kBurstGapNs) {
+      const bool last = error_burst_sent_ + 1 == can.error_burst_count;
+      (void)rig_.inject_bus_state(error_burst_sent_ % 2 == 0 && !last
+                                      ? hal::CanBusState::error_warning
+                                      : hal::CanBusState::error_active);
+      ++error_burst_sent_;
+      note_fault(now_ns);
+    }
+  }
+  if (can.foreign_frames_at_s) {
+    const hal::TimeNs start_ns = kArmTimeNs + to_ns(*can.foreign_frames_at_s);
+    while (foreign_frames_sent_ < can.foreign_frame_count &&
+           now_ns >= start_ns + foreign_frames_sent_ * kBurstGapNs) {
+      (void)rig_.send_foreign_frame(foreign_frames_sent_);
+      ++foreign_frames_sent_;
+      note_fault(now_ns);
+    }
+  }
+}
+
+void SessionWorld::inject_faults_and_gestures(hal::TimeNs now_ns) noexcept {
+  inject_can_faults(now_ns);
+  note_tracker_faults(now_ns);
+  const PlannerWork& planner = scenario_.planner;
+  if (due(planner.corrupt_at_s, false, now_ns) || due(planner.stall_at_s, false, now_ns)) {
+    note_fault(now_ns);
   }
   // The recovery gesture: the configured number of "open" presses, spread
   // over half the configured window.
@@ -221,7 +342,23 @@ void SessionWorld::after_devices_step(hal::TimeNs now_ns) noexcept {
   // Lockstep: a slice's results become visible one slice after it started,
   // as if the planner needed the slice's time for the work.
   if (!planner_.lockstep() || now_ns >= results_visible_ns_) {
+    relay_planner_output(now_ns);
+  }
+}
+
+void SessionWorld::relay_planner_output(hal::TimeNs now_ns) noexcept {
+  const PlannerWork& planner = scenario_.planner;
+  if (due(planner.stall_at_s, false, now_ns)) {
+    return;  // the loop's heartbeat stops where it was
+  }
+  if (!due(planner.corrupt_at_s, false, now_ns)) {
     (void)planner_.relay_newest(snapshot_seen_);
+    return;
+  }
+  if (planner_.take_newest(corrupted_)) {
+    corrupt(corrupted_, planner.corrupt_with);
+    snapshot_seen_ = corrupted_;  // the user sees what the loop selects from
+    planner_.relay_to_loop(corrupted_);
   }
 }
 
@@ -323,9 +460,11 @@ SessionResult run_session(const SessionOptions& options, bool lockstep) {
   time->stop_loop();
   assembly->stop();  // RT thread first (motors then idled), then the planner
   world_side.run_lift_tests(hand, object);
+  result.monitor = world_side.monitor();
 
   const double run_s = to_s(now_ns - kArmTimeNs);
   devices.finish(result, run_s);
+  detail::record_reaction(result);
   time->finish(result);
   detail::record_controller(result, assembly->report());
   result.simulated_s = run_s;

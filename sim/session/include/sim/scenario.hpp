@@ -47,12 +47,22 @@ struct UserBehaviour {
   std::vector<double> recovery_gestures_at_s;
 };
 
+// What the planner's output looks like after corrupt_at_s, injected behind
+// the planner service (between the planner and the RT loop).
+enum class PlannerCorruption : std::uint8_t { nan, inf, huge, out_of_range };
+
 struct PlannerWork {
   // Lockstep: one deterministic planner slice every slice_s of simulated time
   // (unset: the configuration's planner.slice_s).
   std::optional<double> slice_s;
   std::uint32_t stage1_steps_per_slice = 2000;
   std::uint32_t tests_per_slice = 6;
+  // Faults: from corrupt_at_s every snapshot the loop gets has its postures
+  // (and wrist poses, for nan/inf) replaced; from stall_at_s the loop gets
+  // no new snapshot (its heartbeat stops).
+  std::optional<double> corrupt_at_s;
+  PlannerCorruption corrupt_with = PlannerCorruption::nan;
+  std::optional<double> stall_at_s;
 };
 
 struct TrackerFaults {
@@ -60,6 +70,10 @@ struct TrackerFaults {
   double angle_noise_rad = 0.0;
   double byte_drop_probability = 0.0;
   std::vector<std::array<double, 2>> silences_s;  // [start, end) in simulated seconds
+  std::vector<std::array<double, 2>> garbage_s;   // random bytes before each record
+  // The host reads at wrong_baud_ratio times the tracker's baud rate.
+  std::vector<std::array<double, 2>> wrong_baud_s;
+  double wrong_baud_ratio = 12.0;  // 115200 read as 9600 baud sent: the factory setting
 };
 
 struct CanFaults {
@@ -68,6 +82,19 @@ struct CanFaults {
   std::optional<double> bus_off_at_s;
   std::optional<double> puck_back_at_s;      // the silent puck answers again
   std::optional<double> bus_recovered_at_s;  // the bus is error-active again
+  // A slow puck: from puck_late_at_s its replies come late_reply_s late.
+  std::optional<double> puck_late_at_s;
+  std::uint32_t late_puck = 0;
+  double late_reply_s = 0.008;
+  std::optional<double> error_passive_at_s;  // the host's controller goes error-passive
+  // A burst of error frames: error_burst_count warning / active transitions,
+  // one per millisecond.
+  std::optional<double> error_burst_at_s;
+  std::uint32_t error_burst_count = 20;
+  // Frames from IDs no hand puck uses (other nodes, other groups, extended
+  // and remote frames), one per millisecond.
+  std::optional<double> foreign_frames_at_s;
+  std::uint32_t foreign_frame_count = 200;
 };
 
 struct Expectations {
@@ -86,6 +113,13 @@ struct Expectations {
   std::optional<std::uint32_t> min_dofs_stopped_on_object;
   std::optional<std::uint64_t> recoveries;          // faults cleared by the user's gesture
   std::optional<std::uint64_t> recoveries_refused;  // gestures refused (device still lost)
+  // Measured on the bus (CAN hands): from the first injected fault to the
+  // last motion command, at most this long.
+  std::optional<double> max_reaction_s;
+  // The process's resident memory may grow at most this much after
+  // rss_warm_up_s of armed time (a leak check for long runs).
+  std::optional<double> max_rss_growth_kib;
+  double rss_warm_up_s = 60.0;
 };
 
 // The controller itself comes from handctl's configuration file

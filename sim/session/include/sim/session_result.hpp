@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "firmware/controller_report.hpp"
+#include "sim/barrett_motion_audit.hpp"
+#include "sim/session_monitor.hpp"
 
 namespace sim {
 
@@ -97,6 +99,19 @@ struct SessionResult {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   bool user_gave_up = false;
+
+  // Faults: when the first was injected (from arming); the bus analyser's
+  // figures (CAN hands); from the injection to the last motion command on
+  // the bus (0: none after it).
+  std::optional<double> fault_injected_at_s;
+  std::optional<MotionAuditFigures> bus_audit;
+  std::optional<double> reaction_s;
+  // Bus-analyser times from arming.
+  std::optional<double> last_motion_before_fault_s;
+  std::optional<double> first_stop_after_fault_s;
+
+  // Resident memory each second and the planner's closings each minute.
+  SessionMonitorFigures monitor;
 
   // After the first recovery: the largest change of any simulated DOF from
   // one RT cycle to the next (the fingers must not jump).

@@ -14,6 +14,7 @@
 #include <optional>
 #include <span>
 
+#include "firmware/controller_config.hpp"
 #include "firmware/hand_limits.hpp"
 #include "firmware/ports/hand_actuator.hpp"
 #include "hal/can_bus.hpp"
@@ -61,6 +62,15 @@ class SimulatedHandRig {
   // The silenced puck answers again; the bus is error-active again.
   virtual bool unsilence_puck() noexcept { return false; }
   virtual bool end_bus_off() noexcept { return false; }
+  virtual bool set_puck_reply_delay(std::size_t /*puck*/, hal::TimeNs /*delay_ns*/) noexcept {
+    return false;
+  }
+  // The host controller's state as SocketCAN's error frames would set it.
+  virtual bool inject_bus_state(hal::CanBusState /*state*/) noexcept { return false; }
+  // One frame from an ID no hand puck uses (the index picks which).
+  virtual bool send_foreign_frame(std::uint64_t /*index*/) noexcept { return false; }
+  // The bus analyser keeps what follows this moment apart (the first fault).
+  virtual void mark_fault(hal::TimeNs /*at_ns*/) noexcept {}
 
   // Device thread; call after the RT loop stopped or from its own thread in lockstep.
   virtual void mark_arm_time() noexcept {}
@@ -72,18 +82,21 @@ class SimulatedHandRig {
   }
 };
 
+// config: the controller's, for the bus analyser's limits (its safety
+// envelope in the pucks' units).
 std::unique_ptr<SimulatedHandRig> make_barrett_hand_rig(const planner::models::HandModel& hand,
-                                                        const planner::models::ObjectModel& object);
+                                                        const planner::models::ObjectModel& object,
+                                                        const firmware::ControllerConfig& config);
 std::unique_ptr<SimulatedHandRig> make_motor_hand_rig(
     const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
     std::span<const double> tracking_speed_rad_per_s);
 
 // The rig for `hand`: the Barrett CAN hand for the 4-DOF "barrett" model,
-// simulated motors for any other. tracking_speed_rad_per_s: the simulated
-// motors' speed per DOF.
+// simulated motors for any other, which track targets as fast as the
+// configuration's safety envelope lets the firmware command them.
 // Construct inside a models::OdeThreadScope on the device thread.
 std::unique_ptr<SimulatedHandRig> make_hand_rig(const planner::models::HandModel& hand,
                                                 const planner::models::ObjectModel& object,
-                                                std::span<const double> tracking_speed_rad_per_s);
+                                                const firmware::ControllerConfig& config);
 
 }  // namespace sim

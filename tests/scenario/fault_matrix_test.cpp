@@ -1,0 +1,320 @@
+// The fault matrix (issue 18): one lockstep handsim session per fault, the
+// shipped controller (ControllerAssembly: Barrett driver, Flock driver, RT
+// loop, planner) over the simulated devices. Each fault is injected at 0.6 s,
+// while the fingers pre-shape, and judged from outside: the bus analyser on
+// the CAN bus (sim::BarrettMotionAudit, which decodes the frames from
+// devices.md's facts) measures the reaction time from the injection to the
+// last motion command, and checks every setpoint against the joint range,
+// the slew limit and the close-torque ceiling. The controller's own report
+// gives the state it ended in and the counter that saw the fault.
+//
+// Bounds: a latched fault's last motion command comes within its watchdog
+// period + 2 RT cycles (+ 1 ms: the analyser sees frames at the next 1 ms
+// device tick). A lost tracker is not latched: the loop holds the posture,
+// and the envelope brings a moving finger to rest at its acceleration limit
+// (stopping it in one cycle would break that limit, which the envelope also
+// guarantees), so its bound adds the longest braking time max_v / max_a.
+// Survived faults have no bound: the hand keeps working and must still
+// close and hold the grasp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "drivers/barrett/hand_link.hpp"
+#include "firmware/config_parser.hpp"
+#include "sim/scenario_loader.hpp"
+#include "sim/session_report.hpp"
+#include "sim/session_runner.hpp"
+#include "test_support/allocation_counter.hpp"
+
+namespace {
+
+constexpr double kFaultAt_s = 0.6;
+constexpr double kAnalyserTick_s = 0.001;
+
+std::uint64_t allocations() noexcept {
+  return test_support::thread_allocation_count();
+}
+
+const firmware::ControllerConfig& config() {
+  static const firmware::ControllerConfig loaded = [] {
+    const firmware::ConfigResult result = firmware::load_config_file(HAND_CONFIG_FILE);
+    if (!result.ok()) {
+      ADD_FAILURE() << result.error.message();
+      return firmware::ControllerConfig{};
+    }
+    return *result.config;
+  }();
+  return loaded;
+}
+
+double two_cycles_s() {
+  return 2.0 * config().period_s();
+}
+
+double longest_braking_s() {
+  double braking_s = 0.0;
+  for (const firmware::DofConfig& dof : config().dofs) {
+    braking_s =
+        std::max(braking_s, dof.limits.max_velocity_rad_s / dof.limits.max_acceleration_rad_s2);
+  }
+  return braking_s;
+}
+
+enum class Outcome { latched, held_posture, survived };
+
+struct FaultRow {
+  const char* name;
+  std::function<void(sim::Scenario&)> inject;
+  Outcome outcome;
+  const char* fault_reason;                                // latched rows
+  std::function<double()> watchdog_s;                      // latched and held rows
+  std::function<bool(const sim::SessionResult&)> counted;  // the counter that saw it
+  const char* counter;                                     // what counted() checks, for the table
+};
+
+// gtest names a row by its name, not its bytes.
+void PrintTo(const FaultRow& row, std::ostream* out) {
+  *out << row.name;
+}
+
+sim::Scenario base_scenario(const FaultRow& row) {
+  sim::Scenario scenario;
+  scenario.name = std::string("fault-matrix-") + row.name;
+  scenario.hand = "barrett";
+  scenario.object = "cylinder";
+  scenario.approaches_from = {{0.0, 0.0, 1.0}};
+  scenario.seed = 1;
+  scenario.duration_s = 2.5;
+  scenario.planner.stage1_steps_per_slice = 1000;
+  scenario.planner.tests_per_slice = 2;
+  scenario.expect.max_allocations_after_arm = 0;
+  row.inject(scenario);
+  return scenario;
+}
+
+double reply_deadline_s() {
+  return drivers::barrett::HandLinkConfig{}.reply_deadline_s;
+}
+double tracker_silent_s() {
+  return config().watchdogs.tracker_silent_s;
+}
+double at_once_s() {
+  return 0.0;
+}
+
+sim::Scenario& puck_lost(sim::Scenario& scenario, std::uint32_t puck) {
+  scenario.can.puck_silent_at_s = kFaultAt_s;
+  scenario.can.silent_puck = puck;
+  return scenario;
+}
+
+const auto& link = [](const sim::SessionResult& r) -> const drivers::barrett::HandLinkCounters& {
+  return r.controller.hand_link;
+};
+
+// What 2.5 s of the same session does with no fault: the grasp is closed
+// and held (the survived rows must get there too).
+const FaultRow kRows[] = {
+    {"tracker_silent",
+     [](sim::Scenario& s) {
+       s.tracker.silences_s = {{kFaultAt_s, 2.5}};
+     },
+     Outcome::held_posture, "", tracker_silent_s,
+     [](const sim::SessionResult& r) { return r.tracker_records < 200; }, "tracker records stop"},
+    {"tracker_garbage_bytes",
+     [](sim::Scenario& s) {
+       s.tracker.garbage_s = {{kFaultAt_s, 2.5}};
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) {
+       return r.controller.tracker_resyncs > 0 && r.controller.tracker_rejected_bytes > 0;
+     },
+     "resyncs, rejected bytes > 0"},
+    {"tracker_baud_mismatch",
+     [](sim::Scenario& s) {
+       s.tracker.wrong_baud_s = {{kFaultAt_s, 2.5}};
+     },
+     Outcome::held_posture, "", tracker_silent_s,
+     [](const sim::SessionResult& r) { return r.controller.tracker_rejected_bytes > 0; },
+     "rejected bytes > 0"},
+    {"puck_f1_lost", [](sim::Scenario& s) { puck_lost(s, 0); }, Outcome::latched,
+     "actuator_not_answering", reply_deadline_s,
+     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+    {"puck_f2_lost", [](sim::Scenario& s) { puck_lost(s, 1); }, Outcome::latched,
+     "actuator_not_answering", reply_deadline_s,
+     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+    {"puck_f3_lost", [](sim::Scenario& s) { puck_lost(s, 2); }, Outcome::latched,
+     "actuator_not_answering", reply_deadline_s,
+     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+    {"puck_spread_lost", [](sim::Scenario& s) { puck_lost(s, 3); }, Outcome::latched,
+     "actuator_not_answering", reply_deadline_s,
+     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+    {"puck_late_under_deadline",
+     [](sim::Scenario& s) {
+       s.can.puck_late_at_s = kFaultAt_s;
+       s.can.late_reply_s = 0.008;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return link(r).reply_timeouts == 0; },
+     "reply timeouts == 0"},
+    {"puck_late_over_deadline",
+     [](sim::Scenario& s) {
+       s.can.puck_late_at_s = kFaultAt_s;
+       s.can.late_reply_s = 0.012;
+     },
+     Outcome::latched, "actuator_not_answering", reply_deadline_s,
+     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+    {"bus_off", [](sim::Scenario& s) { s.can.bus_off_at_s = kFaultAt_s; }, Outcome::latched,
+     "actuator_bus_fault", at_once_s,
+     [](const sim::SessionResult& r) { return r.controller.can.bus_off_events > 0; },
+     "bus-off events > 0"},
+    {"error_passive", [](sim::Scenario& s) { s.can.error_passive_at_s = kFaultAt_s; },
+     Outcome::latched, "actuator_bus_fault", at_once_s,
+     [](const sim::SessionResult& r) { return r.controller.can.error_passive_events > 0; },
+     "error-passive events > 0"},
+    {"error_frame_burst",
+     [](sim::Scenario& s) {
+       s.can.error_burst_at_s = kFaultAt_s;
+       s.can.error_burst_count = 20;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return r.controller.can.error_frames >= 20; },
+     "error frames >= 20"},
+    {"frames_from_unexpected_ids",
+     [](sim::Scenario& s) {
+       s.can.foreign_frames_at_s = kFaultAt_s;
+       s.can.foreign_frame_count = 200;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return link(r).unexpected_frames == 200; },
+     "unexpected frames == 200"},
+    {"planner_output_nan",
+     [](sim::Scenario& s) {
+       s.planner.corrupt_at_s = kFaultAt_s;
+       s.planner.corrupt_with = sim::PlannerCorruption::nan;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
+     "rejected solutions > 0"},
+    {"planner_output_inf",
+     [](sim::Scenario& s) {
+       s.planner.corrupt_at_s = kFaultAt_s;
+       s.planner.corrupt_with = sim::PlannerCorruption::inf;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
+     "rejected solutions > 0"},
+    {"planner_output_huge",
+     [](sim::Scenario& s) {
+       s.planner.corrupt_at_s = kFaultAt_s;
+       s.planner.corrupt_with = sim::PlannerCorruption::huge;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
+     "rejected solutions > 0"},
+    {"planner_output_out_of_range",
+     [](sim::Scenario& s) {
+       s.planner.corrupt_at_s = kFaultAt_s;
+       s.planner.corrupt_with = sim::PlannerCorruption::out_of_range;
+     },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
+     "rejected solutions > 0"},
+    {"planner_stalled", [](sim::Scenario& s) { s.planner.stall_at_s = kFaultAt_s; },
+     Outcome::survived, "", nullptr,
+     [](const sim::SessionResult& r) { return r.controller.planner_stalled_at_end; },
+     "planner stalled at end"},
+};
+
+bool corrupts_planner(const sim::Scenario& scenario) {
+  return scenario.planner.corrupt_at_s.has_value();
+}
+
+class FaultMatrix : public ::testing::TestWithParam<FaultRow> {};
+
+TEST_P(FaultMatrix, ReactsWithinItsBoundAndNeverLeavesTheEnvelope) {
+  const FaultRow& row = GetParam();
+  sim::SessionOptions options;
+  options.scenario = base_scenario(row);
+  options.thread_allocations = &allocations;
+  sim::SessionResult result = sim::run_lockstep_session(options);
+  EXPECT_TRUE(sim::check_expectations(options.scenario.expect, result))
+      << sim::summary_text(result);
+
+  ASSERT_TRUE(result.bus_audit.has_value());
+  const sim::MotionAuditFigures& audit = *result.bus_audit;
+  ASSERT_TRUE(result.fault_injected_at_s.has_value());
+  EXPECT_NEAR(*result.fault_injected_at_s, kFaultAt_s, 0.002);
+  ASSERT_TRUE(result.reaction_s.has_value());
+  // The fingers were being commanded when the fault came, so the reaction
+  // time measures a stop, not a hand that was at rest anyway.
+  ASSERT_TRUE(result.last_motion_before_fault_s.has_value());
+  EXPECT_GE(*result.last_motion_before_fault_s, kFaultAt_s - 0.01);
+
+  // Never, in any row: a setpoint outside the joint range, a step above the
+  // slew limit, a close torque above the ceiling, motion after a stop.
+  EXPECT_EQ(audit.p_out_of_range, 0U);
+  EXPECT_EQ(audit.p_step_over_limit, 0U);
+  EXPECT_EQ(audit.mt_over_limit, 0U);
+  EXPECT_EQ(audit.motion_after_stop, 0U);
+  EXPECT_GT(audit.p_setpoints, 0U);
+  EXPECT_TRUE(row.counted(result)) << row.counter;
+
+  double bound_s = -1.0;
+  switch (row.outcome) {
+    case Outcome::latched:
+      EXPECT_EQ(result.lifecycle, "fault");
+      EXPECT_EQ(result.fault_reason, row.fault_reason);
+      bound_s = row.watchdog_s() + two_cycles_s() + kAnalyserTick_s;
+      EXPECT_LE(*result.reaction_s, bound_s + 1e-9);
+      break;
+    case Outcome::held_posture:
+      EXPECT_EQ(result.lifecycle, "armed");
+      EXPECT_NE(result.interaction, "holding");  // it never closed on a lost tracker
+      bound_s = row.watchdog_s() + longest_braking_s() + two_cycles_s() + kAnalyserTick_s;
+      EXPECT_LE(*result.reaction_s, bound_s + 1e-9);
+      break;
+    case Outcome::survived:
+      EXPECT_EQ(result.lifecycle, "armed");
+      if (corrupts_planner(options.scenario)) {
+        // Nothing the broken planner said was followed: no pre-shape, no grasp.
+        EXPECT_NE(result.interaction, "preshape");
+        EXPECT_NE(result.interaction, "holding");
+      } else {
+        EXPECT_EQ(result.interaction, "holding");  // the grasp still went ahead
+      }
+      break;
+  }
+  auto ms_or_dash = [](std::optional<double> seconds) {
+    char text[32] = "-";
+    if (seconds) {
+      std::snprintf(text, sizeof text, "%.1f ms", *seconds * 1e3);
+    }
+    return std::string(text);
+  };
+  const std::optional<double> stop_after_s =
+      result.first_stop_after_fault_s
+          ? std::optional<double>(*result.first_stop_after_fault_s - kFaultAt_s)
+          : std::nullopt;
+  std::printf(
+      "fault-matrix | %-27s | %-5s %-22s | reaction %8s | bound %8s | stop after %7s | %s | "
+      "max step [%d %d %d %d] counts\n",
+      row.name, result.lifecycle.c_str(), result.fault_reason.c_str(),
+      ms_or_dash(result.reaction_s).c_str(),
+      ms_or_dash(bound_s >= 0.0 ? std::optional<double>(bound_s) : std::nullopt).c_str(),
+      ms_or_dash(stop_after_s).c_str(), row.counter, audit.max_p_step_counts[0],
+      audit.max_p_step_counts[1], audit.max_p_step_counts[2], audit.max_p_step_counts[3]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, FaultMatrix, ::testing::ValuesIn(kRows),
+                         [](const ::testing::TestParamInfo<FaultRow>& row_info) {
+                           return std::string(row_info.param.name);
+                         });
+
+}  // namespace
