@@ -318,3 +318,49 @@ INSTANTIATE_TEST_SUITE_P(Rows, FaultMatrix, ::testing::ValuesIn(kRows),
                          });
 
 }  // namespace
+
+namespace {
+
+// The matrix's last row needs the real scheduler: in realtime the host's CAN
+// send blocks 5 ms in 10 consecutive cycles (2.5 periods each), so the RT
+// loop overruns on the real clock; more than watchdogs.max_overruns_per_s
+// within a second latches overrun_budget_exceeded and stops the motors.
+// At 1.2 s: on the real clock the first pre-shape comes at about 0.7 s
+// (threaded planner), and the fingers move until the close at about 2 s.
+constexpr double kRealtimeFaultAt_s = 1.2;
+
+TEST(FaultMatrixRealtime, RtOverrunBurstLatchesTheBudgetFaultAndStopsTheMotors) {
+  sim::SessionOptions options;
+  options.scenario = base_scenario(
+      {"rt_overrun_burst", [](sim::Scenario& s) { s.can.send_stall_at_s = kRealtimeFaultAt_s; },
+       Outcome::latched, "overrun_budget_exceeded", nullptr, nullptr, ""});
+  options.thread_allocations = &allocations;
+  const sim::SessionResult result = sim::run_realtime_session(options);
+  const std::string summary = sim::summary_text(result);
+  ASSERT_TRUE(result.bus_audit.has_value()) << summary;
+  ASSERT_TRUE(result.reaction_s.has_value()) << summary;
+  EXPECT_EQ(result.lifecycle, "fault") << summary;
+  EXPECT_EQ(result.fault_reason, "overrun_budget_exceeded") << summary;
+  EXPECT_GT(result.overruns, config().watchdogs.max_overruns_per_s) << summary;
+  EXPECT_TRUE(result.first_stop_after_fault_s.has_value()) << summary;
+  ASSERT_TRUE(result.last_motion_before_fault_s.has_value()) << summary;
+  EXPECT_GE(*result.last_motion_before_fault_s, kRealtimeFaultAt_s - 0.05) << summary;
+  EXPECT_EQ(result.bus_audit->motion_after_stop, 0U);
+  EXPECT_EQ(result.bus_audit->p_out_of_range, 0U);
+  EXPECT_EQ(result.bus_audit->p_step_over_limit, 0U);
+  // The budget's window is 1 s; the burst fills it within the first
+  // max_overruns_per_s + 1 stalled cycles.
+  const double bound_s = 1.0 + two_cycles_s() + kAnalyserTick_s;
+  EXPECT_LE(*result.reaction_s, bound_s) << summary;
+  std::printf(
+      "fault-matrix | %-27s | %-5s %-22s | reaction %5.1f ms | bound %6.1f ms | stop after %5.1f "
+      "ms | %llu overruns (realtime)\n",
+      "rt_overrun_burst", result.lifecycle.c_str(), result.fault_reason.c_str(),
+      *result.reaction_s * 1e3, bound_s * 1e3,
+      result.first_stop_after_fault_s
+          ? (*result.first_stop_after_fault_s - kRealtimeFaultAt_s) * 1e3
+          : -1.0,
+      static_cast<unsigned long long>(result.overruns));
+}
+
+}  // namespace

@@ -5,6 +5,8 @@
 // frames from foreign IDs.
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -55,12 +57,50 @@ constexpr std::array<ForeignFrame, 6> kForeignFrames{{
     {0x5E6, 2, false, false},     // property reply from node 15, short
 }};
 
+// The host's end of the bus, able to block: a send of the position request
+// (GET P to the hand group, once per RT cycle) spins for stall_ns while
+// stalls are left, on the calling thread and the real monotonic clock.
+class StallingCanBus final : public hal::CanBus {
+ public:
+  explicit StallingCanBus(hal::CanBus& bus) noexcept : bus_(bus) {}
+
+  void stall(std::uint32_t sends, hal::TimeNs stall_ns) noexcept {
+    stall_ns_.store(stall_ns, std::memory_order_relaxed);
+    stalls_left_.store(sends, std::memory_order_release);
+  }
+
+  hal::Status send(const hal::CanFrame& frame, hal::TimeNs deadline_ns) noexcept override {
+    const bool position_request = frame.dlc == 1 && frame.data[0] == barrett::prop::P &&
+                                  frame.id == (barrett::kGroupFlag | barrett::kGroupHand);
+    if (position_request && stalls_left_.load(std::memory_order_acquire) > 0) {
+      stalls_left_.fetch_sub(1, std::memory_order_acq_rel);
+      const auto until = std::chrono::steady_clock::now() +
+                         std::chrono::nanoseconds(stall_ns_.load(std::memory_order_relaxed));
+      while (std::chrono::steady_clock::now() < until) {
+      }
+    }
+    return bus_.send(frame, deadline_ns);
+  }
+  hal::Status receive(hal::CanFrame& frame) noexcept override { return bus_.receive(frame); }
+  hal::Status set_filters(std::span<const hal::CanFilter> filters) noexcept override {
+    return bus_.set_filters(filters);
+  }
+  hal::CanBusState state() const noexcept override { return bus_.state(); }
+  hal::CanCounters counters() const noexcept override { return bus_.counters(); }
+
+ private:
+  hal::CanBus& bus_;
+  std::atomic<std::uint32_t> stalls_left_{0};
+  std::atomic<hal::TimeNs> stall_ns_{0};
+};
+
 class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
  public:
   BarrettHandRig(const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
                  const firmware::ControllerConfig& config)
       : bus_(3),
-        host_bus_(bus_.endpoint(kHostEndpoint)),
+        stalling_(bus_.endpoint(kHostEndpoint)),
+        host_bus_(stalling_),
         emulator_(bus_.endpoint(kEmulatorEndpoint), BarrettEmulatorConfig{}),
         physics_(hand, object),
         audit_(audit_limits(config)) {
@@ -130,6 +170,10 @@ class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
     }
     return bus_.endpoint(kAnalyserEndpoint).send(frame, 0) == hal::Status::ok;
   }
+  bool stall_host_sends(std::uint32_t cycles, hal::TimeNs stall_ns) noexcept override {
+    stalling_.stall(cycles, stall_ns);
+    return true;
+  }
   void mark_fault(hal::TimeNs at_ns) noexcept override { audit_.mark(at_ns); }
   void mark_arm_time() noexcept override { bits_at_arm_ = host_bus_.bits(); }
 
@@ -158,6 +202,7 @@ class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
   }
 
   VirtualCanBus bus_;
+  StallingCanBus stalling_;
   BusLoadMeter host_bus_;
   BarrettHandEmulator emulator_;
   HandObjectPhysics physics_;

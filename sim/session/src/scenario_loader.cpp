@@ -122,7 +122,8 @@ void read_can(const Value& node, CanFaults& can) {
   node.only_keys({"puck_silent_at_s", "silent_puck", "bus_off_at_s", "puck_back_at_s",
                   "bus_recovered_at_s", "puck_late_at_s", "late_puck", "late_reply_s",
                   "error_passive_at_s", "error_burst_at_s", "error_burst_count",
-                  "foreign_frames_at_s", "foreign_frame_count"});
+                  "foreign_frames_at_s", "foreign_frame_count", "send_stall_at_s", "send_stall_s",
+                  "send_stall_cycles"});
   can.puck_silent_at_s = optional_time(node["puck_silent_at_s"]);
   can.silent_puck =
       static_cast<std::uint32_t>(node["silent_puck"].integer_or(can.silent_puck, 0, 3));
@@ -139,6 +140,10 @@ void read_can(const Value& node, CanFaults& can) {
   can.foreign_frames_at_s = optional_time(node["foreign_frames_at_s"]);
   can.foreign_frame_count = static_cast<std::uint32_t>(
       node["foreign_frame_count"].integer_or(can.foreign_frame_count, 1, 1000000));
+  can.send_stall_at_s = optional_time(node["send_stall_at_s"]);
+  can.send_stall_s = node["send_stall_s"].number_or(can.send_stall_s, 0.0, 1.0);
+  can.send_stall_cycles = static_cast<std::uint32_t>(
+      node["send_stall_cycles"].integer_or(can.send_stall_cycles, 1, 100000));
 }
 
 void read_expect(const Value& node, Expectations& expect) {

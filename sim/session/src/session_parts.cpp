@@ -102,7 +102,7 @@ void check_faults_fit(const Scenario& scenario, const SimulatedHandRig& rig) {
   const CanFaults& can = scenario.can;
   if (!rig.has_can() &&
       (can.puck_silent_at_s || can.bus_off_at_s || can.puck_late_at_s || can.error_passive_at_s ||
-       can.error_burst_at_s || can.foreign_frames_at_s)) {
+       can.error_burst_at_s || can.foreign_frames_at_s || can.send_stall_at_s)) {
     throw std::runtime_error("scenario '" + scenario.name + "' (" + scenario.source +
                              "): can faults need a CAN hand; '" + scenario.hand +
                              "' runs on simulated motors");

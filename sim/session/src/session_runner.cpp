@@ -113,6 +113,7 @@ class SessionWorld {
   bool bus_recovered_ = false;
   bool puck_late_ = false;
   bool error_passive_injected_ = false;
+  bool send_stall_injected_ = false;
   std::uint32_t error_burst_sent_ = 0;
   std::uint32_t foreign_frames_sent_ = 0;
   bool fault_noted_ = false;
@@ -290,6 +291,10 @@ void SessionWorld::inject_can_faults(hal::TimeNs now_ns) noexcept {
   }
   if (due(can.error_passive_at_s, error_passive_injected_, now_ns)) {
     error_passive_injected_ = rig_.inject_bus_state(hal::CanBusState::error_passive);
+    note_fault(now_ns);
+  }
+  if (due(can.send_stall_at_s, send_stall_injected_, now_ns)) {
+    send_stall_injected_ = rig_.stall_host_sends(can.send_stall_cycles, to_ns(can.send_stall_s));
     note_fault(now_ns);
   }
   // Bursts: one transition or frame per millisecond from the start time.

@@ -95,6 +95,13 @@ struct CanFaults {
   // and remote frames), one per millisecond.
   std::optional<double> foreign_frames_at_s;
   std::uint32_t foreign_frame_count = 200;
+  // An RT overrun burst (realtime sessions): from send_stall_at_s the host's
+  // CAN send of the position request blocks send_stall_s, in
+  // send_stall_cycles consecutive RT cycles (as a kernel TX queue that
+  // stops draining would). In lockstep the stall costs no simulated time.
+  std::optional<double> send_stall_at_s;
+  double send_stall_s = 0.005;
+  std::uint32_t send_stall_cycles = 10;
 };
 
 struct Expectations {

@@ -69,6 +69,11 @@ class SimulatedHandRig {
   virtual bool inject_bus_state(hal::CanBusState /*state*/) noexcept { return false; }
   // One frame from an ID no hand puck uses (the index picks which).
   virtual bool send_foreign_frame(std::uint64_t /*index*/) noexcept { return false; }
+  // The host's next `cycles` position requests each block for stall_ns
+  // (busy, on the calling RT thread). Any thread.
+  virtual bool stall_host_sends(std::uint32_t /*cycles*/, hal::TimeNs /*stall_ns*/) noexcept {
+    return false;
+  }
   // The bus analyser keeps what follows this moment apart (the first fault).
   virtual void mark_fault(hal::TimeNs /*at_ns*/) noexcept {}
 
