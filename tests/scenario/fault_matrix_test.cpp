@@ -118,6 +118,33 @@ const auto& link = [](const sim::SessionResult& r) -> const drivers::barrett::Ha
   return r.controller.hand_link;
 };
 
+bool timed_out(const sim::SessionResult& r) {
+  return link(r).reply_timeouts > 0;
+}
+
+FaultRow puck_lost_row(const char* name, std::uint32_t puck) {
+  return {name,
+          [puck](sim::Scenario& s) { puck_lost(s, puck); },
+          Outcome::latched,
+          "actuator_not_answering",
+          reply_deadline_s,
+          timed_out,
+          "reply timeouts > 0"};
+}
+
+FaultRow planner_corrupted_row(const char* name, sim::PlannerCorruption with) {
+  return {name,
+          [with](sim::Scenario& s) {
+            s.planner.corrupt_at_s = kFaultAt_s;
+            s.planner.corrupt_with = with;
+          },
+          Outcome::survived,
+          "",
+          nullptr,
+          [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
+          "rejected solutions > 0"};
+}
+
 // What 2.5 s of the same session does with no fault: the grasp is closed
 // and held (the survived rows must get there too).
 const FaultRow kRows[] = {
@@ -143,18 +170,10 @@ const FaultRow kRows[] = {
      Outcome::held_posture, "", tracker_silent_s,
      [](const sim::SessionResult& r) { return r.controller.tracker_rejected_bytes > 0; },
      "rejected bytes > 0"},
-    {"puck_f1_lost", [](sim::Scenario& s) { puck_lost(s, 0); }, Outcome::latched,
-     "actuator_not_answering", reply_deadline_s,
-     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
-    {"puck_f2_lost", [](sim::Scenario& s) { puck_lost(s, 1); }, Outcome::latched,
-     "actuator_not_answering", reply_deadline_s,
-     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
-    {"puck_f3_lost", [](sim::Scenario& s) { puck_lost(s, 2); }, Outcome::latched,
-     "actuator_not_answering", reply_deadline_s,
-     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
-    {"puck_spread_lost", [](sim::Scenario& s) { puck_lost(s, 3); }, Outcome::latched,
-     "actuator_not_answering", reply_deadline_s,
-     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+    puck_lost_row("puck_f1_lost", 0),
+    puck_lost_row("puck_f2_lost", 1),
+    puck_lost_row("puck_f3_lost", 2),
+    puck_lost_row("puck_spread_lost", 3),
     {"puck_late_under_deadline",
      [](sim::Scenario& s) {
        s.can.puck_late_at_s = kFaultAt_s;
@@ -168,8 +187,7 @@ const FaultRow kRows[] = {
        s.can.puck_late_at_s = kFaultAt_s;
        s.can.late_reply_s = 0.012;
      },
-     Outcome::latched, "actuator_not_answering", reply_deadline_s,
-     [](const sim::SessionResult& r) { return link(r).reply_timeouts > 0; }, "reply timeouts > 0"},
+     Outcome::latched, "actuator_not_answering", reply_deadline_s, timed_out, "reply timeouts > 0"},
     {"bus_off", [](sim::Scenario& s) { s.can.bus_off_at_s = kFaultAt_s; }, Outcome::latched,
      "actuator_bus_fault", at_once_s,
      [](const sim::SessionResult& r) { return r.controller.can.bus_off_events > 0; },
@@ -194,38 +212,10 @@ const FaultRow kRows[] = {
      Outcome::survived, "", nullptr,
      [](const sim::SessionResult& r) { return link(r).unexpected_frames == 200; },
      "unexpected frames == 200"},
-    {"planner_output_nan",
-     [](sim::Scenario& s) {
-       s.planner.corrupt_at_s = kFaultAt_s;
-       s.planner.corrupt_with = sim::PlannerCorruption::nan;
-     },
-     Outcome::survived, "", nullptr,
-     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
-     "rejected solutions > 0"},
-    {"planner_output_inf",
-     [](sim::Scenario& s) {
-       s.planner.corrupt_at_s = kFaultAt_s;
-       s.planner.corrupt_with = sim::PlannerCorruption::inf;
-     },
-     Outcome::survived, "", nullptr,
-     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
-     "rejected solutions > 0"},
-    {"planner_output_huge",
-     [](sim::Scenario& s) {
-       s.planner.corrupt_at_s = kFaultAt_s;
-       s.planner.corrupt_with = sim::PlannerCorruption::huge;
-     },
-     Outcome::survived, "", nullptr,
-     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
-     "rejected solutions > 0"},
-    {"planner_output_out_of_range",
-     [](sim::Scenario& s) {
-       s.planner.corrupt_at_s = kFaultAt_s;
-       s.planner.corrupt_with = sim::PlannerCorruption::out_of_range;
-     },
-     Outcome::survived, "", nullptr,
-     [](const sim::SessionResult& r) { return r.controller.rejected_solutions > 0; },
-     "rejected solutions > 0"},
+    planner_corrupted_row("planner_output_nan", sim::PlannerCorruption::nan),
+    planner_corrupted_row("planner_output_inf", sim::PlannerCorruption::inf),
+    planner_corrupted_row("planner_output_huge", sim::PlannerCorruption::huge),
+    planner_corrupted_row("planner_output_out_of_range", sim::PlannerCorruption::out_of_range),
     {"planner_stalled", [](sim::Scenario& s) { s.planner.stall_at_s = kFaultAt_s; },
      Outcome::survived, "", nullptr,
      [](const sim::SessionResult& r) { return r.controller.planner_stalled_at_end; },

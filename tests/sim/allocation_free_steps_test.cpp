@@ -2,6 +2,7 @@
 // §5): a whole wake-up, HI, streamed position and tracker stream session.
 #include <gtest/gtest.h>
 
+#include "can_frames.hpp"
 #include "emulator_test_bench.hpp"
 #include "sim/flock_tracker_simulator.hpp"
 #include "sim/serial_pipe.hpp"
@@ -30,13 +31,7 @@ class GraspedObject final : public sim::FingerContactHook {
   }
 };
 
-hal::CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
-  hal::CanFrame f;
-  f.id = id;
-  f.dlc = static_cast<std::uint8_t>(bytes.size());
-  std::copy(bytes.begin(), bytes.end(), f.data.begin());
-  return f;
-}
+using sim_test::frame;
 
 TEST(AllocationFreeSteps, EmulatorTrackerBusAndClockAllocateNothingPerStep) {
   // Everything is built before the scope opens, as after arming.

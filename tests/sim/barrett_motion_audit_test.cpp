@@ -7,19 +7,15 @@
 #include <cstdint>
 #include <initializer_list>
 
+#include "can_frames.hpp"
+
 namespace {
 
 using sim::HostFrameKind;
 
 constexpr hal::TimeNs kMs = 1'000'000;
 
-hal::CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
-  hal::CanFrame f;
-  f.id = id;
-  f.dlc = static_cast<std::uint8_t>(bytes.size());
-  std::copy(bytes.begin(), bytes.end(), f.data.begin());
-  return f;
-}
+using sim_test::frame;
 
 // SET of a 32-bit property: 0x80|id, 0, value little-endian (DLC 6).
 hal::CanFrame set32(std::uint32_t id, std::uint8_t property, std::int32_t value) {

@@ -2,6 +2,7 @@
 // cannelloni round trip (not ctest timings: run by hand, see the report).
 #include <benchmark/benchmark.h>
 
+#include "can_frames.hpp"
 #include "drivers/linux/cannelloni_udp_can_bus.hpp"
 #include "sim/barrett_hand_emulator.hpp"
 #include "sim/flock_tracker_simulator.hpp"
@@ -12,13 +13,7 @@ namespace {
 
 constexpr hal::TimeNs kMs = 1'000'000;
 
-hal::CanFrame frame(std::uint32_t id, std::initializer_list<std::uint8_t> bytes) {
-  hal::CanFrame f;
-  f.id = id;
-  f.dlc = static_cast<std::uint8_t>(bytes.size());
-  std::copy(bytes.begin(), bytes.end(), f.data.begin());
-  return f;
-}
+using sim_test::frame;
 
 // One 1 kHz RT cycle as the driver streams it: SET P to four pucks, GET P to
 // the hand group, one emulator step, four packed replies drained.
