@@ -1,10 +1,12 @@
 # firmware/: the controller (lifecycle, RT loop, interaction state machine,
 # safety envelope, configuration) and the hardware composition root handctl.
-# The configuration reader on its own: what it needs is the YAML reader and
-# headers, so the fuzz preset (clang) builds it without the planner.
+# The configuration reader on its own (and the interaction states' names,
+# which the readers of handctl's log need): what it needs is the YAML reader
+# and headers, so the fuzz preset (clang) builds it without the planner.
 add_library(firmware_config STATIC
   src/config_parser.cpp
   src/controller_config.cpp
+  src/interaction_state.cpp
   src/key_names.cpp)
 target_include_directories(firmware_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/planner/online/include)

@@ -6,20 +6,6 @@
 
 namespace firmware {
 
-std::string_view to_string(InteractionState state) noexcept {
-  switch (state) {
-    case InteractionState::approach:
-      return "approach";
-    case InteractionState::preshape:
-      return "preshape";
-    case InteractionState::closing:
-      return "closing";
-    case InteractionState::holding:
-      return "holding";
-  }
-  return "unknown";
-}
-
 void order_opening_first(std::span<const double> setpoint, std::span<const double> desired,
                          const InteractionParams& params, std::span<double> out) noexcept {
   const std::size_t count = std::min(

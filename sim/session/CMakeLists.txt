@@ -7,9 +7,13 @@ add_library(sim_scenario STATIC src/scenario_loader.cpp)
 target_include_directories(sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sim_scenario PUBLIC planner_yaml PRIVATE yaml-cpp hand_warnings)
 
+# The HIL's reader of handctl's log lines on its own, for the same reason.
+add_library(sim_log_view STATIC src/controller_log_view.cpp)
+target_include_directories(sim_log_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sim_log_view PUBLIC firmware_config planner_core PRIVATE hand_warnings)
+
 add_library(sim_session STATIC
   src/barrett_hand_rig.cpp
-  src/controller_log_view.cpp
   src/motor_hand_rig.cpp
   src/pucks_scenario.cpp
   src/replay_writer.cpp
@@ -29,6 +33,7 @@ target_include_directories(sim_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(sim_session PRIVATE
   HAND_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
 target_link_libraries(sim_session
-  PUBLIC sim_scenario sim_devices sim_physics firmware drivers planner_online planner_closing
+  PUBLIC sim_scenario sim_log_view sim_devices sim_physics firmware drivers planner_online
+         planner_closing
          planner_models planner_yaml
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

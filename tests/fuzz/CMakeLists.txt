@@ -56,6 +56,10 @@ if(COMMAND hand_add_fuzzer)
     SOURCES scenario_fuzz.cpp
     LIBRARIES sim_scenario
     SEEDS seeds/scenario)
+  hand_add_fuzzer(controller_log_view_fuzzer
+    SOURCES controller_log_view_fuzz.cpp
+    LIBRARIES sim_log_view
+    SEEDS seeds/controller_log_view)
   hand_add_fuzzer(contacts_json_fuzzer
     SOURCES contacts_json_fuzz.cpp
     LIBRARIES planner_quality
@@ -67,6 +71,7 @@ hand_add_gtest(fuzz_entry_points_tests
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
     contacts_json_fuzz.cpp evdev_command_fuzz.cpp controller_config_fuzz.cpp
     hand_description_fuzz.cpp mesh_file_fuzz.cpp scenario_fuzz.cpp urdf_fuzz.cpp
-  LIBRARIES drivers planner_quality firmware_config planner_models sim_scenario)
+    controller_log_view_fuzz.cpp
+  LIBRARIES drivers planner_quality firmware_config planner_models sim_scenario sim_log_view)
 target_compile_definitions(fuzz_entry_points_tests PRIVATE HAND_FUZZ_NO_ENTRY_POINT
   HAND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

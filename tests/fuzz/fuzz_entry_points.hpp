@@ -20,5 +20,6 @@ int hand_description_one_input(const std::uint8_t* data, std::size_t size);
 int mesh_file_one_input(const std::uint8_t* data, std::size_t size);
 int scenario_one_input(const std::uint8_t* data, std::size_t size);
 int urdf_one_input(const std::uint8_t* data, std::size_t size);
+int controller_log_view_one_input(const std::uint8_t* data, std::size_t size);
 
 }  // namespace hand_fuzz

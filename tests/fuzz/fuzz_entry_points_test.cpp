@@ -368,3 +368,31 @@ TEST(FuzzEntryPoints, UrdfReaderSurvivesMutatedUrdfs) {
     ASSERT_EQ(hand_fuzz::urdf_one_input(mutated.data(), mutated.size()), 0);
   }
 }
+
+TEST(FuzzEntryPoints, ControllerLogViewSurvivesMutatedLogs) {
+  const std::vector<std::uint8_t> bytes =
+      read_bytes(std::string(HAND_SOURCE_DIR) +
+                 "/tests/fuzz/seeds/controller_log_view/armed_and_selected.log");
+  ASSERT_FALSE(bytes.empty());
+  std::mt19937 rng(kSeed + 11);
+  const char* values[] = {"nan", "inf", "-inf", "1e308", "1e309", "-1", "1.5", "x", "", "99"};
+  const std::string original(bytes.begin(), bytes.end());
+  for (int i = 0; i < 200; ++i) {
+    std::string text = original;
+    if (i > 0) {
+      // Replace one number-like token after a space with another value.
+      for (int edits = 0; edits < 2; ++edits) {
+        const std::size_t space = text.find(' ', rng() % text.size());
+        if (space != std::string::npos) {
+          const std::size_t end = text.find_first_of(" \n", space + 1);
+          text.replace(space + 1, (end == std::string::npos ? text.size() : end) - space - 1,
+                       values[rng() % 10]);
+        }
+      }
+    }
+    ASSERT_EQ(hand_fuzz::controller_log_view_one_input(
+                  reinterpret_cast<const std::uint8_t*>(text.data()), text.size()),
+              0)
+        << text;
+  }
+}

@@ -18,16 +18,13 @@
 #include <string_view>
 
 #include "firmware/hand_command.hpp"
+#include "firmware/interaction_state.hpp"
 #include "firmware/solution_selection.hpp"
 #include "hal/clock.hpp"
 #include "planner/core/pose.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
-
-enum class InteractionState : std::uint8_t { approach, preshape, closing, holding };
-
-std::string_view to_string(InteractionState state) noexcept;
 
 struct InteractionParams {
   std::uint32_t dof_count = 0;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -42,7 +43,7 @@ bool read_numbers(std::istringstream& in, std::array<double, 3>& numbers) {
     } catch (const std::exception&) {
       return false;
     }
-    if (used != text.size()) {
+    if (used != text.size() || !std::isfinite(number)) {
       return false;
     }
   }
@@ -92,6 +93,14 @@ void ControllerLogView::read_line(std::string_view line) {
     return;
   }
   if (event == "solution_selected") {
+    // The id goes into an integer: only whole numbers it can hold exactly.
+    constexpr double kLargestExactId = 9007199254740992.0;  // 2^53
+    if (!(numbers[0] >= 0.0 && numbers[0] <= kLargestExactId) ||
+        numbers[0] != std::floor(numbers[0])) {
+      ++malformed_;
+      pending_open_ = false;
+      return;
+    }
     // A new grasp starts; the one shown stays until this one is complete.
     pending_ = planner::online::GraspSolution{};
     pending_.solution_id = static_cast<std::uint64_t>(numbers[0]);
@@ -114,6 +123,11 @@ void ControllerLogView::read_line(std::string_view line) {
   } else if (event == "selected_grasp_rotation") {
     const planner::Vector3 rotation_vector(numbers[0], numbers[1], numbers[2]);
     const double angle = rotation_vector.norm();
+    if (!std::isfinite(angle)) {  // each part finite, the length not
+      ++malformed_;
+      pending_open_ = false;
+      return;
+    }
     X_ObjectHand.linear() =
         angle > 0.0 ? Eigen::AngleAxisd(angle, rotation_vector / angle).toRotationMatrix()
                     : planner::Matrix3::Identity();

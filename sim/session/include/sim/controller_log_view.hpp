@@ -10,7 +10,7 @@
 #include <optional>
 #include <string_view>
 
-#include "firmware/interaction.hpp"
+#include "firmware/interaction_state.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace sim {
@@ -21,7 +21,9 @@ class ControllerLogView {
   explicit ControllerLogView(std::uint32_t dof_count) noexcept : dof_count_(dof_count) {}
 
   // One line of handctl's output; lines that are not log records are ignored,
-  // log records of the events above that do not parse are counted.
+  // log records of the events above that do not parse are counted, and so
+  // are records with a number that is not finite or a solution id that is
+  // not a whole number in [0, 2^53]: a selected grasp is always finite.
   void read_line(std::string_view line);
 
   bool armed() const noexcept { return armed_; }
