@@ -4,9 +4,9 @@
 # threads-labelled tests under ThreadSanitizer and the libFuzzer targets for a
 # bounded time each. Extra arguments go to the host ctest run.
 #
-# Set HAND_TEST_ASAN=1 to also run the unit and integration tests under
-# AddressSanitizer + UBSan (host-asan preset); CI leaves it off to stay within
-# its time budget (see README, "Cross-building and deploying").
+# Then the unit and integration tests under AddressSanitizer + UBSan (and
+# LeakSanitizer, part of ASan) in the host-asan preset, building only their
+# executables and the binaries their scripts run; HAND_TEST_ASAN=0 skips it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,11 +18,16 @@ phase_done() {
   phase_start_s=$now_s
 }
 
-# The test executables (hand_add_gtest names the target after the
-# executable) that hold tests with label $2 in build folder $1.
+# The build targets that tests with label $2 in build folder $1 run: the
+# test executables (hand_add_gtest names the target after the executable)
+# and any project binary a test script is given, kept only if the build
+# knows a target of that name.
 targets_with_label() {
-  ctest --test-dir "$1" -N -V -L "$2" 2>/dev/null |
-    sed -n 's/^.*Test command: \([^ ]*\).*$/\1/p' | xargs -r -n1 basename | sort -u
+  comm -12 \
+    <(ctest --test-dir "$1" -N -V -L "$2" 2>/dev/null | sed -n 's/^.*Test command: //p' |
+      tr ' ' '\n' | tr -d '"' | grep -E "^$(realpath "$1")/(bin|tests/bin)/" |
+      xargs -r -n1 basename | sort -u) \
+    <(ninja -C "$1" -t targets all 2>/dev/null | sed -n 's/^\([^: ]*\): .*$/\1/p' | sort -u)
 }
 
 ./toolchain/install-deps.sh
@@ -66,9 +71,21 @@ else
 fi
 phase_done "fuzzing (${fuzz_count:-0} targets, 20 s each)"
 
-if [ "${HAND_TEST_ASAN:-0}" = 1 ]; then
+asan_excluded='ClosingReference\.|PostureValidity\.AgreesWith|ThinPartSolutions\.|ThirdPartyBarrettClosing\.|grasp_tool_plan_deterministic'
+if [ "${HAND_TEST_ASAN:-1}" = 1 ]; then
+  mapfile -t asan_targets < <(targets_with_label build 'unit|integration'; echo handsim)
   cmake --preset host-asan >/dev/null
-  cmake --build --preset host-asan
-  ctest --preset host-asan -j2 -L 'unit|integration'
-  phase_done "AddressSanitizer unit and integration tests"
+  cmake --build --preset host-asan --target "${asan_targets[@]}"
+  # The session and the planner as a user runs them, for leaks: LeakSanitizer
+  # reports any at exit (a non-zero status fails this script).
+  build/host-asan/bin/handsim run --quiet --report build/host-asan/handsim-report.json >/dev/null
+  build/host-asan/bin/grasp-tool plan --hand barrett --object mug --seed 1 --time-limit 2 >/dev/null
+  # The long statistical planner checks run in the host build only: under
+  # ASan they take about ten times as long (ClosingReference 18 s -> 179 s,
+  # PostureValidity's random postures 10 s -> 117 s, measured here), and the
+  # code they drive (closer, contacts, validity) runs under ASan in the other
+  # closing, lift and planner tests.
+  ctest --preset host-asan -j2 -L 'unit|integration' --output-on-failure \
+    -E "$asan_excluded"
+  phase_done "AddressSanitizer + UBSan + LeakSanitizer (${#asan_targets[@]} executables)"
 fi
