@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # A long fuzzing run of one libFuzzer target (tests/fuzz/), for local
 # campaigns beyond CI's 20 s per target: builds it in the host-fuzz preset
-# (clang, ASan + UBSan), fuzzes for SECONDS with a corpus that persists
+# (clang, ASan + UBSan), fuzzes for SECONDS or 10^7 executions, whichever
+# comes first (issue 18's campaign; FUZZ_RUNS=N changes the count, -1 for
+# no limit), with a corpus that persists
 # between campaigns (build/host-fuzz/campaigns/TARGET/corpus, started from
 # the checked-in seeds), and prints libFuzzer's final statistics
 # (executions, edges covered, peak memory). A crash leaves its input in
@@ -39,5 +41,6 @@ parallel=()
 # Several jobs: libFuzzer forks them and writes each one's log to fuzz-N.log.
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
 echo "fuzz-campaign: $target for $seconds s ($jobs job(s)), corpus $work/corpus"
-"build/host-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+"build/host-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -runs="${FUZZ_RUNS:-10000000}" \
+  -timeout=30 -rss_limit_mb=2048 \
   -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$work/" "${corpora[@]}"
