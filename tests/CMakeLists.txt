@@ -5,8 +5,11 @@
 # threads (run under TSan), scenario, hil (needs qemu-system), bench, fuzz.
 
 # hand_add_gtest(<name> SOURCES ... LIBRARIES ... [LABELS ...] [TIMEOUT s])
+# hand_add_gtest(<name> SOURCES ... [LIBRARIES ...] [LABELS ...] [TIMEOUT s]
+#                [RUN_SERIAL]): RUN_SERIAL for tests on the real clock that
+# must not share the 2 cores with other tests (ctest -j2 runs them alone).
 function(hand_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -21,9 +24,13 @@ function(hand_add_gtest name)
     HAND_DATA_DIR="${HAND_DATA_DIR}" HAND_SHARED_DIR="${HAND_SHARED_DIR}")
   # PRE_TEST discovery: cross builds list tests under qemu at test time, not
   # at build time.
+  set(serial FALSE)
+  if(ARG_RUN_SERIAL)
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} RUN_SERIAL ${serial})
 endfunction()
 
 # hand_add_fuzzer(<name> SOURCES ... LIBRARIES ... [SEEDS <folder>]

@@ -31,7 +31,8 @@ hand_add_gtest(scenario_realtime_soak_tests
   SOURCES realtime_soak_test.cpp
   LIBRARIES sim_session
   LABELS integration
-  TIMEOUT 300)
+  TIMEOUT 300
+  RUN_SERIAL)
 
 # One lockstep session per fault, judged by the bus analyser (label
 # scenario, about 1 s of wall time per row).
@@ -39,7 +40,8 @@ hand_add_gtest(fault_matrix_tests
   SOURCES fault_matrix_test.cpp
   LIBRARIES sim_session
   LABELS scenario
-  TIMEOUT 300)
+  TIMEOUT 300
+  RUN_SERIAL)
 target_compile_definitions(fault_matrix_tests PRIVATE
   HAND_CONFIG_FILE="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
 
