@@ -218,7 +218,9 @@ void corrupt(planner::online::SolutionSnapshot& snapshot, PlannerCorruption with
       std::min<std::size_t>(snapshot.solution_count, planner::online::kMaxSolutions);
   for (std::size_t index = 0; index < count; ++index) {
     planner::online::GraspSolution& solution = snapshot.solutions[index];
-    for (std::size_t dof = 0; dof < solution.dof_count; ++dof) {
+    const std::size_t dofs =
+        std::min<std::size_t>(solution.dof_count, planner::online::kMaxSolutionDofs);
+    for (std::size_t dof = 0; dof < dofs; ++dof) {
       const double sign = dof % 2 == 0 ? 1.0 : -1.0;
       double value = 0.0;
       switch (with) {
