@@ -12,6 +12,12 @@ add_library(sim_log_view STATIC src/controller_log_view.cpp)
 target_include_directories(sim_log_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sim_log_view PUBLIC firmware_config planner_core PRIVATE hand_warnings)
 
+# The bus analyser's limits from a configuration, for the rig and the
+# envelope property test (which needs no planner).
+add_library(sim_audit_limits STATIC src/barrett_audit_limits.cpp)
+target_include_directories(sim_audit_limits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sim_audit_limits PUBLIC firmware_config sim_devices PRIVATE hand_warnings)
+
 add_library(sim_session STATIC
   src/barrett_hand_rig.cpp
   src/motor_hand_rig.cpp
@@ -33,7 +39,7 @@ target_include_directories(sim_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(sim_session PRIVATE
   HAND_SOURCE_CONFIG="${PROJECT_SOURCE_DIR}/firmware/config/handctl.yaml")
 target_link_libraries(sim_session
-  PUBLIC sim_scenario sim_log_view sim_devices sim_physics firmware drivers planner_online
+  PUBLIC sim_scenario sim_log_view sim_audit_limits sim_devices sim_physics firmware drivers planner_online
          planner_closing
          planner_models planner_yaml
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

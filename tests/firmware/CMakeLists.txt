@@ -38,7 +38,7 @@ hand_add_gtest(firmware_adapter_tests
 # analyser (about 20 s; longer under the sanitizers).
 hand_add_gtest(envelope_property_tests
   SOURCES envelope_property_test.cpp
-  LIBRARIES firmware sim_devices drivers
+  LIBRARIES firmware sim_audit_limits sim_devices drivers
   LABELS integration
   TIMEOUT 900)
 

@@ -17,6 +17,7 @@
 #include <random>
 
 #include "hand_loop_rig.hpp"
+#include "sim/barrett_audit_limits.hpp"
 #include "sim/barrett_motion_audit.hpp"
 
 namespace {
@@ -24,17 +25,6 @@ namespace {
 using firmware_test::HandLoopRig;
 
 constexpr std::uint64_t kCycles = 1'000'000;
-
-sim::MotionAuditLimits limits_of(const firmware::ControllerConfig& config) {
-  const firmware::EnvelopeLimits envelope = config.envelope_limits();
-  std::array<sim::JointEnvelope, 4> per_puck{};
-  for (std::size_t puck = 0; puck < 4; ++puck) {
-    const firmware::DofLimits& dof = envelope.dofs[puck == 3 ? 0 : puck + 1];
-    per_puck[puck] = {dof.min_rad, dof.max_rad,
-                      std::min(dof.max_velocity_rad_s * config.period_s(), dof.max_step_rad)};
-  }
-  return sim::motion_audit_limits(per_puck, config.max_close_torque_nm, config.period_s());
-}
 
 // One DOF value as a broken or hostile planner might give it.
 class HostileValues {
@@ -80,7 +70,7 @@ class HostileValues {
 TEST(SafetyEnvelopeProperty, AMillionHostilePlannerOutputsNeverDriveAPuckOutsideTheEnvelope) {
   auto rig = std::make_unique<HandLoopRig>();
   ASSERT_TRUE(rig->brought_up);
-  sim::BarrettMotionAudit audit(limits_of(rig->config));
+  sim::BarrettMotionAudit audit(sim::barrett_audit_limits(rig->config));
   const firmware::EnvelopeLimits envelope = rig->config.envelope_limits();
   HostileValues hostile(18);
 

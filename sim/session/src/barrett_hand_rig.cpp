@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/barrett_audit_limits.hpp"
 #include "sim/barrett_hand_emulator.hpp"
 #include "sim/barrett_motion_audit.hpp"
 #include "sim/bus_load_meter.hpp"
@@ -28,19 +29,6 @@ constexpr double kCanBitRate = 1'000'000.0;
 constexpr std::size_t kHostEndpoint = 0;
 constexpr std::size_t kEmulatorEndpoint = 1;
 constexpr std::size_t kAnalyserEndpoint = 2;
-// The configuration's envelope for the bus analyser (DOFs spread, f1, f2,
-// f3; pucks F1, F2, F3, spread).
-MotionAuditLimits audit_limits(const firmware::ControllerConfig& config) {
-  const firmware::EnvelopeLimits envelope = config.envelope_limits();
-  std::array<JointEnvelope, barrett::kPuckCount> per_puck{};
-  for (std::size_t puck = 0; puck < barrett::kPuckCount && envelope.dof_count == 4; ++puck) {
-    const firmware::DofLimits& dof = envelope.dofs[puck == barrett::kSpreadIndex ? 0 : puck + 1];
-    per_puck[puck] = {dof.min_rad, dof.max_rad,
-                      std::min(dof.max_velocity_rad_s * config.period_s(), dof.max_step_rad)};
-  }
-  return motion_audit_limits(per_puck, config.max_close_torque_nm, config.period_s());
-}
-
 // IDs no hand puck sends from, with what the host must do: ignore them.
 struct ForeignFrame {
   std::uint32_t id;
@@ -103,7 +91,7 @@ class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
         host_bus_(stalling_),
         emulator_(bus_.endpoint(kEmulatorEndpoint), BarrettEmulatorConfig{}),
         physics_(hand, object),
-        audit_(audit_limits(config)) {
+        audit_(barrett_audit_limits(config)) {
     emulator_.set_contact_hook(&physics_);
   }
 
