@@ -41,6 +41,7 @@ parallel=()
 # Several jobs: libFuzzer forks them and writes each one's log to fuzz-N.log.
 [ "$jobs" -gt 1 ] && parallel=(-jobs="$jobs" -workers="$jobs")
 echo "fuzz-campaign: $target for $seconds s ($jobs job(s)), corpus $work/corpus"
-"build/host-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -runs="${FUZZ_RUNS:-10000000}" \
+/usr/bin/time -f "fuzz-campaign: %U s user CPU, %e s wall" \
+  "build/host-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -runs="${FUZZ_RUNS:-10000000}" \
   -timeout=30 -rss_limit_mb=2048 \
   -print_final_stats=1 "${parallel[@]}" -artifact_prefix="$work/" "${corpora[@]}"
