@@ -43,6 +43,7 @@ struct RunArguments {
   std::string report_path;
   std::string replay_path;
   std::string export_scene_path;
+  std::string html_path;
   bool realtime = false;
   bool quiet = false;
 };
@@ -83,6 +84,9 @@ std::optional<int> parse_run(std::span<const std::string_view> arguments, RunArg
   app.add_option("--export-scene", run.export_scene_path,
                  "the final hand links, object and support")
       ->type_name("FILE.obj");
+  app.add_option("--html", run.html_path,
+                 "a self-contained HTML report: 3-D replay,\nplots and summary")
+      ->type_name("FILE.html");
   app.add_flag("--realtime", run.realtime, "on the real clock, not in lockstep");
   app.add_flag("--quiet", run.quiet, "no progress lines on stderr");
   return command_line.parse(arguments);
@@ -123,6 +127,7 @@ int run_command(std::span<const std::string_view> arguments) {
   options.thread_allocations = &allocation_counter::thread_allocation_count;
   options.replay_path = run.replay_path;
   options.export_scene_path = run.export_scene_path;
+  options.html_path = run.html_path;
   if (!run.quiet) {
     options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   }

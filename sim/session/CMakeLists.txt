@@ -20,14 +20,17 @@ target_link_libraries(sim_audit_limits PUBLIC firmware_config sim_devices PRIVAT
 
 add_library(sim_session STATIC
   src/barrett_hand_rig.cpp
+  src/html_report.cpp
   src/motor_hand_rig.cpp
   src/pucks_scenario.cpp
   src/replay_writer.cpp
   src/scene_export.cpp
+  src/scene_geometry.cpp
   src/scripted_user.cpp
   src/session_config.cpp
   src/session_devices.cpp
   src/session_monitor.cpp
+  src/session_recording.cpp
   src/session_parts.cpp
   src/session_report.cpp
   src/session_runner.cpp
@@ -42,4 +45,4 @@ target_link_libraries(sim_session
   PUBLIC sim_scenario sim_log_view sim_audit_limits sim_devices sim_physics firmware drivers planner_online
          planner_closing
          planner_models planner_yaml
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
+  PRIVATE sim_report_page yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

@@ -117,6 +117,18 @@ class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
     return posture;
   }
 
+  HandPosture setpoints() const noexcept override {
+    HandPosture setpoints;
+    setpoints.dof_count = 4;  // spread, f1, f2, f3
+    setpoints.dofs_rad[0] = emulator_.target_angle_rad(barrett::kSpreadIndex);
+    for (std::size_t finger = 0; finger < 3; ++finger) {
+      setpoints.dofs_rad[finger + 1] = emulator_.target_angle_rad(finger);
+    }
+    setpoints.breakaway_at_rad.fill(std::nan(""));
+    return setpoints;
+  }
+  std::uint64_t can_bits() const noexcept override { return host_bus_.bits(); }
+
   bool silence_puck(std::size_t puck) noexcept override {
     emulator_.set_puck_silent(puck, true);
     silent_puck_ = puck;

@@ -51,6 +51,19 @@ class MotorHandRig final : public SimulatedHandRig {
     return posture;
   }
 
+  HandPosture setpoints() const noexcept override {
+    HandPosture setpoints;
+    setpoints.dof_count = motors_.dofs_rad().size();
+    const MotorCommand& command = motors_.command();
+    for (std::size_t dof = 0; dof < setpoints.dof_count; ++dof) {
+      setpoints.dofs_rad[dof] = command.mode == MotorMode::position
+                                    ? command.targets_rad[dof]
+                                    : std::numeric_limits<double>::quiet_NaN();
+    }
+    setpoints.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
+    return setpoints;
+  }
+
   void finish(SessionResult& result, double /*run_s*/) const override {
     result.has_can = false;
     result.motors_stopped = motors_.mode() == MotorMode::idle;

@@ -14,14 +14,17 @@
 #include <vector>
 
 #include "firmware/controller_assembly.hpp"
+#include "html_report.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/models/ode_thread.hpp"
 #include "session_config.hpp"
 #include "session_devices.hpp"
 #include "session_parts.hpp"
+#include "session_recording.hpp"
 #include "session_time.hpp"
 #include "sim/replay_writer.hpp"
 #include "sim/scripted_user.hpp"
+#include "sim/session_report.hpp"
 #include "sim/simulated_hand_rig.hpp"
 
 namespace sim {
@@ -61,6 +64,9 @@ class SessionWorld {
         slice_ns_(to_ns(assembly.config().planner.slice_s)),
         monitor_(scenario_.duration_s, scenario_.expect.rss_warm_up_s) {
     lifts_.reserve(scenario_.user.cycles + 1);
+    if (!options.html_path.empty()) {
+      recording_.emplace(scenario_.duration_s);
+    }
   }
 
   // After the loop's cycle at now_ns: the user sees what the controller
@@ -73,6 +79,8 @@ class SessionWorld {
   void after_devices_step(hal::TimeNs now_ns) noexcept;
   bool user_done() const noexcept { return user_.phase() == UserPhase::done; }
   const SessionMonitorFigures& monitor() const noexcept { return monitor_.figures(); }
+  // The HTML report's samples (nullopt: no report asked for).
+  std::optional<detail::SessionRecording>& recording() noexcept { return recording_; }
 
   // After the loop stopped: the lift tests of the grasps the user lifted.
   void run_lift_tests(const planner::models::HandModel& hand,
@@ -97,6 +105,7 @@ class SessionWorld {
   ScriptedCommandInput& commands_;
   SessionResult& result_;
   ReplayWriter replay_;
+  std::optional<detail::SessionRecording> recording_;
   hal::TimeNs slice_ns_;
   SessionMonitor monitor_;
   hal::TimeNs next_slice_ns_ = kArmTimeNs;
@@ -149,6 +158,9 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
                          assembly_.lifecycle().state() == firmware::LifecycleState::armed;
     lifts_.push_back(
         {user_.grasp_X_ObjectHand(), hand_now, holding, rig_.dofs_stopped_on_object()});
+    if (recording_) {
+      recording_->note_executed(user_.grasp_X_ObjectHand(), hand_now);
+    }
   }
   // Lockstep: the planner's fixed work for this slice of simulated time.
   if (planner_.lockstep() && now_ns >= next_slice_ns_) {
@@ -160,10 +172,18 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
     monitor_.tick(armed_s, planner_.counters().pipeline.stage2_closings);
   }
   assembly_.log().drain(drained_);
-  if (replay_.is_open() && now_ns >= next_replay_ns_) {
+  if ((replay_.is_open() || recording_) && now_ns >= next_replay_ns_) {
     next_replay_ns_ += kReplayPeriodNs;
-    replay_.write(to_s(now_ns - kArmTimeNs), user_.X_ObjectHand(), hand_now.dofs(), telemetry_,
-                  assembly_.lifecycle().state(), view.selected);
+    const double t_s = to_s(now_ns - kArmTimeNs);
+    if (replay_.is_open()) {
+      replay_.write(t_s, user_.X_ObjectHand(), hand_now.dofs(), telemetry_,
+                    assembly_.lifecycle().state(), view.selected);
+    }
+    if (recording_) {
+      recording_->sample(t_s, user_.X_ObjectHand(), hand_now, rig_.setpoints(), telemetry_,
+                         assembly_.lifecycle().state(), snapshot_seen_,
+                         planner_.counters().pipeline.stage2_closings, rig_.can_bits());
+    }
   }
   if (options_.progress && now_ns >= next_progress_ns_) {
     next_progress_ns_ += kNsPerS;
@@ -468,6 +488,10 @@ SessionResult run_session(const SessionOptions& options, bool lockstep) {
   assembly->stop();  // RT thread first (motors then idled), then the planner
   world_side.run_lift_tests(hand, object);
   result.monitor = world_side.monitor();
+  if (auto& recording = world_side.recording()) {
+    const firmware::CycleStats& stats = assembly->session().cycle_stats();
+    recording->set_cycle_histograms(stats.wake_latency, stats.compute);
+  }
 
   const double run_s = to_s(now_ns - kArmTimeNs);
   devices.finish(result, run_s);
@@ -480,6 +504,12 @@ SessionResult run_session(const SessionOptions& options, bool lockstep) {
   devices.export_final_scene(options.export_scene_path);
   result.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (const auto& recording = world_side.recording()) {
+    // The summary as handsim prints it, with the expectations checked.
+    SessionResult checked = result;
+    (void)check_expectations(scenario.expect, checked);
+    detail::write_html_report(options.html_path, *recording, checked, hand, object);
+  }
   return result;
 }
 

@@ -96,6 +96,14 @@ class BarrettHandEmulator final : public SteppedDevice {
   double spread_angle_rad() const noexcept {
     return pucks_[barrett::kSpreadIndex].joint.spread_angle_rad();
   }
+  // The joint angle the puck's position loop drives toward now (the finger's
+  // inner joint, or the spread), from its target in motor counts.
+  double target_angle_rad(std::size_t puck_index) const noexcept {
+    using namespace barrett_units;
+    const Puck& puck = pucks_[puck_index];
+    return puck.target_counts * kRadPerMotorCount /
+           (puck.is_finger ? kFingerInnerRatio : kSpreadRatio);
+  }
   bool hi_in_progress(std::size_t puck_index) const noexcept { return pucks_[puck_index].homing; }
   const BarrettEmulatorCounters& counters() const noexcept { return counters_; }
 

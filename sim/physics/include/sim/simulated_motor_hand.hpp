@@ -33,6 +33,8 @@ class SimulatedMotorHand final : public SteppedDevice {
 
   std::span<const double> dofs_rad() const noexcept { return dofs_rad_; }
   MotorMode mode() const noexcept { return command_.mode; }
+  // The command being carried out (targets_rad in position mode).
+  const MotorCommand& command() const noexcept { return command_; }
   // DOFs stopped because their links touch, since the newest close began.
   std::uint32_t dofs_stopped_on_contact() const noexcept;
 

@@ -54,6 +54,13 @@ class SimulatedHandRig {
   virtual void set_hand_pose(const planner::Pose& X_ObjectHand) noexcept = 0;
   // Device thread.
   virtual HandPosture posture() const noexcept = 0;
+  // The joint setpoints the motors are driven toward now, in model DOFs
+  // (NaN where a DOF has none, e.g. while it closes on torque; no
+  // breakaway records). Device thread.
+  virtual HandPosture setpoints() const noexcept = 0;
+  // Bits on the hand's CAN bus so far, nominal frame lengths (0: no CAN
+  // model). Any thread.
+  virtual std::uint64_t can_bits() const noexcept { return 0; }
 
   // Faults of the scenario (CAN hands only; false: this rig has no such part).
   // Device thread.

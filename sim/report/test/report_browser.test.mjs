@@ -1,0 +1,197 @@
+// Browser tests of the HTML session report (issue 17), in Debian's headless
+// Chromium driven by puppeteer-core: the default session's page loads with
+// no console error, its 3-D canvas is not blank and shows the hand moving,
+// its plots hold the data's series and points, its summary is the JSON
+// report's, and a truncated or corrupted file gives a readable error.
+// Screenshots at three moments go to the output folder.
+//   environment: HAND_REPORT_HTML (the default session's report),
+//   HAND_REPORT_JSON (its --report), HAND_REPORT_OUT (screenshots and the
+//   damaged copies), CHROMIUM (default /usr/bin/chromium)
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import puppeteer from 'puppeteer-core';
+
+const htmlPath = process.env.HAND_REPORT_HTML;
+const jsonPath = process.env.HAND_REPORT_JSON;
+const outDir = process.env.HAND_REPORT_OUT ?? '.';
+const chromium = process.env.CHROMIUM ?? '/usr/bin/chromium';
+const kLoadLimitMs = 5000;
+
+let browser;
+
+before(async () => {
+  assert.ok(htmlPath && existsSync(htmlPath), `HAND_REPORT_HTML (${htmlPath}) is not a file`);
+  assert.ok(jsonPath && existsSync(jsonPath), `HAND_REPORT_JSON (${jsonPath}) is not a file`);
+  assert.ok(existsSync(chromium), `no Chromium at ${chromium} (toolchain/install-deps.sh installs it)`);
+  mkdirSync(outDir, { recursive: true });
+  browser = await puppeteer.launch({
+    executablePath: chromium,
+    headless: true,
+    // Software WebGL: the test machines have no GPU. --no-sandbox: CI runs as root.
+    args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+      '--disable-gpu', '--no-first-run', '--disable-extensions'],
+  });
+});
+
+after(async () => {
+  await browser?.close();
+});
+
+// Opens a file; returns the page, its console errors and the load time.
+async function open(file) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1280, height: 1000 });
+  const errors = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error') errors.push(message.text());
+  });
+  page.on('pageerror', (error) => errors.push(error.message));
+  // Nothing may come from the network: the page is self-contained.
+  await page.setRequestInterception(true);
+  const requests = [];
+  page.on('request', (request) => {
+    if (!request.url().startsWith('file:') && !request.url().startsWith('data:')) {
+      requests.push(request.url());
+      request.abort();
+    } else {
+      request.continue();
+    }
+  });
+  const start = Date.now();
+  await page.goto(`file://${file}`, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.handReport?.ready === true, { timeout: 30000 });
+  return { page, errors, requests, loadMs: Date.now() - start };
+}
+
+const data = () => JSON.parse(
+  readFileSync(htmlPath, 'utf8').match(/<script id="session-data" type="application\/json">([\s\S]*?)<\/script>/)[1]);
+
+test('the default report loads within 5 s, with no console error and no network request', async () => {
+  const { page, errors, requests, loadMs } = await open(htmlPath);
+  console.log(`load time ${loadMs} ms for ${readFileSync(htmlPath).length} bytes`);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(requests, []);
+  assert.equal(await page.evaluate(() => window.handReport.error), null);
+  assert.ok(loadMs < kLoadLimitMs, `load took ${loadMs} ms`);
+  await page.close();
+});
+
+test('the 3-D canvas is not blank, and moving from the start to the hold moves the hand', async () => {
+  const { page } = await open(htmlPath);
+  const report = data();
+  const holdingIndex = report.states.indexOf('holding');
+  const firstHold = report.replay.state.indexOf(holdingIndex);
+  assert.ok(firstHold > 0, 'the default session reaches holding');
+  const frames = { start: 0, preshape: report.replay.state.indexOf(report.states.indexOf('preshape')), hold: firstHold + 25 };
+  const at = {};
+  for (const [name, frame] of Object.entries(frames)) {
+    at[name] = await page.evaluate((f) => {
+      window.handReport.setFrame(f);
+      return { variance: window.handReport.canvasVariance(), box: window.handReport.handScreenBox() };
+    }, Math.min(frame, report.replay.t.length - 1));
+    const scene = await page.$('#scene');
+    await scene.screenshot({ path: join(outDir, `report_${name}.png`) });
+    assert.ok(at[name].variance > 50, `the canvas at ${name} is blank (grey variance ${at[name].variance})`);
+  }
+  // The pixels around the hand (its screen box at the start and at the
+  // hold) differ between those two frames.
+  const box = {
+    x0: Math.min(at.start.box.x0, at.hold.box.x0), y0: Math.min(at.start.box.y0, at.hold.box.y0),
+    x1: Math.max(at.start.box.x1, at.hold.box.x1), y1: Math.max(at.start.box.y1, at.hold.box.y1),
+  };
+  const region = (frame) => page.evaluate((f, b) => {
+    window.handReport.setFrame(f);
+    return window.handReport.regionGrey(b);
+  }, frame, box);
+  const startPixels = await region(frames.start);
+  const holdPixels = await region(frames.hold);
+  assert.ok(startPixels.length > 1000, `the hand's screen region is too small (${startPixels.length} pixels)`);
+  let changed = 0;
+  for (let i = 0; i < startPixels.length; ++i) if (Math.abs(startPixels[i] - holdPixels[i]) > 20) ++changed;
+  const fraction = changed / startPixels.length;
+  console.log(`hand region ${startPixels.length} pixels, ${(100 * fraction).toFixed(1)} % changed from start to hold`);
+  assert.ok(fraction > 0.05, `only ${(100 * fraction).toFixed(1)} % of the hand's region changed`);
+  await page.screenshot({ path: join(outDir, 'report_page.png'), fullPage: true });
+  await page.close();
+});
+
+test('each plot has the series and points of the data', async () => {
+  const { page } = await open(htmlPath);
+  const report = data();
+  const points = report.plots.t.length;
+  const dofs = report.dof_names.length;
+  const expected = [
+    ['interaction state', 1, points],
+    ['wrist to the selected grasp (m)', 1, points],
+    ['joint setpoints and measured angles (rad)', 2 * dofs, points],
+    ['planner: solutions shown and best ε', 2, points],
+    ['planner: closings per second (over the last 1 s)', 1, points],
+    ['CAN bus load (fraction of 1 Mbit/s)', 1, points],
+    [/^RT wake-up latency/, 1, report.histograms.wake_latency.bins_us.length],
+    [/^RT compute time/, 1, report.histograms.compute.bins_us.length],
+  ];
+  const plots = await page.evaluate(() => window.handReport.plots);
+  assert.equal(plots.length, expected.length);
+  expected.forEach(([title, series, n], i) => {
+    if (title instanceof RegExp) assert.match(plots[i].title, title);
+    else assert.equal(plots[i].title, title);
+    assert.equal(plots[i].series, series, `${plots[i].title}: series`);
+    assert.equal(plots[i].points, n, `${plots[i].title}: points`);
+  });
+  assert.ok(points > 100, `only ${points} points in the time plots`);
+  // One uPlot canvas per plot on the page.
+  assert.equal(await page.$$eval('figure.plot canvas', (c) => c.length), expected.length);
+  await page.close();
+});
+
+test('the summary shown is the JSON report handsim wrote', async () => {
+  const { page } = await open(htmlPath);
+  const file = JSON.parse(readFileSync(jsonPath, 'utf8'));
+  const shown = await page.evaluate(() => ({
+    text: document.getElementById('summary').textContent,
+    report: window.handReport.summary.report,
+  }));
+  assert.deepEqual(shown.report, file);
+  const number = (pattern) => {
+    const m = shown.text.match(pattern);
+    assert.ok(m, `the summary has no ${pattern}`);
+    return Number(m[1]);
+  };
+  assert.equal(number(/epsilon: ([0-9.]+)/), Number(file.epsilon.toFixed(4)));
+  assert.equal(number(/first pre-shape: ([0-9.]+) s/), Number(file.time_to_first_preshape_s.toFixed(2)));
+  assert.equal(number(/close pressed: ([0-9.]+) s/), Number(file.time_to_close_s.toFixed(2)));
+  assert.equal(number(/rt: ([0-9]+) cycles/), file.rt.cycles);
+  assert.equal(number(/([0-9]+) closings/), file.planner.stage2_closings);
+  assert.match(shown.text, file.grasp_held ? /grasp held: yes/ : /grasp held: no/);
+  await page.close();
+});
+
+async function damaged(name, transform) {
+  const text = readFileSync(htmlPath, 'utf8');
+  const file = join(outDir, name);
+  writeFileSync(file, transform(text));
+  const { page, errors } = await open(file);
+  const shown = await page.evaluate(() => {
+    const box = document.getElementById('error');
+    return { hidden: box.hidden, text: box.textContent, error: window.handReport.error };
+  });
+  await page.close();
+  return { shown, errors };
+}
+
+test('a truncated file shows a readable error, not a blank page', async () => {
+  const { shown } = await damaged('report_truncated.html', (t) => t.slice(0, Math.floor(t.length * 0.8)));
+  assert.equal(shown.hidden, false);
+  assert.match(shown.text, /This report cannot be shown: .*(not valid JSON|truncated)/);
+});
+
+test('a corrupted file names what is wrong', async () => {
+  // Valid JSON, but a frame's link poses are missing.
+  const { shown } = await damaged('report_corrupted.html', (t) => t.replace(/"links":\[(-?[0-9.e-]+),/, '"links":['));
+  assert.equal(shown.hidden, false);
+  assert.match(shown.text, /replay\.links has [0-9]+ numbers where [0-9]+ were expected/);
+  const garbage = await damaged('report_garbage.html', (t) => t.replace(/"positions":\[/, '"positions":[x'));
+  assert.match(garbage.shown.text, /not valid JSON/);
+});

@@ -1,0 +1,33 @@
+// The self-contained HTML report of a handsim session (issue 17): the page
+// template of sim/report/ (three.js replay, uPlot plots, bundled and
+// inlined) with the session's data as JSON in it, so the file opens by
+// double-click with no network and no server.
+//
+// The data (format "handsim-session-report", version 1; read and checked
+// by sim/report/src/session_data.js):
+//   summary   {text: the text summary, report: the JSON report}
+//   scene     object, obstacles, links: {name, positions (m), indices};
+//             links in their own frame, the rest in the object frame
+//   replay    t (s from arming), wrist (xyz per frame), links (xyz + quaternion
+//             xyzw per link per frame, object frame), state (index into
+//             states), ghosts (indices into solutions per frame, best first)
+//   solutions {id, epsilon, links (xyz + xyzw per link)} at their pre-shapes
+//   grasp     contacts at the executed grasp: position_m, normal (into the
+//             object), friction; absent when no grasp was lifted
+//   plots     on the replay's time base t: state, distance_m, dofs_measured_rad
+//             and dofs_setpoint_rad (one list per DOF), solutions,
+//             best_epsilon, closings_per_s, can_load; null is a gap
+//   histograms wake_latency and compute of every RT cycle: bins_us (lower
+//             edge), counts (non-empty bins), p99_us, p999_us, max_us, count
+// Long sessions keep at most kMaxReportFrames frames (every k-th 20 ms
+// sample); the histograms stay full rate.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace sim {
+
+inline constexpr std::size_t kMaxReportFrames = 6000;
+
+}  // namespace sim

@@ -1,0 +1,327 @@
+// The HTML report's data and page; see sim/html_report.hpp.
+#include "html_report.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "planner/closing/grasp_contacts.hpp"
+#include "planner/models/collision_world.hpp"
+#include "sim/report_page.hpp"
+#include "sim/scene_geometry.hpp"
+#include "sim/session_report.hpp"
+
+namespace sim::detail {
+
+namespace {
+
+using nlohmann::json;
+using planner::Pose;
+using planner::Vector3;
+
+// 0.1 mm and 1e-4 of a unit quaternion: finer than the screen shows, and
+// short in the file (json prints the shortest form that reads back).
+double rounded(double value, double step = 1e-4) {
+  return std::round(value / step) * step;
+}
+
+json number_or_gap(const std::optional<double>& value, double step = 1e-4) {
+  return value && std::isfinite(*value) ? json(rounded(*value, step)) : json(nullptr);
+}
+
+json mesh_json(const std::string& name, const planner::models::TriangleMesh& mesh) {
+  json positions = json::array();
+  for (const Vector3& v : mesh.vertices_m) {
+    positions.push_back(rounded(v.x()));
+    positions.push_back(rounded(v.y()));
+    positions.push_back(rounded(v.z()));
+  }
+  json indices = json::array();
+  for (const auto& t : mesh.triangles) {
+    indices.push_back(t[0]);
+    indices.push_back(t[1]);
+    indices.push_back(t[2]);
+  }
+  return {{"name", name}, {"positions", std::move(positions)}, {"indices", std::move(indices)}};
+}
+
+// The links' poses of a hand at a posture, appended as xyz + quaternion xyzw.
+class LinkPoser {
+ public:
+  explicit LinkPoser(const planner::models::HandModel& hand)
+      : hand_(hand), joints_(hand.joint_count(), 0.0), X_(hand.link_count(), Pose::Identity()) {}
+
+  // False when the posture does not fit the model (nothing appended).
+  bool append(const RecordedHand& at, json& out) {
+    if (!pose(at)) {
+      return false;
+    }
+    for (const Pose& X : X_) {
+      const Eigen::Quaterniond q(X.rotation());
+      for (const double v : {X.translation().x(), X.translation().y(), X.translation().z()}) {
+        out.push_back(rounded(v));
+      }
+      for (const double v : {q.x(), q.y(), q.z(), q.w()}) {
+        out.push_back(rounded(v));
+      }
+    }
+    return true;
+  }
+
+  bool pose(const RecordedHand& at) {
+    return hand_.dofs_to_joints(at.posture.dofs(), at.posture.breakaway(), joints_) &&
+           hand_.forward_kinematics_joints(joints_, at.X_ObjectHand, X_);
+  }
+  std::span<const Pose> link_poses() const noexcept { return X_; }
+
+ private:
+  const planner::models::HandModel& hand_;
+  std::vector<double> joints_;
+  std::vector<Pose> X_;
+};
+
+json scene_json(const planner::models::HandModel& hand,
+                const planner::models::ObjectModel& object) {
+  json obstacles = json::array();
+  for (const auto& obstacle : object.obstacles) {
+    obstacles.push_back(mesh_json(obstacle.name, obstacle_triangles(obstacle)));
+  }
+  json links = json::array();
+  for (const auto& link : hand.links()) {
+    links.push_back(mesh_json(link.name, link_triangles(link)));
+  }
+  return {{"object", mesh_json(object.name, object.mesh)},
+          {"obstacles", std::move(obstacles)},
+          {"links", std::move(links)}};
+}
+
+// The hand-object contacts of the executed grasp, as the planner's quality
+// model sees them (its default contact model: friction from the materials).
+json grasp_json(const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
+                const RecordedHand& executed) {
+  LinkPoser poser(hand);
+  json contacts = json::array();
+  if (!poser.pose(executed)) {
+    return {{"contacts", contacts}};
+  }
+  planner::models::CollisionWorld world(hand, object);
+  std::array<planner::models::CollisionContact, 64> raw{};
+  const std::size_t raw_count = world.contacts(poser.link_poses(), planner::models::kAllLinks, raw);
+  const planner::closing::GraspContactModel model(hand, planner::closing::ContactModelConfig{});
+  std::array<planner::quality::Contact, 64> quality{};
+  std::array<planner::closing::ContactRecord, 64> records{};
+  const std::size_t count =
+      model.convert(std::span(raw.data(), raw_count), poser.link_poses(), quality, records);
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& r = records[i];
+    contacts.push_back(
+        {{"position_m",
+          {rounded(r.position_m.x()), rounded(r.position_m.y()), rounded(r.position_m.z())}},
+         {"normal", {rounded(r.normal.x()), rounded(r.normal.y()), rounded(r.normal.z())}},
+         {"friction", rounded(r.friction, 1e-3)},
+         {"link", hand.links()[static_cast<std::size_t>(r.link)].name}});
+  }
+  return {{"contacts", std::move(contacts)}};
+}
+
+json histogram_json(const firmware::DurationHistogram& histogram) {
+  json bins = json::array();
+  json counts = json::array();
+  const double width_us = static_cast<double>(histogram.bin_width_ns()) * 1e-3;
+  for (std::size_t i = 0; i < firmware::DurationHistogram::kBinCount; ++i) {
+    if (const std::uint64_t n = histogram.bin_count(i); n > 0) {
+      bins.push_back(rounded(static_cast<double>(i) * width_us, 1e-3));
+      counts.push_back(n);
+    }
+  }
+  const firmware::DurationSummary summary = histogram.summary();
+  return {{"bins_us", std::move(bins)},
+          {"counts", std::move(counts)},
+          {"bin_width_us", width_us},
+          {"overflow", histogram.overflow_count()},
+          {"count", summary.count},
+          {"p99_us", static_cast<double>(summary.p99_ns) * 1e-3},
+          {"p999_us", static_cast<double>(summary.p999_ns) * 1e-3},
+          {"max_us", static_cast<double>(summary.max_ns) * 1e-3}};
+}
+
+// The frames the report keeps: every stride-th sample, and the last.
+std::vector<std::size_t> kept_frames(std::size_t samples) {
+  std::vector<std::size_t> kept;
+  if (samples == 0) {
+    return kept;
+  }
+  const std::size_t stride = (samples + kMaxReportFrames - 1) / kMaxReportFrames;
+  for (std::size_t i = 0; i < samples; i += stride) {
+    kept.push_back(i);
+  }
+  if (kept.back() != samples - 1) {
+    kept.back() = samples - 1;
+  }
+  return kept;
+}
+
+json data_json(const SessionRecording& recording, const SessionResult& result,
+               const planner::models::HandModel& hand, const planner::models::ObjectModel& object) {
+  const std::span<const RecordedSample> samples = recording.samples();
+  const std::vector<std::size_t> frames = kept_frames(samples.size());
+  if (frames.empty()) {
+    throw std::runtime_error("the session recorded no frame");
+  }
+  LinkPoser poser(hand);
+  json t = json::array(), wrist = json::array(), links = json::array(), state = json::array(),
+       ghosts = json::array(), distance = json::array(), solution_counts = json::array(),
+       best_epsilon = json::array(), closings_per_s = json::array(), can_load = json::array();
+  const std::size_t dof_count = hand.dof_count();
+  std::vector<json> measured(dof_count, json::array()), setpoints(dof_count, json::array());
+  std::optional<std::size_t> previous;
+  std::size_t window_start = 0;  // the first sample at most 1 s before this one
+  for (const std::size_t i : frames) {
+    const RecordedSample& s = samples[i];
+    if (!poser.append(s.hand, links)) {
+      throw std::runtime_error("a recorded posture does not fit the hand model");
+    }
+    t.push_back(rounded(s.t_s, 1e-3));
+    const Vector3 p = s.hand.X_ObjectHand.translation();
+    for (const double v : {p.x(), p.y(), p.z()}) {
+      wrist.push_back(rounded(v));
+    }
+    state.push_back(static_cast<int>(s.state));
+    json shown = json::array();
+    for (const std::int32_t g : s.ghosts) {
+      if (g >= 0) {
+        shown.push_back(g);
+      }
+    }
+    ghosts.push_back(std::move(shown));
+    distance.push_back(number_or_gap(s.distance_to_grasp_m));
+    solution_counts.push_back(s.solution_count);
+    best_epsilon.push_back(number_or_gap(s.best_epsilon));
+    for (std::size_t dof = 0; dof < dof_count; ++dof) {
+      measured[dof].push_back(
+          number_or_gap(dof < s.hand.posture.dof_count ? s.hand.posture.dofs_rad[dof] : NAN));
+      setpoints[dof].push_back(
+          number_or_gap(dof < s.setpoints.dof_count ? s.setpoints.dofs_rad[dof] : NAN));
+    }
+    // Closings come in slices (lockstep: every 0.2 s), so their rate is
+    // taken over the last second; the bus load between frames.
+    while (samples[window_start].t_s < s.t_s - 1.0) {
+      ++window_start;
+    }
+    if (const RecordedSample& first = samples[window_start]; s.t_s > first.t_s) {
+      closings_per_s.push_back(rounded(
+          static_cast<double>(s.stage2_closings - first.stage2_closings) / (s.t_s - first.t_s),
+          0.1));
+    } else {
+      closings_per_s.push_back(nullptr);
+    }
+    if (previous && s.t_s > samples[*previous].t_s) {
+      const RecordedSample& before = samples[*previous];
+      const double dt_s = s.t_s - before.t_s;
+      can_load.push_back(
+          rounded(static_cast<double>(s.can_bits - before.can_bits) / dt_s / 1e6, 1e-4));
+    } else {
+      can_load.push_back(nullptr);
+    }
+    previous = i;
+  }
+  json solutions = json::array();
+  for (const RecordedSolution& solution : recording.solutions()) {
+    json poses = json::array();
+    if (!poser.append(solution.pregrasp, poses)) {
+      throw std::runtime_error("a planner solution does not fit the hand model");
+    }
+    solutions.push_back({{"id", solution.id},
+                         {"epsilon", rounded(solution.epsilon, 1e-5)},
+                         {"links", std::move(poses)}});
+  }
+  json dof_names = json::array();
+  for (const auto& dof : hand.dofs()) {
+    dof_names.push_back(dof.name);
+  }
+  json data = {
+      {"format", "handsim-session-report"},
+      {"version", 1},
+      {"session",
+       {{"scenario", result.scenario},
+        {"hand", result.hand},
+        {"object", result.object},
+        {"mode", result.mode}}},
+      {"summary", {{"text", summary_text(result)}, {"report", json::parse(report_json(result))}}},
+      {"scene", scene_json(hand, object)},
+      {"states", kTimelineStateNames},
+      {"dof_names", std::move(dof_names)},
+      {"replay",
+       {{"t", t},
+        {"wrist", std::move(wrist)},
+        {"links", std::move(links)},
+        {"state", state},
+        {"ghosts", std::move(ghosts)}}},
+      {"solutions", std::move(solutions)},
+      {"plots",
+       {{"t", t},
+        {"state", state},
+        {"distance_m", std::move(distance)},
+        {"dofs_measured_rad", std::move(measured)},
+        {"dofs_setpoint_rad", std::move(setpoints)},
+        {"solutions", std::move(solution_counts)},
+        {"best_epsilon", std::move(best_epsilon)},
+        {"closings_per_s", std::move(closings_per_s)},
+        {"can_load", std::move(can_load)}}},
+      {"histograms",
+       {{"wake_latency", histogram_json(recording.wake_latency())},
+        {"compute", histogram_json(recording.compute())}}}};
+  if (recording.executed()) {
+    data["grasp"] = grasp_json(hand, object, *recording.executed());
+  }
+  return data;
+}
+
+// JSON inside a <script> element: "</" would end it early (in a string
+// of the summary or a name), so it is written "<\/", which JSON reads back
+// as the same two characters.
+std::string script_safe(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
+      out += '\\';
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_html_report(const std::string& path, const SessionRecording& recording,
+                       const SessionResult& result, const planner::models::HandModel& hand,
+                       const planner::models::ObjectModel& object) {
+  const std::string_view page = report_page_template();
+  const std::size_t at = page.find(kSessionDataPlaceholder);
+  if (page.empty() || at == std::string_view::npos) {
+    throw std::runtime_error(path +
+                             ": this build has no HTML report page (built with "
+                             "HAND_HTML_REPORT=OFF)");
+  }
+  const std::string data = script_safe(data_json(recording, result, hand, object).dump());
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (file == nullptr) {
+    throw std::runtime_error(path + ": cannot write the HTML report");
+  }
+  const std::string_view before = page.substr(0, at);
+  const std::string_view after = page.substr(at + kSessionDataPlaceholder.size());
+  const bool written = std::fwrite(before.data(), 1, before.size(), file) == before.size() &&
+                       std::fwrite(data.data(), 1, data.size(), file) == data.size() &&
+                       std::fwrite(after.data(), 1, after.size(), file) == after.size();
+  if (std::fclose(file) != 0 || !written) {
+    throw std::runtime_error(path + ": writing the HTML report failed");
+  }
+}
+
+}  // namespace sim::detail

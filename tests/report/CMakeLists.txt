@@ -1,0 +1,21 @@
+# Browser tests of the HTML session report (issue 17; label browser): the
+# default session's report, written by handsim, opened in Debian's headless
+# Chromium by sim/report/test/ (node's test runner, puppeteer-core). Host
+# builds with the report page only: the browser and Node.js are host tools.
+if(NOT HAND_HTML_REPORT OR CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
+set(out ${CMAKE_CURRENT_BINARY_DIR}/browser)
+file(MAKE_DIRECTORY ${out})
+add_test(NAME report.default_session
+         COMMAND handsim run --quiet --html ${out}/default.html --report ${out}/default.json)
+set_tests_properties(report.default_session PROPERTIES
+  FIXTURES_SETUP report_default LABELS browser TIMEOUT 180)
+
+# Alone on the machine (RUN_SERIAL): the test asserts a load time.
+add_test(NAME report.browser
+         COMMAND ${HAND_NODE_EXECUTABLE} --test ${PROJECT_SOURCE_DIR}/sim/report/test/)
+set_tests_properties(report.browser PROPERTIES
+  FIXTURES_REQUIRED report_default LABELS browser TIMEOUT 300 RUN_SERIAL TRUE
+  ENVIRONMENT "HAND_REPORT_HTML=${out}/default.html;HAND_REPORT_JSON=${out}/default.json;HAND_REPORT_OUT=${out}")
