@@ -78,7 +78,8 @@ if [ "${HAND_TEST_ASAN:-1}" = 1 ]; then
   cmake --build --preset host-asan --target "${asan_targets[@]}"
   # The session and the planner as a user runs them, for leaks: LeakSanitizer
   # reports any at exit (a non-zero status fails this script).
-  build/host-asan/bin/handsim run --quiet --report build/host-asan/handsim-report.json >/dev/null
+  build/host-asan/bin/handsim run --quiet --report build/host-asan/handsim-report.json \
+    --html build/host-asan/handsim-report.html >/dev/null
   build/host-asan/bin/grasp-tool plan --hand barrett --object mug --seed 1 --time-limit 2 >/dev/null
   # The long statistical planner checks run in the host build only: under
   # ASan they take about ten times as long (ClosingReference 18 s -> 179 s,

@@ -20,6 +20,7 @@
 
 #include "cli/command_line.hpp"
 #include "cli/validators.hpp"
+#include "plan_report.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/core/direction_text.hpp"
 #include "planner/models/convex_hull.hpp"
@@ -64,6 +65,7 @@ struct PlanOptions {
   std::size_t threads = planner::online::default_tester_count();
   bool lift_test = false;
   bool json = false;
+  std::string html_path;  // the HTML report (plan_report.hpp); empty: none
   // > 0: deterministic, this many slices of fixed work instead of the time
   // limit.
   std::size_t work_slices = 0;
@@ -155,6 +157,9 @@ std::optional<int> parse_options(std::span<const std::string_view> arguments,
       ->type_name("KG_PER_M3")
       ->check(positive("a density > 0 kg/m^3"));
   app.add_flag("--json", options.json, "the whole report as JSON (else one line)");
+  app.add_option("--html", options.html_path,
+                 "also an HTML report: the solutions in 3-D\nwith their contacts, ranked")
+      ->type_name("FILE.html");
   if (const std::optional<int> exit_code = command_line.parse(arguments)) {
     return exit_code;
   }
@@ -393,12 +398,22 @@ int run(const PlanOptions& options) {
   add_counters(planner, options, report);
   report["object_mass_kg"] = object.mass_kg();
   report["X_ObjectWrist"] = planner::to_row_major(X_ObjectWrist);
+  char summary[160];
+  std::snprintf(summary, sizeof summary, "%zu solutions, %llu closings, first after %s s",
+                report["solutions"].size(),
+                static_cast<unsigned long long>(planner.pipeline().counters().stage2_closings),
+                report["time_to_first_solution_s"].dump().c_str());
   if (options.json) {
     std::printf("%s\n", report.dump(2).c_str());
   } else {
-    std::printf("%zu solutions, %llu closings, first after %s s\n", report["solutions"].size(),
-                static_cast<unsigned long long>(planner.pipeline().counters().stage2_closings),
-                report["time_to_first_solution_s"].dump().c_str());
+    std::printf("%s\n", summary);
+  }
+  if (!options.html_path.empty()) {
+    const std::string mode =
+        deterministic ? std::to_string(options.work_slices) + " slices of fixed work"
+                      : "a " + nlohmann::json(options.time_limit_s).dump() + " s time limit";
+    grasp_tool::write_plan_report(options.html_path, hand, object, X_ObjectWrist, report, summary,
+                                  mode);
   }
   return cli::kExitOk;
 }

@@ -1,4 +1,4 @@
-# sim/report/: the HTML session report's page. The web code (src/, three.js
+# sim/report/: the HTML session report's page. The web code (web/, three.js
 # and uPlot from npm, package-lock.json) is bundled by build.mjs (esbuild)
 # into one page template, which is compiled into the sim_report_page library
 # as bytes, so handsim writes a self-contained report from wherever it runs.
@@ -21,7 +21,7 @@ if(HAND_HTML_REPORT)
     endif()
   endforeach()
   set(page ${CMAKE_CURRENT_BINARY_DIR}/report_page.html)
-  file(GLOB web_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
+  file(GLOB web_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*)
   add_custom_command(
     OUTPUT ${page}
     COMMAND ${HAND_NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${page}
@@ -44,3 +44,12 @@ endif()
 
 add_library(sim_report_page STATIC ${page_cpp})
 target_include_directories(sim_report_page PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# What every report's data is made of (scene triangles, link poses,
+# contacts) and the page writer: for handsim's session report and
+# grasp-tool's plan report.
+add_library(sim_report STATIC src/report_data.cpp src/scene_geometry.cpp)
+target_include_directories(sim_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sim_report
+  PUBLIC planner_models nlohmann_json::nlohmann_json
+  PRIVATE sim_report_page hand_warnings)

@@ -1,5 +1,5 @@
 // Builds the report's page template: the report's script (three.js, uPlot
-// and src/, bundled by esbuild into one script) and its style sheet inlined
+// and web/, bundled by esbuild into one script) and its style sheet inlined
 // into template.html. The C++ side (sim/session html_report.cpp) fills the
 // one place left, /*__SESSION_DATA__*/, with the session's JSON, so the
 // page opens from disk with no network and no server.
@@ -16,7 +16,7 @@ if (!out) {
   process.exit(2);
 }
 const bundle = await esbuild.build({
-  entryPoints: [join(here, 'src/main.js')],
+  entryPoints: [join(here, 'web/main.js')],
   bundle: true,
   minify: true,
   format: 'iife',
@@ -26,7 +26,7 @@ const bundle = await esbuild.build({
 });
 const script = bundle.outputFiles[0].text;
 const style = readFileSync(join(here, 'node_modules/uplot/dist/uPlot.min.css'), 'utf8') +
-  readFileSync(join(here, 'src/report.css'), 'utf8');
+  readFileSync(join(here, 'web/report.css'), 'utf8');
 // "</script" inside the script would end the element early.
 if (/<\/script/i.test(script)) {
   console.error('build.mjs: the bundle contains "</script"');

@@ -13,9 +13,16 @@ add_test(NAME report.default_session
 set_tests_properties(report.default_session PROPERTIES
   FIXTURES_SETUP report_default LABELS browser TIMEOUT 180)
 
+# A deterministic plan (the same bytes every run) with its lift tests.
+add_test(NAME report.plan
+         COMMAND sh -c "\"$1\" plan --hand barrett --object cylinder --approach-from 0,0,1 \
+                 --seed 1 --deterministic --lift-test --json --html \"$2/plan.html\" > \"$2/plan.json\""
+                 report_plan $<TARGET_FILE:grasp-tool> ${out})
+set_tests_properties(report.plan PROPERTIES FIXTURES_SETUP report_plan LABELS browser TIMEOUT 180)
+
 # Alone on the machine (RUN_SERIAL): the test asserts a load time.
 add_test(NAME report.browser
          COMMAND ${HAND_NODE_EXECUTABLE} --test ${PROJECT_SOURCE_DIR}/sim/report/test/)
 set_tests_properties(report.browser PROPERTIES
-  FIXTURES_REQUIRED report_default LABELS browser TIMEOUT 300 RUN_SERIAL TRUE
-  ENVIRONMENT "HAND_REPORT_HTML=${out}/default.html;HAND_REPORT_JSON=${out}/default.json;HAND_REPORT_OUT=${out}")
+  FIXTURES_REQUIRED "report_default;report_plan" LABELS browser TIMEOUT 300 RUN_SERIAL TRUE
+  ENVIRONMENT "HAND_REPORT_HTML=${out}/default.html;HAND_REPORT_JSON=${out}/default.json;HAND_REPORT_OUT=${out};HAND_PLAN_HTML=${out}/plan.html;HAND_PLAN_JSON=${out}/plan.json")

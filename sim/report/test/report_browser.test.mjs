@@ -153,7 +153,8 @@ test('the summary shown is the JSON report handsim wrote', async () => {
     text: document.getElementById('summary').textContent,
     report: window.handReport.summary.report,
   }));
-  assert.deepEqual(shown.report, file);
+  // (Through JSON: the page's -0.0 arrives as 0.)
+  assert.deepEqual(shown.report, JSON.parse(JSON.stringify(file)));
   const number = (pattern) => {
     const m = shown.text.match(pattern);
     assert.ok(m, `the summary has no ${pattern}`);
@@ -194,4 +195,48 @@ test('a corrupted file names what is wrong', async () => {
   assert.match(shown.text, /replay\.links has [0-9]+ numbers where [0-9]+ were expected/);
   const garbage = await damaged('report_garbage.html', (t) => t.replace(/"positions":\[/, '"positions":[x'));
   assert.match(garbage.shown.text, /not valid JSON/);
+});
+
+// grasp-tool plan --html: HAND_PLAN_HTML and HAND_PLAN_JSON (its --json).
+const planHtml = process.env.HAND_PLAN_HTML;
+const planJson = process.env.HAND_PLAN_JSON;
+
+test('the plan report shows each solution the planner printed, at its link poses', async () => {
+  assert.ok(planHtml && existsSync(planHtml), `HAND_PLAN_HTML (${planHtml}) is not a file`);
+  const printed = JSON.parse(readFileSync(planJson, 'utf8'));
+  assert.ok(printed.solutions.length > 0, 'the plan fixture found no solution');
+  const { page, errors, requests } = await open(planHtml);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(requests, []);
+  const shown = await page.evaluate(() => ({
+    kind: window.handReport.kind,
+    frames: window.handReport.frames,
+    plots: window.handReport.plots,
+    report: window.handReport.summary.report,
+    variance: window.handReport.canvasVariance(),
+  }));
+  assert.equal(shown.kind, 'plan');
+  assert.equal(shown.frames, printed.solutions.length);
+  // (Through JSON: the page's -0.0 arrives as 0.)
+  assert.deepEqual(shown.report, JSON.parse(JSON.stringify(printed)));
+  assert.ok(shown.variance > 50, `the canvas is blank (grey variance ${shown.variance})`);
+  for (const plot of shown.plots) {
+    assert.equal(plot.points, printed.solutions.length, `${plot.title}: points`);
+  }
+  // The page's link poses are the printed X_ObjectLink (row-major 4x4).
+  const embedded = JSON.parse(readFileSync(planHtml, 'utf8')
+    .match(/<script id="session-data" type="application\/json">([\s\S]*?)<\/script>/)[1]);
+  const names = embedded.scene.links.map((l) => l.name);
+  printed.solutions.forEach((solution, rank) => {
+    names.forEach((name, l) => {
+      const X = solution.X_ObjectLink[name];
+      const p = embedded.solutions[rank].links.slice(7 * l, 7 * l + 3);
+      [X[3], X[7], X[11]].forEach((v, axis) =>
+        assert.ok(Math.abs(v - p[axis]) < 1e-4, `solution ${rank} link ${name} axis ${axis}: ${v} vs ${p[axis]}`));
+    });
+    assert.equal(embedded.solutions[rank].contacts.length, solution.contacts.length);
+  });
+  await page.evaluate((last) => window.handReport.setFrame(last), printed.solutions.length - 1);
+  await (await page.$('#scene')).screenshot({ path: join(outDir, 'plan_last_solution.png') });
+  await page.close();
 });

@@ -12,8 +12,7 @@
 
 #include "planner/closing/grasp_contacts.hpp"
 #include "planner/models/collision_world.hpp"
-#include "sim/report_page.hpp"
-#include "sim/scene_geometry.hpp"
+#include "sim/report_data.hpp"
 #include "sim/session_report.hpp"
 
 namespace sim::detail {
@@ -24,80 +23,15 @@ using nlohmann::json;
 using planner::Pose;
 using planner::Vector3;
 
-// 0.1 mm and 1e-4 of a unit quaternion: finer than the screen shows, and
-// short in the file (json prints the shortest form that reads back).
-double rounded(double value, double step = 1e-4) {
-  return std::round(value / step) * step;
-}
+using report::LinkPoser;
+using report::rounded;
 
 json number_or_gap(const std::optional<double>& value, double step = 1e-4) {
   return value && std::isfinite(*value) ? json(rounded(*value, step)) : json(nullptr);
 }
 
-json mesh_json(const std::string& name, const planner::models::TriangleMesh& mesh) {
-  json positions = json::array();
-  for (const Vector3& v : mesh.vertices_m) {
-    positions.push_back(rounded(v.x()));
-    positions.push_back(rounded(v.y()));
-    positions.push_back(rounded(v.z()));
-  }
-  json indices = json::array();
-  for (const auto& t : mesh.triangles) {
-    indices.push_back(t[0]);
-    indices.push_back(t[1]);
-    indices.push_back(t[2]);
-  }
-  return {{"name", name}, {"positions", std::move(positions)}, {"indices", std::move(indices)}};
-}
-
-// The links' poses of a hand at a posture, appended as xyz + quaternion xyzw.
-class LinkPoser {
- public:
-  explicit LinkPoser(const planner::models::HandModel& hand)
-      : hand_(hand), joints_(hand.joint_count(), 0.0), X_(hand.link_count(), Pose::Identity()) {}
-
-  // False when the posture does not fit the model (nothing appended).
-  bool append(const RecordedHand& at, json& out) {
-    if (!pose(at)) {
-      return false;
-    }
-    for (const Pose& X : X_) {
-      const Eigen::Quaterniond q(X.rotation());
-      for (const double v : {X.translation().x(), X.translation().y(), X.translation().z()}) {
-        out.push_back(rounded(v));
-      }
-      for (const double v : {q.x(), q.y(), q.z(), q.w()}) {
-        out.push_back(rounded(v));
-      }
-    }
-    return true;
-  }
-
-  bool pose(const RecordedHand& at) {
-    return hand_.dofs_to_joints(at.posture.dofs(), at.posture.breakaway(), joints_) &&
-           hand_.forward_kinematics_joints(joints_, at.X_ObjectHand, X_);
-  }
-  std::span<const Pose> link_poses() const noexcept { return X_; }
-
- private:
-  const planner::models::HandModel& hand_;
-  std::vector<double> joints_;
-  std::vector<Pose> X_;
-};
-
-json scene_json(const planner::models::HandModel& hand,
-                const planner::models::ObjectModel& object) {
-  json obstacles = json::array();
-  for (const auto& obstacle : object.obstacles) {
-    obstacles.push_back(mesh_json(obstacle.name, obstacle_triangles(obstacle)));
-  }
-  json links = json::array();
-  for (const auto& link : hand.links()) {
-    links.push_back(mesh_json(link.name, link_triangles(link)));
-  }
-  return {{"object", mesh_json(object.name, object.mesh)},
-          {"obstacles", std::move(obstacles)},
-          {"links", std::move(links)}};
+bool append_hand(LinkPoser& poser, const RecordedHand& at, json& out) {
+  return poser.append(at.X_ObjectHand, at.posture.dofs(), at.posture.breakaway(), out);
 }
 
 // The hand-object contacts of the executed grasp, as the planner's quality
@@ -106,7 +40,7 @@ json grasp_json(const planner::models::HandModel& hand, const planner::models::O
                 const RecordedHand& executed) {
   LinkPoser poser(hand);
   json contacts = json::array();
-  if (!poser.pose(executed)) {
+  if (!poser.pose(executed.X_ObjectHand, executed.posture.dofs(), executed.posture.breakaway())) {
     return {{"contacts", contacts}};
   }
   planner::models::CollisionWorld world(hand, object);
@@ -183,7 +117,7 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
   std::size_t window_start = 0;  // the first sample at most 1 s before this one
   for (const std::size_t i : frames) {
     const RecordedSample& s = samples[i];
-    if (!poser.append(s.hand, links)) {
+    if (!append_hand(poser, s.hand, links)) {
       throw std::runtime_error("a recorded posture does not fit the hand model");
     }
     t.push_back(rounded(s.t_s, 1e-3));
@@ -233,7 +167,7 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
   json solutions = json::array();
   for (const RecordedSolution& solution : recording.solutions()) {
     json poses = json::array();
-    if (!poser.append(solution.pregrasp, poses)) {
+    if (!append_hand(poser, solution.pregrasp, poses)) {
       throw std::runtime_error("a planner solution does not fit the hand model");
     }
     solutions.push_back({{"id", solution.id},
@@ -245,15 +179,16 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
     dof_names.push_back(dof.name);
   }
   json data = {
-      {"format", "handsim-session-report"},
-      {"version", 1},
+      {"format", report::kFormat},
+      {"version", report::kVersion},
+      {"kind", "session"},
       {"session",
        {{"scenario", result.scenario},
         {"hand", result.hand},
         {"object", result.object},
         {"mode", result.mode}}},
       {"summary", {{"text", summary_text(result)}, {"report", json::parse(report_json(result))}}},
-      {"scene", scene_json(hand, object)},
+      {"scene", report::scene_json(hand, object)},
       {"states", kTimelineStateNames},
       {"dof_names", std::move(dof_names)},
       {"replay",
@@ -282,46 +217,12 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
   return data;
 }
 
-// JSON inside a <script> element: "</" would end it early (in a string
-// of the summary or a name), so it is written "<\/", which JSON reads back
-// as the same two characters.
-std::string script_safe(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    out += text[i];
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
-      out += '\\';
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 void write_html_report(const std::string& path, const SessionRecording& recording,
                        const SessionResult& result, const planner::models::HandModel& hand,
                        const planner::models::ObjectModel& object) {
-  const std::string_view page = report_page_template();
-  const std::size_t at = page.find(kSessionDataPlaceholder);
-  if (page.empty() || at == std::string_view::npos) {
-    throw std::runtime_error(path +
-                             ": this build has no HTML report page (built with "
-                             "HAND_HTML_REPORT=OFF)");
-  }
-  const std::string data = script_safe(data_json(recording, result, hand, object).dump());
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) {
-    throw std::runtime_error(path + ": cannot write the HTML report");
-  }
-  const std::string_view before = page.substr(0, at);
-  const std::string_view after = page.substr(at + kSessionDataPlaceholder.size());
-  const bool written = std::fwrite(before.data(), 1, before.size(), file) == before.size() &&
-                       std::fwrite(data.data(), 1, data.size(), file) == data.size() &&
-                       std::fwrite(after.data(), 1, after.size(), file) == after.size();
-  if (std::fclose(file) != 0 || !written) {
-    throw std::runtime_error(path + ": writing the HTML report failed");
-  }
+  report::write_page(path, data_json(recording, result, hand, object));
 }
 
 }  // namespace sim::detail

@@ -3,8 +3,9 @@
 // inlined) with the session's data as JSON in it, so the file opens by
 // double-click with no network and no server.
 //
-// The data (format "handsim-session-report", version 1; read and checked
-// by sim/report/src/session_data.js):
+// The data (format "hand-report", version 1, kind "session"; read and
+// checked by sim/report/web/session_data.js):
+//   session   scenario, hand, object, mode
 //   summary   {text: the text summary, report: the JSON report}
 //   scene     object, obstacles, links: {name, positions (m), indices};
 //             links in their own frame, the rest in the object frame

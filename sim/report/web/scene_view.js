@@ -1,8 +1,8 @@
-// The 3-D replay: the object and its support, the hand's links at their
-// measured joint angles frame by frame, the wrist's path, the planner's
-// solutions shown at that moment as translucent ghost hands, and the
-// contacts of the executed grasp with their friction cones. Object frame,
-// metres, z up.
+// The 3-D view: the object and its support, the hand's links (placeHand),
+// up to four translucent ghost hands (showGhosts: the planner's solutions),
+// an optional path (the wrist's), and contacts with their friction cones
+// (showContacts). Poses are xyz + quaternion xyzw per link, in the object
+// frame (metres, z up). The session and the plan report both draw with it.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
@@ -25,9 +25,9 @@ function placeLinks(meshes, poses, offset) {
 }
 
 export class SceneView {
-  constructor(container, data) {
-    this.data = data;
-    this.frame = -1;
+  // framing: link poses (any number of hands' worth) the view must show;
+  // path: xyz points drawn as a line, or null.
+  constructor(container, scene, { framing, path }) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(1);
     this.renderer.setClearColor(0xf4f5f7);
@@ -38,7 +38,6 @@ export class SceneView {
     sun.position.set(0.6, -0.4, 1.0);
     this.scene.add(sun);
 
-    const { scene } = data;
     const object = new THREE.Mesh(geometryOf(scene.object),
       new THREE.MeshStandardMaterial({ color: 0xd08a3c, roughness: 0.6 }));
     this.scene.add(object);
@@ -61,15 +60,18 @@ export class SceneView {
       this.scene.add(group);
       this.ghosts.push({ group, meshes });
     }
-    const path = new THREE.BufferGeometry();
-    path.setAttribute('position', new THREE.Float32BufferAttribute(data.replay.wrist, 3));
-    this.scene.add(new THREE.Line(path, new THREE.LineBasicMaterial({ color: 0x7a4fb5 })));
-    this.addContacts(data.grasp?.contacts ?? []);
+    if (path) {
+      const line = new THREE.BufferGeometry();
+      line.setAttribute('position', new THREE.Float32BufferAttribute(path, 3));
+      this.scene.add(new THREE.Line(line, new THREE.LineBasicMaterial({ color: 0x7a4fb5 })));
+    }
+    this.contacts = new THREE.Group();
+    this.scene.add(this.contacts);
 
     // Framed on the object and everywhere a hand link went (each link's
     // origin padded by its own size), seen from the front, right and above.
     const box = new THREE.Box3().setFromObject(object);
-    const poses = data.replay.links;
+    const poses = framing;
     const linkRadius = linkGeometries.map((g) => {
       g.computeBoundingSphere();
       return g.boundingSphere.center.length() + g.boundingSphere.radius;
@@ -95,7 +97,9 @@ export class SceneView {
     new ResizeObserver(() => this.resize(container.clientWidth, container.clientHeight)).observe(container);
   }
 
-  addContacts(contacts) {
+  // Replaces the contacts shown.
+  showContacts(contacts) {
+    this.contacts.clear();
     const dot = new THREE.SphereGeometry(0.003, 12, 8);
     const red = new THREE.MeshStandardMaterial({ color: 0xc0392b });
     const coneMaterial = new THREE.MeshStandardMaterial({
@@ -103,18 +107,21 @@ export class SceneView {
     const kConeHeight = 0.02;
     for (const c of contacts) {
       const point = new THREE.Vector3(...c.position_m);
-      const normal = new THREE.Vector3(...c.normal).normalize();
+      // The data's normal points into the object; the cone opens outward,
+      // toward the finger, so it shows outside the object.
+      const outward = new THREE.Vector3(...c.normal).normalize().negate();
       const marker = new THREE.Mesh(dot, red);
       marker.position.copy(point);
-      this.scene.add(marker);
-      // The cone of forces the contact can push with: half-angle atan(mu)
-      // about the normal, apex at the contact.
+      this.contacts.add(marker);
+      // The friction cone: half-angle atan(mu) about the normal, apex at
+      // the contact.
       const cone = new THREE.Mesh(
         new THREE.ConeGeometry(kConeHeight * c.friction, kConeHeight, 24, 1, true), coneMaterial);
-      cone.quaternion.setFromUnitVectors(new THREE.Vector3(0, -1, 0), normal);
-      cone.position.copy(point).addScaledVector(normal, kConeHeight / 2);
-      this.scene.add(cone);
+      cone.quaternion.setFromUnitVectors(new THREE.Vector3(0, -1, 0), outward);
+      cone.position.copy(point).addScaledVector(outward, kConeHeight / 2);
+      this.contacts.add(cone);
     }
+    this.render();
   }
 
   resize(width, height) {
@@ -125,14 +132,16 @@ export class SceneView {
     this.render();
   }
 
-  setFrame(frame) {
-    const { replay, solutions } = this.data;
-    this.frame = frame;
-    placeLinks(this.links, replay.links, frame * 7 * this.links.length);
-    const shown = replay.ghosts[frame];
+  placeHand(poses, offset = 0) {
+    placeLinks(this.links, poses, offset);
+    this.render();
+  }
+
+  // ghosts: up to four [poses, offset] pairs; the rest are hidden.
+  showGhosts(ghosts) {
     this.ghosts.forEach((ghost, k) => {
-      ghost.group.visible = k < shown.length;
-      if (ghost.group.visible) placeLinks(ghost.meshes, solutions[shown[k]].links, 0);
+      ghost.group.visible = k < ghosts.length;
+      if (ghost.group.visible) placeLinks(ghost.meshes, ghosts[k][0], ghosts[k][1]);
     });
     this.render();
   }

@@ -127,3 +127,30 @@ export function makePlots(parent, data, getTime, onPick) {
   }
   return plots;
 }
+
+// The plan report's plots: per solution (x = its rank in the planner's
+// list, which is ordered by the planner's own criteria, not by ε), its ε,
+// wrench-space volume and lift-test verdict; a click picks the solution.
+export function makePlanPlots(parent, data, getRank, onPick) {
+  const ranks = data.solutions.map((_, i) => i + 1);
+  const plots = [];
+  const ranked = (title, label, values, extra = {}) => {
+    const result = addPlot(parent, title, {
+      series: [{ label: 'rank' }, line(label, kColours[plots.length % kColours.length], {
+        points: { show: true, size: 6 }, ...extra })],
+      plugins: [timeMarker(() => (ranks.length ? getRank() + 1 : null))],
+      cursor: { drag: { x: false, y: false } },
+      scales: { x: { time: false } },
+    }, [ranks, values]);
+    result.plot.over.addEventListener('click', () => {
+      const index = result.plot.cursor.idx;
+      if (index !== null && index !== undefined) onPick(index);
+    });
+    plots.push(result);
+  };
+  ranked('ε of each solution, in the planner\'s order', 'ε', data.solutions.map((s) => s.epsilon));
+  ranked('wrench-space volume of each solution', 'volume', data.solutions.map((s) => s.volume));
+  ranked('lift test (1 held, 0 dropped)', 'held', data.solutions.map((s) => (s.held === null ? null : Number(s.held))),
+    { paths: () => null });
+  return plots;
+}

@@ -1,8 +1,10 @@
-// Reads and checks the session data the C++ writer put into the page
-// (sim/session html_report.cpp; its format is described there). A truncated
-// or corrupted file gives a ReportDataError that names what is wrong, which
-// the page shows instead of a blank report.
-export const kFormat = 'handsim-session-report';
+// Reads and checks the data the C++ writers put into the page: handsim's
+// session report (kind "session", sim/session/src/html_report.cpp) and
+// grasp-tool's plan report (kind "plan", planner/tool/plan_report.cpp); the
+// formats are described in sim/html_report.hpp and plan_report.hpp. A
+// truncated or corrupted file gives a ReportDataError that names what is
+// wrong, which the page shows instead of a blank report.
+export const kFormat = 'hand-report';
 export const kVersion = 1;
 
 export class ReportDataError extends Error {}
@@ -57,8 +59,28 @@ function seriesOfLength(plots, name, length) {
   return numbersOrGaps(plots[name], `plots.${name}`, length);
 }
 
+function checkPlan(data, linkCount) {
+  numbers(data.start?.links, 'start.links', linkCount * 7);
+  const solutions = data.solutions;
+  if (!Array.isArray(solutions)) fail('solutions is missing');
+  solutions.forEach((s, i) => {
+    numbers(s.links, `solutions[${i}].links`, linkCount * 7);
+    numbers(s.pregrasp_links, `solutions[${i}].pregrasp_links`, linkCount * 7);
+    numbers([s.epsilon], `solutions[${i}].epsilon`);
+    if (s.volume !== null) numbers([s.volume], `solutions[${i}].volume`);
+    if (s.held !== null && typeof s.held !== 'boolean') fail(`solutions[${i}].held is neither true, false nor null`);
+    if (!Array.isArray(s.contacts)) fail(`solutions[${i}].contacts is missing`);
+    s.contacts.forEach((c, k) => {
+      numbers(c.position_m, `solutions[${i}].contacts[${k}].position_m`, 3);
+      numbers(c.normal, `solutions[${i}].contacts[${k}].normal`, 3);
+      numbers([c.friction], `solutions[${i}].contacts[${k}].friction`);
+    });
+  });
+  return data;
+}
+
 // text: the content of the page's session-data element.
-export function readSessionData(text) {
+export function readReportData(text) {
   // Spelled in two pieces: the page's one placeholder is the data's place.
   if (text.includes(['/*__SESSION', '_DATA__*/'].join(''))) {
     fail('this page is the report template: it holds no session data');
@@ -83,6 +105,8 @@ export function readSessionData(text) {
   const links = scene.links ?? fail('scene.links is missing');
   if (!Array.isArray(links) || links.length === 0) fail('scene.links has no hand link');
   links.forEach((l, i) => mesh(l, `scene.links[${i}]`));
+  if (data.kind === 'plan') return checkPlan(data, links.length);
+  if (data.kind !== 'session') fail(`the report's kind is "${data.kind}", neither "session" nor "plan"`);
 
   const replay = data.replay ?? fail('replay is missing');
   const t = numbers(replay.t, 'replay.t');
