@@ -1,7 +1,12 @@
-# Browser tests of the HTML session report (issue 17; label browser): the
+# The HTML report's recording (unit), and the browser tests of the HTML
+# reports (issue 17; label browser): the
 # default session's report, written by handsim, opened in Debian's headless
 # Chromium by sim/report/test/ (node's test runner, puppeteer-core). Host
 # builds with the report page only: the browser and Node.js are host tools.
+hand_add_gtest(report_tests
+  SOURCES session_recording_test.cpp
+  LIBRARIES sim_session)
+
 if(NOT HAND_HTML_REPORT OR CMAKE_CROSSCOMPILING)
   return()
 endif()

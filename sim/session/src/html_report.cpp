@@ -26,21 +26,24 @@ using planner::Vector3;
 using report::LinkPoser;
 using report::rounded;
 
-json number_or_gap(const std::optional<double>& value, double step = 1e-4) {
-  return value && std::isfinite(*value) ? json(rounded(*value, step)) : json(nullptr);
+// NaN is a gap in a plot.
+json number_or_gap(double value, double step = 1e-4) {
+  return std::isfinite(value) ? json(rounded(value, step)) : json(nullptr);
 }
 
-bool append_hand(LinkPoser& poser, const RecordedHand& at, json& out) {
-  return poser.append(at.X_ObjectHand, at.posture.dofs(), at.posture.breakaway(), out);
+bool append_hand(LinkPoser& poser, const CompactHand& hand, json& out) {
+  const HandPosture posture = hand.posture();
+  return poser.append(hand.pose(), posture.dofs(), posture.breakaway(), out);
 }
 
 // The hand-object contacts of the executed grasp, as the planner's quality
 // model sees them (its default contact model: friction from the materials).
 json grasp_json(const planner::models::HandModel& hand, const planner::models::ObjectModel& object,
-                const RecordedHand& executed) {
+                const CompactHand& executed) {
   LinkPoser poser(hand);
   json contacts = json::array();
-  if (!poser.pose(executed.X_ObjectHand, executed.posture.dofs(), executed.posture.breakaway())) {
+  const HandPosture posture = executed.posture();
+  if (!poser.pose(executed.pose(), posture.dofs(), posture.breakaway())) {
     return {{"contacts", contacts}};
   }
   planner::models::CollisionWorld world(hand, object);
@@ -121,8 +124,7 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
       throw std::runtime_error("a recorded posture does not fit the hand model");
     }
     t.push_back(rounded(s.t_s, 1e-3));
-    const Vector3 p = s.hand.X_ObjectHand.translation();
-    for (const double v : {p.x(), p.y(), p.z()}) {
+    for (const float v : s.hand.position_m) {
       wrist.push_back(rounded(v));
     }
     state.push_back(static_cast<int>(s.state));
@@ -137,14 +139,13 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
     solution_counts.push_back(s.solution_count);
     best_epsilon.push_back(number_or_gap(s.best_epsilon));
     for (std::size_t dof = 0; dof < dof_count; ++dof) {
-      measured[dof].push_back(
-          number_or_gap(dof < s.hand.posture.dof_count ? s.hand.posture.dofs_rad[dof] : NAN));
-      setpoints[dof].push_back(
-          number_or_gap(dof < s.setpoints.dof_count ? s.setpoints.dofs_rad[dof] : NAN));
+      const bool known = dof < s.hand.dof_count;
+      measured[dof].push_back(number_or_gap(known ? s.hand.dofs_rad[dof] : NAN));
+      setpoints[dof].push_back(number_or_gap(known ? s.setpoints_rad[dof] : NAN));
     }
     // Closings come in slices (lockstep: every 0.2 s), so their rate is
     // taken over the last second; the bus load between frames.
-    while (samples[window_start].t_s < s.t_s - 1.0) {
+    while (samples[window_start].t_s < s.t_s - 1.0F) {
       ++window_start;
     }
     if (const RecordedSample& first = samples[window_start]; s.t_s > first.t_s) {
@@ -156,7 +157,7 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
     }
     if (previous && s.t_s > samples[*previous].t_s) {
       const RecordedSample& before = samples[*previous];
-      const double dt_s = s.t_s - before.t_s;
+      const double dt_s = static_cast<double>(s.t_s - before.t_s);
       can_load.push_back(
           rounded(static_cast<double>(s.can_bits - before.can_bits) / dt_s / 1e6, 1e-4));
     } else {
@@ -198,6 +199,7 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
         {"state", state},
         {"ghosts", std::move(ghosts)}}},
       {"solutions", std::move(solutions)},
+      {"solutions_not_kept", recording.solutions_not_kept()},
       {"plots",
        {{"t", t},
         {"state", state},

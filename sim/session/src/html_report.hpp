@@ -6,8 +6,8 @@
 
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
-#include "session_recording.hpp"
 #include "sim/html_report.hpp"
+#include "sim/session_recording.hpp"
 #include "sim/session_result.hpp"
 
 namespace sim::detail {

@@ -1,16 +1,16 @@
 // The session's samples for the HTML report; see the header.
-#include "session_recording.hpp"
+#include "sim/session_recording.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
-#include "planner/core/pose.hpp"
-
-namespace sim::detail {
+namespace sim {
 
 namespace {
 
-constexpr double kSamplePeriodS = 0.02;
+constexpr double kFinestPeriodS = 0.02;
+constexpr float kNoValue = std::numeric_limits<float>::quiet_NaN();
 
 TimelineState timeline_state(firmware::InteractionState interaction,
                              firmware::LifecycleState lifecycle) noexcept {
@@ -22,28 +22,74 @@ TimelineState timeline_state(firmware::InteractionState interaction,
 
 }  // namespace
 
-SessionRecording::SessionRecording(double duration_s) {
-  samples_.reserve(static_cast<std::size_t>(std::max(0.0, duration_s) / kSamplePeriodS) + 2);
+CompactHand CompactHand::of(const planner::Pose& X_ObjectHand,
+                            const HandPosture& posture) noexcept {
+  CompactHand hand;
+  const Eigen::Quaterniond q(X_ObjectHand.rotation());
+  const planner::Vector3 p = X_ObjectHand.translation();
+  hand.position_m = {static_cast<float>(p.x()), static_cast<float>(p.y()),
+                     static_cast<float>(p.z())};
+  hand.quaternion_xyzw = {static_cast<float>(q.x()), static_cast<float>(q.y()),
+                          static_cast<float>(q.z()), static_cast<float>(q.w())};
+  hand.dof_count = static_cast<std::uint8_t>(std::min(posture.dof_count, hand.dofs_rad.size()));
+  for (std::size_t d = 0; d < hand.dof_count; ++d) {
+    hand.dofs_rad[d] = static_cast<float>(posture.dofs_rad[d]);
+    hand.breakaway_at_rad[d] = static_cast<float>(posture.breakaway_at_rad[d]);
+  }
+  return hand;
 }
 
-std::int32_t SessionRecording::solution_index(const planner::online::GraspSolution& solution) {
-  if (const auto found = index_of_id_.find(solution.solution_id); found != index_of_id_.end()) {
-    return found->second;
+planner::Pose CompactHand::pose() const noexcept {
+  planner::Pose X = planner::Pose::Identity();
+  X.linear() = Eigen::Quaterniond(quaternion_xyzw[3], quaternion_xyzw[0], quaternion_xyzw[1],
+                                  quaternion_xyzw[2])
+                   .normalized()
+                   .toRotationMatrix();
+  X.translation() = planner::Vector3(position_m[0], position_m[1], position_m[2]);
+  return X;
+}
+
+HandPosture CompactHand::posture() const noexcept {
+  HandPosture posture;
+  posture.dof_count = dof_count;
+  for (std::size_t d = 0; d < dof_count; ++d) {
+    posture.dofs_rad[d] = dofs_rad[d];
+    posture.breakaway_at_rad[d] = breakaway_at_rad[d];
   }
-  RecordedSolution recorded;
+  return posture;
+}
+
+SessionRecording::SessionRecording(double duration_s)
+    : period_s_(std::max(kFinestPeriodS,
+                         std::max(0.0, duration_s) / static_cast<double>(kMaxReportFrames))),
+      // Value-initialised, so every page is touched now.
+      samples_(static_cast<std::size_t>(std::max(0.0, duration_s) / period_s_) + 2),
+      solutions_(kMaxSolutions) {}
+
+std::int32_t SessionRecording::solution_index(
+    const planner::online::GraspSolution& solution) noexcept {
+  // Newest first: the solutions shown now were mostly kept lately. A linear
+  // search (at most kMaxSolutions ids, four times a sample) and no map, so
+  // that a sample allocates nothing.
+  for (std::size_t i = solution_count_; i-- > 0;) {
+    if (solutions_[i].id == solution.solution_id) {
+      return static_cast<std::int32_t>(i);
+    }
+  }
+  if (solution_count_ == solutions_.size()) {
+    ++solutions_not_kept_;
+    return -1;
+  }
+  RecordedSolution& recorded = solutions_[solution_count_];
   recorded.id = solution.solution_id;
   recorded.epsilon = solution.epsilon;
-  recorded.pregrasp.X_ObjectHand = planner::from_row_major(solution.X_ObjectHand);
-  recorded.pregrasp.posture.dof_count =
-      std::min<std::size_t>(solution.dof_count, recorded.pregrasp.posture.dofs_rad.size());
-  std::copy_n(solution.pregrasp_dofs_rad.begin(), recorded.pregrasp.posture.dof_count,
-              recorded.pregrasp.posture.dofs_rad.begin());
+  HandPosture pregrasp;
+  pregrasp.dof_count = std::min<std::size_t>(solution.dof_count, pregrasp.dofs_rad.size());
+  std::copy_n(solution.pregrasp_dofs_rad.begin(), pregrasp.dof_count, pregrasp.dofs_rad.begin());
   // A pre-shape is open: nothing has broken away.
-  recorded.pregrasp.posture.breakaway_at_rad.fill(std::nan(""));
-  const auto index = static_cast<std::int32_t>(solutions_.size());
-  solutions_.push_back(recorded);
-  index_of_id_.emplace(solution.solution_id, index);
-  return index;
+  pregrasp.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
+  recorded.pregrasp = CompactHand::of(planner::from_row_major(solution.X_ObjectHand), pregrasp);
+  return static_cast<std::int32_t>(solution_count_++);
 }
 
 void SessionRecording::sample(double t_s, const planner::Pose& X_ObjectHand,
@@ -51,22 +97,29 @@ void SessionRecording::sample(double t_s, const planner::Pose& X_ObjectHand,
                               const firmware::ControlTelemetry& telemetry,
                               firmware::LifecycleState lifecycle,
                               const planner::online::SolutionSnapshot& seen,
-                              std::uint64_t stage2_closings, std::uint64_t can_bits) {
-  RecordedSample s;
-  s.t_s = t_s;
-  s.hand = {X_ObjectHand, measured};
-  s.setpoints = setpoints;
+                              std::uint64_t stage2_closings, std::uint64_t can_bits) noexcept {
+  if (sample_count_ == samples_.size()) {
+    return;
+  }
+  RecordedSample& s = samples_[sample_count_++];
+  s.t_s = static_cast<float>(t_s);
+  s.hand = CompactHand::of(X_ObjectHand, measured);
+  s.setpoints_rad.fill(kNoValue);
+  for (std::size_t d = 0; d < std::min(setpoints.dof_count, s.setpoints_rad.size()); ++d) {
+    s.setpoints_rad[d] = static_cast<float>(setpoints.dofs_rad[d]);
+  }
   s.state = timeline_state(telemetry.interaction, lifecycle);
   s.solution_count = telemetry.solution_count;
-  if (telemetry.has_selection) {
-    s.distance_to_grasp_m = telemetry.selected_translation_m;
-  }
+  s.distance_to_grasp_m =
+      telemetry.has_selection ? static_cast<float>(telemetry.selected_translation_m) : kNoValue;
+  s.best_epsilon = kNoValue;
+  s.ghosts.fill(-1);
   const std::size_t count =
       std::min<std::size_t>(seen.solution_count, planner::online::kMaxSolutions);
   for (std::size_t i = 0; i < count; ++i) {
-    const double epsilon = seen.solutions[i].epsilon;
-    if (std::isfinite(epsilon)) {
-      s.best_epsilon = std::max(s.best_epsilon.value_or(epsilon), epsilon);
+    const auto epsilon = static_cast<float>(seen.solutions[i].epsilon);
+    if (std::isfinite(epsilon) && !(s.best_epsilon >= epsilon)) {
+      s.best_epsilon = epsilon;  // NaN compares false: the first finite one replaces it
     }
     if (i < RecordedSample::kGhosts) {
       s.ghosts[i] = solution_index(seen.solutions[i]);
@@ -74,20 +127,19 @@ void SessionRecording::sample(double t_s, const planner::Pose& X_ObjectHand,
   }
   s.stage2_closings = stage2_closings;
   s.can_bits = can_bits;
-  samples_.push_back(s);
 }
 
 void SessionRecording::note_executed(const planner::Pose& X_ObjectHand,
-                                     const HandPosture& posture) {
+                                     const HandPosture& posture) noexcept {
   if (!executed_) {
-    executed_ = RecordedHand{X_ObjectHand, posture};
+    executed_ = CompactHand::of(X_ObjectHand, posture);
   }
 }
 
 void SessionRecording::set_cycle_histograms(const firmware::DurationHistogram& wake_latency,
-                                            const firmware::DurationHistogram& compute) {
+                                            const firmware::DurationHistogram& compute) noexcept {
   wake_latency_ = wake_latency;
   compute_ = compute;
 }
 
-}  // namespace sim::detail
+}  // namespace sim

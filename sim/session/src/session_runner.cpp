@@ -20,10 +20,10 @@
 #include "session_config.hpp"
 #include "session_devices.hpp"
 #include "session_parts.hpp"
-#include "session_recording.hpp"
 #include "session_time.hpp"
 #include "sim/replay_writer.hpp"
 #include "sim/scripted_user.hpp"
+#include "sim/session_recording.hpp"
 #include "sim/session_report.hpp"
 #include "sim/simulated_hand_rig.hpp"
 
@@ -80,7 +80,7 @@ class SessionWorld {
   bool user_done() const noexcept { return user_.phase() == UserPhase::done; }
   const SessionMonitorFigures& monitor() const noexcept { return monitor_.figures(); }
   // The HTML report's samples (nullopt: no report asked for).
-  std::optional<detail::SessionRecording>& recording() noexcept { return recording_; }
+  std::optional<SessionRecording>& recording() noexcept { return recording_; }
 
   // After the loop stopped: the lift tests of the grasps the user lifted.
   void run_lift_tests(const planner::models::HandModel& hand,
@@ -105,13 +105,14 @@ class SessionWorld {
   ScriptedCommandInput& commands_;
   SessionResult& result_;
   ReplayWriter replay_;
-  std::optional<detail::SessionRecording> recording_;
+  std::optional<SessionRecording> recording_;
   hal::TimeNs slice_ns_;
   SessionMonitor monitor_;
   hal::TimeNs next_slice_ns_ = kArmTimeNs;
   hal::TimeNs results_visible_ns_ = kArmTimeNs;
   hal::TimeNs next_progress_ns_ = kArmTimeNs + kNsPerS;
   hal::TimeNs next_replay_ns_ = kArmTimeNs + kReplayPeriodNs;
+  hal::TimeNs next_record_ns_ = kArmTimeNs + kReplayPeriodNs;
   firmware::ControlTelemetry telemetry_{};
   planner::online::SolutionSnapshot snapshot_seen_{};  // the relay's copy, the user's "screen"
   planner::online::GraspSolution executed_{};          // the grasp the user closed on first
@@ -172,18 +173,16 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
     monitor_.tick(armed_s, planner_.counters().pipeline.stage2_closings);
   }
   assembly_.log().drain(drained_);
-  if ((replay_.is_open() || recording_) && now_ns >= next_replay_ns_) {
+  if (replay_.is_open() && now_ns >= next_replay_ns_) {
     next_replay_ns_ += kReplayPeriodNs;
-    const double t_s = to_s(now_ns - kArmTimeNs);
-    if (replay_.is_open()) {
-      replay_.write(t_s, user_.X_ObjectHand(), hand_now.dofs(), telemetry_,
-                    assembly_.lifecycle().state(), view.selected);
-    }
-    if (recording_) {
-      recording_->sample(t_s, user_.X_ObjectHand(), hand_now, rig_.setpoints(), telemetry_,
-                         assembly_.lifecycle().state(), snapshot_seen_,
-                         planner_.counters().pipeline.stage2_closings, rig_.can_bits());
-    }
+    replay_.write(to_s(now_ns - kArmTimeNs), user_.X_ObjectHand(), hand_now.dofs(), telemetry_,
+                  assembly_.lifecycle().state(), view.selected);
+  }
+  if (recording_ && now_ns >= next_record_ns_) {
+    next_record_ns_ += to_ns(recording_->period_s());
+    recording_->sample(to_s(now_ns - kArmTimeNs), user_.X_ObjectHand(), hand_now, rig_.setpoints(),
+                       telemetry_, assembly_.lifecycle().state(), snapshot_seen_,
+                       planner_.counters().pipeline.stage2_closings, rig_.can_bits());
   }
   if (options_.progress && now_ns >= next_progress_ns_) {
     next_progress_ns_ += kNsPerS;

@@ -1,0 +1,88 @@
+// The HTML report's recording: a long session's samples and solutions cost
+// no allocation after the recording is made (so resident memory stays flat
+// in the soak with --html), its capacity bounds hold, and its single
+// precision keeps poses and DOFs to well under the report's 0.1 mm.
+#include "sim/session_recording.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "test_support/allocation_counter.hpp"
+
+namespace {
+
+using sim::SessionRecording;
+
+sim::HandPosture posture(double base_rad) {
+  sim::HandPosture p;
+  p.dof_count = 4;
+  for (std::size_t d = 0; d < 4; ++d) {
+    p.dofs_rad[d] = base_rad + 0.1 * static_cast<double>(d);
+    p.breakaway_at_rad[d] = d == 2 ? 0.7 : std::nan("");
+  }
+  return p;
+}
+
+planner::online::SolutionSnapshot snapshot_with_ids(std::uint64_t first_id, std::uint32_t count) {
+  planner::online::SolutionSnapshot snapshot{};
+  snapshot.solution_count = count;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    snapshot.solutions[i].solution_id = first_id + i;
+    snapshot.solutions[i].dof_count = 4;
+    snapshot.solutions[i].epsilon = 0.1 + 0.01 * i;
+  }
+  return snapshot;
+}
+
+TEST(SessionRecording, SamplesEveryTwentyMillisecondsOrSparserForLongSessions) {
+  EXPECT_DOUBLE_EQ(SessionRecording(5.0).period_s(), 0.02);
+  // 600 s / 6000 frames.
+  EXPECT_DOUBLE_EQ(SessionRecording(600.0).period_s(), 0.1);
+}
+
+TEST(SessionRecording, ATenMinuteSessionAllocatesNothingAfterTheRecordingIsMade) {
+  const auto recording = std::make_unique<SessionRecording>(600.0);
+  const planner::Pose X = planner::Pose(Eigen::Translation3d(0.1, -0.2, 0.3) *
+                                        Eigen::AngleAxisd(0.4, planner::Vector3::UnitY()));
+  firmware::ControlTelemetry telemetry{};
+  telemetry.has_selection = true;
+  const std::size_t samples = 7000;  // more than the 6002 allocated
+  test_support::AllocationScope scope;
+  for (std::size_t i = 0; i < samples; ++i) {
+    // Three new solution ids a sample: past kMaxSolutions after ~700 samples.
+    const auto snapshot = snapshot_with_ids(3 * i, 3);
+    recording->sample(0.1 * static_cast<double>(i), X, posture(0.01 * static_cast<double>(i % 50)),
+                      posture(0.2), telemetry, firmware::LifecycleState::armed, snapshot, i, 8 * i);
+  }
+  EXPECT_EQ(scope.allocations(), 0U);
+  EXPECT_EQ(recording->samples().size(), 6002U);
+  EXPECT_EQ(recording->solutions().size(), SessionRecording::kMaxSolutions);
+  EXPECT_EQ(recording->solutions_not_kept(), 3 * 6002 - SessionRecording::kMaxSolutions);
+  // A solution seen again keeps its index: the first sample's ghosts.
+  EXPECT_EQ(recording->samples()[0].ghosts[0], 0);
+  EXPECT_EQ(recording->samples()[0].ghosts[2], 2);
+  EXPECT_EQ(recording->samples().back().ghosts[0], -1);  // not kept
+  EXPECT_FLOAT_EQ(recording->samples()[0].best_epsilon, 0.12F);
+}
+
+TEST(SessionRecording, KeepsPosesAndDofsWellUnderATenthOfAMillimetre) {
+  const planner::Pose X =
+      planner::Pose(Eigen::Translation3d(0.123456, -0.2, 0.3) *
+                    Eigen::AngleAxisd(2.5, planner::Vector3(1, 2, 3).normalized()));
+  const sim::HandPosture p = posture(0.3);
+  const sim::CompactHand hand = sim::CompactHand::of(X, p);
+  const planner::Pose back = hand.pose();
+  EXPECT_LT((back.translation() - X.translation()).norm(), 1e-7);
+  EXPECT_LT((back.linear() - X.linear()).norm(), 1e-6);
+  const sim::HandPosture q = hand.posture();
+  ASSERT_EQ(q.dof_count, 4U);
+  for (std::size_t d = 0; d < 4; ++d) {
+    EXPECT_NEAR(q.dofs_rad[d], p.dofs_rad[d], 1e-6);
+  }
+  EXPECT_NEAR(q.breakaway_at_rad[2], 0.7, 1e-6);
+  EXPECT_TRUE(std::isnan(q.breakaway_at_rad[0]));
+}
+
+}  // namespace
