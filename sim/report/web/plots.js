@@ -58,7 +58,7 @@ function addPlot(parent, title, options, data) {
   figure.className = 'plot';
   figure.dataset.title = title;
   parent.appendChild(figure);
-  const plot = new uPlot({ title, width: kWidth, height: kHeight, ...options }, data, figure);
+  const plot = new uPlot({ title, width: kWidth, height: kHeight, legend: { live: false }, ...options }, data, figure);
   return { title, plot, figure };
 }
 
