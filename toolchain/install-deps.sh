@@ -38,6 +38,8 @@ fi
 # nodejs has it built in.
 if ! command -v npm >/dev/null; then
   echo "install-deps: installing npm" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends npm >/dev/null
 fi
 

@@ -3,8 +3,14 @@
 # into one page template, which is compiled into the sim_report_page library
 # as bytes, so handsim writes a self-contained report from wherever it runs.
 # The npm packages are installed by toolchain/install-deps.sh (npm ci).
+# On by default in native builds; cross and fuzz builds write no report
+# (their handsim says so for --html), so they need no Node.js.
+set(hand_html_report_default ON)
+if(CMAKE_CROSSCOMPILING OR HAND_BUILD_FUZZERS)
+  set(hand_html_report_default OFF)
+endif()
 option(HAND_HTML_REPORT "Build the HTML session report's page (needs Node.js and npm ci in sim/report)"
-       ON)
+       ${hand_html_report_default})
 
 set(page_cpp ${CMAKE_CURRENT_BINARY_DIR}/report_page_bytes.cpp)
 if(HAND_HTML_REPORT)

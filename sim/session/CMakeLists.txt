@@ -44,4 +44,4 @@ target_link_libraries(sim_session
   PUBLIC sim_scenario sim_log_view sim_audit_limits sim_devices sim_physics firmware drivers planner_online
          planner_closing
          planner_models planner_yaml
-  PRIVATE sim_report yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
+  PRIVATE sim_report sim_report_page yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

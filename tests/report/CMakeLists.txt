@@ -27,7 +27,7 @@ set_tests_properties(report.plan PROPERTIES FIXTURES_SETUP report_plan LABELS br
 
 # Alone on the machine (RUN_SERIAL): the test asserts a load time.
 add_test(NAME report.browser
-         COMMAND ${HAND_NODE_EXECUTABLE} --test ${PROJECT_SOURCE_DIR}/sim/report/test/)
+         COMMAND ${HAND_NODE_EXECUTABLE} --test ${PROJECT_SOURCE_DIR}/sim/report/test/report_browser.test.mjs)
 set_tests_properties(report.browser PROPERTIES
   FIXTURES_REQUIRED "report_default;report_plan" LABELS browser TIMEOUT 300 RUN_SERIAL TRUE
   ENVIRONMENT "HAND_REPORT_HTML=${out}/default.html;HAND_REPORT_JSON=${out}/default.json;HAND_REPORT_OUT=${out};HAND_PLAN_HTML=${out}/plan.html;HAND_PLAN_JSON=${out}/plan.json")

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -25,11 +26,13 @@ sim::HandPosture posture(double base_rad) {
   return p;
 }
 
-planner::online::SolutionSnapshot snapshot_with_ids(std::uint64_t first_id, std::uint32_t count) {
+// The best solution (id 7) stays; two new ones come each sample.
+planner::online::SolutionSnapshot snapshot_of_sample(std::uint64_t sample) {
   planner::online::SolutionSnapshot snapshot{};
-  snapshot.solution_count = count;
-  for (std::uint32_t i = 0; i < count; ++i) {
-    snapshot.solutions[i].solution_id = first_id + i;
+  snapshot.solution_count = 3;
+  const std::array<std::uint64_t, 3> ids = {7, 100 + 2 * sample, 101 + 2 * sample};
+  for (std::uint32_t i = 0; i < 3; ++i) {
+    snapshot.solutions[i].solution_id = ids[i];
     snapshot.solutions[i].dof_count = 4;
     snapshot.solutions[i].epsilon = 0.1 + 0.01 * i;
   }
@@ -51,19 +54,24 @@ TEST(SessionRecording, ATenMinuteSessionAllocatesNothingAfterTheRecordingIsMade)
   const std::size_t samples = 7000;  // more than the 6002 allocated
   test_support::AllocationScope scope;
   for (std::size_t i = 0; i < samples; ++i) {
-    // Three new solution ids a sample: past kMaxSolutions after ~700 samples.
-    const auto snapshot = snapshot_with_ids(3 * i, 3);
+    // Two new solution ids a sample: past kMaxSolutions after ~1000 samples.
+    const auto snapshot = snapshot_of_sample(i);
     recording->sample(0.1 * static_cast<double>(i), X, posture(0.01 * static_cast<double>(i % 50)),
                       posture(0.2), telemetry, firmware::LifecycleState::armed, snapshot, i, 8 * i);
   }
   EXPECT_EQ(scope.allocations(), 0U);
   EXPECT_EQ(recording->samples().size(), 6002U);
   EXPECT_EQ(recording->solutions().size(), SessionRecording::kMaxSolutions);
-  EXPECT_EQ(recording->solutions_not_kept(), 3 * 6002 - SessionRecording::kMaxSolutions);
-  // A solution seen again keeps its index: the first sample's ghosts.
-  EXPECT_EQ(recording->samples()[0].ghosts[0], 0);
-  EXPECT_EQ(recording->samples()[0].ghosts[2], 2);
-  EXPECT_EQ(recording->samples().back().ghosts[0], -1);  // not kept
+  EXPECT_EQ(recording->solutions_not_kept(), 1 + 2 * 6002 - SessionRecording::kMaxSolutions);
+  // The solution seen in every sample is kept once and keeps its index; the
+  // new ones get the next slots until the slots run out.
+  for (const sim::RecordedSample& sample : recording->samples()) {
+    ASSERT_EQ(sample.ghosts[0], 0);
+  }
+  EXPECT_EQ(recording->solutions()[0].id, 7U);
+  EXPECT_EQ(recording->samples()[1].ghosts[1], 3);
+  EXPECT_EQ(recording->solutions()[3].id, 102U);
+  EXPECT_EQ(recording->samples().back().ghosts[1], -1);  // not kept
   EXPECT_FLOAT_EQ(recording->samples()[0].best_epsilon, 0.12F);
 }
 

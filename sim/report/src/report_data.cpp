@@ -48,7 +48,9 @@ std::string script_safe(const std::string& text) {
 }  // namespace
 
 double rounded(double value, double step) {
-  return std::round(value / step) * step;
+  // Divided by the step's whole reciprocal (10^4, not multiplied by 1e-4),
+  // so the result is the double nearest the decimal and prints short.
+  return std::round(value / step) / std::round(1.0 / step);
 }
 
 json scene_json(const planner::models::HandModel& hand,

@@ -84,7 +84,9 @@ test('the 3-D canvas is not blank, and moving from the start to the hold moves t
   const holdingIndex = report.states.indexOf('holding');
   const firstHold = report.replay.state.indexOf(holdingIndex);
   assert.ok(firstHold > 0, 'the default session reaches holding');
-  const frames = { start: 0, preshape: report.replay.state.indexOf(report.states.indexOf('preshape')), hold: firstHold + 25 };
+  const firstPreshape = report.replay.state.indexOf(report.states.indexOf('preshape'));
+  assert.ok(firstPreshape > 0, 'the default session shows a pre-shape');
+  const frames = { start: 0, preshape: firstPreshape, hold: firstHold + 25 };
   const at = {};
   for (const [name, frame] of Object.entries(frames)) {
     at[name] = await page.evaluate((f) => {
@@ -117,30 +119,38 @@ test('the 3-D canvas is not blank, and moving from the start to the hold moves t
   await page.close();
 });
 
-test('each plot has the series and points of the data', async () => {
+test('each plot draws the data series, one point per 20 ms frame', async () => {
   const { page } = await open(htmlPath);
   const report = data();
-  const points = report.plots.t.length;
-  const dofs = report.dof_names.length;
+  const file = JSON.parse(readFileSync(jsonPath, 'utf8'));
+  // The session's own length, from handsim's report: a frame every 20 ms
+  // from 20 ms after arming.
+  const frames = Math.floor(file.simulated_s / 0.02 + 1e-6);
+  const p = report.plots;
+  assert.equal(p.t.length, frames);
+  const dofSeries = report.dof_names.flatMap((_, i) => [p.dofs_measured_rad[i], p.dofs_setpoint_rad[i]]);
+  const h = report.histograms;
   const expected = [
-    ['interaction state', 1, points],
-    ['wrist to the selected grasp (m)', 1, points],
-    ['joint setpoints and measured angles (rad)', 2 * dofs, points],
-    ['planner: solutions shown and best ε', 2, points],
-    ['planner: closings per second (over the last 1 s)', 1, points],
-    ['CAN bus load (fraction of 1 Mbit/s)', 1, points],
-    [/^RT wake-up latency/, 1, report.histograms.wake_latency.bins_us.length],
-    [/^RT compute time/, 1, report.histograms.compute.bins_us.length],
+    ['interaction state', [p.state]],
+    ['wrist to the selected grasp (m)', [p.distance_m]],
+    ['joint setpoints and measured angles (rad)', dofSeries],
+    ['planner: solutions shown and best ε', [p.solutions, p.best_epsilon]],
+    ['planner: closings per second (over the last 1 s)', [p.closings_per_s]],
+    ['CAN bus load (fraction of 1 Mbit/s)', [p.can_load]],
+    [/^RT wake-up latency/, [h.wake_latency.counts], h.wake_latency.bins_us],
+    [/^RT compute time/, [h.compute.counts], h.compute.bins_us],
   ];
   const plots = await page.evaluate(() => window.handReport.plots);
   assert.equal(plots.length, expected.length);
-  expected.forEach(([title, series, n], i) => {
+  expected.forEach(([title, series, x], i) => {
     if (title instanceof RegExp) assert.match(plots[i].title, title);
     else assert.equal(plots[i].title, title);
-    assert.equal(plots[i].series, series, `${plots[i].title}: series`);
-    assert.equal(plots[i].points, n, `${plots[i].title}: points`);
+    assert.equal(plots[i].series, series.length, `${plots[i].title}: series`);
+    assert.deepEqual(plots[i].data[0], x ?? p.t, `${plots[i].title}: x values`);
+    series.forEach((values, k) => assert.deepEqual(plots[i].data[k + 1], values, `${plots[i].title}: series ${k}`));
   });
-  assert.ok(points > 100, `only ${points} points in the time plots`);
+  // The histograms hold every RT cycle.
+  assert.equal(h.compute.counts.reduce((a, b) => a + b, 0) + h.compute.overflow, file.rt.cycles);
   // One uPlot canvas per plot on the page.
   assert.equal(await page.$$eval('figure.plot canvas', (c) => c.length), expected.length);
   await page.close();
@@ -183,7 +193,11 @@ async function damaged(name, transform) {
 }
 
 test('a truncated file shows a readable error, not a blank page', async () => {
-  const { shown } = await damaged('report_truncated.html', (t) => t.slice(0, Math.floor(t.length * 0.8)));
+  // Cut in the middle of the data, as a download that stopped would.
+  const { shown } = await damaged('report_truncated.html', (t) => {
+    const start = t.indexOf('<script id="session-data"');
+    return t.slice(0, start + Math.floor((t.length - start) / 2));
+  });
   assert.equal(shown.hidden, false);
   assert.match(shown.text, /This report cannot be shown: .*(not valid JSON|truncated)/);
 });
@@ -233,6 +247,18 @@ test('the plan report shows each solution the planner printed, at its link poses
       const p = embedded.solutions[rank].links.slice(7 * l, 7 * l + 3);
       [X[3], X[7], X[11]].forEach((v, axis) =>
         assert.ok(Math.abs(v - p[axis]) < 1e-4, `solution ${rank} link ${name} axis ${axis}: ${v} vs ${p[axis]}`));
+      // The orientation: the quaternion (x, y, z, w) as a rotation matrix.
+      const [x, y, z, w] = embedded.solutions[rank].links.slice(7 * l + 3, 7 * l + 7);
+      const R = [
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+      ];
+      for (let r = 0; r < 3; ++r) {
+        for (let c = 0; c < 3; ++c) {
+          assert.ok(Math.abs(R[r][c] - X[4 * r + c]) < 1e-3, `solution ${rank} link ${name} R[${r}][${c}]`);
+        }
+      }
     });
     assert.equal(embedded.solutions[rank].contacts.length, solution.contacts.length);
   });

@@ -48,7 +48,8 @@ function testHooks(view, plots, extra) {
   window.handReport = {
     ready: true,
     error: null,
-    plots: plots.map(({ title, plot }) => ({ title, series: plot.series.length - 1, points: plot.data[0].length })),
+    // Each plot's title, series count and the values it draws (x first).
+    plots: plots.map(({ title, plot }) => ({ title, series: plot.series.length - 1, points: plot.data[0].length, data: plot.data })),
     handScreenBox: () => view.handScreenBox(),
     canvasVariance: () => view.canvasVariance(),
     regionGrey: (box) => view.regionGrey(box),

@@ -99,6 +99,13 @@ export class SceneView {
 
   // Replaces the contacts shown.
   showContacts(contacts) {
+    // The cones' geometries and the materials are made per call: freed here.
+    this.contacts.traverse((o) => {
+      if (o.isMesh) {
+        o.geometry.dispose();
+        o.material.dispose();
+      }
+    });
     this.contacts.clear();
     const dot = new THREE.SphereGeometry(0.003, 12, 8);
     const red = new THREE.MeshStandardMaterial({ color: 0xc0392b });

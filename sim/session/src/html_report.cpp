@@ -13,6 +13,7 @@
 #include "planner/closing/grasp_contacts.hpp"
 #include "planner/models/collision_world.hpp"
 #include "sim/report_data.hpp"
+#include "sim/report_page.hpp"
 #include "sim/session_report.hpp"
 
 namespace sim::detail {
@@ -56,12 +57,10 @@ json grasp_json(const planner::models::HandModel& hand, const planner::models::O
       model.convert(std::span(raw.data(), raw_count), poser.link_poses(), quality, records);
   for (std::size_t i = 0; i < count; ++i) {
     const auto& r = records[i];
+    const bool on_link = r.link >= 0 && static_cast<std::size_t>(r.link) < hand.link_count();
     contacts.push_back(
-        {{"position_m",
-          {rounded(r.position_m.x()), rounded(r.position_m.y()), rounded(r.position_m.z())}},
-         {"normal", {rounded(r.normal.x()), rounded(r.normal.y()), rounded(r.normal.z())}},
-         {"friction", rounded(r.friction, 1e-3)},
-         {"link", hand.links()[static_cast<std::size_t>(r.link)].name}});
+        report::contact_json(r.position_m, r.normal, r.friction,
+                             on_link ? hand.links()[static_cast<std::size_t>(r.link)].name : ""));
   }
   return {{"contacts", std::move(contacts)}};
 }
@@ -144,18 +143,25 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
       setpoints[dof].push_back(number_or_gap(known ? s.setpoints_rad[dof] : NAN));
     }
     // Closings come in slices (lockstep: every 0.2 s), so their rate is
-    // taken over the last second; the bus load between frames.
-    while (samples[window_start].t_s < s.t_s - 1.0F) {
+    // taken over the last whole second (at least one sampling period): from
+    // the newest sample at least that long ago, within half a period (the
+    // times are single precision); none until the session is that old.
+    const double window_s = std::max(1.0, recording.period_s());
+    const double tolerance_s = 0.5 * recording.period_s();
+    while (window_start + 1 < i &&
+           static_cast<double>(s.t_s - samples[window_start + 1].t_s) >= window_s - tolerance_s) {
       ++window_start;
     }
-    if (const RecordedSample& first = samples[window_start]; s.t_s > first.t_s) {
+    if (const double span_s = static_cast<double>(s.t_s - samples[window_start].t_s);
+        span_s >= window_s - tolerance_s) {
       closings_per_s.push_back(rounded(
-          static_cast<double>(s.stage2_closings - first.stage2_closings) / (s.t_s - first.t_s),
+          static_cast<double>(s.stage2_closings - samples[window_start].stage2_closings) / span_s,
           0.1));
     } else {
       closings_per_s.push_back(nullptr);
     }
-    if (previous && s.t_s > samples[*previous].t_s) {
+    // The bus load between frames; a gap for hands without a CAN model.
+    if (result.has_can && previous && s.t_s > samples[*previous].t_s) {
       const RecordedSample& before = samples[*previous];
       const double dt_s = static_cast<double>(s.t_s - before.t_s);
       can_load.push_back(
@@ -220,6 +226,27 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
 }
 
 }  // namespace
+
+}  // namespace sim::detail
+
+namespace sim {
+
+void check_html_report_path(const std::string& path) {
+  if (report_page_template().empty()) {
+    throw std::invalid_argument(path +
+                                ": this build has no HTML report page (built with "
+                                "HAND_HTML_REPORT=OFF)");
+  }
+  std::FILE* file = std::fopen(path.c_str(), "ab");  // creates it, keeps what is there
+  if (file == nullptr) {
+    throw std::invalid_argument(path + ": cannot write the HTML report here");
+  }
+  std::fclose(file);
+}
+
+}  // namespace sim
+
+namespace sim::detail {
 
 void write_html_report(const std::string& path, const SessionRecording& recording,
                        const SessionResult& result, const planner::models::HandModel& hand,

@@ -421,6 +421,9 @@ std::unique_ptr<firmware::ControllerAssembly> make_assembly(
 
 SessionResult run_session(const SessionOptions& options, bool lockstep) {
   const Scenario& scenario = options.scenario;
+  if (!options.html_path.empty()) {
+    check_html_report_path(options.html_path);
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   firmware::ControllerConfig config =
       detail::session_config(scenario, options.config_path, lockstep);

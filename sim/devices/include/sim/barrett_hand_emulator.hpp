@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "hal/can_bus.hpp"
@@ -97,10 +98,15 @@ class BarrettHandEmulator final : public SteppedDevice {
     return pucks_[barrett::kSpreadIndex].joint.spread_angle_rad();
   }
   // The joint angle the puck's position loop drives toward now (the finger's
-  // inner joint, or the spread), from its target in motor counts.
+  // inner joint, or the spread), from its target in motor counts; NaN when
+  // no position loop runs (MODE IDLE, DUTY, TORQUE, VELOCITY).
   double target_angle_rad(std::size_t puck_index) const noexcept {
     using namespace barrett_units;
     const Puck& puck = pucks_[puck_index];
+    const auto mode = static_cast<barrett::Mode>(puck.properties[barrett::prop::MODE]);
+    if (mode != barrett::Mode::pid && mode != barrett::Mode::trapezoidal) {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
     return puck.target_counts * kRadPerMotorCount /
            (puck.is_finger ? kFingerInnerRatio : kSpreadRatio);
   }

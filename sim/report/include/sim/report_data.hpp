@@ -18,8 +18,9 @@ namespace sim::report {
 inline constexpr const char* kFormat = "hand-report";
 inline constexpr int kVersion = 1;
 
-// 0.1 mm and 1e-4 of a unit quaternion by default: finer than the screen
-// shows, and short in the file (json prints the shortest form that reads back).
+// To a multiple of step, which must be 1/N for a whole N (default 1e-4:
+// 0.1 mm, 1e-4 of a unit quaternion; finer than the screen shows), as the
+// double nearest that decimal, so json prints it short.
 double rounded(double value, double step = 1e-4);
 
 // {object, obstacles, links}: each {name, positions (m), indices}; links in

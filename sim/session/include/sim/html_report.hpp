@@ -20,8 +20,8 @@
 //             best_epsilon, closings_per_s, can_load; null is a gap
 //   histograms wake_latency and compute of every RT cycle: bins_us (lower
 //             edge), counts (non-empty bins), p99_us, p999_us, max_us, count
-// Long sessions keep at most kMaxReportFrames frames (every k-th 20 ms
-// sample); the histograms stay full rate.
+// A session is sampled every 20 ms, or every duration / kMaxReportFrames s
+// when longer (sim/session_recording.hpp); the histograms stay full rate.
 #pragma once
 
 #include <cstddef>
@@ -30,5 +30,10 @@
 namespace sim {
 
 inline constexpr std::size_t kMaxReportFrames = 6000;
+
+// Before a session: throws std::invalid_argument naming the file when this
+// build has no report page (HAND_HTML_REPORT=OFF) or the file cannot be
+// created, so a long session never runs for a report it cannot write.
+void check_html_report_path(const std::string& path);
 
 }  // namespace sim
