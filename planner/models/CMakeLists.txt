@@ -7,6 +7,7 @@ add_library(planner_models STATIC
   src/triangle_mesh.cpp
   src/primitives.cpp
   src/mesh_loader.cpp
+  src/read_in_child.cpp
   src/mass_properties.cpp
   src/object_model.cpp
   src/object_set.cpp

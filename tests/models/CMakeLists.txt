@@ -3,6 +3,7 @@ hand_add_gtest(models_tests
     barrett_kinematics_test.cpp
     hand_model_test.cpp
     mesh_test.cpp
+    read_in_child_test.cpp
     mesh_containment_test.cpp
     convex_penetration_test.cpp
     convex_hull_test.cpp

@@ -16,6 +16,7 @@
 
 #include "planner/models/convex_hull.hpp"
 #include "planner/models/mesh_loader.hpp"
+#include "planner/models/read_in_child.hpp"
 #include "planner/yaml/checked_yaml.hpp"
 
 namespace planner::models {
@@ -64,6 +65,10 @@ UrdfHand read_urdf(const std::string& path, const PackagePath& packages) {
     throw std::runtime_error(path + ":" + std::to_string(document.ErrorLineNum()) +
                              ": malformed XML: " + document.ErrorStr());
   }
+  // urdfdom parses with TinyXML 2.6.2, which read past the end of its
+  // buffer on one input of a urdf_fuzz campaign (ASan: heap-buffer-overflow
+  // in TiXmlBase::ReadName): so the child reads first.
+  read_in_child_first(path, "URDF", "urdfdom", [&xml] { return urdf::parseURDF(xml) != nullptr; });
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model || !model->getRoot()) {
     throw std::runtime_error(path +

@@ -4,19 +4,17 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <assimp/Importer.hpp>
 #include <cctype>
-#include <cerrno>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "planner/models/read_in_child.hpp"
 
 namespace planner::models {
 namespace {
@@ -145,55 +143,6 @@ const aiScene* import_scene(Assimp::Importer& importer, const std::string& path)
   return importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
 }
 
-// Assimp aborts on some malformed files (an ai_assert in its triangulation
-// step on a 138-byte OFF file, found by mesh_file_fuzz) and may never
-// return on others, and neither can be caught in this process. So a mesh is
-// first read by a child process, with a time limit; only a file the child
-// read to the end is read here. Configuration time only: a fork and a
-// second read of each mesh (their cost is not measured). Where fork fails,
-// the file is read here unguarded.
-void read_in_child_first(const std::string& path) {
-  const pid_t child = ::fork();
-  if (child < 0) {
-    return;
-  }
-  if (child == 0) {
-    // Die by the signal, whatever handlers the process had (a fuzzer's, a
-    // crash reporter's), so the parent sees the crash for what it is.
-    for (const int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) {
-      std::signal(signal_number, SIG_DFL);
-    }
-    Assimp::Importer importer;
-    ::_exit(import_scene(importer, path) != nullptr ? 0 : 1);
-  }
-  constexpr int kLimit_ms = 20'000;
-  int status = 0;
-  for (int waited_ms = 0;; ++waited_ms) {
-    const pid_t done = ::waitpid(child, &status, WNOHANG);
-    if (done == child) {
-      break;
-    }
-    if (done < 0 && errno != EINTR) {
-      return;  // not ours to wait for (a SIGCHLD handler took it): read here
-    }
-    if (waited_ms >= kLimit_ms) {
-      ::kill(child, SIGKILL);
-      ::waitpid(child, &status, 0);
-      throw std::runtime_error(path + ": cannot read mesh: the reader (Assimp) did not finish in " +
-                               std::to_string(kLimit_ms / 1000) + " s; is the file malformed?");
-    }
-    ::usleep(1000);
-  }
-  // Exit 0: read; 1: Assimp's own error, which the read below reports.
-  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 1)) {
-    const std::string how = WIFSIGNALED(status)
-                                ? "signal " + std::to_string(WTERMSIG(status))
-                                : "exit status " + std::to_string(WEXITSTATUS(status));
-    throw std::runtime_error(path + ": cannot read mesh: the reader (Assimp) crashed on it (" +
-                             how + "); is the file malformed?");
-  }
-}
-
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path, double scale) {
@@ -204,7 +153,10 @@ TriangleMesh load_mesh(const std::string& path, double scale) {
     throw std::runtime_error(path + ": mesh scale must be positive and finite");
   }
   check_ply_header(path);
-  read_in_child_first(path);
+  read_in_child_first(path, "mesh", "Assimp", [&path] {
+    Assimp::Importer importer;
+    return import_scene(importer, path) != nullptr;
+  });
   Assimp::Importer importer;
   const aiScene* scene = import_scene(importer, path);
   if (scene == nullptr || scene->mRootNode == nullptr) {
