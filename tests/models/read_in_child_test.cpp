@@ -36,6 +36,10 @@ TEST(ReadInChild, AReaderThatCrashesGivesAnErrorNamingTheFileAndTheReader) {
                 return true;
               }),
               ::testing::HasSubstr("crashed on it (signal 6)"));
+  // AddressSanitizer ends a process with exit status 1 after its report:
+  // that is a crash too, not the reader refusing the file.
+  EXPECT_THAT(error_of([]() -> bool { ::_exit(1); }),
+              ::testing::HasSubstr("crashed on it (exit status 1)"));
 }
 
 TEST(ReadInChild, AReaderThatHangsIsStoppedAtTheLimit) {

@@ -12,6 +12,11 @@ namespace planner::models {
 
 namespace {
 
+// The child's exit status when the reader refused the file. Not 1: that is
+// AddressSanitizer's exit status after a report (the urdf_fuzz campaign's
+// TinyXML over-read in the child came back as exit status 1).
+constexpr int kRefusedExitStatus = 3;
+
 std::string limit_text(int limit_ms) {
   return limit_ms % 1000 == 0 ? std::to_string(limit_ms / 1000) + " s"
                               : std::to_string(limit_ms) + " ms";
@@ -32,7 +37,7 @@ void read_in_child_first(const std::string& path, const std::string& what,
     for (const int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) {
       std::signal(signal_number, SIG_DFL);
     }
-    ::_exit(read() ? 0 : 1);
+    ::_exit(read() ? 0 : kRefusedExitStatus);
   }
   int status = 0;
   for (int waited_ms = 0;; ++waited_ms) {
@@ -52,8 +57,11 @@ void read_in_child_first(const std::string& path, const std::string& what,
     }
     ::usleep(1000);
   }
-  // Exit 0: read; 1: the reader's own error, which the caller's read reports.
-  if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) > 1)) {
+  // Exit 0: read; kRefusedExitStatus: the reader's own error, which the
+  // caller's read reports; anything else is a crash.
+  const bool finished =
+      WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == kRefusedExitStatus);
+  if (!finished) {
     const std::string how = WIFSIGNALED(status)
                                 ? "signal " + std::to_string(WTERMSIG(status))
                                 : "exit status " + std::to_string(WEXITSTATUS(status));
