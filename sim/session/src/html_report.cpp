@@ -86,27 +86,12 @@ json histogram_json(const firmware::DurationHistogram& histogram) {
           {"max_us", static_cast<double>(summary.max_ns) * 1e-3}};
 }
 
-// The frames the report keeps: every stride-th sample, and the last.
-std::vector<std::size_t> kept_frames(std::size_t samples) {
-  std::vector<std::size_t> kept;
-  if (samples == 0) {
-    return kept;
-  }
-  const std::size_t stride = (samples + kMaxReportFrames - 1) / kMaxReportFrames;
-  for (std::size_t i = 0; i < samples; i += stride) {
-    kept.push_back(i);
-  }
-  if (kept.back() != samples - 1) {
-    kept.back() = samples - 1;
-  }
-  return kept;
-}
-
 json data_json(const SessionRecording& recording, const SessionResult& result,
                const planner::models::HandModel& hand, const planner::models::ObjectModel& object) {
+  // Every sample is a frame: the recording already samples long sessions
+  // sparsely enough for kMaxReportFrames.
   const std::span<const RecordedSample> samples = recording.samples();
-  const std::vector<std::size_t> frames = kept_frames(samples.size());
-  if (frames.empty()) {
+  if (samples.empty()) {
     throw std::runtime_error("the session recorded no frame");
   }
   LinkPoser poser(hand);
@@ -115,9 +100,8 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
        best_epsilon = json::array(), closings_per_s = json::array(), can_load = json::array();
   const std::size_t dof_count = hand.dof_count();
   std::vector<json> measured(dof_count, json::array()), setpoints(dof_count, json::array());
-  std::optional<std::size_t> previous;
   std::size_t window_start = 0;  // the first sample at most 1 s before this one
-  for (const std::size_t i : frames) {
+  for (std::size_t i = 0; i < samples.size(); ++i) {
     const RecordedSample& s = samples[i];
     if (!append_hand(poser, s.hand, links)) {
       throw std::runtime_error("a recorded posture does not fit the hand model");
@@ -161,15 +145,14 @@ json data_json(const SessionRecording& recording, const SessionResult& result,
       closings_per_s.push_back(nullptr);
     }
     // The bus load between frames; a gap for hands without a CAN model.
-    if (result.has_can && previous && s.t_s > samples[*previous].t_s) {
-      const RecordedSample& before = samples[*previous];
+    if (result.has_can && i > 0 && s.t_s > samples[i - 1].t_s) {
+      const RecordedSample& before = samples[i - 1];
       const double dt_s = static_cast<double>(s.t_s - before.t_s);
       can_load.push_back(
           rounded(static_cast<double>(s.can_bits - before.can_bits) / dt_s / 1e6, 1e-4));
     } else {
       can_load.push_back(nullptr);
     }
-    previous = i;
   }
   json solutions = json::array();
   for (const RecordedSolution& solution : recording.solutions()) {
