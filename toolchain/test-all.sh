@@ -71,7 +71,12 @@ else
 fi
 phase_done "fuzzing (${fuzz_count:-0} targets, 20 s each)"
 
-asan_excluded='ClosingReference\.|PostureValidity\.AgreesWith|ThinPartSolutions\.|ThirdPartyBarrettClosing\.|grasp_tool_plan_deterministic'
+# RealtimeSoak is a minute on the real clock: under ASan the simulated devices
+# fell behind wall time on CI (37.8 s simulated in 50.4 s, a puck's replies
+# late, the controller rightly latched actuator_not_answering), which measures
+# the sanitizer, not the firmware; the host build runs it, and ASan runs the
+# same code in the lockstep sessions and the 3 s RealtimeSession.
+asan_excluded='ClosingReference\.|PostureValidity\.AgreesWith|ThinPartSolutions\.|ThirdPartyBarrettClosing\.|grasp_tool_plan_deterministic|RealtimeSoak\.'
 if [ "${HAND_TEST_ASAN:-1}" = 1 ]; then
   mapfile -t asan_targets < <(targets_with_label build 'unit|integration'; echo handsim)
   cmake --preset host-asan >/dev/null
