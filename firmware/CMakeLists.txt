@@ -22,6 +22,7 @@ add_library(firmware STATIC
   src/controller_report.cpp
   src/controller_session.cpp
   src/duration_histogram.cpp
+  src/handctl_report.cpp
   src/handctl_run.cpp
   src/interaction.cpp
   src/lifecycle.cpp
@@ -29,7 +30,9 @@ add_library(firmware STATIC
   src/logger_thread.cpp
   src/periodic_driver.cpp
   src/realtime_setup.cpp
+  src/recording_report.cpp
   src/safety_envelope.cpp
+  src/session_recording.cpp
   src/solution_selection.cpp
   src/thread_table_executor.cpp
   src/tools/can_connection.cpp
@@ -40,7 +43,7 @@ target_include_directories(firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(firmware
   PUBLIC firmware_config hal drivers planner_core planner_yaml planner_models planner_online
-         Boost::headers
+         planner_closing planner_report Boost::headers
          Threads::Threads nlohmann_json::nlohmann_json
   PRIVATE hand_cli yaml-cpp hand_warnings)
 

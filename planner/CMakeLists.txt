@@ -12,4 +12,8 @@ foreach(part core yaml models quality search closing online)
   endif()
 endforeach()
 
+# The HTML reports' page and data (handsim's and handctl's session reports,
+# grasp-tool's plan report): here, below firmware/ and sim/, so every layer
+# that writes one links it.
+add_subdirectory(report)
 add_subdirectory(tool)

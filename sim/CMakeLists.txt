@@ -8,13 +8,11 @@
 #   session/   a whole session: scenarios, the scripted user, the hand rigs,
 #              the runner (the real controller assembly on these devices),
 #              its report and replay
-#   report/    the HTML session report's page (web code from npm, bundled)
 #   handsim/   the executables: handsim and the HIL's handsim-pucks
 #   allocation_counter/  the malloc-counting interposer (handsim, handctl,
 #              tests)
 add_subdirectory(devices)
 add_subdirectory(physics)
-add_subdirectory(report)
 add_subdirectory(session)
 add_subdirectory(allocation_counter)
 add_subdirectory(handsim)

@@ -46,9 +46,9 @@ fi
 # The HTML report's web packages (sim/report: three.js, uPlot, esbuild,
 # puppeteer-core), exactly as package-lock.json pins them; again only when
 # the lock file changed since the last install.
-report_dir=$(dirname "$0")/../sim/report
+report_dir=$(dirname "$0")/../planner/report
 if [ ! -f "$report_dir/node_modules/.package-lock.json" ] ||
   [ "$report_dir/package-lock.json" -nt "$report_dir/node_modules/.package-lock.json" ]; then
-  echo "install-deps: npm ci in sim/report" >&2
+  echo "install-deps: npm ci in planner/report" >&2
   (cd "$report_dir" && npm ci --no-audit --no-fund --loglevel=error)
 fi

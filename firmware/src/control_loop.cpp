@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hal/time_units.hpp"
 #include "planner/core/pose.hpp"
@@ -66,6 +67,7 @@ void ControlLoop::set_cycle_measurements(std::uint64_t overruns, std::int64_t la
 void ControlLoop::run_cycle(hal::TimeNs now_ns) noexcept {
   ++telemetry_.cycle;
   telemetry_.time_ns = now_ns;
+  telemetry_.setpoint_rad.fill(std::numeric_limits<double>::quiet_NaN());
   const LifecycleState at_start = ports_.lifecycle.state();
   if (at_start != LifecycleState::unconfigured && at_start != LifecycleState::shut_down) {
     poll_tracker(now_ns);
@@ -111,6 +113,8 @@ void ControlLoop::poll_tracker(hal::TimeNs now_ns) noexcept {
     X_ObjectHand_ = wrist_frame_.object_hand(sample_);
     planner::online::HandPoseInput& out = ports_.hand_to_planner.writer_slot();
     out.X_ObjectHand = planner::to_row_major(*X_ObjectHand_);
+    telemetry_.has_hand_pose = true;
+    telemetry_.X_ObjectHand = out.X_ObjectHand;
     out.time_ns = sample_.time_ns != 0 ? sample_.time_ns : now_ns;
     ports_.hand_to_planner.publish();
   }
@@ -166,6 +170,10 @@ void ControlLoop::read_snapshot(hal::TimeNs now_ns) noexcept {
   }
   telemetry_.solution_count = std::min<std::uint32_t>(
       snapshot_->solution_count, static_cast<std::uint32_t>(planner::online::kMaxSolutions));
+  if (ports_.snapshots_to_observer != nullptr && snapshot_->sequence != observed_sequence_) {
+    observed_sequence_ = snapshot_->sequence;
+    ports_.snapshots_to_observer->write(*snapshot_);
+  }
   const hal::TimeNs heartbeat_age_ns = now_ns - snapshot_->planner_heartbeat_ns;
   const bool stalled = heartbeat_age_ns > planner_stall_ns_;
   if (stalled != telemetry_.planner_stalled) {
@@ -231,6 +239,7 @@ void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
       const std::span<const double> setpoint =
           envelope_.apply({command.targets_rad.data(), envelope_.dof_count()});
       status = ports_.actuator.set_position_targets(setpoint);
+      std::copy(setpoint.begin(), setpoint.end(), telemetry_.setpoint_rad.begin());
       break;
     }
     case HandCommandKind::close:
@@ -255,6 +264,8 @@ void ControlLoop::read_feedback_and_watch(hal::TimeNs now_ns) noexcept {
   if (ports_.actuator.read_feedback(feedback) == hal::Status::ok) {
     feedback_ = feedback;
     have_feedback_ = true;
+    telemetry_.dof_count = std::min<std::uint32_t>(feedback.dof_count, kMaxHandDofs);
+    telemetry_.measured_rad = feedback.position_rad;
   }
   watch_actuator_health(now_ns);
 }

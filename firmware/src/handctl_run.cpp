@@ -1,19 +1,23 @@
 // The hardware composition root of `handctl run`: options, configuration,
 // the Linux devices (SocketCAN, termios, evdev, POSIX clock) handed to the
 // ControllerAssembly (planner, bring-up, drivers, session), the logger
-// thread, a status line per second and the JSON report on exit.
+// thread, a status line per second, the JSON report on exit and, with
+// --html, the HTML session report (firmware/handctl_report.hpp).
 #include "firmware/handctl_run.hpp"
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,9 +30,11 @@
 #include "firmware/config_parser.hpp"
 #include "firmware/controller_assembly.hpp"
 #include "firmware/controller_report.hpp"
+#include "firmware/handctl_report.hpp"
 #include "firmware/key_names.hpp"
 #include "firmware/logger_thread.hpp"
 #include "firmware/realtime_setup.hpp"
+#include "planner/report/report_data.hpp"
 #include "tools/can_connection.hpp"
 
 namespace firmware {
@@ -37,6 +43,9 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};
 
+// How often the control thread looks for a stop request.
+constexpr std::chrono::milliseconds kStopPollPeriod{50};
+
 extern "C" void on_stop_signal(int /*signal*/) {
   g_stop_requested.store(true);
 }
@@ -44,6 +53,7 @@ extern "C" void on_stop_signal(int /*signal*/) {
 struct RunOptions {
   std::string config_path;
   std::string report_path = "handctl-report.json";
+  std::string html_path;  // empty: no HTML report
   bool best_effort = false;
   double duration_s = 0.0;  // 0: until a signal or the shutdown command
   bool count_allocations = false;
@@ -65,6 +75,10 @@ std::optional<int> parse_options(std::span<const std::string_view> arguments, Ru
   app.add_option("--report", options.report_path,
                  "where to write the JSON run report\n(default handctl-report.json)")
       ->type_name("FILE.json");
+  app.add_option("--html", options.html_path,
+                 "also write the HTML session report: a 3-D\n"
+                 "replay and plots in one self-contained page")
+      ->type_name("FILE.html");
   app.add_option("--duration-s", options.duration_s,
                  "stop after SECONDS\n(default: run until SIGINT/SIGTERM)")
       ->type_name("SECONDS")
@@ -167,16 +181,30 @@ void print_failures(const RtSetupReport& report, const char* prefix) {
 }
 
 // Armed until a signal, the shutdown command or the duration; returns the
-// armed time in seconds.
-double run_until_stopped(ControllerAssembly& assembly, const RunOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
+// armed time in seconds. Samples the HTML report (if any) on its period.
+double run_until_stopped(ControllerAssembly& assembly, const RunOptions& options,
+                         HandctlReport* html) {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
   auto next_status = started + std::chrono::seconds(1);
+  auto next_sample = started;
   ControllerSession& session = assembly.session();
   while (!g_stop_requested.load() && !session.loop().shutdown_requested() &&
          assembly.lifecycle().state() != LifecycleState::shut_down) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const auto now = std::chrono::steady_clock::now();
+    const auto wake = html != nullptr ? std::min(next_sample, Clock::now() + kStopPollPeriod)
+                                      : Clock::now() + kStopPollPeriod;
+    std::this_thread::sleep_until(wake);
+    const auto now = Clock::now();
     const double elapsed_s = std::chrono::duration<double>(now - started).count();
+    if (html != nullptr && now >= next_sample) {
+      html->sample(elapsed_s, session, assembly.planner().counters().pipeline.stage2_closings);
+      const auto period = std::chrono::duration_cast<Clock::duration>(
+          std::chrono::duration<double>(html->period_s()));
+      next_sample += period;
+      if (next_sample < now) {
+        next_sample = now + period;  // late (the machine was busy): no burst to catch up
+      }
+    }
     if (now >= next_status) {
       if (const ControlTelemetry* telemetry = session.telemetry_box().read();
           telemetry != nullptr) {
@@ -219,7 +247,8 @@ bool arm_or_refuse(ControllerAssembly& assembly, const RunOptions& options,
 
 int write_report(ControllerReport controller, const RunOptions& options,
                  const RtSetupReport& rt_report, const TransitionLog& transitions,
-                 const LoggerThread& logger, double armed_s) {
+                 const LoggerThread& logger, double armed_s, const HandctlReport* html,
+                 const ControllerPlanner& planner) {
   controller.setup_failures = rt_report.failures;
   controller.setup_notes = rt_report.notes;
   nlohmann::json report = controller_report_json(controller);
@@ -238,6 +267,15 @@ int write_report(ControllerReport controller, const RunOptions& options,
     return 1;
   }
   std::printf("handctl run: report written to %s\n", options.report_path.c_str());
+  if (html != nullptr) {
+    try {
+      html->write(options.html_path, planner.hand(), planner.object(), options.config_path, report);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "handctl run: cannot write the HTML report: %s\n", error.what());
+      return 1;
+    }
+    std::printf("handctl run: HTML report written to %s\n", options.html_path.c_str());
+  }
   return 0;
 }
 
@@ -258,6 +296,16 @@ int handctl_run(std::span<const std::string_view> arguments,
   if (options.count_allocations && thread_allocations == nullptr) {
     std::fputs("handctl run: --count-allocations: this build has no allocation counter\n", stderr);
     return 2;
+  }
+  std::optional<HandctlReport> html;
+  if (!options.html_path.empty()) {
+    try {
+      planner::report::check_page_path(options.html_path);
+    } catch (const std::invalid_argument& error) {
+      std::fprintf(stderr, "handctl run: --html: %s\n", error.what());
+      return 2;
+    }
+    html.emplace(options.duration_s);  // its samples allocated now, before arming
   }
 
   drivers::PosixClock clock;
@@ -313,15 +361,20 @@ int handctl_run(std::span<const std::string_view> arguments,
   }
   std::printf("handctl run: armed at %.0f Hz on %s; planner running\n", config.rate_hz,
               config.can_interface.c_str());
-  const double armed_s = run_until_stopped(*assembly, options);
+  HandctlReport* html_report = html ? &*html : nullptr;
+  const double armed_s = run_until_stopped(*assembly, options, html_report);
   assembly->stop();  // RT thread, planner threads, motors idle
+  if (html_report != nullptr) {
+    html_report->finish(assembly->session().cycle_stats());
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   ControllerReport at_stop = assembly->report();  // before shut-down: a fault is kept
   assembly->lifecycle().shut_down(clock.now_ns());
   logger.stop();  // everything logged so far is written; transitions are complete
   munlockall();
-  return write_report(std::move(at_stop), options, rt_report, transitions, logger, armed_s);
+  return write_report(std::move(at_stop), options, rt_report, transitions, logger, armed_s,
+                      html_report, planner);
 }
 
 }  // namespace firmware

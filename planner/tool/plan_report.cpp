@@ -5,14 +5,14 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/report_data.hpp"
+#include "planner/report/report_data.hpp"
 
 namespace grasp_tool {
 
 namespace {
 
 using nlohmann::json;
-using sim::report::rounded;
+using planner::report::rounded;
 
 // The solution's links at its closed grasp, from the report's row-major poses.
 json closed_links(const planner::models::HandModel& hand, const json& solution) {
@@ -29,7 +29,7 @@ json closed_links(const planner::models::HandModel& hand, const json& solution) 
   return out;
 }
 
-json solution_json(const planner::models::HandModel& hand, sim::report::LinkPoser& poser,
+json solution_json(const planner::models::HandModel& hand, planner::report::LinkPoser& poser,
                    const json& solution, std::size_t rank) {
   const std::vector<double> pregrasp = solution.at("pregrasp_dofs").get<std::vector<double>>();
   const std::vector<double> engaged(pregrasp.size(), std::nan(""));
@@ -44,7 +44,7 @@ json solution_json(const planner::models::HandModel& hand, sim::report::LinkPose
     const auto p = c.at("position_m").get<std::array<double, 3>>();
     const auto n = c.at("normal").get<std::array<double, 3>>();
     const auto link = c.at("link").get<std::size_t>();
-    contacts.push_back(sim::report::contact_json(
+    contacts.push_back(planner::report::contact_json(
         planner::Vector3(p[0], p[1], p[2]), planner::Vector3(n[0], n[1], n[2]),
         c.at("friction").get<double>(), link < hand.link_count() ? hand.links()[link].name : ""));
   }
@@ -64,7 +64,7 @@ void write_plan_report(const std::string& path, const planner::models::HandModel
                        const planner::models::ObjectModel& object,
                        const planner::Pose& X_ObjectWrist, const json& report,
                        const std::string& summary, const std::string& mode) {
-  sim::report::LinkPoser poser(hand);
+  planner::report::LinkPoser poser(hand);
   std::vector<double> open;
   for (const auto& dof : hand.dofs()) {
     open.push_back(dof.lower);
@@ -79,8 +79,8 @@ void write_plan_report(const std::string& path, const planner::models::HandModel
   for (const json& solution : report.at("solutions")) {
     solutions.push_back(solution_json(hand, poser, solution, rank++));
   }
-  const json data = {{"format", sim::report::kFormat},
-                     {"version", sim::report::kVersion},
+  const json data = {{"format", planner::report::kFormat},
+                     {"version", planner::report::kVersion},
                      {"kind", "plan"},
                      {"session",
                       {{"scenario", "grasp-tool plan"},
@@ -88,10 +88,10 @@ void write_plan_report(const std::string& path, const planner::models::HandModel
                        {"object", object.name},
                        {"mode", mode}}},
                      {"summary", {{"text", summary}, {"report", report}}},
-                     {"scene", sim::report::scene_json(hand, object)},
+                     {"scene", planner::report::scene_json(hand, object)},
                      {"start", {{"links", std::move(start_links)}}},
                      {"solutions", std::move(solutions)}};
-  sim::report::write_page(path, data);
+  planner::report::write_page(path, data);
 }
 
 }  // namespace grasp_tool

@@ -1,10 +1,10 @@
 // grasp-tool plan --html: the plan as an HTML report (the page of
-// sim/report/, kind "plan"): the object, the hand at each solution's closed
+// planner/report/, kind "plan"): the object, the hand at each solution's closed
 // grasp with its contacts and friction cones and its pre-shape as a ghost,
 // on a slider over the solutions (in the planner's order), with their ε, wrench-space
 // volume and lift-test verdicts plotted by rank, and the JSON report.
 //
-// Data beyond sim/report_data.hpp's common part:
+// Data beyond planner/report/report_data.hpp's common part:
 //   start      {links}: the hand open (DOFs at their lower limits) at the
 //              planner's wrist pose
 //   solutions  [{rank, epsilon, volume (or null), held (or null: no lift

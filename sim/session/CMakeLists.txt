@@ -29,7 +29,6 @@ add_library(sim_session STATIC
   src/session_config.cpp
   src/session_devices.cpp
   src/session_monitor.cpp
-  src/session_recording.cpp
   src/session_parts.cpp
   src/session_report.cpp
   src/session_runner.cpp
@@ -44,4 +43,4 @@ target_link_libraries(sim_session
   PUBLIC sim_scenario sim_log_view sim_audit_limits sim_devices sim_physics firmware drivers planner_online
          planner_closing
          planner_models planner_yaml
-  PRIVATE sim_report sim_report_page yaml-cpp nlohmann_json::nlohmann_json hand_warnings)
+  PRIVATE planner_report yaml-cpp nlohmann_json::nlohmann_json hand_warnings)

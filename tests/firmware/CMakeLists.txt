@@ -57,6 +57,12 @@ hand_add_gtest(firmware_session_threads_tests
   LIBRARIES firmware drivers
   LABELS threads)
 
+# handctl run --html's sampler against the running loop, and its page.
+hand_add_gtest(handctl_report_threads_tests
+  SOURCES handctl_report_threads_test.cpp
+  LIBRARIES firmware drivers
+  LABELS threads)
+
 hand_add_gtest(firmware_planner_tests
   SOURCES controller_planner_test.cpp
   LIBRARIES firmware drivers

@@ -74,6 +74,50 @@ TEST(ControlLoop, PreShapesTowardTheNearestSolutionWithinTheEnvelope) {
   EXPECT_NEAR(telemetry.selected_translation_m, 0.02, 1e-12);
 }
 
+// What the session report samples (handctl run --html): the hand pose the
+// loop sent the planner, the motors' feedback, the setpoints sent this cycle
+// (none while the hand closes on its own), and a copy of each new snapshot
+// the loop read, for the one observer.
+TEST(ControlLoop, ReportsThePoseFeedbackSetpointsAndSnapshotsItUsed) {
+  auto rig = std::make_unique<LoopRig>();
+  rig->cycle();
+  EXPECT_FALSE(rig->telemetry().has_hand_pose);
+  EXPECT_EQ(rig->observed_box.read(), nullptr);
+  for (int cycle = 0; cycle < 200; ++cycle) {
+    rig->publish_snapshot({solution_at(9, 0, 0, 0, 0.3, {0.0, 1.2, 1.0, 0.8}),
+                           solution_at(4, 0.01, 0, 0, 0.2, {0.3, 1.0, 1.0, 1.0})},
+                          rig->now_ns);
+    rig->cycle_with_sample(0, 0, -0.02);
+  }
+  const firmware::ControlTelemetry preshaping = rig->telemetry();
+  ASSERT_TRUE(preshaping.has_hand_pose);
+  const planner::online::HandPoseInput* sent = rig->hand_box.read();
+  ASSERT_NE(sent, nullptr);
+  EXPECT_EQ(preshaping.X_ObjectHand, sent->X_ObjectHand);
+  ASSERT_EQ(preshaping.dof_count, 4U);
+  for (std::size_t dof = 0; dof < 4; ++dof) {
+    EXPECT_DOUBLE_EQ(preshaping.setpoint_rad[dof], rig->actuator.last_targets[dof]) << dof;
+    // The fake's feedback is where it was last sent.
+    EXPECT_DOUBLE_EQ(preshaping.measured_rad[dof], rig->actuator.last_targets[dof]) << dof;
+  }
+  EXPECT_GT(preshaping.setpoint_rad[1], 0.1);  // slew-limited, under way to 0.9 x 1.2
+  const planner::online::SolutionSnapshot* observed = rig->observed_box.read();
+  ASSERT_NE(observed, nullptr);
+  EXPECT_EQ(observed->sequence, rig->sequence);
+  ASSERT_EQ(observed->solution_count, 2U);
+  EXPECT_EQ(observed->solutions[1].solution_id, 4U);
+
+  rig->commands.press(hal::UserCommand::close, rig->now_ns);
+  rig->cycle_with_sample(0, 0, -0.02);
+  rig->cycle_with_sample(0, 0, -0.02);
+  ASSERT_EQ(rig->actuator.count(ActuatorCall::close), 1U);
+  const firmware::ControlTelemetry& closing = rig->telemetry();
+  for (std::size_t dof = 0; dof < 4; ++dof) {
+    EXPECT_TRUE(std::isnan(closing.setpoint_rad[dof])) << dof;
+    EXPECT_DOUBLE_EQ(closing.measured_rad[dof], preshaping.measured_rad[dof]) << dof;
+  }
+}
+
 TEST(ControlLoop, NoAllocationAfterArming) {
   auto rig = std::make_unique<LoopRig>();
   for (int cycle = 0; cycle < 10; ++cycle) {

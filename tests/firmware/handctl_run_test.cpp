@@ -1,5 +1,6 @@
 // `handctl run` up to the point where it needs real devices: command line and
-// configuration errors (exit 2, naming the option or key), and a clear error
+// configuration errors (exit 2, naming the option or key, or the --html file
+// that cannot be written), and a clear error
 // (exit 1) for a CAN interface that does not exist.
 #include "firmware/handctl_run.hpp"
 
@@ -50,6 +51,16 @@ TEST(HandctlRun, CountingAllocationsNeedsTheInterposedCounter) {
   EXPECT_EQ(run({"--config", kShippedConfig, "--count-allocations"}), 2);
   EXPECT_NE(testing::internal::GetCapturedStderr().find("no allocation counter"),
             std::string::npos);
+}
+
+// Before the planner is built or a device touched: a report that could
+// not be written at the end is refused at the start.
+TEST(HandctlRun, AnHtmlReportThatCannotBeWrittenIsRefusedFirst) {
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", kShippedConfig, "--html", "/nonexistent/run.html"}), 2);
+  const std::string error = testing::internal::GetCapturedStderr();
+  EXPECT_NE(error.find("--html: /nonexistent/run.html: "), std::string::npos) << error;
+  EXPECT_EQ(error.find("planner"), std::string::npos) << error;
 }
 
 TEST(HandctlRun, BadConfigurationNamesTheFileAndKey) {

@@ -14,7 +14,7 @@ struct LoopRig {
   explicit LoopRig(const firmware::ControllerConfig& configuration = barrett_test_config())
       : config(configuration),
         loop(config, {actuator, tracker, commands, hand_box, snapshot_box, telemetry_box, lifecycle,
-                      *log}) {
+                      *log, &observed_box}) {
     lifecycle.configure(now_ns);
     lifecycle.arm(now_ns);
   }
@@ -62,6 +62,7 @@ struct LoopRig {
   firmware::HandPoseBox hand_box;
   firmware::SnapshotBox snapshot_box;
   firmware::TelemetryBox telemetry_box;
+  firmware::SnapshotBox observed_box;  // the loop's copies of the snapshots it read
   std::unique_ptr<firmware::LogRing> log = std::make_unique<firmware::LogRing>();
   firmware::Lifecycle lifecycle{*log};
   firmware::ControlLoop loop;

@@ -421,6 +421,55 @@ def failures_in_limits(limits, rate_hz):
     return rate_hz is None or any(set(limits.get(dof, {})) != LIMIT_KEYS for dof in DOF_NODES)
 
 
+def check_html_report(log_dir, report):
+    """handctl run --html: the page holds the run as the controller saw it
+    (the data the page reads, not the page drawn: the browser tests draw
+    handsim's page, the same code), and its summary is handctl's JSON report."""
+    path = log_dir / "run.html"
+    if not check(path.exists(), "handctl wrote the HTML report (--html)"):
+        return
+    page = path.read_text()
+    found = re.search(r'<script id="session-data" type="application/json">(.*?)</script>', page, re.S)
+    if not check(bool(found), f"the HTML report ({len(page) / 1e6:.2f} MB) holds its data"):
+        return
+    data = json.loads(found.group(1))
+    session = data["session"]
+    check(
+        data["kind"] == "session" and session["program"] == "handctl",
+        f"a handctl session report: kind {data['kind']}, program {session['program']}, mode {session['mode']}",
+    )
+    check(data["summary"]["report"] == report, "its summary is the JSON report handctl wrote")
+    t, states = data["replay"]["t"], data["replay"]["state"]
+    duration = report["duration_s"]
+    check(
+        len(t) >= 0.5 * duration / 0.025 and len(t) == len(states),
+        f"{len(t)} frames over {t[-1] - t[0]:.1f} s of the {duration:.1f} s armed",
+    )
+    names = [data["states"][s] for s in states]
+    shown = [name for i, name in enumerate(names) if i == 0 or names[i - 1] != name]
+    check(
+        [s for s in ["approach", "preshape", "closing", "holding", "fault"] if s in shown]
+        == ["approach", "preshape", "closing", "holding", "fault"],
+        f"the timeline shows approach, pre-shape, closing, holding and the fault: {shown[:12]}",
+    )
+    measured = data["plots"]["dofs_measured_rad"]
+    setpoints = data["plots"]["dofs_setpoint_rad"]
+    moved = [max(v for v in dof if v is not None) - min(v for v in dof if v is not None) for dof in measured]
+    check(max(moved) > 0.3, f"the measured DOFs moved (range {', '.join(f'{m:.2f}' for m in moved)} rad)")
+    sent = sum(1 for dof in setpoints for v in dof if v is not None)
+    check(sent > 0, f"{sent} position setpoints recorded (none while closing or holding)")
+    ghosts = sum(1 for g in data["replay"]["ghosts"] if g)
+    check(len(data["solutions"]) >= 1 and ghosts > 0, f"{len(data['solutions'])} planner solutions, shown in {ghosts} frames")
+    contacts = data.get("grasp", {}).get("contacts")
+    check(contacts is not None, f"the executed grasp (first hold): {len(contacts or [])} contacts as the planner's model sees it")
+    wake = data["histograms"]["wake_latency"]
+    cycles = report["rt"]["cycles"]
+    check(
+        0.99 * cycles <= wake["count"] <= cycles + 1,
+        f"wake-up latency histogram of {wake['count']} of the {cycles} cycles, p99 {wake['p99_us']:.0f} us",
+    )
+
+
 def check_run(found, log_dir, config_path):
     print(
         "handctl run --best-effort with the scripted user (approach, pre-shape, close, lift;"
@@ -474,6 +523,8 @@ def check_run(found, log_dir, config_path):
         f"planner solutions: {report['planner']['stage2_accepted']} accepted, first after "
         f"{report['planner']['time_to_first_solution_s']} s",
     )
+
+    check_html_report(log_dir, report)
 
     frames = read_can_log(log_dir / "run.can")
     check_bring_up("CAN log", frames)

@@ -95,7 +95,7 @@ run_handctl() {  # name, extra emulator options
     echo "hil: emulator ready at=$(uptime_s)"
   emulator_realtime
   handctl run --config /hil/hil.yaml --best-effort --duration-s $duration_s \
-    --count-allocations --report /log/$name.json > /log/$name.out 2>&1 &
+    --count-allocations --report /log/$name.json --html /log/$name.html > /log/$name.out 2>&1 &
   handctl_pid=$!
 }
 finish_handctl() {

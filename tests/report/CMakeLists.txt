@@ -1,7 +1,7 @@
 # The HTML report's recording (unit), and the browser tests of the HTML
 # reports (issue 17; label browser): the
 # default session's report, written by handsim, opened in Debian's headless
-# Chromium by sim/report/test/ (node's test runner, puppeteer-core). Host
+# Chromium by planner/report/test/ (node's test runner, puppeteer-core). Host
 # builds with the report page only: the browser and Node.js are host tools.
 hand_add_gtest(report_tests
   SOURCES session_recording_test.cpp
@@ -27,7 +27,7 @@ set_tests_properties(report.plan PROPERTIES FIXTURES_SETUP report_plan LABELS br
 
 # Alone on the machine (RUN_SERIAL): the test asserts a load time.
 add_test(NAME report.browser
-         COMMAND ${HAND_NODE_EXECUTABLE} --test ${PROJECT_SOURCE_DIR}/sim/report/test/report_browser.test.mjs)
+         COMMAND ${HAND_NODE_EXECUTABLE} --test ${PROJECT_SOURCE_DIR}/planner/report/test/report_browser.test.mjs)
 set_tests_properties(report.browser PROPERTIES
   FIXTURES_REQUIRED "report_default;report_plan" LABELS browser TIMEOUT 300 RUN_SERIAL TRUE
   ENVIRONMENT "HAND_REPORT_HTML=${out}/default.html;HAND_REPORT_JSON=${out}/default.json;HAND_REPORT_OUT=${out};HAND_PLAN_HTML=${out}/plan.html;HAND_PLAN_JSON=${out}/plan.json")

@@ -1,8 +1,9 @@
 // The HTML report's recording: a long session's samples and solutions cost
 // no allocation after the recording is made (so resident memory stays flat
-// in the soak with --html), its capacity bounds hold, and its single
+// in the soak with --html), its capacity bounds hold (a full recording is
+// thinned to every other sample, so a run of any length fits), and its single
 // precision keeps poses and DOFs to well under the report's 0.1 mm.
-#include "sim/session_recording.hpp"
+#include "firmware/session_recording.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +15,10 @@
 
 namespace {
 
-using sim::SessionRecording;
+using firmware::SessionRecording;
 
-sim::HandPosture posture(double base_rad) {
-  sim::HandPosture p;
+firmware::HandPosture posture(double base_rad) {
+  firmware::HandPosture p;
   p.dof_count = 4;
   for (std::size_t d = 0; d < 4; ++d) {
     p.dofs_rad[d] = base_rad + 0.1 * static_cast<double>(d);
@@ -51,7 +52,7 @@ TEST(SessionRecording, ATenMinuteSessionAllocatesNothingAfterTheRecordingIsMade)
                                         Eigen::AngleAxisd(0.4, planner::Vector3::UnitY()));
   firmware::ControlTelemetry telemetry{};
   telemetry.has_selection = true;
-  const std::size_t samples = 7000;  // more than the 6002 allocated
+  const std::size_t samples = 7000;  // more than the 6002 allocated: thinned once
   test_support::AllocationScope scope;
   for (std::size_t i = 0; i < samples; ++i) {
     // Two new solution ids a sample: past kMaxSolutions after ~1000 samples.
@@ -60,31 +61,62 @@ TEST(SessionRecording, ATenMinuteSessionAllocatesNothingAfterTheRecordingIsMade)
                       posture(0.2), telemetry, firmware::LifecycleState::armed, snapshot, i, 8 * i);
   }
   EXPECT_EQ(scope.allocations(), 0U);
-  EXPECT_EQ(recording->samples().size(), 6002U);
+  // 6002 thinned to 3001 at the 6003rd, then 998 more.
+  EXPECT_EQ(recording->samples().size(), 3001U + 998U);
+  EXPECT_DOUBLE_EQ(recording->period_s(), 0.2);
   EXPECT_EQ(recording->solutions().size(), SessionRecording::kMaxSolutions);
-  EXPECT_EQ(recording->solutions_not_kept(), 1 + 2 * 6002 - SessionRecording::kMaxSolutions);
+  EXPECT_EQ(recording->solutions_not_kept(), 1 + 2 * samples - SessionRecording::kMaxSolutions);
   // The solution seen in every sample is kept once and keeps its index; the
   // new ones get the next slots until the slots run out.
-  for (const sim::RecordedSample& sample : recording->samples()) {
+  for (const firmware::RecordedSample& sample : recording->samples()) {
     ASSERT_EQ(sample.ghosts[0], 0);
   }
   EXPECT_EQ(recording->solutions()[0].id, 7U);
-  EXPECT_EQ(recording->samples()[1].ghosts[1], 3);
-  EXPECT_EQ(recording->solutions()[3].id, 102U);
+  // Sample 1 is the third taken (after thinning): ids 104 and 105.
+  EXPECT_EQ(recording->samples()[1].ghosts[1], 5);
+  EXPECT_EQ(recording->solutions()[5].id, 104U);
   EXPECT_EQ(recording->samples().back().ghosts[1], -1);  // not kept
   EXPECT_FLOAT_EQ(recording->samples()[0].best_epsilon, 0.12F);
+}
+
+// handctl's run without --duration-s: 6000 samples at 20 ms, then every
+// other one kept and 40 ms, and so on; the frames stay evenly spaced and
+// cover the whole run.
+TEST(SessionRecording, ARunOfUnknownLengthIsThinnedAndStaysEvenlySpaced) {
+  const auto recording = std::make_unique<SessionRecording>(0.0);
+  EXPECT_DOUBLE_EQ(recording->period_s(), 0.02);
+  firmware::ControlTelemetry telemetry{};
+  const planner::online::SolutionSnapshot none{};
+  double t_s = 0.0;
+  // Full (6000) at 20 ms, thinned by the 6001st to 3001; full again 2999
+  // samples later at 40 ms, thinned by the 9001st: 80 ms.
+  const std::size_t taken = 9001;
+  for (std::size_t i = 0; i < taken; ++i) {
+    recording->sample(t_s, planner::Pose::Identity(), posture(0.0), posture(0.0), telemetry,
+                      firmware::LifecycleState::armed, none, i, 0);
+    t_s += recording->period_s();  // as the callers do: the next one a period later
+  }
+  const auto samples = recording->samples();
+  ASSERT_LE(samples.size(), firmware::kMaxReportFrames);
+  EXPECT_GE(samples.size(), firmware::kMaxReportFrames / 2);
+  EXPECT_DOUBLE_EQ(recording->period_s(), 0.08);
+  EXPECT_FLOAT_EQ(samples.front().t_s, 0.0F);
+  EXPECT_NEAR(samples.back().t_s, t_s - recording->period_s(), 1e-3);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    ASSERT_NEAR(samples[i].t_s - samples[i - 1].t_s, 0.08, 1e-3) << "at frame " << i;
+  }
 }
 
 TEST(SessionRecording, KeepsPosesAndDofsWellUnderATenthOfAMillimetre) {
   const planner::Pose X =
       planner::Pose(Eigen::Translation3d(0.123456, -0.2, 0.3) *
                     Eigen::AngleAxisd(2.5, planner::Vector3(1, 2, 3).normalized()));
-  const sim::HandPosture p = posture(0.3);
-  const sim::CompactHand hand = sim::CompactHand::of(X, p);
+  const firmware::HandPosture p = posture(0.3);
+  const firmware::CompactHand hand = firmware::CompactHand::of(X, p);
   const planner::Pose back = hand.pose();
   EXPECT_LT((back.translation() - X.translation()).norm(), 1e-7);
   EXPECT_LT((back.linear() - X.linear()).norm(), 1e-6);
-  const sim::HandPosture q = hand.posture();
+  const firmware::HandPosture q = hand.posture();
   ASSERT_EQ(q.dof_count, 4U);
   for (std::size_t d = 0; d < 4; ++d) {
     EXPECT_NEAR(q.dofs_rad[d], p.dofs_rad[d], 1e-6);

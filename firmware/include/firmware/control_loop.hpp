@@ -38,6 +38,10 @@ struct ControlLoopPorts {
   TelemetryBox& telemetry;              // RT loop writes
   Lifecycle& lifecycle;
   LogRing& log;
+  // Optional (nullptr: none): the RT loop copies each new snapshot it reads
+  // here, for one observer off the RT path (handctl's session report); a
+  // copy of a few kB when the planner publishes, wait-free.
+  SnapshotBox* snapshots_to_observer;
 };
 
 class ControlLoop {
@@ -95,6 +99,7 @@ class ControlLoop {
   bool have_sample_ = false;
   bool tracker_ok_ = false;
   const planner::online::SolutionSnapshot* snapshot_ = nullptr;
+  std::uint64_t observed_sequence_ = 0;  // the last snapshot copied to the observer
   bool close_requested_ = false;
   bool open_requested_ = false;
   hal::TimeNs close_event_ns_ = 0;

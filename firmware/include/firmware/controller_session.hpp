@@ -50,6 +50,10 @@ class ControllerSession {
   const CycleStats& cycle_stats() const noexcept { return driver_->stats(); }
   // The RT loop's newest telemetry; read from the control thread only.
   TelemetryBox& telemetry_box() noexcept { return *telemetry_box_; }
+  // The planner's snapshots as the RT loop read them (a copy of each new
+  // one): the solutions the loop selects from, for the session report; one
+  // reader, the control thread.
+  SnapshotBox& observed_snapshots() noexcept { return *observed_snapshots_; }
 
  private:
   const ControllerConfig& config_;
@@ -57,6 +61,7 @@ class ControllerSession {
   hal::Clock& clock_;
   Lifecycle& lifecycle_;
   std::unique_ptr<TelemetryBox> telemetry_box_;
+  std::unique_ptr<SnapshotBox> observed_snapshots_;
   std::unique_ptr<ControlLoop> loop_;
   std::unique_ptr<PeriodicDriver> driver_;
   std::unique_ptr<ThreadTableExecutor> executor_;

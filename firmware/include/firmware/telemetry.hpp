@@ -2,13 +2,16 @@
 // LatestValueBox so the status line and the report never touch RT state.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
+#include "firmware/hand_limits.hpp"
 #include "firmware/interaction.hpp"
 #include "firmware/lifecycle.hpp"
 #include "firmware/ports/hand_actuator.hpp"
 #include "firmware/ports/wrist_tracker.hpp"
 #include "hal/clock.hpp"
+#include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
 
@@ -35,6 +38,16 @@ struct ControlTelemetry {
   std::uint64_t recoveries = 0;          // faults cleared and re-armed by the user's gesture
   std::uint64_t recoveries_refused = 0;  // gestures while the failed device was still lost
   TrackerCounters tracker;
+  // What the loop saw and commanded, for the session report: the hand pose
+  // in the object frame from the newest valid tracker sample, the motors'
+  // measured DOF angles (dof_count 0 before any feedback), and the position
+  // setpoints the envelope sent this cycle (NaN when none was sent: the
+  // hand closing or holding on its own, or not armed).
+  bool has_hand_pose = false;
+  planner::online::RowMajorPose X_ObjectHand = planner::online::kIdentityPose;
+  std::uint32_t dof_count = 0;
+  std::array<double, kMaxHandDofs> measured_rad{};
+  std::array<double, kMaxHandDofs> setpoint_rad{};
   std::uint64_t overruns = 0;        // filled by the periodic driver
   std::int64_t last_compute_ns = 0;  // filled by the periodic driver
   std::int64_t max_compute_ns = 0;   // filled by the periodic driver

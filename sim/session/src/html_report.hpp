@@ -1,20 +1,20 @@
-// Writes the HTML report from a session's recording; see sim/html_report.hpp
-// for the data it holds. Internal to sim_session.
+// Writes the HTML report of a handsim session from its recording (the data
+// of firmware/recording_report.hpp, kind "session", program "handsim").
+// Internal to sim_session.
 #pragma once
 
 #include <string>
 
+#include "firmware/session_recording.hpp"
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
-#include "sim/html_report.hpp"
-#include "sim/session_recording.hpp"
 #include "sim/session_result.hpp"
 
 namespace sim::detail {
 
 // Throws std::runtime_error naming the file when it cannot be written, or
 // when this build has no report page (HAND_HTML_REPORT=OFF).
-void write_html_report(const std::string& path, const SessionRecording& recording,
+void write_html_report(const std::string& path, const firmware::SessionRecording& recording,
                        const SessionResult& result, const planner::models::HandModel& hand,
                        const planner::models::ObjectModel& object);
 

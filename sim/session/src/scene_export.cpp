@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/scene_geometry.hpp"
+#include "planner/report/scene_geometry.hpp"
 
 namespace sim {
 
@@ -13,6 +13,9 @@ namespace {
 
 using planner::Pose;
 using planner::models::TriangleMesh;
+using planner::report::link_triangles;
+using planner::report::obstacle_triangles;
+using planner::report::transformed;
 
 class ObjWriter {
  public:

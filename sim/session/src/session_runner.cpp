@@ -14,16 +14,17 @@
 #include <vector>
 
 #include "firmware/controller_assembly.hpp"
+#include "firmware/session_recording.hpp"
 #include "html_report.hpp"
 #include "planner/closing/lift_test.hpp"
 #include "planner/models/ode_thread.hpp"
+#include "planner/report/report_data.hpp"
 #include "session_config.hpp"
 #include "session_devices.hpp"
 #include "session_parts.hpp"
 #include "session_time.hpp"
 #include "sim/replay_writer.hpp"
 #include "sim/scripted_user.hpp"
-#include "sim/session_recording.hpp"
 #include "sim/session_report.hpp"
 #include "sim/simulated_hand_rig.hpp"
 
@@ -80,7 +81,7 @@ class SessionWorld {
   bool user_done() const noexcept { return user_.phase() == UserPhase::done; }
   const SessionMonitorFigures& monitor() const noexcept { return monitor_.figures(); }
   // The HTML report's samples (nullopt: no report asked for).
-  std::optional<SessionRecording>& recording() noexcept { return recording_; }
+  std::optional<firmware::SessionRecording>& recording() noexcept { return recording_; }
 
   // After the loop stopped: the lift tests of the grasps the user lifted.
   void run_lift_tests(const planner::models::HandModel& hand,
@@ -105,7 +106,7 @@ class SessionWorld {
   ScriptedCommandInput& commands_;
   SessionResult& result_;
   ReplayWriter replay_;
-  std::optional<SessionRecording> recording_;
+  std::optional<firmware::SessionRecording> recording_;
   hal::TimeNs slice_ns_;
   SessionMonitor monitor_;
   hal::TimeNs next_slice_ns_ = kArmTimeNs;
@@ -422,7 +423,7 @@ std::unique_ptr<firmware::ControllerAssembly> make_assembly(
 SessionResult run_session(const SessionOptions& options, bool lockstep) {
   const Scenario& scenario = options.scenario;
   if (!options.html_path.empty()) {
-    check_html_report_path(options.html_path);
+    planner::report::check_page_path(options.html_path);
   }
   const auto wall_start = std::chrono::steady_clock::now();
   firmware::ControllerConfig config =

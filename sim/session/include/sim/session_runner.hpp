@@ -38,7 +38,7 @@ struct SessionOptions {
   std::uint64_t (*thread_allocations)() noexcept = nullptr;
   std::string replay_path;        // JSON lines; empty: none
   std::string export_scene_path;  // OBJ of the final scene; empty: none
-  std::string html_path;          // the HTML report (sim/html_report.hpp); empty: none
+  std::string html_path;          // the HTML report (firmware/recording_report.hpp); empty: none
   // One line per simulated second on stderr-like output; null: quiet.
   std::function<void(const std::string&)> progress;
 };

@@ -16,6 +16,7 @@
 
 #include "firmware/controller_config.hpp"
 #include "firmware/hand_limits.hpp"
+#include "firmware/hand_posture.hpp"
 #include "firmware/ports/hand_actuator.hpp"
 #include "hal/can_bus.hpp"
 #include "planner/core/pose.hpp"
@@ -26,17 +27,9 @@
 
 namespace sim {
 
-// The simulated hand's posture in model DOFs, with the breakaway records (NaN
-// while engaged) the lift test and the scene export need.
-struct HandPosture {
-  std::size_t dof_count = 0;
-  std::array<double, firmware::kMaxHandDofs> dofs_rad{};
-  std::array<double, firmware::kMaxHandDofs> breakaway_at_rad{};
-  std::span<const double> dofs() const noexcept { return {dofs_rad.data(), dof_count}; }
-  std::span<const double> breakaway() const noexcept {
-    return {breakaway_at_rad.data(), dof_count};
-  }
-};
+// The simulated hand's posture (the firmware's type: the session reports
+// record the simulated hand and the controller's measured one alike).
+using HandPosture = firmware::HandPosture;
 
 class SimulatedHandRig {
  public:

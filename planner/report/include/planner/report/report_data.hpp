@@ -1,5 +1,6 @@
-// The pieces of an HTML report's data that every report has (handsim's
-// session report, grasp-tool's plan report; format in sim/html_report.hpp):
+// The pieces of an HTML report's data that every report has (the session
+// reports, format in firmware/recording_report.hpp; grasp-tool's plan
+// report):
 // the scene's triangles, link poses, contacts, rounding, and the page itself
 // with the data put in. The web side reads them in web/report_data.js.
 #pragma once
@@ -13,7 +14,7 @@
 #include "planner/models/hand_model.hpp"
 #include "planner/models/object_model.hpp"
 
-namespace sim::report {
+namespace planner::report {
 
 inline constexpr const char* kFormat = "hand-report";
 inline constexpr int kVersion = 1;
@@ -50,9 +51,14 @@ class LinkPoser {
 nlohmann::json contact_json(const planner::Vector3& position_m, const planner::Vector3& normal,
                             double friction, const std::string& link);
 
+// Before a session: throws std::invalid_argument naming the file when this
+// build has no report page (HAND_HTML_REPORT=OFF) or the file cannot be
+// created, so a long session never runs for a report it cannot write.
+void check_page_path(const std::string& path);
+
 // Writes the page with data in it. Throws std::runtime_error naming the
 // file when it cannot be written, or when this build has no report page
 // (HAND_HTML_REPORT=OFF).
 void write_page(const std::string& path, const nlohmann::json& data);
 
-}  // namespace sim::report
+}  // namespace planner::report

@@ -8,7 +8,7 @@
 #include "planner/models/object_model.hpp"
 #include "planner/models/triangle_mesh.hpp"
 
-namespace sim {
+namespace planner::report {
 
 // All shapes of the link, in the link frame (metres); empty for a link
 // without collision shapes.
@@ -21,4 +21,4 @@ planner::models::TriangleMesh obstacle_triangles(const planner::models::Obstacle
 planner::models::TriangleMesh transformed(const planner::models::TriangleMesh& mesh,
                                           const planner::Pose& X);
 
-}  // namespace sim
+}  // namespace planner::report

@@ -1,14 +1,14 @@
 // The shared pieces of the HTML reports' data; see the header.
-#include "sim/report_data.hpp"
+#include "planner/report/report_data.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim/report_page.hpp"
-#include "sim/scene_geometry.hpp"
+#include "planner/report/report_page.hpp"
+#include "planner/report/scene_geometry.hpp"
 
-namespace sim::report {
+namespace planner::report {
 
 namespace {
 
@@ -105,6 +105,19 @@ json contact_json(const planner::Vector3& position_m, const planner::Vector3& no
       {"link", link}};
 }
 
+void check_page_path(const std::string& path) {
+  if (report_page_template().empty()) {
+    throw std::invalid_argument(path +
+                                ": this build has no HTML report page (built with "
+                                "HAND_HTML_REPORT=OFF)");
+  }
+  std::FILE* file = std::fopen(path.c_str(), "ab");  // creates it, keeps what is there
+  if (file == nullptr) {
+    throw std::invalid_argument(path + ": cannot write the HTML report here");
+  }
+  std::fclose(file);
+}
+
 void write_page(const std::string& path, const json& data) {
   const std::string_view page = report_page_template();
   const std::size_t at = page.find(kSessionDataPlaceholder);
@@ -128,4 +141,4 @@ void write_page(const std::string& path, const json& data) {
   }
 }
 
-}  // namespace sim::report
+}  // namespace planner::report

@@ -1,20 +1,19 @@
 // The session's samples for the HTML report; see the header.
-#include "sim/session_recording.hpp"
+#include "firmware/session_recording.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace sim {
+namespace firmware {
 
 namespace {
 
 constexpr double kFinestPeriodS = 0.02;
 constexpr float kNoValue = std::numeric_limits<float>::quiet_NaN();
 
-TimelineState timeline_state(firmware::InteractionState interaction,
-                             firmware::LifecycleState lifecycle) noexcept {
-  if (lifecycle == firmware::LifecycleState::fault) {
+TimelineState timeline_state(InteractionState interaction, LifecycleState lifecycle) noexcept {
+  if (lifecycle == LifecycleState::fault) {
     return TimelineState::fault;
   }
   return static_cast<TimelineState>(interaction);
@@ -59,12 +58,33 @@ HandPosture CompactHand::posture() const noexcept {
   return posture;
 }
 
+namespace {
+
+// Even, so that thinning a full recording keeps evenly spaced samples.
+std::size_t sample_capacity(double duration_s, double period_s) noexcept {
+  const std::size_t wanted =
+      duration_s > 0.0 ? static_cast<std::size_t>(duration_s / period_s) + 2 : kMaxReportFrames;
+  return wanted + (wanted % 2);
+}
+
+}  // namespace
+
 SessionRecording::SessionRecording(double duration_s)
     : period_s_(std::max(kFinestPeriodS,
                          std::max(0.0, duration_s) / static_cast<double>(kMaxReportFrames))),
       // Value-initialised, so every page is touched now.
-      samples_(static_cast<std::size_t>(std::max(0.0, duration_s) / period_s_) + 2),
+      samples_(sample_capacity(duration_s, period_s_)),
       solutions_(kMaxSolutions) {}
+
+void SessionRecording::thin_out() noexcept {
+  // Samples 0, 2, 4, ... stay: with an even count, the next sample (taken
+  // one new period after the last kept) continues the spacing.
+  for (std::size_t i = 1; 2 * i < sample_count_; ++i) {
+    samples_[i] = samples_[2 * i];
+  }
+  sample_count_ = (sample_count_ + 1) / 2;
+  period_s_ *= 2.0;
+}
 
 std::int32_t SessionRecording::solution_index(
     const planner::online::GraspSolution& solution) noexcept {
@@ -94,12 +114,11 @@ std::int32_t SessionRecording::solution_index(
 
 void SessionRecording::sample(double t_s, const planner::Pose& X_ObjectHand,
                               const HandPosture& measured, const HandPosture& setpoints,
-                              const firmware::ControlTelemetry& telemetry,
-                              firmware::LifecycleState lifecycle,
+                              const ControlTelemetry& telemetry, LifecycleState lifecycle,
                               const planner::online::SolutionSnapshot& seen,
                               std::uint64_t stage2_closings, std::uint64_t can_bits) noexcept {
   if (sample_count_ == samples_.size()) {
-    return;
+    thin_out();
   }
   RecordedSample& s = samples_[sample_count_++];
   s.t_s = static_cast<float>(t_s);
@@ -136,10 +155,10 @@ void SessionRecording::note_executed(const planner::Pose& X_ObjectHand,
   }
 }
 
-void SessionRecording::set_cycle_histograms(const firmware::DurationHistogram& wake_latency,
-                                            const firmware::DurationHistogram& compute) noexcept {
+void SessionRecording::set_cycle_histograms(const DurationHistogram& wake_latency,
+                                            const DurationHistogram& compute) noexcept {
   wake_latency_ = wake_latency;
   compute_ = compute;
 }
 
-}  // namespace sim
+}  // namespace firmware

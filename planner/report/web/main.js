@@ -1,7 +1,7 @@
 // The report page: reads the data, then builds the session report (a 3-D
 // replay on a time slider, with plots on the same time axis) or the plan
 // report (the planner's solutions on a slider, ranked, with their contacts).
-// window.handReport is for the browser tests (sim/report/test/): what was
+// window.handReport is for the browser tests (planner/report/test/): what was
 // built and how to move the slider.
 import { readReportData } from './session_data.js';
 import { SceneView } from './scene_view.js';
@@ -29,7 +29,9 @@ function nearestFrame(times, t) {
 // What both kinds show: title, summary, the 3-D view and the slider.
 function common(data, framing, path) {
   const { session } = data;
-  const what = data.kind === 'plan' ? session.scenario : `handsim session ${session.scenario}`;
+  // A session is handsim's (a scenario) or handctl's (its configuration).
+  const what = data.kind === 'plan' ? session.scenario
+    : session.program === 'handctl' ? `handctl run ${session.scenario}` : `handsim session ${session.scenario}`;
   document.getElementById('title').textContent =
     `${what}: ${session.hand} hand, ${session.object}, ${session.mode}`;
   document.title = document.getElementById('title').textContent;

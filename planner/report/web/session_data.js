@@ -98,6 +98,8 @@ export function readReportData(text) {
   for (const key of ['scenario', 'hand', 'object', 'mode']) {
     if (typeof data.session?.[key] !== 'string') fail(`session.${key} is missing`);
   }
+  const program = data.session.program ?? 'handsim';
+  if (!['handsim', 'handctl'].includes(program)) fail(`session.program is "${program}", neither "handsim" nor "handctl"`);
 
   const scene = data.scene ?? fail('scene is missing');
   mesh(scene.object, 'scene.object');

@@ -1,12 +1,12 @@
 // Tessellation of the hand's and the obstacles' shapes; see the header.
-#include "sim/scene_geometry.hpp"
+#include "planner/report/scene_geometry.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <utility>
 #include <vector>
 
-namespace sim {
+namespace planner::report {
 
 namespace {
 
@@ -123,4 +123,4 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Pose& X) {
   return out;
 }
 
-}  // namespace sim
+}  // namespace planner::report
