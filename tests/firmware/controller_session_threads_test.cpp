@@ -26,16 +26,8 @@ using firmware_test::ScriptedPlanner;
 using firmware_test::StillWristTracker;
 
 TEST(ControllerSessionThreads, PlannerSolutionReachesTheLoopAndThePreshapeIsSent) {
-  firmware::ControllerConfig config = firmware_test::barrett_test_config();
-  drivers::PosixClock clock;
-  auto log = std::make_unique<firmware::LogRing>();
-  firmware::Lifecycle lifecycle(*log);
-  StillWristTracker tracker(clock, sample_at(0.2, 0.0, 0.05));
-  firmware_test::FakeCommandInput commands;
-  firmware_test::FakeHandActuator actuator(4);
-  ScriptedPlanner planner(clock);
-  firmware::ControllerSession session(config, {actuator, tracker, commands}, planner, clock,
-                                      lifecycle, *log);
+  auto rig = std::make_unique<firmware_test::SessionOnDoubles>(sample_at(0.2, 0.0, 0.05));
+  auto& [config, clock, log, lifecycle, tracker, commands, actuator, planner, session] = *rig;
   ASSERT_EQ(lifecycle.state(), firmware::LifecycleState::configured);
 
   firmware::RtSetupReport report;  // this machine may refuse SCHED_FIFO: best effort
@@ -87,16 +79,8 @@ TEST(ControllerSessionThreads, PlannerSolutionReachesTheLoopAndThePreshapeIsSent
 }
 
 TEST(ControllerSessionThreads, StopBeforeArmIsHarmlessAndStopIsIdempotent) {
-  firmware::ControllerConfig config = firmware_test::barrett_test_config();
-  drivers::PosixClock clock;
-  auto log = std::make_unique<firmware::LogRing>();
-  firmware::Lifecycle lifecycle(*log);
-  StillWristTracker tracker(clock, sample_at(0.2, 0.0, 0.0));
-  firmware_test::FakeCommandInput commands;
-  firmware_test::FakeHandActuator actuator(4);
-  ScriptedPlanner planner(clock);
-  firmware::ControllerSession session(config, {actuator, tracker, commands}, planner, clock,
-                                      lifecycle, *log);
+  auto rig = std::make_unique<firmware_test::SessionOnDoubles>(sample_at(0.2, 0.0, 0.0));
+  auto& [config, clock, log, lifecycle, tracker, commands, actuator, planner, session] = *rig;
   session.stop();
   firmware::RtSetupReport report;
   ASSERT_TRUE(session.arm(true, report));

@@ -35,16 +35,8 @@ using firmware_test::ScriptedPlanner;
 using firmware_test::StillWristTracker;
 
 TEST(HandctlReportThreads, SamplesTheRunningLoopAndWritesThePage) {
-  firmware::ControllerConfig config = firmware_test::barrett_test_config();
-  drivers::PosixClock clock;
-  auto log = std::make_unique<firmware::LogRing>();
-  firmware::Lifecycle lifecycle(*log);
-  StillWristTracker tracker(clock, sample_at(0.2, 0.0, 0.05));
-  firmware_test::FakeCommandInput commands;
-  firmware_test::FakeHandActuator actuator(4);
-  ScriptedPlanner planner(clock);
-  firmware::ControllerSession session(config, {actuator, tracker, commands}, planner, clock,
-                                      lifecycle, *log);
+  auto rig = std::make_unique<firmware_test::SessionOnDoubles>(sample_at(0.2, 0.0, 0.05));
+  auto& [config, clock, log, lifecycle, tracker, commands, actuator, planner, session] = *rig;
   firmware::HandctlReport report(0.0);  // a run of unknown length
   firmware::RtSetupReport setup;
   ASSERT_TRUE(session.arm(/*best_effort=*/true, setup));

@@ -1,12 +1,19 @@
 // Doubles for a ControllerSession on real threads: a wrist that stays
-// still, and planner/online's real pipeline over scripted stages
-// (tests/online/fake_stages), so a solution is certain to appear.
+// still, planner/online's real pipeline over scripted stages
+// (tests/online/fake_stages), so a solution is certain to appear, and the
+// session over them.
 #pragma once
 
 #include <array>
+#include <memory>
 
 #include "../online/fake_stages.hpp"
+#include "doubles.hpp"
+#include "drivers/linux/posix_clock.hpp"
 #include "firmware/controller_planner.hpp"
+#include "firmware/controller_session.hpp"
+#include "firmware/lifecycle.hpp"
+#include "firmware/log_ring.hpp"
 #include "firmware/planner_service.hpp"
 #include "firmware/ports/wrist_tracker.hpp"
 #include "hal/clock.hpp"
@@ -67,5 +74,24 @@ inline hal::WristSample sample_at(double x_m, double y_m, double z_m) {
   sample.position_m = {x_m, y_m, z_m};
   return sample;
 }
+
+// A ControllerSession on the real clock over the doubles above: the Barrett
+// test configuration, a wrist still at `wrist`, a 4-DOF fake actuator.
+struct SessionOnDoubles {
+  explicit SessionOnDoubles(const hal::WristSample& wrist)
+      : tracker(clock, wrist),
+        planner(clock),
+        session(config, {actuator, tracker, commands}, planner, clock, lifecycle, *log) {}
+
+  firmware::ControllerConfig config = barrett_test_config();
+  drivers::PosixClock clock;
+  std::unique_ptr<firmware::LogRing> log = std::make_unique<firmware::LogRing>();
+  firmware::Lifecycle lifecycle{*log};
+  StillWristTracker tracker;
+  FakeCommandInput commands;
+  FakeHandActuator actuator{4};
+  ScriptedPlanner planner;
+  firmware::ControllerSession session;
+};
 
 }  // namespace firmware_test
