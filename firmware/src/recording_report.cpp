@@ -10,6 +10,7 @@
 
 #include "planner/closing/grasp_contacts.hpp"
 #include "planner/models/collision_world.hpp"
+#include "planner/models/ode_thread.hpp"
 #include "planner/report/report_data.hpp"
 
 namespace firmware {
@@ -45,6 +46,8 @@ json grasp_json(const planner::models::HandModel& hand, const planner::models::O
   if (!poser.pose(executed.pose(), posture.dofs(), posture.breakaway())) {
     return {{"contacts", contacts}};
   }
+  // Its own ODE set-up (they nest): handctl's control thread has none.
+  const planner::models::OdeThreadScope ode;
   planner::models::CollisionWorld world(hand, object);
   std::array<planner::models::CollisionContact, 64> raw{};
   const std::size_t raw_count = world.contacts(poser.link_poses(), planner::models::kAllLinks, raw);

@@ -4,7 +4,7 @@
 # Chromium by planner/report/test/ (node's test runner, puppeteer-core). Host
 # builds with the report page only: the browser and Node.js are host tools.
 hand_add_gtest(report_tests
-  SOURCES session_recording_test.cpp
+  SOURCES session_recording_test.cpp recording_report_test.cpp
   LIBRARIES sim_session)
 
 if(NOT HAND_HTML_REPORT OR CMAKE_CROSSCOMPILING)
