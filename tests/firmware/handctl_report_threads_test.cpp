@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -108,12 +109,18 @@ TEST(HandctlReportThreads, SamplesTheRunningLoopAndWritesThePage) {
                                        {"stage1_evals", 10},
                                        {"stage2_closings", 5},
                                        {"stage2_accepted", 2}}}};
+  // HAND_HANDCTL_HTML: where to keep the page (the browser tests open it).
+  const char* keep = std::getenv("HAND_HANDCTL_HTML");
   const std::string path =
-      (std::filesystem::temp_directory_path() / "handctl_report_threads_test.html").string();
+      keep != nullptr
+          ? std::string(keep)
+          : (std::filesystem::temp_directory_path() / "handctl_report_threads_test.html").string();
   report.write(path, hand, object, "test.yaml", run_report);
   std::stringstream page;
   page << std::ifstream(path).rdbuf();
-  std::filesystem::remove(path);
+  if (keep == nullptr) {
+    std::filesystem::remove(path);
+  }
   // (Not std::regex: libstdc++'s recursion overflows the stack on a page.)
   const std::string text = page.str();
   const std::string open = R"(<script id="session-data" type="application/json">)";

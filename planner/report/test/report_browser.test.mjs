@@ -6,7 +6,9 @@
 // Screenshots at three moments go to the output folder.
 //   environment: HAND_REPORT_HTML (the default session's report),
 //   HAND_REPORT_JSON (its --report), HAND_REPORT_OUT (screenshots and the
-//   damaged copies), CHROMIUM (default /usr/bin/chromium)
+//   damaged copies), HAND_PLAN_HTML and HAND_PLAN_JSON (a plan's report and
+//   --json), HAND_HANDCTL_HTML (a handctl run's report), CHROMIUM (default
+//   /usr/bin/chromium)
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -264,5 +266,34 @@ test('the plan report shows each solution the planner printed, at its link poses
   });
   await page.evaluate((last) => window.handReport.setFrame(last), printed.solutions.length - 1);
   await (await page.$('#scene')).screenshot({ path: join(outDir, 'plan_last_solution.png') });
+  await page.close();
+});
+
+const handctlHtml = process.env.HAND_HANDCTL_HTML;
+
+// handctl run --html's page (written by handctl_report_threads_tests from a
+// ControllerSession that ran on real threads): the same page, titled as a
+// handctl run, with the plots it has and the bus load said to be missing.
+test("handctl's run report loads, titled as a handctl run, and says it has no bus load", async () => {
+  assert.ok(handctlHtml && existsSync(handctlHtml), `HAND_HANDCTL_HTML (${handctlHtml}) is not a file`);
+  const { page, errors, requests } = await open(handctlHtml);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(requests, []);
+  const embedded = JSON.parse(readFileSync(handctlHtml, 'utf8')
+    .match(/<script id="session-data" type="application\/json">([\s\S]*?)<\/script>/)[1]);
+  const shown = await page.evaluate(() => ({
+    title: document.getElementById('title').textContent,
+    summary: document.getElementById('summary').textContent,
+    frames: window.handReport.frames,
+    plots: window.handReport.plots.map((p) => p.title),
+    variance: window.handReport.canvasVariance(),
+  }));
+  assert.match(shown.title, /^handctl run test\.yaml: barrett hand, mug, hardware, best effort$/);
+  assert.equal(shown.summary, embedded.summary.text);
+  assert.equal(shown.frames, embedded.replay.t.length);
+  assert.ok(shown.variance > 50, `the canvas is blank (grey variance ${shown.variance})`);
+  assert.ok(shown.plots.includes('CAN bus load (fraction of 1 Mbit/s): not recorded in this run'),
+    `plots: ${shown.plots.join(' | ')}`);
+  await page.screenshot({ path: join(outDir, 'handctl_report_page.png'), fullPage: true });
   await page.close();
 });

@@ -111,7 +111,11 @@ export function makePlots(parent, data, getTime, onPick) {
   });
   timed('planner: closings per second (over the last 1 s)', [line('closings/s', kColours[3])],
     [p.closings_per_s]);
-  timed('CAN bus load (fraction of 1 Mbit/s)', [line('load', kColours[4])], [p.can_load]);
+  // handctl records no bus traffic (its CAN counters are the RT thread's);
+  // nor do the hands without a CAN model: say so rather than draw nothing.
+  const noCan = p.can_load.every((v) => v === null);
+  timed(`CAN bus load (fraction of 1 Mbit/s)${noCan ? ': not recorded in this run' : ''}`,
+    [line('load', kColours[4])], [p.can_load]);
 
   const lockstep = data.session.mode === 'lockstep';
   for (const [name, title] of [
