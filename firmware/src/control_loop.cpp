@@ -239,7 +239,9 @@ void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
       const std::span<const double> setpoint =
           envelope_.apply({command.targets_rad.data(), envelope_.dof_count()});
       status = ports_.actuator.set_position_targets(setpoint);
-      std::copy(setpoint.begin(), setpoint.end(), telemetry_.setpoint_rad.begin());
+      if (status == hal::Status::ok || status == hal::Status::would_block) {
+        std::copy(setpoint.begin(), setpoint.end(), telemetry_.setpoint_rad.begin());
+      }
       break;
     }
     case HandCommandKind::close:

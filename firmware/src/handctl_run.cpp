@@ -43,6 +43,22 @@ namespace {
 
 std::atomic<bool> g_stop_requested{false};
 
+// The empty file check_page_path() created for --html: removed on every
+// return that wrote no page (a failed bring-up, a refused arm, a page that
+// could not be written), so no blank page is left behind.
+struct PagePlaceholder {
+  std::string path;  // empty: nothing created
+  bool written = false;
+  PagePlaceholder() = default;
+  PagePlaceholder(const PagePlaceholder&) = delete;
+  PagePlaceholder& operator=(const PagePlaceholder&) = delete;
+  ~PagePlaceholder() {
+    if (!written && !path.empty()) {
+      std::remove(path.c_str());
+    }
+  }
+};
+
 // How often the control thread looks for a stop request.
 constexpr std::chrono::milliseconds kStopPollPeriod{50};
 
@@ -271,7 +287,8 @@ int write_report(ControllerReport controller, const RunOptions& options,
     try {
       html->write(options.html_path, planner.hand(), planner.object(), options.config_path, report);
     } catch (const std::exception& error) {
-      std::fprintf(stderr, "handctl run: cannot write the HTML report: %s\n", error.what());
+      std::fprintf(stderr, "handctl run: %s: cannot write the HTML report: %s\n",
+                   options.html_path.c_str(), error.what());
       return 1;
     }
     std::printf("handctl run: HTML report written to %s\n", options.html_path.c_str());
@@ -298,14 +315,19 @@ int handctl_run(std::span<const std::string_view> arguments,
     return 2;
   }
   std::optional<HandctlReport> html;
+  PagePlaceholder placeholder;
   if (!options.html_path.empty()) {
     try {
-      planner::report::check_page_path(options.html_path);
+      if (planner::report::check_page_path(options.html_path)) {
+        placeholder.path = options.html_path;
+      }
     } catch (const std::invalid_argument& error) {
       std::fprintf(stderr, "handctl run: --html: %s\n", error.what());
       return 2;
     }
-    html.emplace(options.duration_s);  // its samples allocated now, before arming
+    // Always as a run of unknown length (20 ms, thinned when full):
+    // --duration-s is often only an upper bound. Allocated now, before arming.
+    html.emplace(0.0);
   }
 
   drivers::PosixClock clock;
@@ -373,8 +395,10 @@ int handctl_run(std::span<const std::string_view> arguments,
   assembly->lifecycle().shut_down(clock.now_ns());
   logger.stop();  // everything logged so far is written; transitions are complete
   munlockall();
-  return write_report(std::move(at_stop), options, rt_report, transitions, logger, armed_s,
-                      html_report, planner);
+  const int exit_code = write_report(std::move(at_stop), options, rt_report, transitions, logger,
+                                     armed_s, html_report, planner);
+  placeholder.written = exit_code == 0 && html_report != nullptr;
+  return exit_code;
 }
 
 }  // namespace firmware

@@ -7,6 +7,7 @@
 // tests draw the same page from handsim). Runs under ThreadSanitizer
 // (label threads): the sampler reads only the boxes, never RT state.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -111,10 +112,9 @@ TEST(HandctlReportThreads, SamplesTheRunningLoopAndWritesThePage) {
                                        {"stage2_accepted", 2}}}};
   // HAND_HANDCTL_HTML: where to keep the page (the browser tests open it).
   const char* keep = std::getenv("HAND_HANDCTL_HTML");
-  const std::string path =
-      keep != nullptr
-          ? std::string(keep)
-          : (std::filesystem::temp_directory_path() / "handctl_report_threads_test.html").string();
+  const std::string path = keep != nullptr ? std::string(keep)
+                                           : testing::TempDir() + "handctl_report_threads_test_" +
+                                                 std::to_string(::getpid()) + ".html";
   report.write(path, hand, object, "test.yaml", run_report);
   std::stringstream page;
   page << std::ifstream(path).rdbuf();

@@ -70,12 +70,16 @@ TEST(HandctlRun, BadConfigurationNamesTheFileAndKey) {
             std::string::npos);
 }
 
-TEST(HandctlRun, MissingCanInterfaceIsADeviceErrorNamingTheKey) {
+// The shipped configuration with a CAN interface no machine has.
+std::string config_without_can() {
   const std::string config_path = testing::TempDir() + "/handctl_no_can.yaml";
   {
     std::string text;
     std::FILE* in = std::fopen(kShippedConfig.c_str(), "r");
-    ASSERT_NE(in, nullptr);
+    if (in == nullptr) {
+      ADD_FAILURE() << "cannot read " << kShippedConfig;
+      return config_path;
+    }
     std::array<char, 4096> buffer{};
     std::size_t read = 0;
     while ((read = std::fread(buffer.data(), 1, buffer.size(), in)) > 0) {
@@ -84,14 +88,49 @@ TEST(HandctlRun, MissingCanInterfaceIsADeviceErrorNamingTheKey) {
     std::fclose(in);
     text.replace(text.find("interface: can0"), 15, "interface: nocan7");
     std::FILE* out = std::fopen(config_path.c_str(), "w");
-    ASSERT_NE(out, nullptr);
+    if (out == nullptr) {
+      ADD_FAILURE() << "cannot write " << config_path;
+      return config_path;
+    }
     std::fwrite(text.data(), 1, text.size(), out);
     std::fclose(out);
   }
+  return config_path;
+}
+
+TEST(HandctlRun, MissingCanInterfaceIsADeviceErrorNamingTheKey) {
+  const std::string config_path = config_without_can();
   testing::internal::CaptureStderr();
   EXPECT_EQ(run({"--config", config_path, "--best-effort"}), 1);
   const std::string message = testing::internal::GetCapturedStderr();
   EXPECT_NE(message.find("CAN interface 'nocan7' (can.interface)"), std::string::npos) << message;
+}
+
+// --html creates its file first; a run that writes no page removes it
+// again, and leaves a file that was there before alone.
+TEST(HandctlRun, ARunThatWritesNoPageLeavesNoEmptyHtmlFile) {
+  const std::string config_path = config_without_can();
+  const std::string created = testing::TempDir() + "/handctl_no_page.html";
+  std::remove(created.c_str());
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", config_path, "--best-effort", "--html", created}), 1);
+  (void)testing::internal::GetCapturedStderr();
+  EXPECT_EQ(std::fopen(created.c_str(), "r"), nullptr) << created << " was left behind";
+
+  const std::string existing = testing::TempDir() + "/handctl_old_page.html";
+  std::FILE* old = std::fopen(existing.c_str(), "w");
+  ASSERT_NE(old, nullptr);
+  std::fputs("an older report", old);
+  std::fclose(old);
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(run({"--config", config_path, "--best-effort", "--html", existing}), 1);
+  (void)testing::internal::GetCapturedStderr();
+  std::FILE* kept = std::fopen(existing.c_str(), "r");
+  ASSERT_NE(kept, nullptr) << existing << " was removed";
+  std::array<char, 32> text{};
+  EXPECT_EQ(std::fread(text.data(), 1, text.size(), kept), 15U);
+  std::fclose(kept);
+  std::remove(existing.c_str());
 }
 
 }  // namespace

@@ -441,27 +441,35 @@ def check_html_report(log_dir, report):
     check(data["summary"]["report"] == report, "its summary is the JSON report handctl wrote")
     t, states = data["replay"]["t"], data["replay"]["state"]
     duration = report["duration_s"]
+    # A frame every 20 ms from the first with a tracker pose and motor
+    # feedback (handctl records a run as one of unknown length).
     check(
-        len(t) >= 0.5 * duration / 0.025 and len(t) == len(states),
+        0.9 * duration / 0.02 <= len(t) <= duration / 0.02 + 2 and len(t) == len(states)
+        and t[-1] - t[0] >= 0.9 * duration,
         f"{len(t)} frames over {t[-1] - t[0]:.1f} s of the {duration:.1f} s armed",
     )
     names = [data["states"][s] for s in states]
     shown = [name for i, name in enumerate(names) if i == 0 or names[i - 1] != name]
+    expected = ["approach", "preshape", "closing", "holding", "fault"]
+    firsts = sorted(expected, key=lambda s: shown.index(s) if s in shown else len(shown))
     check(
-        [s for s in ["approach", "preshape", "closing", "holding", "fault"] if s in shown]
-        == ["approach", "preshape", "closing", "holding", "fault"],
-        f"the timeline shows approach, pre-shape, closing, holding and the fault: {shown[:12]}",
+        all(s in shown for s in expected) and firsts == expected,
+        f"the timeline shows approach, pre-shape, closing, holding and the fault, in that order: {shown[:12]}",
     )
     measured = data["plots"]["dofs_measured_rad"]
     setpoints = data["plots"]["dofs_setpoint_rad"]
     moved = [max(v for v in dof if v is not None) - min(v for v in dof if v is not None) for dof in measured]
     check(max(moved) > 0.3, f"the measured DOFs moved (range {', '.join(f'{m:.2f}' for m in moved)} rad)")
     sent = sum(1 for dof in setpoints for v in dof if v is not None)
-    check(sent > 0, f"{sent} position setpoints recorded (none while closing or holding)")
+    on_its_own = [i for i, name in enumerate(names) if name in ("closing", "holding", "fault")]
+    check(
+        sent > 0 and all(dof[i] is None for dof in setpoints for i in on_its_own),
+        f"{sent} position setpoints recorded, none in the {len(on_its_own)} frames closing, holding or in fault",
+    )
     ghosts = sum(1 for g in data["replay"]["ghosts"] if g)
     check(len(data["solutions"]) >= 1 and ghosts > 0, f"{len(data['solutions'])} planner solutions, shown in {ghosts} frames")
-    contacts = data.get("grasp", {}).get("contacts")
-    check(contacts is not None, f"the executed grasp (first hold): {len(contacts or [])} contacts as the planner's model sees it")
+    contacts = data.get("grasp", {}).get("contacts") or []
+    check(len(contacts) >= 1, f"the executed grasp (first hold): {len(contacts)} contacts as the planner's model sees it")
     wake = data["histograms"]["wake_latency"]
     cycles = report["rt"]["cycles"]
     check(

@@ -23,8 +23,8 @@ namespace firmware {
 
 class HandctlReport {
  public:
-  // duration_s: --duration-s, 0 for a run until a signal (the recording
-  // then thins itself, firmware/session_recording.hpp).
+  // duration_s: the run's planned length, 0 when not known (handctl passes
+  // 0: its --duration-s is often only an upper bound), as SessionRecording.
   explicit HandctlReport(double duration_s);
 
   double period_s() const noexcept { return recording_.period_s(); }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 
 #include "planner/report/report_page.hpp"
@@ -105,17 +106,19 @@ json contact_json(const planner::Vector3& position_m, const planner::Vector3& no
       {"link", link}};
 }
 
-void check_page_path(const std::string& path) {
+bool check_page_path(const std::string& path) {
   if (report_page_template().empty()) {
     throw std::invalid_argument(path +
                                 ": this build has no HTML report page (built with "
                                 "HAND_HTML_REPORT=OFF)");
   }
+  const bool existed = std::filesystem::exists(path);
   std::FILE* file = std::fopen(path.c_str(), "ab");  // creates it, keeps what is there
   if (file == nullptr) {
     throw std::invalid_argument(path + ": cannot write the HTML report here");
   }
   std::fclose(file);
+  return !existed;
 }
 
 void write_page(const std::string& path, const json& data) {

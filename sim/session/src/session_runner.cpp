@@ -180,10 +180,11 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
                   assembly_.lifecycle().state(), view.selected);
   }
   if (recording_ && now_ns >= next_record_ns_) {
-    next_record_ns_ += to_ns(recording_->period_s());
     recording_->sample(to_s(now_ns - kArmTimeNs), user_.X_ObjectHand(), hand_now, rig_.setpoints(),
                        telemetry_, assembly_.lifecycle().state(), snapshot_seen_,
                        planner_.counters().pipeline.stage2_closings, rig_.can_bits());
+    // After sample(): a full recording thins itself and doubles its period.
+    next_record_ns_ += to_ns(recording_->period_s());
   }
   if (options_.progress && now_ns >= next_progress_ns_) {
     next_progress_ns_ += kNsPerS;

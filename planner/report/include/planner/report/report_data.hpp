@@ -54,7 +54,9 @@ nlohmann::json contact_json(const planner::Vector3& position_m, const planner::V
 // Before a session: throws std::invalid_argument naming the file when this
 // build has no report page (HAND_HTML_REPORT=OFF) or the file cannot be
 // created, so a long session never runs for a report it cannot write.
-void check_page_path(const std::string& path);
+// True when it created the file (it did not exist): a caller that then
+// writes no page removes it, so no empty page is left behind.
+bool check_page_path(const std::string& path);
 
 // Writes the page with data in it. Throws std::runtime_error naming the
 // file when it cannot be written, or when this build has no report page
