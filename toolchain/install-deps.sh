@@ -43,7 +43,7 @@ if ! command -v npm >/dev/null; then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends npm >/dev/null
 fi
 
-# The HTML report's web packages (sim/report: three.js, uPlot, esbuild,
+# The HTML report's web packages (planner/report: three.js, uPlot, esbuild,
 # puppeteer-core), exactly as package-lock.json pins them; again only when
 # the lock file changed since the last install.
 report_dir=$(dirname "$0")/../planner/report

@@ -1,7 +1,8 @@
-// Reads and checks the data the C++ writers put into the page: handsim's
-// session report (kind "session", sim/session/src/html_report.cpp) and
-// grasp-tool's plan report (kind "plan", planner/tool/plan_report.cpp); the
-// formats are described in sim/html_report.hpp and plan_report.hpp. A
+// Reads and checks the data the C++ writers put into the page: the session
+// reports of handsim and handctl (kind "session", sim/session/src/html_report.cpp
+// and firmware/src/handctl_report.cpp) and grasp-tool's plan report (kind
+// "plan", planner/tool/plan_report.cpp); the formats are described in
+// firmware/recording_report.hpp and plan_report.hpp. A
 // truncated or corrupted file gives a ReportDataError that names what is
 // wrong, which the page shows instead of a blank report.
 export const kFormat = 'hand-report';

@@ -1,4 +1,4 @@
-// The HTML report of a handsim session; see sim/html_report.hpp.
+// The HTML report of a handsim session; see html_report.hpp.
 #include "html_report.hpp"
 
 #include <nlohmann/json.hpp>
