@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <limits>
 
 #include "firmware/recording_report.hpp"
 #include "planner/core/pose.hpp"
@@ -17,9 +16,7 @@ HandPosture posture_of(std::uint32_t dof_count, const std::array<double, kMaxHan
   HandPosture posture;
   posture.dof_count = std::min<std::size_t>(dof_count, kMaxHandDofs);
   std::copy_n(rad.begin(), posture.dof_count, posture.dofs_rad.begin());
-  // Not known from the motors: drawn engaged.
-  posture.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
-  return posture;
+  return posture;  // breakaway not known from the motors: left engaged, the default
 }
 
 std::string number_text(const nlohmann::json& value, const char* format, double scale = 1.0) {
@@ -33,7 +30,9 @@ std::string number_text(const nlohmann::json& value, const char* format, double 
 
 }  // namespace
 
-HandctlReport::HandctlReport(double duration_s) : recording_(duration_s) {}
+// As a run of unknown length (20 ms, thinned when full): handctl's
+// --duration-s is often only an upper bound, not the run's length.
+HandctlReport::HandctlReport() : recording_(0.0) {}
 
 void HandctlReport::sample(double t_s, ControllerSession& session,
                            std::uint64_t stage2_closings) noexcept {

@@ -325,9 +325,7 @@ int handctl_run(std::span<const std::string_view> arguments,
       std::fprintf(stderr, "handctl run: --html: %s\n", error.what());
       return 2;
     }
-    // Always as a run of unknown length (20 ms, thinned when full):
-    // --duration-s is often only an upper bound. Allocated now, before arming.
-    html.emplace(0.0);
+    html.emplace();  // its samples allocated now, before arming
   }
 
   drivers::PosixClock clock;

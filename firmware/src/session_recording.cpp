@@ -106,8 +106,7 @@ std::int32_t SessionRecording::solution_index(
   HandPosture pregrasp;
   pregrasp.dof_count = std::min<std::size_t>(solution.dof_count, pregrasp.dofs_rad.size());
   std::copy_n(solution.pregrasp_dofs_rad.begin(), pregrasp.dof_count, pregrasp.dofs_rad.begin());
-  // A pre-shape is open: nothing has broken away.
-  pregrasp.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
+  // A pre-shape is open: nothing has broken away (HandPosture's default).
   recorded.pregrasp = CompactHand::of(planner::from_row_major(solution.X_ObjectHand), pregrasp);
   return static_cast<std::int32_t>(solution_count_++);
 }

@@ -39,7 +39,7 @@ using firmware_test::StillWristTracker;
 TEST(HandctlReportThreads, SamplesTheRunningLoopAndWritesThePage) {
   auto rig = std::make_unique<firmware_test::SessionOnDoubles>(sample_at(0.2, 0.0, 0.05));
   auto& [config, clock, log, lifecycle, tracker, commands, actuator, planner, session] = *rig;
-  firmware::HandctlReport report(0.0);  // a run of unknown length
+  firmware::HandctlReport report;  // a run of unknown length
   firmware::RtSetupReport setup;
   ASSERT_TRUE(session.arm(/*best_effort=*/true, setup));
 

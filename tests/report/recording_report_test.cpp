@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <limits>
 #include <memory>
 
 #include "planner/models/hand_loader.hpp"
@@ -21,7 +19,6 @@ TEST(RecordingReport, HoldsEveryFrameAndTheExecutedGraspWithoutOdeSetUpByTheCall
   auto recording = std::make_unique<firmware::SessionRecording>(1.0);
   firmware::HandPosture open;
   open.dof_count = hand.dof_count();
-  open.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
   firmware::HandPosture closed = open;
   for (std::size_t d = 1; d < closed.dof_count; ++d) {
     closed.dofs_rad[d] = 1.2;  // the fingers closed about the palm's axis

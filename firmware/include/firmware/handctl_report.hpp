@@ -23,9 +23,8 @@ namespace firmware {
 
 class HandctlReport {
  public:
-  // duration_s: the run's planned length, 0 when not known (handctl passes
-  // 0: its --duration-s is often only an upper bound), as SessionRecording.
-  explicit HandctlReport(double duration_s);
+  // Samples allocated now (before arming), for a run of unknown length.
+  HandctlReport();
 
   double period_s() const noexcept { return recording_.period_s(); }
   const SessionRecording& recording() const noexcept { return recording_; }

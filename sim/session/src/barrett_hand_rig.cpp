@@ -124,7 +124,6 @@ class BarrettHandRig final : public SimulatedHandRig, private SteppedDevice {
     for (std::size_t finger = 0; finger < 3; ++finger) {
       setpoints.dofs_rad[finger + 1] = emulator_.target_angle_rad(finger);
     }
-    setpoints.breakaway_at_rad.fill(std::nan(""));
     return setpoints;
   }
   std::uint64_t can_bits() const noexcept override { return host_bus_.bits(); }

@@ -46,9 +46,7 @@ class MotorHandRig final : public SimulatedHandRig {
     const std::span<const double> dofs = motors_.dofs_rad();
     posture.dof_count = dofs.size();
     std::copy(dofs.begin(), dofs.end(), posture.dofs_rad.begin());
-    // Rigid DOFs: nothing breaks away.
-    posture.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
-    return posture;
+    return posture;  // rigid DOFs: nothing breaks away (the default)
   }
 
   HandPosture setpoints() const noexcept override {
@@ -60,7 +58,6 @@ class MotorHandRig final : public SimulatedHandRig {
                                     ? command.targets_rad[dof]
                                     : std::numeric_limits<double>::quiet_NaN();
     }
-    setpoints.breakaway_at_rad.fill(std::numeric_limits<double>::quiet_NaN());
     return setpoints;
   }
 
