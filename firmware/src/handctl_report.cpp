@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 #include "firmware/recording_report.hpp"
 #include "planner/core/pose.hpp"
@@ -84,7 +85,12 @@ std::string handctl_summary_text(const nlohmann::json& report) {
 void HandctlReport::write(const std::string& path, const planner::models::HandModel& hand,
                           const planner::models::ObjectModel& object,
                           const std::string& config_path, const nlohmann::json& report) const {
-  nlohmann::json data = recording_report_json(recording_, hand, object, false);
+  nlohmann::json data;
+  try {
+    data = recording_report_json(recording_, hand, object, false);
+  } catch (const std::runtime_error& error) {
+    throw std::runtime_error(path + ": " + error.what());  // write_page's errors name it too
+  }
   data["kind"] = "session";
   data["session"] = {
       {"program", "handctl"},

@@ -287,8 +287,7 @@ int write_report(ControllerReport controller, const RunOptions& options,
     try {
       html->write(options.html_path, planner.hand(), planner.object(), options.config_path, report);
     } catch (const std::exception& error) {
-      std::fprintf(stderr, "handctl run: %s: cannot write the HTML report: %s\n",
-                   options.html_path.c_str(), error.what());
+      std::fprintf(stderr, "handctl run: cannot write the HTML report: %s\n", error.what());
       return 1;
     }
     std::printf("handctl run: HTML report written to %s\n", options.html_path.c_str());

@@ -46,6 +46,10 @@ std::string script_safe(const std::string& text) {
   return out;
 }
 
+std::string no_page(const std::string& path) {
+  return path + ": this build has no HTML report page (built with HAND_HTML_REPORT=OFF)";
+}
+
 }  // namespace
 
 double rounded(double value, double step) {
@@ -108,9 +112,7 @@ json contact_json(const planner::Vector3& position_m, const planner::Vector3& no
 
 bool check_page_path(const std::string& path) {
   if (report_page_template().empty()) {
-    throw std::invalid_argument(path +
-                                ": this build has no HTML report page (built with "
-                                "HAND_HTML_REPORT=OFF)");
+    throw std::invalid_argument(no_page(path));
   }
   const bool existed = std::filesystem::exists(path);
   std::FILE* file = std::fopen(path.c_str(), "ab");  // creates it, keeps what is there
@@ -125,9 +127,7 @@ void write_page(const std::string& path, const json& data) {
   const std::string_view page = report_page_template();
   const std::size_t at = page.find(kSessionDataPlaceholder);
   if (page.empty() || at == std::string_view::npos) {
-    throw std::runtime_error(path +
-                             ": this build has no HTML report page (built with "
-                             "HAND_HTML_REPORT=OFF)");
+    throw std::runtime_error(no_page(path));
   }
   const std::string text = script_safe(data.dump());
   std::FILE* file = std::fopen(path.c_str(), "wb");
