@@ -19,6 +19,19 @@ option(HAND_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(HAND_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 set(HAND_SANITIZERS "" CACHE STRING "Sanitizers to enable, e.g. address,undefined or thread")
 
+# Unity builds (sources of a target compiled in batches) for the builds CI
+# makes only to test: the sanitizer, fuzz and cross presets. They parse the
+# common headers (Eigen, GoogleTest, the standard library: about 2 s of each
+# file's 3-5 s) once per batch instead of once per file. The host preset keeps
+# one file per compile, so every file still compiles on its own and
+# clang-tidy reads a per-file compile database. Names at namespace scope must
+# therefore be unique within a target, anonymous namespaces included.
+option(HAND_UNITY_BUILD "Compile each target's sources in unity batches (CI's test-only builds)" OFF)
+if(HAND_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 12)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})

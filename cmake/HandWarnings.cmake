@@ -5,6 +5,12 @@ target_compile_options(hand_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference
   -Wimplicit-fallthrough)
+# In a unity batch, a class of one file with a member of another file's
+# anonymous-namespace type is one translation unit, so GCC's ODR warning for
+# headers does not apply.
+if(HAND_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(hand_warnings INTERFACE -Wno-subobject-linkage)
+endif()
 if(HAND_WARNINGS_AS_ERRORS)
   target_compile_options(hand_warnings INTERFACE -Werror)
 endif()

@@ -62,7 +62,9 @@ struct PagePlaceholder {
 // How often the control thread looks for a stop request.
 constexpr std::chrono::milliseconds kStopPollPeriod{50};
 
-extern "C" void on_stop_signal(int /*signal*/) {
+// (A C-linkage name is one name program-wide, anonymous namespace or not:
+// handsim-pucks has its own handler under another name.)
+extern "C" void on_handctl_stop_signal(int /*signal*/) {
   g_stop_requested.store(true);
 }
 
@@ -373,8 +375,8 @@ int handctl_run(std::span<const std::string_view> arguments,
     return 1;
   }
   g_stop_requested.store(false);
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_handctl_stop_signal);
+  std::signal(SIGTERM, on_handctl_stop_signal);
   if (!arm_or_refuse(*assembly, options, rt_report, clock)) {
     return 1;
   }

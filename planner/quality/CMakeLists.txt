@@ -14,3 +14,6 @@ target_include_directories(planner_quality PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(planner_quality
   PUBLIC planner_core Eigen3::Eigen
   PRIVATE Qhull::qhull_r nlohmann_json::nlohmann_json hand_warnings)
+# Compiled alone in unity builds too: batched with the Eigen-heavy sources,
+# GCC's inlining of nlohmann::json gives a false -Wnull-dereference.
+set_source_files_properties(src/contacts_json.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

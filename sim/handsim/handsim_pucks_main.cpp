@@ -47,7 +47,7 @@ std::atomic<bool> g_stop_requested{false};
 // firmware is armed, however long its bring-up took on a slow guest.
 std::atomic<bool> g_silence_requested{false};
 
-extern "C" void on_stop_signal(int /*signal*/) {
+extern "C" void on_pucks_stop_signal(int /*signal*/) {
   g_stop_requested.store(true);
 }
 
@@ -377,8 +377,8 @@ int main(int argc, char** argv) {
   std::printf("handsim-pucks: BH8-282 pucks 11..14 on %s\n", options.can_interface.c_str());
   std::fflush(stdout);
 
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  std::signal(SIGINT, on_pucks_stop_signal);
+  std::signal(SIGTERM, on_pucks_stop_signal);
   std::signal(SIGUSR1, on_silence_signal);
   run_loop(options, clock, start_ns, hand, tracker, scenario.get());
   print_counters(hand, tracker);

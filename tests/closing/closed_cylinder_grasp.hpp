@@ -39,7 +39,12 @@ struct ClosedCylinderGrasp {
   }
 
   planner::closing::LiftTestResult lift(const planner::closing::LiftTestConfig& config = {}) const {
-    planner::closing::LiftTest test(rig.hand, rig.object, config);
+    return lift_with(rig.hand, config);
+  }
+  // The same grasp lifted by another model of the hand (another finger drive).
+  planner::closing::LiftTestResult lift_with(const planner::models::HandModel& hand,
+                                             const planner::closing::LiftTestConfig& config) const {
+    planner::closing::LiftTest test(hand, rig.object, config);
     return test.run(X_ObjectHand, dofs, breakaway_at);
   }
 
@@ -47,6 +52,12 @@ struct ClosedCylinderGrasp {
   Pose X_ObjectHand = Pose::Identity();
   std::vector<double> dofs;
   std::vector<double> breakaway_at;
+};
+
+// The enveloping grasp of hand_closer_test: palm 25 mm from a 35 mm
+// cylinder, approach to contact, every finger closed onto the surface.
+struct EnvelopingGrasp : ClosedCylinderGrasp {
+  EnvelopingGrasp() : ClosedCylinderGrasp(0.15, 0.025, true) {}
 };
 
 }  // namespace closing_test

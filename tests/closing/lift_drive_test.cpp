@@ -20,15 +20,6 @@ using planner::models::FingerDrive;
 using planner::models::HandDescription;
 using planner::models::HandModel;
 
-// The enveloping grasp of lift_test_test.
-struct EnvelopingGrasp : ClosedCylinderGrasp {
-  EnvelopingGrasp() : ClosedCylinderGrasp(0.15, 0.025, true) {}
-
-  LiftTestResult lift_with(const HandModel& hand, const LiftTestConfig& config) const {
-    return LiftTest(hand, rig.object, config).run(X_ObjectHand, dofs, breakaway_at);
-  }
-};
-
 // The Barrett with another finger drive.
 HandModel barrett_with_drive(const HandModel& barrett, FingerDrive::Type type, double torque_nm) {
   HandDescription description = barrett.description();

@@ -27,12 +27,6 @@ using planner::models::make_object;
 constexpr double kOpen[4] = {0.0, 0.0, 0.0, 0.0};
 constexpr double kRadius_m = kLiftCylinderRadius_m;
 
-// The enveloping grasp of hand_closer_test: palm 25 mm from a 35 mm
-// cylinder, approach to contact, every finger closed onto the surface.
-struct EnvelopingGrasp : ClosedCylinderGrasp {
-  EnvelopingGrasp() : ClosedCylinderGrasp(0.15, 0.025, true) {}
-};
-
 TEST(LiftTest, EnvelopingCylinderGraspHoldsInAllSixDirections) {
   const EnvelopingGrasp grasp;
   ASSERT_TRUE(grasp.rig.check->result().accepted);

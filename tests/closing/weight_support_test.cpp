@@ -22,14 +22,14 @@ using planner::Vector3;
 using planner::closing::ContactRecord;
 using planner::closing::WeightSupport;
 
-struct Scene {
+struct MidPostureOnCube {
   planner::models::HandModel hand = planner::models::load_hand("barrett");
   planner::models::ObjectModel object =
       planner::models::make_object("cube", planner::models::make_box(Vector3(0.06, 0.06, 0.06)));
   std::vector<Pose> X_ObjectLink;
   int finger_link = -1;
 
-  Scene() {
+  MidPostureOnCube() {
     std::vector<double> dofs(hand.dof_count());
     for (std::size_t i = 0; i < dofs.size(); ++i) {
       dofs[i] = 0.5 * (hand.dofs()[i].lower + hand.dofs()[i].upper);
@@ -91,7 +91,7 @@ struct Scene {
 };
 
 TEST(WeightSupport, AFrictionlessFingerContactHoldsUpToItsTorqueLimitOverItsLever) {
-  const Scene scene;
+  const MidPostureOnCube scene;
   const std::vector<ContactRecord> contacts = scene.cube_contacts(0.0);
   WeightSupport support(scene.hand, scene.object, 16);
   const double expected = scene.finger_force_limit_n(contacts.back()) / support.object_weight_n();
@@ -106,13 +106,13 @@ TEST(WeightSupport, AFrictionlessFingerContactHoldsUpToItsTorqueLimitOverItsLeve
 TEST(WeightSupport, PalmContactsWithFrictionCarryAnyLoad) {
   // Opposed palm contacts squeeze as hard as needed, so their friction holds
   // the load the finger alone could not.
-  const Scene scene;
+  const MidPostureOnCube scene;
   WeightSupport support(scene.hand, scene.object, 16);
   EXPECT_EQ(support.margin(scene.cube_contacts(0.5), scene.X_ObjectLink, 64.0), 64.0);
 }
 
 TEST(WeightSupport, WithoutContactsNothingIsHeldAndAHeavierObjectIsHeldLess) {
-  Scene scene;
+  MidPostureOnCube scene;
   WeightSupport support(scene.hand, scene.object, 16);
   EXPECT_EQ(support.margin({}, scene.X_ObjectLink, 8.0), 0.0);
   const double light = support.margin(scene.cube_contacts(0.0), scene.X_ObjectLink, 64.0, 16);
@@ -123,7 +123,7 @@ TEST(WeightSupport, WithoutContactsNothingIsHeldAndAHeavierObjectIsHeldLess) {
 }
 
 TEST(WeightSupport, ChecksWithoutAllocating) {
-  const Scene scene;
+  const MidPostureOnCube scene;
   const std::vector<ContactRecord> contacts = scene.cube_contacts(0.3);
   WeightSupport support(scene.hand, scene.object, 16);
   const test_support::AllocationScope counter;

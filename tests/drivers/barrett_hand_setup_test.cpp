@@ -9,12 +9,13 @@
 #include "drivers/barrett/frame_codec.hpp"
 #include "drivers/barrett/hand_setup.hpp"
 #include "fake_devices.hpp"
+#include "test_support/test_time.hpp"
 
 namespace barrett = drivers::barrett;
 
 namespace {
 
-constexpr hal::TimeNs kMs = 1'000'000;
+using test_support::kMs;
 
 // A minimal puck answerer for these tests: property values per node, and
 // MODE going to 0 a given time after CMD=HI.

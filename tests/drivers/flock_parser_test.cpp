@@ -11,24 +11,25 @@
 #include "drivers/flock/record_parser.hpp"
 #include "flock_test_records.hpp"
 
-namespace flock = drivers::flock;
+namespace flock_driver = drivers::flock;
 
 namespace {
 
 constexpr std::int16_t kSentinel = 0x5A5A;
 
 struct Parsed {
-  std::vector<flock::RawRecord> records;
-  flock::ParserCounters counters;
+  std::vector<flock_driver::RawRecord> records;
+  flock_driver::ParserCounters counters;
   bool sentinel_intact = true;
 };
 
 // Parses bytes in chunks of chunk_size into an output with one slot more
 // than expected, pre-filled with a sentinel.
 Parsed parse(const std::vector<std::uint8_t>& bytes, std::size_t expected_records,
-             std::size_t chunk_size = 1000, flock::ParserConfig config = flock::ParserConfig{}) {
-  flock::RecordParser parser(config);
-  std::vector<flock::RawRecord> out(expected_records + 1);
+             std::size_t chunk_size = 1000,
+             flock_driver::ParserConfig config = flock_driver::ParserConfig{}) {
+  flock_driver::RecordParser parser(config);
+  std::vector<flock_driver::RawRecord> out(expected_records + 1);
   for (auto& record : out) {
     record.words.fill(kSentinel);
   }
@@ -36,9 +37,9 @@ Parsed parse(const std::vector<std::uint8_t>& bytes, std::size_t expected_record
   for (std::size_t offset = 0; offset < bytes.size(); offset += chunk_size) {
     const std::size_t length = std::min(chunk_size, bytes.size() - offset);
     std::size_t consumed = 0;
-    written += flock::parse_bytes(
+    written += flock_driver::parse_bytes(
         parser, std::span<const std::uint8_t>(bytes.data() + offset, length),
-        std::span<flock::RawRecord>(out.data() + written, out.size() - written), consumed);
+        std::span<flock_driver::RawRecord>(out.data() + written, out.size() - written), consumed);
     EXPECT_EQ(consumed, length);
   }
   Parsed parsed;
@@ -147,8 +148,8 @@ TEST(FlockParser, PositionMatrixRecordsAreTwentyFourBytes) {
   words[3] = 32764;
   words[7] = 32764;
   words[11] = 32764;
-  flock::ParserConfig config;
-  config.format = flock::RecordFormat::position_matrix;
+  flock_driver::ParserConfig config;
+  config.format = flock_driver::RecordFormat::position_matrix;
   const Parsed parsed = parse(test_flock::record_bytes(words), 1, 7, config);
   ASSERT_EQ(parsed.records.size(), 1u);
   EXPECT_EQ(parsed.records[0].word_count, 12u);
@@ -159,7 +160,7 @@ TEST(FlockParser, PositionMatrixRecordsAreTwentyFourBytes) {
 TEST(FlockParser, GroupModeCarriesTheBirdAddress) {
   std::vector<std::uint8_t> bytes = test_flock::record_bytes(sample_words(4));
   bytes.push_back(3);
-  flock::ParserConfig config;
+  flock_driver::ParserConfig config;
   config.group_mode = true;
   const Parsed parsed = parse(bytes, 1, 1000, config);
   ASSERT_EQ(parsed.records.size(), 1u);
@@ -171,42 +172,43 @@ TEST(FlockParser, StopsWhenTheOutputIsFullAndKeepsTheRestForLater) {
   for (int i = 0; i < 3; ++i) {
     append(bytes, test_flock::record_bytes(sample_words(static_cast<std::int16_t>(i * 4))));
   }
-  flock::RecordParser parser;
-  std::array<flock::RawRecord, 2> out{};
+  flock_driver::RecordParser parser;
+  std::array<flock_driver::RawRecord, 2> out{};
   std::size_t consumed = 0;
-  EXPECT_EQ(flock::parse_bytes(parser, bytes, out, consumed), 2u);
+  EXPECT_EQ(flock_driver::parse_bytes(parser, bytes, out, consumed), 2u);
   EXPECT_EQ(consumed, 24u);
-  EXPECT_EQ(flock::parse_bytes(parser, std::span(bytes).subspan(consumed), out, consumed), 1u);
+  EXPECT_EQ(flock_driver::parse_bytes(parser, std::span(bytes).subspan(consumed), out, consumed),
+            1u);
   EXPECT_EQ(out[0].words[0], 8);
 }
 
 TEST(FlockConversion, ScalesPositionByRangeAndAnglesToRadians) {
-  flock::RawRecord record;
-  record.format = flock::RecordFormat::position_angles;
+  flock_driver::RawRecord record;
+  record.format = flock_driver::RecordFormat::position_angles;
   record.word_count = 6;
   record.words = {16384, -16384, 0, 16384, 0, -32768};
-  flock::ConversionConfig config;
+  flock_driver::ConversionConfig config;
   config.range_in = 72.0;
-  const flock::TrackerPose pose = flock::to_pose(record, config);
+  const flock_driver::TrackerPose pose = flock_driver::to_pose(record, config);
   EXPECT_NEAR(pose.position_m[0], 36.0 * 0.0254, 1e-12);
   EXPECT_NEAR(pose.position_m[1], -36.0 * 0.0254, 1e-12);
   EXPECT_NEAR(pose.zyx_angles_rad[0], std::numbers::pi / 2, 1e-12);
   EXPECT_NEAR(pose.zyx_angles_rad[2], -std::numbers::pi, 1e-12);
   // Rz(90°) Rx(180°): x axis maps to y.
   EXPECT_NEAR(pose.rotation[3], 1.0, 1e-12);
-  const hal::WristSample sample = flock::to_wrist_sample(pose, 77);
+  const hal::WristSample sample = flock_driver::to_wrist_sample(pose, 77);
   EXPECT_EQ(sample.time_ns, 77);
   EXPECT_EQ(sample.position_m, pose.position_m);
 }
 
 TEST(FlockConversion, MatrixRecordsGiveTheSameAnglesBack) {
-  flock::RawRecord angles;
-  angles.format = flock::RecordFormat::position_angles;
+  flock_driver::RawRecord angles;
+  angles.format = flock_driver::RecordFormat::position_angles;
   angles.word_count = 6;
   angles.words = {0, 0, 0, 5000, -3000, 12000};
-  const flock::TrackerPose from_angles = flock::to_pose(angles, {});
-  flock::RawRecord matrix;
-  matrix.format = flock::RecordFormat::position_matrix;
+  const flock_driver::TrackerPose from_angles = flock_driver::to_pose(angles, {});
+  flock_driver::RawRecord matrix;
+  matrix.format = flock_driver::RecordFormat::position_matrix;
   matrix.word_count = 12;
   for (std::size_t i = 0; i < 9; ++i) {
     const std::size_t row = i % 3;
@@ -214,15 +216,15 @@ TEST(FlockConversion, MatrixRecordsGiveTheSameAnglesBack) {
     matrix.words[3 + i] =
         static_cast<std::int16_t>(std::lround(from_angles.rotation[row * 3 + column] * 32767.0));
   }
-  const flock::TrackerPose from_matrix = flock::to_pose(matrix, {});
+  const flock_driver::TrackerPose from_matrix = flock_driver::to_pose(matrix, {});
   for (std::size_t axis = 0; axis < 3; ++axis) {
     EXPECT_NEAR(from_matrix.zyx_angles_rad[axis], from_angles.zyx_angles_rad[axis], 1e-3);
   }
 }
 
 TEST(FlockConversion, OnlyTheThreeFlockRangesAreValid) {
-  EXPECT_TRUE(flock::is_valid_range_in(36));
-  EXPECT_TRUE(flock::is_valid_range_in(72));
-  EXPECT_TRUE(flock::is_valid_range_in(144));
-  EXPECT_FALSE(flock::is_valid_range_in(48));
+  EXPECT_TRUE(flock_driver::is_valid_range_in(36));
+  EXPECT_TRUE(flock_driver::is_valid_range_in(72));
+  EXPECT_TRUE(flock_driver::is_valid_range_in(144));
+  EXPECT_FALSE(flock_driver::is_valid_range_in(48));
 }

@@ -11,7 +11,7 @@
 #include "flock_test_records.hpp"
 #include "test_support/allocation_counter.hpp"
 
-namespace flock = drivers::flock;
+namespace flock_driver = drivers::flock;
 
 namespace {
 
@@ -66,11 +66,11 @@ class FakeSerialPort final : public hal::SerialPort {
 TEST(FlockTracker, StartResetsThroughRtsThenSetsScalingFormatAndStream) {
   test_fakes::SteppedClock clock;
   FakeSerialPort port(clock);
-  flock::TrackerConfig config;
+  flock_driver::TrackerConfig config;
   config.conversion.range_in = 72.0;
-  config.format = flock::RecordFormat::position_matrix;
+  config.format = flock_driver::RecordFormat::position_matrix;
   config.auto_configure_birds = 1;
-  flock::FlockTracker tracker(port, clock, config);
+  flock_driver::FlockTracker tracker(port, clock, config);
   const hal::TimeNs start_ns = clock.now_ns();
   ASSERT_EQ(tracker.start(), hal::Status::ok);
   EXPECT_EQ(port.config_.baud, 38400u);
@@ -88,9 +88,9 @@ TEST(FlockTracker, ARangeOf144SendsNoScalingCommand) {
   test_fakes::SteppedClock clock;
   FakeSerialPort port(clock);
   port.modem_lines_ = false;
-  flock::TrackerConfig config;
+  flock_driver::TrackerConfig config;
   config.conversion.range_in = 144.0;
-  flock::FlockTracker tracker(port, clock, config);
+  flock_driver::FlockTracker tracker(port, clock, config);
   std::vector<std::string> steps;
   ASSERT_EQ(tracker.start([&steps](std::string_view step, hal::Status status) {
     if (status == hal::Status::not_supported) {
@@ -107,13 +107,13 @@ TEST(FlockTracker, ARangeOf144SendsNoScalingCommand) {
 TEST(FlockTracker, PollReturnsTheNewestSampleInSiWithoutAllocating) {
   test_fakes::SteppedClock clock;
   FakeSerialPort port(clock);
-  flock::TrackerConfig config;
-  flock::FlockTracker tracker(port, clock, config);
+  flock_driver::TrackerConfig config;
+  flock_driver::FlockTracker tracker(port, clock, config);
   ASSERT_EQ(tracker.start_listen_only(), hal::Status::ok);
   port.feed(test_flock::record_bytes(test_flock::position_angles_words(1, 2, 3, 0, 0, 0, 36)));
   port.feed(test_flock::record_bytes(test_flock::position_angles_words(10, -5, 2, 90, 0, 0, 36)));
   hal::WristSample sample;
-  flock::TrackerPose pose;
+  flock_driver::TrackerPose pose;
   hal::Status status = hal::Status::io_error;
   {
     test_support::AllocationScope scope;

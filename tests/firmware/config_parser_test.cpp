@@ -7,11 +7,12 @@
 #include <span>
 #include <string>
 
+#include "doubles.hpp"
 #include "firmware/controller_planner.hpp"
 
 namespace {
 
-const std::string kShippedConfig = std::string(HAND_DATA_DIR) + "/../firmware/config/handctl.yaml";
+using firmware_test::kShippedConfig;
 
 // A small valid file; tests break one key at a time.
 std::string minimal(const std::string& extra = "", const std::string& dof_extra = "",

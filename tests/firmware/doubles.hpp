@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "firmware/controller_config.hpp"
@@ -209,6 +210,17 @@ inline firmware::ControllerConfig barrett_test_config() {
   return config;
 }
 
+// The configuration file the package installs (firmware/config/handctl.yaml).
+inline const std::string kShippedConfig =
+    std::string(HAND_DATA_DIR) + "/../firmware/config/handctl.yaml";
+
+// A hand pose that is a pure translation in the object frame.
+inline planner::Pose hand_at(double x_m, double y_m, double z_m) {
+  planner::Pose pose = planner::Pose::Identity();
+  pose.translation() = planner::Vector3(x_m, y_m, z_m);
+  return pose;
+}
+
 // A solution whose hand pose is a pure translation in the object frame.
 inline planner::online::GraspSolution solution_at(std::uint64_t id, double x_m, double y_m,
                                                   double z_m, double epsilon,
@@ -220,9 +232,7 @@ inline planner::online::GraspSolution solution_at(std::uint64_t id, double x_m, 
     solution.pregrasp_dofs_rad[dof] = pregrasp_rad[dof];
     solution.closed_dofs_rad[dof] = pregrasp_rad[dof] + 0.5;
   }
-  planner::Pose X_ObjectHand = planner::Pose::Identity();
-  X_ObjectHand.translation() = planner::Vector3(x_m, y_m, z_m);
-  solution.X_ObjectHand = planner::to_row_major(X_ObjectHand);
+  solution.X_ObjectHand = planner::to_row_major(hand_at(x_m, y_m, z_m));
   solution.epsilon = epsilon;
   solution.volume = epsilon * 0.1;
   return solution;

@@ -10,9 +10,11 @@
 #include <string>
 #include <string_view>
 
+#include "doubles.hpp"
+
 namespace {
 
-const std::string kShippedConfig = std::string(HAND_DATA_DIR) + "/../firmware/config/handctl.yaml";
+using firmware_test::kShippedConfig;
 
 int run(std::initializer_list<std::string_view> arguments) {
   return firmware::handctl_run({arguments.begin(), arguments.size()});

@@ -12,13 +12,8 @@ namespace {
 
 using firmware::HandCommandKind;
 using firmware::InteractionState;
+using firmware_test::hand_at;
 using firmware_test::solution_at;
-
-planner::Pose hand_at(double x_m, double y_m, double z_m) {
-  planner::Pose pose = planner::Pose::Identity();
-  pose.translation() = planner::Vector3(x_m, y_m, z_m);
-  return pose;
-}
 
 class InteractionTest : public ::testing::Test {
  protected:

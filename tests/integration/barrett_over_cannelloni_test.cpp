@@ -14,11 +14,12 @@
 #include "sim/barrett_hand_emulator.hpp"
 #include "sim/device_stepping_clock.hpp"
 #include "sim/simulated_clock.hpp"
+#include "test_support/test_time.hpp"
 
 namespace {
 
 namespace barrett = drivers::barrett;
-constexpr hal::TimeNs kMs = 1'000'000;
+using test_support::kMs;
 
 TEST(BarrettOverCannelloni, WakeUpHiAndPositionStreamingOverLoopbackUdp) {
   drivers::CannelloniUdpCanBus firmware_side;

@@ -12,10 +12,11 @@
 #include "sim/flock_tracker_simulator.hpp"
 #include "sim/serial_pipe.hpp"
 #include "sim/simulated_clock.hpp"
+#include "test_support/test_time.hpp"
 
 namespace {
 
-constexpr hal::TimeNs kMs = 1'000'000;
+using test_support::kMs;
 
 // A wrist sweeping a circle while turning, in the tracker frame.
 class CircleSweep final : public sim::WristTrajectory {

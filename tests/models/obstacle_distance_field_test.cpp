@@ -15,7 +15,7 @@
 namespace planner::models {
 namespace {
 
-constexpr double kTolerance_m = 1e-12;
+constexpr double kRoundoff_m = 1e-12;
 
 // 0.2 x 0.4 x 0.6 m (half edges 0.1, 0.2, 0.3) centred at object (1, 0, 0)
 // and turned 90 degrees about z, so its y edge lies along object -x: a point
@@ -45,41 +45,41 @@ TEST(ObstacleDistanceField, BoxDistanceIsNegativeInsideAndPositiveOutside) {
   const std::vector<Obstacle> obstacles = {rotated_box()};
   const ObstacleDistanceField field(obstacles);
   // Centre: the nearest face is the 0.1 half edge.
-  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.0, 0.0)), -0.1, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.0, 0.0)), -0.1, kRoundoff_m);
   // Box (0, 0, 0.25): 0.05 below the top face.
-  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.0, 0.25)), -0.05, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.0, 0.25)), -0.05, kRoundoff_m);
   // Box (0, -0.25, 0): 0.05 past the 0.2 half edge (0.15 if the turn were ignored).
-  EXPECT_NEAR(field.signed_distance(Vector3(1.25, 0.0, 0.0)), 0.05, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.25, 0.0, 0.0)), 0.05, kRoundoff_m);
   // Box (0.14, -0.23, 0): past the x and y faces by (0.04, 0.03), 0.05 from the edge.
-  EXPECT_NEAR(field.signed_distance(Vector3(1.23, 0.14, 0.0)), 0.05, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.23, 0.14, 0.0)), 0.05, kRoundoff_m);
   // Box (0.1, 0, 0): on the face.
-  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.1, 0.0)), 0.0, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.1, 0.0)), 0.0, kRoundoff_m);
 }
 
 TEST(ObstacleDistanceField, CylinderDistanceIsNegativeInsideAndPositiveOutside) {
   const std::vector<Obstacle> obstacles = {cylinder()};
   const ObstacleDistanceField field(obstacles);
   // Centre: the side is nearer (0.05) than the caps (0.1).
-  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, -0.1)), -0.05, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, -0.1)), -0.05, kRoundoff_m);
   // Cylinder (0, 0, 0.08): 0.02 below the top cap.
-  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, -0.02)), -0.02, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, -0.02)), -0.02, kRoundoff_m);
   // 0.1 from the axis (a 6-8-10 triangle) at mid height: 0.05 past the side.
-  EXPECT_NEAR(field.signed_distance(Vector3(0.06, 0.08, -0.1)), 0.05, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.06, 0.08, -0.1)), 0.05, kRoundoff_m);
   // On the top cap.
-  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, 0.0)), 0.0, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, 0.0)), 0.0, kRoundoff_m);
   // On the axis 0.1 above the top cap.
-  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, 0.1)), 0.1, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.0, 0.0, 0.1)), 0.1, kRoundoff_m);
   // Cylinder (0.08, 0, 0.14): 0.03 out and 0.04 up from the rim, 0.05 from it.
-  EXPECT_NEAR(field.signed_distance(Vector3(0.08, 0.0, 0.04)), 0.05, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.08, 0.0, 0.04)), 0.05, kRoundoff_m);
 }
 
 TEST(ObstacleDistanceField, TheNearestObstacleDecides) {
   const std::vector<Obstacle> obstacles = {rotated_box(), cylinder()};
   const ObstacleDistanceField field(obstacles);
   // 0.05 past the cylinder's side and 0.74 from the box (its face at object x = 0.8).
-  EXPECT_NEAR(field.signed_distance(Vector3(0.06, 0.08, -0.1)), 0.05, kTolerance_m);
-  EXPECT_NEAR(field.signed_distance(Vector3(1.25, 0.0, 0.0)), 0.05, kTolerance_m);
-  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.0, 0.0)), -0.1, kTolerance_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(0.06, 0.08, -0.1)), 0.05, kRoundoff_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.25, 0.0, 0.0)), 0.05, kRoundoff_m);
+  EXPECT_NEAR(field.signed_distance(Vector3(1.0, 0.0, 0.0)), -0.1, kRoundoff_m);
 }
 
 TEST(ObstacleDistanceField, ContainsOnlyPointsStrictlyInside) {

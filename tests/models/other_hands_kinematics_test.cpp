@@ -18,7 +18,7 @@
 namespace planner::models {
 namespace {
 
-constexpr double kTolerance_m = 1e-6;
+constexpr double kOtherHandsTolerance_m = 1e-6;
 
 // Fingertip points, in the hand frame (links[0]), for DOF values set by name;
 // every other DOF is 0.
@@ -49,13 +49,14 @@ TEST(RobonautKinematics, IndexAndThumbTipsAtTheZeroPosture) {
   // T(28,95,0) -> index_j1 T(0,0,0) -> index_j2 T(0,45,0) -> index_j3
   // T(0,28,0) -> tip point (0,22,0): straight along +y,
   // (28, 5 + 95 + 45 + 28 + 22, 0) = (28, 195, 0) mm.
-  EXPECT_NEAR((tips[kRobonautIndexTip] - Vector3(0.028, 0.195, 0.0)).norm(), 0.0, kTolerance_m)
+  EXPECT_NEAR((tips[kRobonautIndexTip] - Vector3(0.028, 0.195, 0.0)).norm(), 0.0,
+              kOtherHandsTolerance_m)
       << tips[kRobonautIndexTip].transpose();
   // Thumb: T(0,5,0) to the palm, thumb_roll T(35,20,-5) Rz(-0.785398), then
   // 45 + 30 + 25 = 100 mm along the rotated y = (sin 0.785398, cos 0.785398, 0)
   // = (0.70710667, 0.70710690, 0): (35 + 70.710667, 25 + 70.710690, -5) mm.
   EXPECT_NEAR((tips[kRobonautThumbTip] - Vector3(0.105710667, 0.095710690, -0.005)).norm(), 0.0,
-              kTolerance_m)
+              kOtherHandsTolerance_m)
       << tips[kRobonautThumbTip].transpose();
 }
 
@@ -85,7 +86,7 @@ TEST(RobonautKinematics, IndexAndThumbTipsAtAFlexedPostureWithTheWristTurned) {
   //              162.627373 sin .25 + 61.266682 cos .25)
   //            = (57.728719, 142.414062, 99.596705) mm.
   EXPECT_NEAR((tips[kRobonautIndexTip] - Vector3(0.057728719, 0.142414062, 0.099596705)).norm(),
-              0.0, kTolerance_m)
+              0.0, kOtherHandsTolerance_m)
       << tips[kRobonautIndexTip].transpose();
   // Thumb: T(35,20,-5) Rz(-0.785398) Ry(0.4) Rz(-0.6), then in thumb_prox
   //   v = (0, 45 + 30 cos 0.5 + 25 cos 1.0, 30 sin 0.5 + 25 sin 1.0)
@@ -100,7 +101,7 @@ TEST(RobonautKinematics, IndexAndThumbTipsAtAFlexedPostureWithTheWristTurned) {
   //   T(0,5,0) + Rz(-0.1) p = (127.684927, 20.891134, 8.969849)
   //   Rx(0.25) -> (127.684927, 18.022503, 13.859547) mm.
   EXPECT_NEAR((tips[kRobonautThumbTip] - Vector3(0.127684927, 0.018022503, 0.013859547)).norm(),
-              0.0, kTolerance_m)
+              0.0, kOtherHandsTolerance_m)
       << tips[kRobonautThumbTip].transpose();
 }
 
@@ -117,7 +118,8 @@ TEST(DlrKinematics, ThumbTipAtAFlexedPosture) {
   //       = (45 + 63.451951, 35 + 17.615254, 80.935709) mm.
   const std::vector<Vector3> tips =
       fingertips_at(load_hand("dlr"), {{"thumb_abd", 0.2}, {"thumb_mcp", 0.6}, {"thumb_pip", 0.4}});
-  EXPECT_NEAR((tips[3] - Vector3(0.108451951, 0.052615254, 0.080935709)).norm(), 0.0, kTolerance_m)
+  EXPECT_NEAR((tips[3] - Vector3(0.108451951, 0.052615254, 0.080935709)).norm(), 0.0,
+              kOtherHandsTolerance_m)
       << tips[3].transpose();
 }
 
@@ -138,7 +140,8 @@ TEST(HumanKinematics, ThumbTipAtAFlexedPosture) {
   const std::vector<Vector3> tips = fingertips_at(
       load_hand("human"),
       {{"thumb_rot", 0.3}, {"thumb_cmc", -0.5}, {"thumb_mcp", 0.4}, {"thumb_ip", 0.6}});
-  EXPECT_NEAR((tips[4] - Vector3(0.120413841, 0.037263315, 0.017233007)).norm(), 0.0, kTolerance_m)
+  EXPECT_NEAR((tips[4] - Vector3(0.120413841, 0.037263315, 0.017233007)).norm(), 0.0,
+              kOtherHandsTolerance_m)
       << tips[4].transpose();
 }
 

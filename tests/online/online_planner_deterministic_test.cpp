@@ -19,16 +19,17 @@ using planner::online::OnlinePlanner;
 using planner::online::OnlinePlannerConfig;
 using planner::online::SolutionSnapshot;
 
-Pose wrist_at(double x_m, double y_m, double z_m) {
+Pose wrist_at_xyz(double x_m, double y_m, double z_m) {
   Pose X_ObjectWrist = Pose::Identity();
   X_ObjectWrist.translation() = Vector3(x_m, y_m, z_m);
   return X_ObjectWrist;
 }
 
-struct Rig {
-  explicit Rig(std::uint64_t seed, OnlinePlannerConfig config = {})
+struct SeededPlannerRig {
+  explicit SeededPlannerRig(std::uint64_t seed, OnlinePlannerConfig config = {})
       : search(seed),
-        planner(config, search, testers, clock, hand_box, snapshot_box, wrist_at(0, 0, -0.15)) {}
+        planner(config, search, testers, clock, hand_box, snapshot_box, wrist_at_xyz(0, 0, -0.15)) {
+  }
   FakeSearch search;
   FakeTester tester{2};
   std::array<GraspTester*, 1> testers{&tester};
@@ -46,7 +47,7 @@ struct Rig {
 };
 
 TEST(OnlinePlannerDeterministic, PublishesSolutionsTheTesterAccepted) {
-  Rig rig(7);
+  SeededPlannerRig rig(7);
   rig.run_slices(5);
   const SolutionSnapshot* snapshot = rig.snapshot_box.read();
   ASSERT_NE(snapshot, nullptr);
@@ -61,8 +62,8 @@ TEST(OnlinePlannerDeterministic, PublishesSolutionsTheTesterAccepted) {
 }
 
 TEST(OnlinePlannerDeterministic, SameSeedGivesTheSameSnapshots) {
-  Rig first(42);
-  Rig second(42);
+  SeededPlannerRig first(42);
+  SeededPlannerRig second(42);
   first.run_slices(6);
   second.run_slices(6);
   const SolutionSnapshot* a = first.snapshot_box.read();
@@ -79,8 +80,8 @@ TEST(OnlinePlannerDeterministic, SameSeedGivesTheSameSnapshots) {
 }
 
 TEST(OnlinePlannerDeterministic, DifferentSeedsGiveDifferentSolutions) {
-  Rig first(1);
-  Rig second(2);
+  SeededPlannerRig first(1);
+  SeededPlannerRig second(2);
   first.run_slices(4);
   second.run_slices(4);
   const SolutionSnapshot* a = first.snapshot_box.read();
@@ -90,10 +91,10 @@ TEST(OnlinePlannerDeterministic, DifferentSeedsGiveDifferentSolutions) {
 }
 
 TEST(OnlinePlannerDeterministic, ReadsTheHandPoseAtEverySliceAndRetargetsTheSearchToIt) {
-  Rig rig(3);
+  SeededPlannerRig rig(3);
   rig.run_slices(1);
   EXPECT_EQ(rig.search.retargets(), 1u);  // the initial pose, at construction
-  Pose X_ObjectHand = wrist_at(0.3, 0.0, -0.1);
+  Pose X_ObjectHand = wrist_at_xyz(0.3, 0.0, -0.1);
   X_ObjectHand.rotate(Eigen::AngleAxisd(0.3, Vector3::UnitY()));
   HandPoseInput hand;
   hand.X_ObjectHand = planner::to_row_major(X_ObjectHand);
@@ -110,10 +111,10 @@ TEST(OnlinePlannerDeterministic, ReadsTheHandPoseAtEverySliceAndRetargetsTheSear
 TEST(OnlinePlannerDeterministic, RerankPutsSolutionsNearTheNewWristFirst) {
   OnlinePlannerConfig config;
   config.deterministic_tests = 8;
-  Rig rig(11, config);
+  SeededPlannerRig rig(11, config);
   rig.run_slices(3);  // solutions around x = 0
   HandPoseInput wrist;
-  wrist.X_ObjectHand = planner::to_row_major(wrist_at(0.2, 0.0, -0.15));
+  wrist.X_ObjectHand = planner::to_row_major(wrist_at_xyz(0.2, 0.0, -0.15));
   wrist.time_ns = 1;
   rig.hand_box.write(wrist);
   rig.run_slices(4);  // now also solutions around x = 0.2
@@ -129,7 +130,7 @@ TEST(OnlinePlannerDeterministic, FullQueueDropsTheWorstAndStageOneKeepsGoing) {
   config.deterministic_tests = 0;  // testers never consume
   config.candidate_queue_capacity = 4;
   config.outbox_capacity = 5;
-  Rig rig(5, config);
+  SeededPlannerRig rig(5, config);
   rig.run_slices(3);  // 600 steps, 60 candidates; room for 4 + 5
   const auto counters = rig.planner.counters();
   EXPECT_EQ(counters.stage1_steps, 600u);
@@ -139,7 +140,7 @@ TEST(OnlinePlannerDeterministic, FullQueueDropsTheWorstAndStageOneKeepsGoing) {
 }
 
 TEST(OnlinePlannerDeterministic, SnapshotSequenceAndHeartbeatAdvance) {
-  Rig rig(9);
+  SeededPlannerRig rig(9);
   rig.run_slices(1);
   const SolutionSnapshot* first = rig.snapshot_box.read();
   ASSERT_NE(first, nullptr);
@@ -153,7 +154,7 @@ TEST(OnlinePlannerDeterministic, SnapshotSequenceAndHeartbeatAdvance) {
 }
 
 TEST(OnlinePlannerDeterministic, SlicesAllocateNothingAfterConstruction) {
-  Rig rig(13);
+  SeededPlannerRig rig(13);
   rig.run_slices(1);  // lets the lock-free queues touch their pools once
   test_support::AllocationScope scope;
   rig.run_slices(10);
@@ -170,7 +171,7 @@ OnlinePlannerConfig with_hold_check() {
 // drops leaves the list; a check is asked for only on solutions about to
 // be shown (at most deterministic_hold_checks per slice), not on all.
 TEST(OnlinePlannerDeterministic, HoldCheckShowsOnlyGraspsThatHeld) {
-  Rig rig(7, with_hold_check());
+  SeededPlannerRig rig(7, with_hold_check());
   std::size_t shown = 0;
   for (int slice = 0; slice < 20; ++slice) {
     rig.run_slices(1);
@@ -196,7 +197,7 @@ TEST(OnlinePlannerDeterministic, HoldCheckShowsOnlyGraspsThatHeld) {
 // The same fake without the check shows grasps that drop: the rule above
 // is not one every grasp passes anyway.
 TEST(OnlinePlannerDeterministic, WithoutHoldCheckGraspsThatDropAreShown) {
-  Rig rig(7);
+  SeededPlannerRig rig(7);
   rig.run_slices(20);
   const SolutionSnapshot* snapshot = rig.snapshot_box.read();
   ASSERT_NE(snapshot, nullptr);
@@ -209,7 +210,7 @@ TEST(OnlinePlannerDeterministic, WithoutHoldCheckGraspsThatDropAreShown) {
 }
 
 TEST(OnlinePlannerDeterministic, HoldCheckedSlicesAllocateNothingAfterConstruction) {
-  Rig rig(13, with_hold_check());
+  SeededPlannerRig rig(13, with_hold_check());
   rig.run_slices(1);
   test_support::AllocationScope scope;
   rig.run_slices(10);

@@ -48,8 +48,8 @@ class BurstSearch final : public planner::online::PreGraspSearch {
 };
 
 // One test per slice, every candidate accepted.
-struct Rig {
-  explicit Rig(std::size_t candidate_queue_capacity)
+struct OneTestPerSliceRig {
+  explicit OneTestPerSliceRig(std::size_t candidate_queue_capacity)
       : planner(config(candidate_queue_capacity), search, testers, clock, hand_box, snapshot_box,
                 wrist_at(0.0)) {}
   static OnlinePlannerConfig config(std::size_t candidate_queue_capacity) {
@@ -80,7 +80,7 @@ struct Rig {
 };
 
 TEST(TargetGeneration, AnAcceptanceQueuedBeforeANewApproachIsNoSolutionForIt) {
-  Rig rig(2);
+  OneTestPerSliceRig rig(2);
   rig.move_wrist_to(0.0);
   rig.search.emit(3);
   rig.run_slice();  // tests #1; #2 and #3 wait in the tester's lane
@@ -98,7 +98,7 @@ TEST(TargetGeneration, AnAcceptanceQueuedBeforeANewApproachIsNoSolutionForIt) {
 }
 
 TEST(TargetGeneration, CandidatesWaitingInTheOutboxKeepTheTargetTheyWereFoundFor) {
-  Rig rig(1);
+  OneTestPerSliceRig rig(1);
   rig.move_wrist_to(0.0);
   rig.search.emit(3);
   rig.run_slice();  // tests #1; #2 in the lane, #3 in the outbox
@@ -116,7 +116,7 @@ TEST(TargetGeneration, CandidatesWaitingInTheOutboxKeepTheTargetTheyWereFoundFor
 }
 
 TEST(TargetGeneration, AResultStillCountsAfterTheWristOnlyJitters) {
-  Rig rig(2);
+  OneTestPerSliceRig rig(2);
   rig.move_wrist_to(0.0);
   rig.search.emit(2);
   rig.run_slice();  // tests #1; #2 waits

@@ -13,14 +13,10 @@
 
 namespace {
 
-std::uint64_t allocations() noexcept {
-  return test_support::thread_allocation_count();
-}
-
 sim::SessionResult run(const sim::Scenario& scenario) {
   sim::SessionOptions options;
   options.scenario = scenario;
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   return sim::run_lockstep_session(options);
 }
 

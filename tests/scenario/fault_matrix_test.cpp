@@ -37,10 +37,6 @@ namespace {
 constexpr double kFaultAt_s = 0.6;
 constexpr double kAnalyserTick_s = 0.001;
 
-std::uint64_t allocations() noexcept {
-  return test_support::thread_allocation_count();
-}
-
 const firmware::ControllerConfig& config() {
   static const firmware::ControllerConfig loaded = [] {
     const firmware::ConfigResult result = firmware::load_config_file(HAND_CONFIG_FILE);
@@ -232,7 +228,7 @@ TEST_P(FaultMatrix, ReactsWithinItsBoundAndNeverLeavesTheEnvelope) {
   const FaultRow& row = GetParam();
   sim::SessionOptions options;
   options.scenario = base_scenario(row);
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   sim::SessionResult result = sim::run_lockstep_session(options);
   EXPECT_TRUE(sim::check_expectations(options.scenario.expect, result))
       << sim::summary_text(result);
@@ -324,7 +320,7 @@ TEST(FaultMatrixRealtime, RtOverrunBurstLatchesTheBudgetFaultAndStopsTheMotors) 
   options.scenario = base_scenario(
       {"rt_overrun_burst", [](sim::Scenario& s) { s.can.send_stall_at_s = kRealtimeFaultAt_s; },
        Outcome::latched, "overrun_budget_exceeded", nullptr, nullptr, ""});
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   const sim::SessionResult result = sim::run_realtime_session(options);
   const std::string summary = sim::summary_text(result);
   ASSERT_TRUE(result.bus_audit.has_value()) << summary;

@@ -11,16 +11,12 @@
 
 namespace {
 
-std::uint64_t allocations() noexcept {
-  return test_support::thread_allocation_count();
-}
-
 TEST(RealtimeSession, CyclesAtTheConfiguredRateOnTheRealClockAndStopsCleanly) {
   sim::SessionOptions options;
   options.scenario = sim::default_scenario();
   options.scenario.duration_s = 3.0;
   options.scenario.user.lift = false;
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   const sim::SessionResult result = sim::run_realtime_session(options);
   const std::string summary = sim::summary_text(result);
 

@@ -16,15 +16,11 @@
 
 namespace {
 
-std::uint64_t allocations() noexcept {
-  return test_support::thread_allocation_count();
-}
-
 TEST(RealtimeSoak, AMinuteOfGraspCyclesWithFlatMemoryAndNoRtAllocation) {
   sim::SessionOptions options;
   options.scenario =
       sim::load_scenario_file(std::string(HAND_DATA_DIR) + "/scenarios/soak_one_minute.yaml");
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   const sim::SessionResult result = sim::run_realtime_session(options);
   const std::string summary = sim::summary_text(result);
 

@@ -12,14 +12,10 @@
 
 namespace {
 
-std::uint64_t allocations() noexcept {
-  return test_support::thread_allocation_count();
-}
-
 sim::SessionResult run_file(const std::string& name) {
   sim::SessionOptions options;
   options.scenario = sim::load_scenario_file(std::string(HAND_DATA_DIR) + "/scenarios/" + name);
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   sim::SessionResult result = sim::run_lockstep_session(options);
   EXPECT_TRUE(sim::check_expectations(options.scenario.expect, result))
       << sim::summary_text(result);

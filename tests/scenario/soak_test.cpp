@@ -11,15 +11,11 @@
 
 namespace {
 
-std::uint64_t allocations() noexcept {
-  return test_support::thread_allocation_count();
-}
-
 TEST(Soak, TenSimulatedMinutesOfGraspCyclesWithoutAllocationOrOverrun) {
   sim::SessionOptions options;
   options.scenario =
       sim::load_scenario_file(std::string(HAND_DATA_DIR) + "/scenarios/soak_ten_minutes.yaml");
-  options.thread_allocations = &allocations;
+  options.thread_allocations = &test_support::thread_allocation_count;
   sim::SessionResult result = sim::run_lockstep_session(options);
   EXPECT_TRUE(sim::check_expectations(options.scenario.expect, result))
       << sim::summary_text(result);

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "emulator_test_bench.hpp"
+#include "puck_properties.hpp"
 
 namespace {
 
@@ -16,8 +17,7 @@ using sim_test::kMs;
 using sim_test::payload;
 using Bytes = std::vector<std::uint8_t>;
 
-constexpr std::uint8_t kStat = 5, kMode = 8, kMv = 45, kCt = 56, kDp = 50, kT = 42, kP = 48,
-                       kE = 52, kV = 44, kCmd = 29, kSg = 25, kVers = 0;
+using namespace sim_test::puck_property;
 
 TEST(BarrettHandEmulator, MonitorFirmwareAnswersStatZeroAtPowerUp) {
   EmulatorBench bench;

@@ -8,12 +8,14 @@
 #include <initializer_list>
 
 #include "can_frames.hpp"
+#include "puck_properties.hpp"
+#include "test_support/test_time.hpp"
 
 namespace {
 
 using sim::HostFrameKind;
 
-constexpr hal::TimeNs kMs = 1'000'000;
+using test_support::kMs;
 
 using sim_test::frame;
 
@@ -30,7 +32,7 @@ hal::CanFrame set16(std::uint32_t id, std::uint8_t property, std::int32_t value)
                     static_cast<std::uint8_t>(v >> 8)});
 }
 
-constexpr std::uint8_t kMode = 8, kCmd = 29, kP = 48, kE = 52, kMt = 43, kTstop = 78, kV = 44;
+using namespace sim_test::puck_property;
 constexpr std::uint32_t kF1 = 11, kSpread = 14, kHandGroup = 0x405;
 
 sim::MotionAuditLimits limits() {

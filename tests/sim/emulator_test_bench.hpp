@@ -10,10 +10,11 @@
 #include "hal/can_bus.hpp"
 #include "sim/barrett_hand_emulator.hpp"
 #include "sim/virtual_can_bus.hpp"
+#include "test_support/test_time.hpp"
 
 namespace sim_test {
 
-constexpr hal::TimeNs kMs = 1'000'000;
+using test_support::kMs;
 
 inline std::vector<std::uint8_t> payload(const hal::CanFrame& frame) {
   return {frame.data.begin(), frame.data.begin() + frame.dlc};

@@ -10,6 +10,7 @@
 
 #include "flock_test_decoder.hpp"
 #include "sim/serial_pipe.hpp"
+#include "test_support/test_time.hpp"
 
 namespace {
 
@@ -18,7 +19,7 @@ using sim::FlockTrackerConfig;
 using sim::FlockTrackerSimulator;
 using Bytes = std::vector<std::uint8_t>;
 
-constexpr hal::TimeNs kMs = 1'000'000;
+using test_support::kMs;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Fixed pose, or a slow line along x (1 m/s) when moving.

@@ -9,12 +9,11 @@ namespace sim {
 
 namespace {
 
-constexpr double kNsPerS = 1e9;
 constexpr hal::TimeNs kRepressNs = 500'000'000;
 constexpr double kStillBeforeCloseS = 0.5;
 
 double seconds(hal::TimeNs duration_ns) {
-  return static_cast<double>(duration_ns) / kNsPerS;
+  return static_cast<double>(duration_ns) * 1e-9;
 }
 
 double rotation_angle(const planner::Matrix3& a, const planner::Matrix3& b) {
