@@ -35,6 +35,7 @@ add_library(firmware STATIC
   src/session_recording.cpp
   src/solution_selection.cpp
   src/thread_table_executor.cpp
+  src/wrist_filter.cpp
   src/tools/can_connection.cpp
   src/tools/can_probe.cpp
   src/tools/hand_command.cpp

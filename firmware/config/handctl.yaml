@@ -62,6 +62,15 @@ tracker:
   range_in: 36                     # transmitter range: 36, 72 or 144 inches
   # Wrist frame in the sensor frame (how the bird is mounted on the hand).
   X_SensorWrist: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+  # The wrist estimate the controller acts on (firmware/wrist_filter.hpp): an
+  # adaptive constant-velocity Kalman filter whose measurement noise is
+  # estimated from the stream itself, so clean input passes without lag.
+  filter:
+    enabled: true
+    acceleration_density_m2_per_s3: 0.5        # white acceleration of the wrist
+    angular_acceleration_density_rad2_per_s3: 20.0
+    noise_time_constant_s: 0.5                 # the noise estimate's averaging time
+    max_gap_s: 0.25                            # a longer silence starts it again
 
 input:
   device: /dev/input/by-id/usb-button-event-kbd

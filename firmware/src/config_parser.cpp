@@ -59,8 +59,23 @@ void parse_hand(const Value& hand, ControllerConfig& config) {
   }
 }
 
+void parse_tracker_filter(const Value& filter, WristFilterConfig& f) {
+  filter.only_keys({"enabled", "acceleration_density_m2_per_s3",
+                    "angular_acceleration_density_rad2_per_s3", "noise_time_constant_s",
+                    "max_gap_s"});
+  f.enabled = filter["enabled"].boolean_or(f.enabled);
+  f.acceleration_density_m2_per_s3 = filter["acceleration_density_m2_per_s3"].number_or(
+      f.acceleration_density_m2_per_s3, 1e-3, 1e3);
+  f.angular_acceleration_density_rad2_per_s3 =
+      filter["angular_acceleration_density_rad2_per_s3"].number_or(
+          f.angular_acceleration_density_rad2_per_s3, 1e-3, 1e4);
+  f.noise_time_constant_s =
+      filter["noise_time_constant_s"].number_or(f.noise_time_constant_s, 0.01, 60.0);
+  f.max_gap_s = filter["max_gap_s"].number_or(f.max_gap_s, 0.001, 10.0);
+}
+
 void parse_tracker(const Value& tracker, ControllerConfig& config) {
-  tracker.only_keys({"port", "baud", "format", "range_in", "X_SensorWrist"});
+  tracker.only_keys({"port", "baud", "format", "range_in", "X_SensorWrist", "filter"});
   config.tracker.port = tracker["port"].text();
   if (const Value baud = tracker["baud"]) {
     const std::int64_t value = baud.integer(2400, 115200);
@@ -80,6 +95,9 @@ void parse_tracker(const Value& tracker, ControllerConfig& config) {
     }
   }
   config.mounting.X_SensorWrist = tracker["X_SensorWrist"].pose_or_identity();
+  if (const Value filter = tracker["filter"]) {
+    parse_tracker_filter(filter, config.tracker.filter);
+  }
 }
 
 void parse_threads(const Value& threads, ControllerConfig& config) {

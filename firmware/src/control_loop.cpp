@@ -47,6 +47,7 @@ void log_selected_grasp(LogRing& log, hal::TimeNs now_ns,
 ControlLoop::ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports) noexcept
     : ports_(ports),
       wrist_frame_(config.mounting),
+      wrist_filter_(config.tracker.filter),
       envelope_(config.envelope_limits(), config.period_s()),
       interaction_(config.interaction_params()),
       tracker_silent_ns_(seconds_to_ns(config.watchdogs.tracker_silent_s)),
@@ -110,12 +111,21 @@ void ControlLoop::poll_tracker(hal::TimeNs now_ns) noexcept {
       sample_.status == hal::WristSampleStatus::valid) {
     last_sample_ns_ = now_ns;
     have_sample_ = true;
-    X_ObjectHand_ = wrist_frame_.object_hand(sample_);
+    const hal::TimeNs sample_time_ns = sample_.time_ns != 0 ? sample_.time_ns : now_ns;
+    const WristEstimate estimate =
+        wrist_filter_.update(wrist_frame_.object_hand(sample_), sample_time_ns);
+    X_ObjectHand_ = estimate.X_ObjectHand;
+    wrist_sigma_m_ = estimate.position_sigma_m;
+    wrist_sigma_rad_ = estimate.angle_sigma_rad;
     planner::online::HandPoseInput& out = ports_.hand_to_planner.writer_slot();
     out.X_ObjectHand = planner::to_row_major(*X_ObjectHand_);
+    out.position_sigma_m = estimate.position_sigma_m;
+    out.angle_sigma_rad = estimate.angle_sigma_rad;
     telemetry_.has_hand_pose = true;
     telemetry_.X_ObjectHand = out.X_ObjectHand;
-    out.time_ns = sample_.time_ns != 0 ? sample_.time_ns : now_ns;
+    telemetry_.wrist_noise_m = estimate.input_position_noise_m;
+    telemetry_.wrist_noise_rad = estimate.input_angle_noise_rad;
+    out.time_ns = sample_time_ns;
     ports_.hand_to_planner.publish();
   }
   const bool ok = have_sample_ && now_ns - last_sample_ns_ <= tracker_silent_ns_;
@@ -199,6 +209,8 @@ void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
   InteractionInputs inputs;
   inputs.now_ns = now_ns;
   inputs.X_ObjectHand = X_ObjectHand_;
+  inputs.position_sigma_m = wrist_sigma_m_;
+  inputs.angle_sigma_rad = wrist_sigma_rad_;
   inputs.tracker_ok = tracker_ok_;
   inputs.snapshot = snapshot_;
   inputs.close_requested = close_requested_;

@@ -130,12 +130,18 @@ InteractionOutputs InteractionStateMachine::step(const InteractionInputs& inputs
     opened_at_m_.reset();
   }
   if (inputs.snapshot != nullptr && !opened_at_m_) {
-    outputs.selection = selector_.select(*inputs.snapshot, X_ObjectHand);
+    outputs.selection = selector_.select(*inputs.snapshot, X_ObjectHand, inputs.position_sigma_m,
+                                         inputs.angle_sigma_rad);
   }
   if (outputs.selection) {
     state_ = InteractionState::preshape;
+    // Nearer than the wrist estimate can tell (three standard deviations of
+    // its 3-D position) counts as there: a noisy wrist does not shake the
+    // fingers between the pre-grasp and a little open.
+    const double uncertainty_m = 3.0 * std::sqrt(3.0) * inputs.position_sigma_m;
     fill_preshape(inputs.snapshot->solutions[outputs.selection->index],
-                  outputs.selection->distance.translation_m, inputs.setpoint_rad, command);
+                  std::max(0.0, outputs.selection->distance.translation_m - uncertainty_m),
+                  inputs.setpoint_rad, command);
   } else {
     state_ = InteractionState::approach;
     fill_open_posture(inputs.setpoint_rad, command);

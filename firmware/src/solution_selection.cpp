@@ -43,7 +43,9 @@ bool solution_is_usable(const planner::online::GraspSolution& solution, std::siz
 }
 
 std::optional<Selection> SolutionSelector::select(const planner::online::SolutionSnapshot& snapshot,
-                                                  const planner::Pose& X_ObjectHandNow) noexcept {
+                                                  const planner::Pose& X_ObjectHandNow,
+                                                  double position_sigma_m,
+                                                  double angle_sigma_rad) noexcept {
   const std::size_t count =
       std::min<std::size_t>(snapshot.solution_count, planner::online::kMaxSolutions);
   std::optional<Selection> best;
@@ -78,7 +80,9 @@ std::optional<Selection> SolutionSelector::select(const planner::online::Solutio
     }
   }
   // Keep the present choice unless the best one is clearly nearer.
-  if (current && best && best->distance.value > current->distance.value - params_.hysteresis) {
+  const double hysteresis = params_.hysteresis + 3.0 * (position_sigma_m / params_.lateral_scale_m +
+                                                        angle_sigma_rad / params_.angle_scale_rad);
+  if (current && best && best->distance.value > current->distance.value - hysteresis) {
     best = current;
   }
   current_id_ = best ? std::optional<std::uint64_t>(best->solution_id) : std::nullopt;

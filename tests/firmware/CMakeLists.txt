@@ -18,6 +18,7 @@ hand_add_gtest(firmware_tests
     log_ring_test.cpp
     safety_envelope_test.cpp
     solution_selection_test.cpp
+    wrist_filter_test.cpp
   LIBRARIES firmware)
 
 hand_add_gtest(firmware_lockstep_tests

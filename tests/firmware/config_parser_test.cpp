@@ -82,6 +82,29 @@ TEST(ConfigParser, MinimalFileGetsTheDefaults) {
   EXPECT_EQ(result.config->models_dir, "");  // looked up at run time
 }
 
+TEST(ConfigParser, TheWristFilterIsOnByDefaultAndEveryKeyIsRead) {
+  const firmware::ConfigResult defaults = firmware::parse_config(minimal(), "test.yaml");
+  ASSERT_TRUE(defaults.ok()) << defaults.error.message();
+  EXPECT_TRUE(defaults.config->tracker.filter.enabled);
+  std::string text = minimal();
+  text.replace(text.find("tracker: {port: /dev/ttyUSB0}"), 29,
+               "tracker: {port: /dev/ttyUSB0, filter: {enabled: false, "
+               "acceleration_density_m2_per_s3: 3, angular_acceleration_density_rad2_per_s3: 30, "
+               "noise_time_constant_s: 1.5, max_gap_s: 0.4}}");
+  const firmware::ConfigResult result = firmware::parse_config(text, "test.yaml");
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  const firmware::WristFilterConfig& filter = result.config->tracker.filter;
+  EXPECT_FALSE(filter.enabled);
+  EXPECT_DOUBLE_EQ(filter.acceleration_density_m2_per_s3, 3.0);
+  EXPECT_DOUBLE_EQ(filter.angular_acceleration_density_rad2_per_s3, 30.0);
+  EXPECT_DOUBLE_EQ(filter.noise_time_constant_s, 1.5);
+  EXPECT_DOUBLE_EQ(filter.max_gap_s, 0.4);
+  std::string bad = minimal();
+  bad.replace(bad.find("tracker: {port: /dev/ttyUSB0}"), 29,
+              "tracker: {port: /dev/ttyUSB0, filter: {max_gap_s: 0}}");
+  EXPECT_EQ(error_of(bad).key, "tracker.filter.max_gap_s");
+}
+
 TEST(ConfigParser, ModelsDirIsTakenAsGiven) {
   std::string text = minimal();
   text.replace(text.find("  model: barrett\n"), 17,

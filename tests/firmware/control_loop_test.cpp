@@ -66,8 +66,10 @@ TEST(ControlLoop, PreShapesTowardTheNearestSolutionWithinTheEnvelope) {
     rig->cycle_with_sample(0, 0, -0.02);  // 20 mm away: opened by 1/10
   }
   EXPECT_EQ(rig->loop.interaction_state(), InteractionState::preshape);
-  EXPECT_NEAR(rig->actuator.last_targets[1], 0.9 * 1.2, 1e-9);
-  EXPECT_NEAR(rig->actuator.last_targets[3], 0.9 * 0.8, 1e-9);
+  // (To 1e-4 rad: the wrist filter's micrometre of uncertainty on a still,
+  // clean stream counts as nearer, interaction.cpp.)
+  EXPECT_NEAR(rig->actuator.last_targets[1], 0.9 * 1.2, 1e-4);
+  EXPECT_NEAR(rig->actuator.last_targets[3], 0.9 * 0.8, 1e-4);
   const firmware::ControlTelemetry& telemetry = rig->telemetry();
   EXPECT_TRUE(telemetry.has_selection);
   EXPECT_EQ(telemetry.selected_solution_id, 9U);

@@ -39,6 +39,13 @@ int scenario_one_input(const std::uint8_t* data, std::size_t size) {
   check(scenario.tracker.byte_drop_probability >= 0.0 &&
         scenario.tracker.byte_drop_probability <= 1.0);
   check(scenario.tracker.position_noise_m >= 0.0 && scenario.tracker.position_noise_m <= 0.1);
+  check(scenario.tracker.drift_m_per_s >= 0.0 && scenario.tracker.drift_m_per_s <= 0.1);
+  check(scenario.tracker.dropout_rate_hz >= 0.0 && scenario.tracker.dropout_rate_hz <= 50.0);
+  check(scenario.tracker.max_dropout_s > 0.0 && scenario.tracker.max_dropout_s <= 2.0);
+  check(scenario.user.arm_lag.natural_frequency_hz == 0.0 ||
+        (scenario.user.arm_lag.natural_frequency_hz >= 0.1 &&
+         scenario.user.arm_lag.natural_frequency_hz <= 50.0));
+  check(scenario.user.arm_lag.damping_ratio >= 0.05 && scenario.user.arm_lag.damping_ratio <= 2.0);
   for (const auto* windows : {&scenario.tracker.silences_s, &scenario.tracker.garbage_s,
                               &scenario.tracker.wrong_baud_s}) {
     check(windows->size() <= 8);  // the simulator's fixed capacity

@@ -146,6 +146,33 @@ TEST(FaultScenario, NoisyTrackerIsResynchronisedAndTheLoopStaysArmed) {
   EXPECT_TRUE(result.time_to_close_s.has_value());
 }
 
+// Imperfect wrist input (issue 16 §2): each imperfection at the issue's
+// worst; the user still closes, the controller stays armed, and the grasp
+// the hand pre-shapes for changes at most 3 times in any second.
+class ImperfectInput : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ImperfectInput, TheUserClosesWithoutFlickerOrFault) {
+  const sim::SessionResult result = run_file(GetParam());
+  EXPECT_TRUE(result.time_to_close_s.has_value()) << sim::summary_text(result);
+  EXPECT_EQ(result.lifecycle, "armed");
+  EXPECT_LE(result.max_target_changes_per_s, 3U);
+}
+
+INSTANTIATE_TEST_SUITE_P(UpToTheIssuesWorst, ImperfectInput,
+                         ::testing::Values("input_noise.yaml", "input_dropouts.yaml",
+                                           "input_drift.yaml", "input_arm_lag.yaml"));
+
+// The wrist filter's noise estimate comes from the stream: near the
+// tracker's 10 mm / 3 deg when it is that noisy, under 0.5 mm when clean.
+TEST(ImperfectInputEstimate, TheNoiseEstimateFollowsTheStream) {
+  const sim::SessionResult noisy = run_file("input_noise.yaml");
+  EXPECT_NEAR(noisy.wrist_noise_estimate_m, 0.010, 0.003);
+  EXPECT_NEAR(noisy.wrist_noise_estimate_rad, 0.0524, 0.016);
+  const sim::SessionResult clean = run_file("barrett_mug.yaml");
+  EXPECT_LT(clean.wrist_noise_estimate_m, 5e-4);
+  EXPECT_LT(clean.wrist_noise_estimate_rad, 0.002);
+}
+
 TEST(FaultScenario, PuckLossLatchesTheFaultAndIdlesTheOtherMotors) {
   const sim::SessionResult result = run_file("fault_puck_loss.yaml");
   EXPECT_EQ(result.lifecycle, "fault");

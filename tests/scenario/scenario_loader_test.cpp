@@ -39,6 +39,42 @@ expect: {grasp_held: true, max_time_to_first_preshape_s: 4, lifecycle: fault,
   EXPECT_TRUE(*scenario.expect.grasp_held);
 }
 
+TEST(ScenarioLoader, ReadsTheImperfectWristInputKeys) {
+  const sim::Scenario scenario = sim::parse_scenario(R"(
+user: {arm_lag: {natural_frequency_hz: 1.5, damping_ratio: 0.4}, follows_display: true}
+tracker: {drift_m_per_s: 0.005, dropout_rate_hz: 2, max_dropout_s: 0.15}
+expect: {max_target_changes_per_s: 3}
+)",
+                                                     "test.yaml");
+  EXPECT_DOUBLE_EQ(scenario.user.arm_lag.natural_frequency_hz, 1.5);
+  EXPECT_DOUBLE_EQ(scenario.user.arm_lag.damping_ratio, 0.4);
+  EXPECT_TRUE(scenario.user.follows_display);
+  EXPECT_DOUBLE_EQ(scenario.tracker.drift_m_per_s, 0.005);
+  EXPECT_DOUBLE_EQ(scenario.tracker.dropout_rate_hz, 2.0);
+  EXPECT_DOUBLE_EQ(scenario.tracker.max_dropout_s, 0.15);
+  EXPECT_EQ(*scenario.expect.max_target_changes_per_s, 3U);
+  // Off unless given.
+  const sim::Scenario plain = sim::parse_scenario("name: plain\n", "plain.yaml");
+  EXPECT_DOUBLE_EQ(plain.user.arm_lag.natural_frequency_hz, 0.0);
+  EXPECT_FALSE(plain.user.follows_display);
+  EXPECT_DOUBLE_EQ(plain.tracker.drift_m_per_s, 0.0);
+  EXPECT_DOUBLE_EQ(plain.tracker.dropout_rate_hz, 0.0);
+  EXPECT_FALSE(plain.expect.max_target_changes_per_s.has_value());
+  // A lag needs its frequency, in range.
+  try {
+    sim::parse_scenario("user: {arm_lag: {damping_ratio: 0.4}}\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.key(), "user.arm_lag.natural_frequency_hz");
+  }
+  try {
+    sim::parse_scenario("tracker: {drift_m_per_s: 1}\n", "bad.yaml");
+    FAIL() << "no error";
+  } catch (const sim::ScenarioError& error) {
+    EXPECT_EQ(error.key(), "tracker.drift_m_per_s");
+  }
+}
+
 TEST(ScenarioLoader, UnknownKeyNamesTheFileAndTheKey) {
   try {
     sim::parse_scenario("user: {sped_m_per_s: 0.05}\n", "bad.yaml");

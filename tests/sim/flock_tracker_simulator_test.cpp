@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -216,6 +217,46 @@ TEST(FlockTrackerSimulator, NoiseAndDropsAreDeterministicFromTheSeed) {
   // About 5 % of 200 records × 12 bytes dropped.
   const double dropped = 2400.0 - static_cast<double>(first.size());
   EXPECT_NEAR(dropped / 2400.0, 0.05, 0.02);
+}
+
+TEST(FlockTrackerSimulator, DriftMovesTheMeasuredPositionAtTheConfiguredSpeed) {
+  FlockTrackerConfig config;
+  config.drift_m_per_s = 0.005;
+  Rig rig(config);
+  rig.command({'@'});
+  const Bytes out = rig.run_for(10000 * kMs);
+  ASSERT_EQ(out.size(), 1000u * 12u);
+  auto position_m = [&](std::size_t index) {
+    const auto record = sim_test::decode_flock_record({out.data() + 12 * index, 12}, 36.0);
+    return std::array<double, 3>{record.position_in[0] * 0.0254, record.position_in[1] * 0.0254,
+                                 record.position_in[2] * 0.0254};
+  };
+  const std::array<double, 3> first = position_m(0);
+  const std::array<double, 3> last = position_m(999);
+  const double moved_m = std::hypot(last[0] - first[0], last[1] - first[1], last[2] - first[2]);
+  // 9.99 s at 5 mm/s, to within the records' quantisation (0.11 mm per axis).
+  EXPECT_NEAR(moved_m, 0.005 * 9.99, 3e-4);
+  EXPECT_NEAR(first[0], 0.30, 2e-4);
+}
+
+TEST(FlockTrackerSimulator, DropoutsRemoveWholeRecordsAtTheConfiguredRate) {
+  FlockTrackerConfig config;
+  config.dropout_rate_hz = 2.0;
+  config.max_dropout_s = 0.2;
+  Rig rig(config);
+  rig.command({'@'});
+  const Bytes out = rig.run_for(60000 * kMs);
+  ASSERT_EQ(out.size() % 12, 0u);  // whole records only
+  const std::uint64_t dropped = rig.tracker.counters().records_dropped_out;
+  EXPECT_EQ(dropped + out.size() / 12, 6000u);
+  // 2 dropouts a second of 0.1 s on average (uniform up to 0.2 s): about a
+  // fifth of the records, fewer as a dropout cannot start inside another.
+  EXPECT_GT(dropped, 600u);
+  EXPECT_LT(dropped, 1500u);
+  // The same seed gives the same stream.
+  Rig again(config);
+  again.command({'@'});
+  EXPECT_EQ(again.run_for(60000 * kMs), out);
 }
 
 TEST(FlockTrackerSimulator, NoiseHasTheConfiguredSpread) {

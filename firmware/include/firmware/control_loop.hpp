@@ -18,6 +18,7 @@
 #include "firmware/ports/wrist_tracker.hpp"
 #include "firmware/safety_envelope.hpp"
 #include "firmware/telemetry.hpp"
+#include "firmware/wrist_filter.hpp"
 #include "firmware/wrist_frame.hpp"
 #include "hal/command_input.hpp"
 #include "planner/core/latest_value_box.hpp"
@@ -85,6 +86,9 @@ class ControlLoop {
 
   ControlLoopPorts ports_;
   WristFrame wrist_frame_;
+  WristFilter wrist_filter_;
+  double wrist_sigma_m_ = 0.0;  // the newest estimate's uncertainty
+  double wrist_sigma_rad_ = 0.0;
   SafetyEnvelope envelope_;
   InteractionStateMachine interaction_;
   hal::TimeNs tracker_silent_ns_;

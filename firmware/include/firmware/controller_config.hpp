@@ -13,6 +13,7 @@
 #include "firmware/interaction.hpp"
 #include "firmware/safety_envelope.hpp"
 #include "firmware/thread_table.hpp"
+#include "firmware/wrist_filter.hpp"
 #include "firmware/wrist_frame.hpp"
 
 namespace firmware {
@@ -29,6 +30,7 @@ struct TrackerConfig {
   std::uint32_t baud = 115200;
   std::string format = "position-angles";  // or position-matrix
   double range_in = 36.0;                  // 36 or 72 inch transmitter range
+  WristFilterConfig filter;                // tracker.filter.*
 };
 
 struct InputConfig {

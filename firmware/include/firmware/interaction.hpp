@@ -44,7 +44,10 @@ struct InteractionParams {
 struct InteractionInputs {
   hal::TimeNs now_ns = 0;
   std::optional<planner::Pose> X_ObjectHand;  // hand pose from the newest wrist pose
-  bool tracker_ok = false;                    // not silent beyond the watchdog time
+  // Its uncertainty (the wrist filter's, per axis): widens the selection's hysteresis.
+  double position_sigma_m = 0.0;
+  double angle_sigma_rad = 0.0;
+  bool tracker_ok = false;  // not silent beyond the watchdog time
   const planner::online::SolutionSnapshot* snapshot = nullptr;  // newest, may be null
   bool close_requested = false;  // at most one of the two: the later command wins
   bool open_requested = false;

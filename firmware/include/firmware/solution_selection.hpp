@@ -68,9 +68,14 @@ class SolutionSelector {
       : params_(params), hand_dof_count_(hand_dof_count) {}
 
   // The solution to follow now, or nothing (no usable solution near enough).
+  // The hysteresis grows by three standard deviations of the wrist estimate
+  // (position_sigma_m, angle_sigma_rad per axis, in the distance's units),
+  // so a noisy wrist does not flip between two solutions.
   // \note real-time safe
   std::optional<Selection> select(const planner::online::SolutionSnapshot& snapshot,
-                                  const planner::Pose& X_ObjectHandNow) noexcept;
+                                  const planner::Pose& X_ObjectHandNow,
+                                  double position_sigma_m = 0.0,
+                                  double angle_sigma_rad = 0.0) noexcept;
 
   void forget() noexcept { current_id_.reset(); }
 

@@ -45,6 +45,9 @@ struct ControlTelemetry {
   // hand closing or holding on its own, or not armed).
   bool has_hand_pose = false;
   planner::online::RowMajorPose X_ObjectHand = planner::online::kIdentityPose;
+  // The wrist input's noise as the wrist filter estimates it (per axis).
+  double wrist_noise_m = 0.0;
+  double wrist_noise_rad = 0.0;
   std::uint32_t dof_count = 0;
   std::array<double, kMaxHandDofs> measured_rad{};
   std::array<double, kMaxHandDofs> setpoint_rad{};

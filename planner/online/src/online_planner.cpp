@@ -167,8 +167,10 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
         counters_.retargets.fetch_add(1, kRelaxed);
         search_.retarget(X_ObjectHandNow_);
         publish_search_target();
-        if (moved_beyond(X_ObjectHandAtSearchStart_, X_ObjectHandNow_, kNewApproachTranslation_m,
-                         kNewApproachRotation_rad)) {
+        const NewApproachThresholds thresholds =
+            new_approach_thresholds(last_hand_.position_sigma_m, last_hand_.angle_sigma_rad);
+        if (moved_beyond(X_ObjectHandAtSearchStart_, X_ObjectHandNow_, thresholds.translation_m,
+                         thresholds.rotation_rad)) {
           X_ObjectHandAtSearchStart_ = X_ObjectHandNow_;
           search_start_generation_ = target_generation_;
           search_started_ns_ = now_ns;

@@ -62,7 +62,20 @@ FlockTrackerSimulator::FlockTrackerSimulator(hal::SerialPort& port,
       position_scaling_(config.position_scaling),
       streaming_(config.streaming_at_power_up),
       record_period_ns_(period_from_rate(config.record_rate_hz)),
-      random_(config.seed) {}
+      random_(config.seed),
+      imperfection_random_(config.seed ^ 0x9E3779B97F4A7C15ull) {
+  // A uniformly random direction: a normalised Gaussian vector.
+  double norm = 0.0;
+  for (double& component : drift_direction_) {
+    component = unit_normal_(imperfection_random_);
+    norm += component * component;
+  }
+  norm = std::sqrt(norm);
+  for (double& component : drift_direction_) {
+    component = norm > 0.0 ? component / norm : 0.0;
+  }
+  unit_normal_.reset();
+}
 
 double FlockTrackerSimulator::range_in() const noexcept {
   if (config_.extended_range_transmitter) {
@@ -84,6 +97,38 @@ bool inside(const Windows& windows, hal::TimeNs now_ns) noexcept {
 
 bool FlockTrackerSimulator::silenced(hal::TimeNs now_ns) const noexcept {
   return inside(config_.silences, now_ns);
+}
+
+bool FlockTrackerSimulator::dropped_out(hal::TimeNs now_ns) noexcept {
+  if (config_.dropout_rate_hz <= 0.0) {
+    return false;
+  }
+  if (now_ns < dropout_end_ns_) {
+    return true;
+  }
+  // A dropout starts with this record at dropout_rate_hz on average.
+  const double start_probability =
+      config_.dropout_rate_hz * static_cast<double>(record_period_ns_) * 1e-9;
+  if (unit_uniform_(imperfection_random_) >= start_probability) {
+    return false;
+  }
+  const double length_s = config_.max_dropout_s * (1.0 - unit_uniform_(imperfection_random_));
+  dropout_end_ns_ = now_ns + static_cast<hal::TimeNs>(length_s * 1e9);
+  return true;
+}
+
+void FlockTrackerSimulator::add_drift(hal::TimeNs sample_time_ns, TrackerPose& pose) noexcept {
+  if (config_.drift_m_per_s <= 0.0) {
+    return;
+  }
+  if (!drift_start_ns_) {
+    drift_start_ns_ = sample_time_ns;
+  }
+  const double drift_m =
+      config_.drift_m_per_s * static_cast<double>(sample_time_ns - *drift_start_ns_) * 1e-9;
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    pose.position_m[axis] += drift_m * drift_direction_[axis];
+  }
 }
 
 void FlockTrackerSimulator::write_garbage() noexcept {
@@ -262,7 +307,12 @@ void FlockTrackerSimulator::emit_record(hal::TimeNs sample_time_ns, hal::TimeNs 
     ++counters_.records_silenced;
     return;
   }
+  if (dropped_out(now_ns)) {
+    ++counters_.records_dropped_out;
+    return;
+  }
   TrackerPose pose = trajectory_.sensor_pose_at(sample_time_ns - config_.latency_ns);
+  add_drift(sample_time_ns, pose);
   if (config_.position_noise_m > 0.0) {
     for (double& coordinate : pose.position_m) {
       coordinate += config_.position_noise_m * unit_normal_(random_);

@@ -37,7 +37,8 @@ void read_user(const Value& node, UserBehaviour& user) {
   node.only_keys({"speed_m_per_s", "turn_rad_per_s", "start_distance_m", "min_distance_m",
                   "approach_timeout_s", "grasp_tolerance_m", "grasp_tolerance_rad",
                   "preshape_tolerance_rad", "reach_timeout_s", "lift", "lift_height_m",
-                  "hold_before_lift_s", "cycles", "open_wait_s", "recovery_gestures_at_s"});
+                  "hold_before_lift_s", "cycles", "open_wait_s", "recovery_gestures_at_s",
+                  "arm_lag", "follows_display"});
   auto num = [&](const char* key, double& field, double min, double max) {
     field = node[key].number_or(field, min, max);
   };
@@ -54,11 +55,18 @@ void read_user(const Value& node, UserBehaviour& user) {
   num("hold_before_lift_s", user.hold_before_lift_s, 0.0, 10.0);
   num("open_wait_s", user.open_wait_s, 0.0, 10.0);
   user.lift = node["lift"].boolean_or(user.lift);
+  user.follows_display = node["follows_display"].boolean_or(user.follows_display);
   user.cycles = static_cast<std::uint32_t>(node["cycles"].integer_or(user.cycles, 1, 100000));
   if (const Value gestures = node["recovery_gestures_at_s"]) {
     for (const Value& at : gestures.items(0, 8, "times")) {
       user.recovery_gestures_at_s.push_back(at.number(0.0, kBig));
     }
+  }
+  if (const Value lag = node["arm_lag"]) {
+    lag.only_keys({"natural_frequency_hz", "damping_ratio"});
+    user.arm_lag.natural_frequency_hz = lag["natural_frequency_hz"].number(0.1, 50.0);
+    user.arm_lag.damping_ratio =
+        lag["damping_ratio"].number_or(user.arm_lag.damping_ratio, 0.05, 2.0);
   }
   if (user.min_distance_m >= user.start_distance_m) {
     node["min_distance_m"].fail("must be less than user.start_distance_m");
@@ -105,12 +113,16 @@ void read_windows(const Value& node, std::vector<std::array<double, 2>>& windows
 }
 
 void read_tracker(const Value& node, TrackerFaults& tracker) {
-  node.only_keys({"position_noise_m", "angle_noise_rad", "byte_drop_probability", "silences_s",
-                  "garbage_s", "wrong_baud_s", "wrong_baud_ratio"});
+  node.only_keys({"position_noise_m", "angle_noise_rad", "byte_drop_probability", "drift_m_per_s",
+                  "dropout_rate_hz", "max_dropout_s", "silences_s", "garbage_s", "wrong_baud_s",
+                  "wrong_baud_ratio"});
   tracker.position_noise_m = node["position_noise_m"].number_or(tracker.position_noise_m, 0.0, 0.1);
   tracker.angle_noise_rad = node["angle_noise_rad"].number_or(tracker.angle_noise_rad, 0.0, 1.0);
   tracker.byte_drop_probability =
       node["byte_drop_probability"].number_or(tracker.byte_drop_probability, 0.0, 1.0);
+  tracker.drift_m_per_s = node["drift_m_per_s"].number_or(tracker.drift_m_per_s, 0.0, 0.1);
+  tracker.dropout_rate_hz = node["dropout_rate_hz"].number_or(tracker.dropout_rate_hz, 0.0, 50.0);
+  tracker.max_dropout_s = node["max_dropout_s"].number_or(tracker.max_dropout_s, 0.001, 2.0);
   read_windows(node["silences_s"], tracker.silences_s);
   read_windows(node["garbage_s"], tracker.garbage_s);
   read_windows(node["wrong_baud_s"], tracker.wrong_baud_s);
@@ -150,7 +162,8 @@ void read_expect(const Value& node, Expectations& expect) {
   node.only_keys({"grasp_held", "max_time_to_first_preshape_s", "max_time_to_close_s", "lifecycle",
                   "fault_reason", "min_close_refused", "max_allocations_after_arm", "max_overruns",
                   "min_grasps_held", "motors_stopped", "min_dofs_stopped_on_object", "recoveries",
-                  "recoveries_refused", "max_reaction_s", "max_rss_growth_kib", "rss_warm_up_s"});
+                  "recoveries_refused", "max_reaction_s", "max_rss_growth_kib", "rss_warm_up_s",
+                  "max_target_changes_per_s"});
   if (const Value stopped = node["motors_stopped"]) {
     expect.motors_stopped = stopped.boolean();
   }
@@ -180,6 +193,9 @@ void read_expect(const Value& node, Expectations& expect) {
   count("max_overruns", expect.max_overruns);
   count("recoveries", expect.recoveries);
   count("recoveries_refused", expect.recoveries_refused);
+  if (const Value changes = node["max_target_changes_per_s"]) {
+    expect.max_target_changes_per_s = static_cast<std::uint32_t>(changes.integer(0, 10000));
+  }
   if (const Value dofs = node["min_dofs_stopped_on_object"]) {
     expect.min_dofs_stopped_on_object = static_cast<std::uint32_t>(dofs.integer(0, 64));
   }

@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace sim {
 
@@ -53,11 +54,13 @@ ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
       X_TrackerObject_(world.X_WorldTracker.inverse() * world.X_WorldObject),
       X_HandSensor_((world.X_SensorWrist * world.X_WristHand).inverse()),
       commands_(commands),
-      X_ObjectHand_(planner::Pose::Identity()) {
+      X_ObjectHand_(planner::Pose::Identity()),
+      intent_X_ObjectHand_(planner::Pose::Identity()) {
   for (planner::Vector3& direction : approaches_from_) {
     direction.normalize();
   }
   X_ObjectHand_ = approach_start_X_ObjectHand(0);
+  intent_X_ObjectHand_ = X_ObjectHand_;
   target_ = X_ObjectHand_;
   last_hand_dofs_.reserve(64);
 }
@@ -97,20 +100,47 @@ TrackerPose ScriptedUser::sensor_pose_at(hal::TimeNs /*time_ns*/) const noexcept
 }
 
 bool ScriptedUser::move_toward(const planner::Pose& target, double dt_s) noexcept {
-  const planner::Vector3 delta = target.translation() - X_ObjectHand_.translation();
+  const planner::Vector3 delta = target.translation() - intent_X_ObjectHand_.translation();
   const double distance = delta.norm();
   const double step = std::min(distance, behaviour_.speed_m_per_s * dt_s);
   if (distance > 0.0) {
-    X_ObjectHand_.translation() += delta * (step / distance);
+    intent_X_ObjectHand_.translation() += delta * (step / distance);
   }
-  const double angle = rotation_angle(X_ObjectHand_.linear(), target.linear());
+  const double angle = rotation_angle(intent_X_ObjectHand_.linear(), target.linear());
   if (angle > 0.0) {
     const double fraction = std::min(1.0, behaviour_.turn_rad_per_s * dt_s / angle);
-    const Eigen::Quaterniond from(X_ObjectHand_.linear());
+    const Eigen::Quaterniond from(intent_X_ObjectHand_.linear());
     const Eigen::Quaterniond to(target.linear());
-    X_ObjectHand_.linear() = from.slerp(fraction, to).normalized().toRotationMatrix();
+    intent_X_ObjectHand_.linear() = from.slerp(fraction, to).normalized().toRotationMatrix();
   }
-  return distance - step < 1e-9 && rotation_angle(X_ObjectHand_.linear(), target.linear()) < 1e-6;
+  return distance - step < 1e-9 &&
+         rotation_angle(intent_X_ObjectHand_.linear(), target.linear()) < 1e-6;
+}
+
+void ScriptedUser::follow_intent(double dt_s) noexcept {
+  const ArmLag& lag = behaviour_.arm_lag;
+  if (lag.natural_frequency_hz <= 0.0) {
+    X_ObjectHand_ = intent_X_ObjectHand_;
+    return;
+  }
+  // x'' = w^2 (intent - x) - 2 zeta w x', integrated semi-implicitly (the
+  // control period is far below 1/w), for the position and for the
+  // rotation's error vector in the hand frame.
+  const double w = 2.0 * std::numbers::pi * lag.natural_frequency_hz;
+  const double damping = 2.0 * lag.damping_ratio * w;
+  const planner::Vector3 position_error =
+      intent_X_ObjectHand_.translation() - X_ObjectHand_.translation();
+  velocity_m_per_s_ += (w * w * position_error - damping * velocity_m_per_s_) * dt_s;
+  X_ObjectHand_.translation() += velocity_m_per_s_ * dt_s;
+  const Eigen::AngleAxisd error(X_ObjectHand_.linear().transpose() * intent_X_ObjectHand_.linear());
+  const planner::Vector3 angle_error = error.angle() * error.axis();
+  angular_velocity_rad_per_s_ +=
+      (w * w * angle_error - damping * angular_velocity_rad_per_s_) * dt_s;
+  const planner::Vector3 turn = angular_velocity_rad_per_s_ * dt_s;
+  if (turn.norm() > 0.0) {
+    X_ObjectHand_.linear() = X_ObjectHand_.linear() *
+                             Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix();
+  }
 }
 
 void ScriptedUser::set_phase(UserPhase phase, hal::TimeNs now_ns) noexcept {
@@ -174,10 +204,16 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
         start_approach(approach_index_, now_ns);
         break;
       }
-      const planner::Pose grasp = planner::from_row_major(selected.X_ObjectHand);
+      const planner::Pose planned = planner::from_row_major(selected.X_ObjectHand);
+      // The user following the display moves the wrist by what separates the
+      // hand shown from the grasp shown.
+      const bool on_display = behaviour_.follows_display && view.believed_X_ObjectHand != nullptr;
+      const planner::Pose& seen_hand = on_display ? *view.believed_X_ObjectHand : X_ObjectHand_;
+      const planner::Pose grasp =
+          on_display ? planner::Pose(X_ObjectHand_ * (seen_hand.inverse() * planned)) : planned;
       move_toward(grasp, dt_s);
-      const double position_error = (grasp.translation() - X_ObjectHand_.translation()).norm();
-      const double angle_error = rotation_angle(grasp.linear(), X_ObjectHand_.linear());
+      const double position_error = (planned.translation() - seen_hand.translation()).norm();
+      const double angle_error = rotation_angle(planned.linear(), seen_hand.linear());
       bool preshaped = view.hand_dofs_rad.size() >= selected.dof_count;
       for (std::uint32_t dof = 0; preshaped && dof < selected.dof_count; ++dof) {
         preshaped = std::abs(view.hand_dofs_rad[dof] - selected.pregrasp_dofs_rad[dof]) <=
@@ -269,6 +305,7 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
     case UserPhase::done:
       break;
   }
+  follow_intent(dt_s);
   return events;
 }
 

@@ -78,6 +78,9 @@ FlockTrackerConfig tracker_config_for(const Scenario& scenario) {
   config.position_noise_m = scenario.tracker.position_noise_m;
   config.angle_noise_rad = scenario.tracker.angle_noise_rad;
   config.byte_drop_probability = scenario.tracker.byte_drop_probability;
+  config.drift_m_per_s = scenario.tracker.drift_m_per_s;
+  config.dropout_rate_hz = scenario.tracker.dropout_rate_hz;
+  config.max_dropout_s = scenario.tracker.max_dropout_s;
   auto windows = [](const std::vector<std::array<double, 2>>& from, auto& to) {
     for (const auto& window : from) {
       to.push_back({kArmTimeNs + to_ns(window[0]), kArmTimeNs + to_ns(window[1])});

@@ -65,6 +65,12 @@ bool check_expectations(const Expectations& expect, SessionResult& result) {
                        std::to_string(*result.allocations_after_arm));
     }
   }
+  if (expect.max_target_changes_per_s &&
+      result.max_target_changes_per_s > *expect.max_target_changes_per_s) {
+    failed.push_back("max_target_changes_per_s: expected <= " +
+                     std::to_string(*expect.max_target_changes_per_s) + ", got " +
+                     std::to_string(result.max_target_changes_per_s));
+  }
   if (expect.max_overruns && result.overruns > *expect.max_overruns) {
     failed.push_back("overruns: expected <= " + std::to_string(*expect.max_overruns) + ", got " +
                      std::to_string(result.overruns));
@@ -181,6 +187,10 @@ std::string report_json(const SessionResult& r) {
   report["grasp_held"] = r.grasp_held;
   report["time_to_first_preshape_s"] = optional_json(r.time_to_first_preshape_s);
   report["time_to_close_s"] = optional_json(r.time_to_close_s);
+  report["preshape_target"] = {{"changes", r.target_changes},
+                               {"max_changes_per_s", r.max_target_changes_per_s}};
+  report["wrist_filter"] = {{"noise_estimate_m", r.wrist_noise_estimate_m},
+                            {"noise_estimate_rad", r.wrist_noise_estimate_rad}};
   report["epsilon"] = optional_json(r.epsilon);
   if (r.lift_test) {
     const LiftOutcome& lift = *r.lift_test;
@@ -295,11 +305,15 @@ std::string summary_text(const SessionResult& r) {
         static_cast<unsigned long long>(r.bus_audit ? r.bus_audit->motion_after_stop : 0));
     text += line;
   }
-  std::snprintf(line, sizeof line, "tracker: %llu records, %llu resyncs   controller: %s, %s%s%s\n",
+  std::snprintf(line, sizeof line,
+                "tracker: %llu records, %llu resyncs, noise estimate %.1f mm %.2f deg   "
+                "pre-shape target: %llu changes, at most %u in a second   controller: %s, %s%s%s\n",
                 static_cast<unsigned long long>(r.tracker_records),
-                static_cast<unsigned long long>(r.tracker_resyncs), r.lifecycle.c_str(),
-                r.interaction.c_str(), r.fault_reason.empty() ? "" : ", fault ",
-                r.fault_reason.c_str());
+                static_cast<unsigned long long>(r.tracker_resyncs), r.wrist_noise_estimate_m * 1e3,
+                r.wrist_noise_estimate_rad * 180.0 / 3.14159265358979323846,
+                static_cast<unsigned long long>(r.target_changes), r.max_target_changes_per_s,
+                r.lifecycle.c_str(), r.interaction.c_str(),
+                r.fault_reason.empty() ? "" : ", fault ", r.fault_reason.c_str());
   text += line;
   std::snprintf(line, sizeof line,
                 "planner: %llu slices, %llu stage-1 steps, %llu closings, %llu accepted, "

@@ -96,6 +96,7 @@ class SessionWorld {
   void note_fault(hal::TimeNs now_ns) noexcept;
   void relay_planner_output(hal::TimeNs now_ns) noexcept;
   void watch_for_jumps(const HandPosture& hand_now) noexcept;
+  void note_target_change(hal::TimeNs now_ns) noexcept;
 
   const SessionOptions& options_;
   const Scenario& scenario_;
@@ -132,6 +133,11 @@ class SessionWorld {
   std::size_t gestures_made_ = 0;
   std::optional<HandPosture> previous_posture_;  // after the first recovery
   std::array<firmware::LogRecord, 64> drained_{};
+  planner::Pose believed_X_ObjectHand_ = planner::Pose::Identity();  // UserView's
+  // Pre-shape target changes (SessionResult::target_changes).
+  std::optional<std::uint64_t> last_target_id_;
+  std::int64_t change_second_ = -1;
+  std::uint32_t changes_in_second_ = 0;
 };
 
 void SessionWorld::after_cycle(hal::TimeNs now_ns) {
@@ -143,6 +149,7 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
       telemetry_.interaction == firmware::InteractionState::preshape) {
     result_.time_to_first_preshape_s = to_s(now_ns - kArmTimeNs);
   }
+  note_target_change(now_ns);
   UserView view;
   view.state = telemetry_.interaction;
   view.selected = telemetry_.has_selection
@@ -151,6 +158,8 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
   const HandPosture hand_now = rig_.posture();
   watch_for_jumps(hand_now);
   view.hand_dofs_rad = hand_now.dofs();
+  believed_X_ObjectHand_ = planner::from_row_major(telemetry_.X_ObjectHand);
+  view.believed_X_ObjectHand = telemetry_.has_hand_pose ? &believed_X_ObjectHand_ : nullptr;
   const UserEvents events = user_.update(now_ns, view);
   if (events.close_pressed) {
     detail::record_close(result_, now_ns, user_, executed_);
@@ -190,6 +199,23 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
     next_progress_ns_ += kNsPerS;
     progress(now_ns, hand_now);
   }
+}
+
+void SessionWorld::note_target_change(hal::TimeNs now_ns) noexcept {
+  result_.wrist_noise_estimate_m = telemetry_.wrist_noise_m;
+  result_.wrist_noise_estimate_rad = telemetry_.wrist_noise_rad;
+  if (telemetry_.interaction != firmware::InteractionState::preshape || !telemetry_.has_selection) {
+    return;
+  }
+  if (last_target_id_ && *last_target_id_ != telemetry_.selected_solution_id) {
+    ++result_.target_changes;
+    const auto second = static_cast<std::int64_t>((now_ns - kArmTimeNs) / kNsPerS);
+    changes_in_second_ = second == change_second_ ? changes_in_second_ + 1 : 1;
+    change_second_ = second;
+    result_.max_target_changes_per_s =
+        std::max(result_.max_target_changes_per_s, changes_in_second_);
+  }
+  last_target_id_ = telemetry_.selected_solution_id;
 }
 
 void SessionWorld::progress(hal::TimeNs now_ns, const HandPosture& hand_now) {

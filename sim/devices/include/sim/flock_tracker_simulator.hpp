@@ -8,9 +8,11 @@
 // bytes and silences, all deterministic from the seed.
 #pragma once
 
+#include <array>
 #include <boost/container/static_vector.hpp>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "hal/clock.hpp"
@@ -44,6 +46,13 @@ struct FlockTrackerConfig {
   double position_noise_m = 0.0;            // standard deviation per axis
   double angle_noise_rad = 0.0;             // standard deviation per Z/Y/X angle
   double byte_drop_probability = 0.0;
+  // A slow drift of the measured position: drift_m_per_s along one random
+  // direction (drawn from the seed), from the first record on.
+  double drift_m_per_s = 0.0;
+  // Random dropouts: whole records missing, dropouts starting at
+  // dropout_rate_hz on average, each of a length uniform in (0, max_dropout_s].
+  double dropout_rate_hz = 0.0;
+  double max_dropout_s = 0.2;
   std::uint64_t seed = 1;
   boost::container::static_vector<TrackerWindow, 8> silences;  // no bytes at all in these
   // Random bytes (a noisy line) before each record in these windows.
@@ -60,6 +69,7 @@ struct FlockTrackerConfig {
 struct FlockTrackerCounters {
   std::uint64_t records_sent = 0;
   std::uint64_t records_silenced = 0;
+  std::uint64_t records_dropped_out = 0;  // random dropouts (dropout_rate_hz)
   std::uint64_t bytes_sent = 0;
   std::uint64_t bytes_dropped = 0;    // dropped on purpose (fault injection)
   std::uint64_t garbage_bytes = 0;    // random bytes sent on purpose
@@ -102,6 +112,8 @@ class FlockTrackerSimulator final : public SteppedDevice {
   void emit_record(hal::TimeNs sample_time_ns, hal::TimeNs now_ns) noexcept;
   void write_bytes(const std::uint8_t* bytes, std::size_t size, bool may_drop) noexcept;
   bool silenced(hal::TimeNs now_ns) const noexcept;
+  bool dropped_out(hal::TimeNs now_ns) noexcept;
+  void add_drift(hal::TimeNs sample_time_ns, TrackerPose& pose) noexcept;
   void write_garbage() noexcept;
 
   void discard_input() noexcept;
@@ -125,6 +137,12 @@ class FlockTrackerSimulator final : public SteppedDevice {
   std::mt19937_64 random_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
   std::uniform_real_distribution<double> unit_uniform_{0.0, 1.0};
+  // The input imperfections draw from their own generator, so turning one on
+  // leaves every other random sequence of a scenario as it was.
+  std::mt19937_64 imperfection_random_;
+  std::array<double, 3> drift_direction_{};
+  std::optional<hal::TimeNs> drift_start_ns_;
+  hal::TimeNs dropout_end_ns_ = 0;
   FlockTrackerCounters counters_;
 };
 

@@ -13,6 +13,14 @@
 
 namespace sim {
 
+// The arm between the user's intent and the wrist: a second-order lag (as an
+// arm under indirect neural control: late, and overshooting when the damping
+// ratio is below 1). natural_frequency_hz 0: none, the wrist is the intent.
+struct ArmLag {
+  double natural_frequency_hz = 0.0;
+  double damping_ratio = 0.5;
+};
+
 struct UserBehaviour {
   double speed_m_per_s = 0.05;      // along the approach and toward the grasp
   double turn_rad_per_s = 0.5;      // wrist rotation toward the planned grasp
@@ -45,6 +53,11 @@ struct UserBehaviour {
   // The recovery gesture (the configuration's recovery.open_presses "open"
   // presses within recovery.within_s) at these times after arming.
   std::vector<double> recovery_gestures_at_s;
+  ArmLag arm_lag;
+  // true: the user aligns the hand the controller shows (its wrist estimate)
+  // with the planned grasp, as the paper's user does on screen, so a drifting
+  // tracker is corrected for; false: the true wrist with the planned grasp.
+  bool follows_display = false;
 };
 
 // What the planner's output looks like after corrupt_at_s, injected behind
@@ -69,6 +82,10 @@ struct TrackerFaults {
   double position_noise_m = 0.0;
   double angle_noise_rad = 0.0;
   double byte_drop_probability = 0.0;
+  // Imperfect wrist input (FlockTrackerConfig has their meaning).
+  double drift_m_per_s = 0.0;
+  double dropout_rate_hz = 0.0;
+  double max_dropout_s = 0.2;
   std::vector<std::array<double, 2>> silences_s;  // [start, end) in simulated seconds
   std::vector<std::array<double, 2>> garbage_s;   // random bytes before each record
   // The host reads at wrong_baud_ratio times the tracker's baud rate.
@@ -113,8 +130,9 @@ struct Expectations {
   std::optional<std::uint64_t> min_close_refused;
   std::optional<std::uint64_t> max_allocations_after_arm;
   std::optional<std::uint64_t> max_overruns;
-  std::optional<std::uint32_t> min_grasps_held;  // soak: cycles whose lift held
-  std::optional<bool> motors_stopped;            // every answering puck idle at the end
+  std::optional<std::uint32_t> max_target_changes_per_s;  // flicker bound (SessionResult)
+  std::optional<std::uint32_t> min_grasps_held;           // soak: cycles whose lift held
+  std::optional<bool> motors_stopped;                     // every answering puck idle at the end
   // Simulated motors: at least this many DOFs closed onto the object and
   // stopped there (the fingers closed on it, whether or not the grasp held).
   std::optional<std::uint32_t> min_dofs_stopped_on_object;

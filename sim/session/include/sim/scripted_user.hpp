@@ -39,6 +39,9 @@ struct UserView {
   firmware::InteractionState state = firmware::InteractionState::approach;
   const planner::online::GraspSolution* selected = nullptr;  // the grasp being pre-shaped
   std::span<const double> hand_dofs_rad;                     // the hand's posture now (model DOFs)
+  // Where the controller believes the hand is (its filtered wrist estimate),
+  // as the paper's user sees it on screen; null before the first pose.
+  const planner::Pose* believed_X_ObjectHand = nullptr;
 };
 
 enum class UserPhase : std::uint8_t {
@@ -89,7 +92,11 @@ class ScriptedUser final : public WristTrajectory {
  private:
   // Moves toward target by at most the user's speed / turn rate over dt.
   // Returns true once there (within a hair).
+  // (It moves the user's intent: the wrist follows that through the arm's
+  // lag, or at once without one.)
   bool move_toward(const planner::Pose& target, double dt_s) noexcept;
+  // The wrist after dt_s of following the intent (UserBehaviour::arm_lag).
+  void follow_intent(double dt_s) noexcept;
   void start_approach(std::size_t index, hal::TimeNs now_ns) noexcept;
   void next_approach(hal::TimeNs now_ns) noexcept;
   void set_phase(UserPhase phase, hal::TimeNs now_ns) noexcept;
@@ -101,6 +108,9 @@ class ScriptedUser final : public WristTrajectory {
   planner::Pose X_HandSensor_;
   ScriptedCommandInput& commands_;
   planner::Pose X_ObjectHand_;
+  planner::Pose intent_X_ObjectHand_;  // where the user means the wrist to be
+  planner::Vector3 velocity_m_per_s_ = planner::Vector3::Zero();
+  planner::Vector3 angular_velocity_rad_per_s_ = planner::Vector3::Zero();  // hand frame
   planner::Pose target_ = planner::Pose::Identity();
   planner::Pose grasp_X_ObjectHand_ = planner::Pose::Identity();
   // The grasp last shown: while the controller holds the pre-shape without a

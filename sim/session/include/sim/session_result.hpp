@@ -32,8 +32,16 @@ struct SessionResult {
   bool grasp_held = false;
   std::optional<double> time_to_first_preshape_s;  // from arming
   std::optional<double> time_to_close_s;           // from arming to the "close" press
-  std::optional<double> epsilon;                   // planned epsilon of the grasp executed
-  std::optional<LiftOutcome> lift_test;            // of the first executed grasp
+  // The pre-shape's target: each change of the grasp the hand pre-shapes for
+  // (a new selected solution while pre-shaping), and the most of them in any
+  // one second of armed time (flicker, as the user sees it).
+  std::uint64_t target_changes = 0;
+  std::uint32_t max_target_changes_per_s = 0;
+  // The wrist filter's on-line estimate of the input's noise, at the end.
+  double wrist_noise_estimate_m = 0.0;
+  double wrist_noise_estimate_rad = 0.0;
+  std::optional<double> epsilon;         // planned epsilon of the grasp executed
+  std::optional<LiftOutcome> lift_test;  // of the first executed grasp
   // The first executed grasp: what the planner planned and what the hand did.
   std::vector<double> planned_closed_dofs_rad;
   std::vector<double> executed_dofs_rad;

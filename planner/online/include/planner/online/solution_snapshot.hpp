@@ -47,6 +47,11 @@ struct SolutionSnapshot {
 struct HandPoseInput {
   RowMajorPose X_ObjectHand = kIdentityPose;
   std::int64_t time_ns = 0;  // tracker sample time on the controller's hal::Clock
+  // The pose's uncertainty (standard deviation per axis) as the controller's
+  // wrist filter estimates it: the planner widens what it counts as a new
+  // approach by it, so noise does not restart the search.
+  double position_sigma_m = 0.0;
+  double angle_sigma_rad = 0.0;
 };
 
 static_assert(std::is_trivially_copyable_v<GraspSolution>);
