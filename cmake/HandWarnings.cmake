@@ -7,9 +7,12 @@ target_compile_options(hand_warnings INTERFACE
   -Wimplicit-fallthrough)
 # In a unity batch, a class of one file with a member of another file's
 # anonymous-namespace type is one translation unit, so GCC's ODR warning for
-# headers does not apply.
+# headers does not apply. And GCC 12 at -O3 (the cross presets) inlines
+# std::string's operator+ deeper in a batch and warns -Wrestrict about it
+# (GCC bug 105329, a false positive in libstdc++'s _M_replace); the same
+# files build without it one at a time, as the host preset shows.
 if(HAND_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(hand_warnings INTERFACE -Wno-subobject-linkage)
+  target_compile_options(hand_warnings INTERFACE -Wno-subobject-linkage -Wno-restrict)
 endif()
 if(HAND_WARNINGS_AS_ERRORS)
   target_compile_options(hand_warnings INTERFACE -Werror)
