@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "test_support/allocation_counter.hpp"
 
@@ -160,6 +162,37 @@ TEST(WristFilter, ANoisyReachKeepsLessErrorThanTheRawInput) {
     }
   }
   EXPECT_LT(std::sqrt(filtered_sq / counted), 0.6 * std::sqrt(raw_sq / counted));
+}
+
+// The price of smoothing: the lag under acceleration, averaged over 20
+// noise draws so only the systematic part is left. A 0.3 m reach in 1 s
+// (peak 0.56 m/s) after 2 s at rest: 3.3 mm at most at 10 mm of noise, none
+// on a clean stream.
+double mean_reach_lag_m(double noise_m) {
+  constexpr int kDraws = 20;
+  std::vector<double> mean_error_m(330, 0.0);
+  for (int draw = 1; draw <= kDraws; ++draw) {
+    std::mt19937_64 random(static_cast<std::uint64_t>(draw));
+    std::normal_distribution<double> normal(0.0, 1.0);
+    WristFilter filter;
+    for (int k = 0; k < 330; ++k) {
+      const Vector3 p(minimum_jerk(0.3, 1.0, k * kSample_s - 2.0), 0.0, 0.2);
+      const Vector3 dp = noise_m * Vector3(normal(random), normal(random), normal(random));
+      const WristEstimate estimate = filter.update(pose_at(p + dp), k * kSampleNs);
+      mean_error_m[static_cast<std::size_t>(k)] +=
+          (p.x() - estimate.X_ObjectHand.translation().x()) / kDraws;
+    }
+  }
+  double lag_m = 0.0;
+  for (std::size_t k = 200; k < mean_error_m.size(); ++k) {
+    lag_m = std::max(lag_m, std::abs(mean_error_m[k]));
+  }
+  return lag_m;
+}
+
+TEST(WristFilter, LagsAReachOnlyAsMuchAsItsNoiseDemands) {
+  EXPECT_LT(mean_reach_lag_m(0.0), 1e-4);
+  EXPECT_LT(mean_reach_lag_m(0.010), 0.005);
 }
 
 TEST(WristFilter, PredictsAcrossADropoutAndRestartsAfterALongGap) {
