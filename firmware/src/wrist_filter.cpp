@@ -53,7 +53,7 @@ void ConstantVelocityAxis::predict(double dt_s, double q) noexcept {
   p_rate_rate += q * dt_s;
 }
 
-double ConstantVelocityAxis::update(double measured, double r) noexcept {
+void ConstantVelocityAxis::update(double measured, double r) noexcept {
   const double innovation = measured - value;
   const double s = p_value_value + r;
   const double gain_value = p_value_value / s;
@@ -66,7 +66,6 @@ double ConstantVelocityAxis::update(double measured, double r) noexcept {
   p_value_value = (1.0 - gain_value) * p_vv;
   p_value_rate = (1.0 - gain_value) * p_vr;
   p_rate_rate -= gain_rate * p_vr;
-  return innovation;
 }
 
 void WristFilter::estimate_noise(const planner::Pose& X_measured, std::int64_t time_ns,
@@ -74,65 +73,64 @@ void WristFilter::estimate_noise(const planner::Pose& X_measured, std::int64_t t
   // The third difference of four evenly spaced samples, z3 - 3 z2 + 3 z1 - z0:
   // white noise of variance s^2 gives 20 s^2; a reaching wrist's motion gives
   // jerk * dt^3 (about 0.05 mm at 100 Hz), so the estimate needs no model.
-  const std::size_t n = history_count_;
-  if (n == 3) {
-    const double dt0 = static_cast<double>(history_time_ns_[1] - history_time_ns_[0]);
-    const double dt1 = static_cast<double>(history_time_ns_[2] - history_time_ns_[1]);
-    const double dt2 = static_cast<double>(time_ns - history_time_ns_[2]);
-    const bool even = std::abs(dt1 - dt0) <= 0.1 * dt0 && std::abs(dt2 - dt0) <= 0.1 * dt0;
-    if (even) {
-      const planner::Vector3 d3_m = X_measured.translation() - 3.0 * history_[2].translation() +
-                                    3.0 * history_[1].translation() - history_[0].translation();
-      // Rotations as rotation vectors about the newest earlier sample.
-      const planner::Matrix3 R_reference_inverse = history_[2].linear().transpose();
-      auto about_reference = [&](const planner::Matrix3& R) {
-        return rotation_vector(R_reference_inverse * R);
-      };
-      const planner::Vector3 d3_rad = about_reference(X_measured.linear()) +
-                                      3.0 * about_reference(history_[1].linear()) -
-                                      about_reference(history_[0].linear());
-      position_noise_variance_ += blend * (d3_m.squaredNorm() / 60.0 - position_noise_variance_);
-      angle_noise_variance_ += blend * (d3_rad.squaredNorm() / 60.0 - angle_noise_variance_);
-    }
+  if (history_count_ < history_.size()) {
+    history_[history_count_] = X_measured;
+    history_time_ns_[history_count_] = time_ns;
+    ++history_count_;
+    return;
   }
-  if (n == 3) {
-    history_[0] = history_[1];
-    history_[1] = history_[2];
-    history_time_ns_[0] = history_time_ns_[1];
-    history_time_ns_[1] = history_time_ns_[2];
+  const double dt0 = static_cast<double>(history_time_ns_[1] - history_time_ns_[0]);
+  const double dt1 = static_cast<double>(history_time_ns_[2] - history_time_ns_[1]);
+  const double dt2 = static_cast<double>(time_ns - history_time_ns_[2]);
+  const bool even = std::abs(dt1 - dt0) <= 0.1 * dt0 && std::abs(dt2 - dt0) <= 0.1 * dt0;
+  if (even) {
+    const planner::Vector3 d3_m = X_measured.translation() - 3.0 * history_[2].translation() +
+                                  3.0 * history_[1].translation() - history_[0].translation();
+    // Rotations as rotation vectors about the newest earlier sample.
+    const planner::Matrix3 R_reference_inverse = history_[2].linear().transpose();
+    auto about_reference = [&](const planner::Matrix3& R) {
+      return rotation_vector(R_reference_inverse * R);
+    };
+    const planner::Vector3 d3_rad = about_reference(X_measured.linear()) +
+                                    3.0 * about_reference(history_[1].linear()) -
+                                    about_reference(history_[0].linear());
+    position_noise_variance_ += blend * (d3_m.squaredNorm() / 60.0 - position_noise_variance_);
+    angle_noise_variance_ += blend * (d3_rad.squaredNorm() / 60.0 - angle_noise_variance_);
   }
-  const std::size_t slot = n == 3 ? 2 : n;
-  history_[slot] = X_measured;
-  history_time_ns_[slot] = time_ns;
-  history_count_ = n == 3 ? 3 : n + 1;
+  history_[0] = history_[1];
+  history_[1] = history_[2];
+  history_[2] = X_measured;
+  history_time_ns_[0] = history_time_ns_[1];
+  history_time_ns_[1] = history_time_ns_[2];
+  history_time_ns_[2] = time_ns;
 }
 
 WristEstimate WristFilter::update(const planner::Pose& X_ObjectHand_measured,
                                   std::int64_t time_ns) noexcept {
   const planner::Vector3 p_measured = X_ObjectHand_measured.translation();
   const planner::Matrix3 R_measured = X_ObjectHand_measured.linear();
+  if (!config_.enabled) {
+    WristEstimate pass_through;
+    pass_through.X_ObjectHand = X_ObjectHand_measured;
+    return pass_through;
+  }
   const double dt_s = static_cast<double>(time_ns - last_time_ns_) * 1e-9;
-  if (!config_.enabled || !started_ || dt_s <= 0.0 || dt_s > config_.max_gap_s) {
-    // Start (or start again): the sample as it is. A repeated or older time
-    // stamp also lands here: it carries no new motion to filter.
-    const bool repeat = started_ && dt_s <= 0.0;
-    if (!repeat) {
-      for (std::size_t axis = 0; axis < 3; ++axis) {
-        position_[axis].reset(p_measured[static_cast<Eigen::Index>(axis)],
-                              kStartPositionVariance_m2, kStartRateVariance_m2_per_s2);
-        angle_[axis].reset(0.0, kStartAngleVariance_rad2, kStartAngularRateVariance_rad2_per_s2);
-      }
-      R_ObjectHand_ = R_measured;
-      started_ = true;
-      last_time_ns_ = time_ns;
-      history_count_ = 0;
-      estimate_noise(X_ObjectHand_measured, time_ns, 0.0);
+  if (started_ && dt_s <= 0.0) {
+    return estimate();  // a repeated (or older) time stamp: no new motion to filter
+  }
+  if (!started_ || dt_s > config_.max_gap_s) {
+    // Start (or start again): the sample as it is; the noise estimate stays.
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      position_[axis].reset(p_measured[static_cast<Eigen::Index>(axis)], kStartPositionVariance_m2,
+                            kStartRateVariance_m2_per_s2);
+      angle_[axis].reset(0.0, kStartAngleVariance_rad2, kStartAngularRateVariance_rad2_per_s2);
     }
-    WristEstimate out = estimate();
-    if (!config_.enabled || !repeat) {
-      out.X_ObjectHand = X_ObjectHand_measured;
-    }
-    return out;
+    R_ObjectHand_ = R_measured;
+    started_ = true;
+    last_time_ns_ = time_ns;
+    history_count_ = 0;
+    estimate_noise(X_ObjectHand_measured, time_ns, 0.0);
+    return estimate();
   }
   last_time_ns_ = time_ns;
   estimate_noise(X_ObjectHand_measured, time_ns,

@@ -224,6 +224,8 @@ TEST(WristFilter, DisabledPassesThePoseThrough) {
     const Pose measured = pose_at(Vector3(normal(random), normal(random), normal(random)));
     const WristEstimate estimate = filter.update(measured, k * kSampleNs);
     EXPECT_TRUE(estimate.X_ObjectHand.isApprox(measured, 1e-15));
+    EXPECT_EQ(estimate.position_sigma_m, 0.0);  // nothing widened by a filter that is off
+    EXPECT_EQ(estimate.angle_sigma_rad, 0.0);
   }
 }
 

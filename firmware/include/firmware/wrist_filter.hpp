@@ -36,7 +36,7 @@ struct WristFilterConfig {
   // (tests/firmware/wrist_filter_test.cpp measures both at 10 mm noise).
   double acceleration_density_m2_per_s3 = 0.5;
   double angular_acceleration_density_rad2_per_s3 = 20.0;
-  double noise_time_constant_s = 0.5;  // innovation statistics' averaging time
+  double noise_time_constant_s = 0.5;  // the noise estimate's averaging time
   double max_gap_s = 0.25;             // longer silence: start again
 };
 
@@ -64,19 +64,17 @@ struct ConstantVelocityAxis {
   void reset(double value_now, double value_variance, double rate_variance) noexcept;
   // Advance dt_s with white acceleration of density q.
   void predict(double dt_s, double q) noexcept;
-  // Fold in a measured value with noise variance r; returns the innovation.
-  double update(double measured, double r) noexcept;
+  // Fold in a measured value with noise variance r.
+  void update(double measured, double r) noexcept;
 };
 
 class WristFilter {
  public:
   explicit WristFilter(const WristFilterConfig& config = {}) noexcept : config_(config) {}
 
-  // A new tracker pose measured at time_ns. \note real-time safe
+  // A new tracker pose measured at time_ns (disabled: the pose as it is,
+  // with no uncertainty). \note real-time safe
   WristEstimate update(const planner::Pose& X_ObjectHand_measured, std::int64_t time_ns) noexcept;
-
-  // Forget the estimate (the next pose starts it again); the noise estimate stays.
-  void restart() noexcept { started_ = false; }
 
   const WristFilterConfig& config() const noexcept { return config_; }
 

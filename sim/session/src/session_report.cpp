@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace sim {
 
@@ -310,7 +311,7 @@ std::string summary_text(const SessionResult& r) {
                 "pre-shape target: %llu changes, at most %u in a second   controller: %s, %s%s%s\n",
                 static_cast<unsigned long long>(r.tracker_records),
                 static_cast<unsigned long long>(r.tracker_resyncs), r.wrist_noise_estimate_m * 1e3,
-                r.wrist_noise_estimate_rad * 180.0 / 3.14159265358979323846,
+                r.wrist_noise_estimate_rad * 180.0 / std::numbers::pi,
                 static_cast<unsigned long long>(r.target_changes), r.max_target_changes_per_s,
                 r.lifecycle.c_str(), r.interaction.c_str(),
                 r.fault_reason.empty() ? "" : ", fault ", r.fault_reason.c_str());
