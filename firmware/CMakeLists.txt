@@ -29,6 +29,7 @@ add_library(firmware STATIC
   src/log_format.cpp
   src/logger_thread.cpp
   src/periodic_driver.cpp
+  src/posture_channel.cpp
   src/realtime_setup.cpp
   src/recording_report.cpp
   src/safety_envelope.cpp

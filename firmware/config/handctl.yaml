@@ -77,6 +77,34 @@ input:
   close_key: KEY_C
   open_key: KEY_O
 
+# The user's posture channels (off by default): one or two continuous inputs
+# (an EMG amplitude, a trigger, a joystick axis) that steer the finger
+# posture in the eigengrasp space. handctl reads them from an evdev device's
+# absolute axes, normalised by the range the kernel reports (0 at its minimum,
+# 1 at its maximum); handsim's scenarios script them. A reading that is NaN is
+# ignored, one outside [0, 1] clamped (both counted); a channel with no valid
+# reading for stale_after_s is dead and wishes nothing (the planner then
+# works as without it). Each channel maps linearly onto one eigengrasp's
+# amplitude (0 -> amplitude_at_0, 1 -> amplitude_at_1; unset: the
+# eigengrasp's min / max). For the Barrett, channel 0 picks the grasp type
+# by the spread (eigengrasp 0, spread = 1.13 rad + amplitude): 0 is spread 0,
+# F1 and F2 side by side against F3 (the power grasp); 1 is spread 180 deg,
+# F1 facing F2 (the pinch). Channel 1, if the device has a second axis,
+# closes the three fingers together (eigengrasp 1): -0.6 is each finger at
+# 25 deg, 1.6 at 98 deg (the full range, -1.3 to 2.8, runs from flat to
+# fully closed, where no grasp of most objects lies).
+posture_channel:
+  enabled: false
+  device: /dev/input/by-id/usb-emg-adapter-event-joystick
+  channels:
+    - {axis: ABS_Z, eigengrasp: 0, amplitude_at_0: -1.13, amplitude_at_1: 2.01}
+    - {axis: ABS_RZ, eigengrasp: 1, amplitude_at_0: -0.6, amplitude_at_1: 1.6}
+  stale_after_s: 0.1
+  smoothing_time_constant_s: 0.05  # first-order low-pass of each channel
+  max_rate_per_s: 2.0              # slew limit, channel units per second
+  planner_weight: 2.0              # stage-1 energy per squared channel span off the wish
+  selection_weight: 1.0            # pre-shape choice: distance units per channel span off
+
 object:
   # A built-in object (flask, mug, book, bottle, airplane, glass, sphere, box,
   # cylinder; they bring their support obstacles) or a mesh file path.

@@ -144,6 +144,37 @@ void parse_input(const Value& input, ControllerConfig& config) {
   }
 }
 
+void parse_posture_channel(const Value& node, PostureChannelConfig& p) {
+  node.only_keys({"enabled", "device", "channels", "stale_after_s", "smoothing_time_constant_s",
+                  "max_rate_per_s", "planner_weight", "selection_weight"});
+  p.enabled = node["enabled"].boolean_or(p.enabled);
+  p.device = node["device"].text_or(p.device);
+  if (const Value channels = node["channels"]) {
+    const std::vector<Value> items = channels.items(1, hal::kMaxPostureChannels, "channels");
+    p.channel_count = static_cast<std::uint32_t>(items.size());
+    for (std::size_t c = 0; c < items.size(); ++c) {
+      const Value& item = items[c];
+      item.only_keys({"axis", "eigengrasp", "amplitude_at_0", "amplitude_at_1"});
+      PostureChannelMapping& mapping = p.channels[c];
+      mapping.axis = item["axis"].text_or(mapping.axis);
+      if (!abs_axis_code_from_name(mapping.axis)) {
+        item["axis"].fail("unknown axis name '" + mapping.axis +
+                          "' (use a linux absolute axis name such as ABS_Z or ABS_GAS)");
+      }
+      mapping.eigengrasp = static_cast<std::uint32_t>(item["eigengrasp"].integer_or(
+          mapping.eigengrasp, 0, planner::online::kMaxSolutionAmplitudes - 1));
+      mapping.amplitude_at_0 = item["amplitude_at_0"].number_or(mapping.amplitude_at_0, -100, 100);
+      mapping.amplitude_at_1 = item["amplitude_at_1"].number_or(mapping.amplitude_at_1, -100, 100);
+    }
+  }
+  p.stale_after_s = node["stale_after_s"].number_or(p.stale_after_s, 0.001, 10.0);
+  p.smoothing_time_constant_s =
+      node["smoothing_time_constant_s"].number_or(p.smoothing_time_constant_s, 0.0, 10.0);
+  p.max_rate_per_s = node["max_rate_per_s"].number_or(p.max_rate_per_s, 0.0, 1000.0);
+  p.planner_weight = node["planner_weight"].number_or(p.planner_weight, 0.0, 100.0);
+  p.selection_weight = node["selection_weight"].number_or(p.selection_weight, 0.0, 100.0);
+}
+
 void parse_watchdogs(const Value& watchdogs, WatchdogConfig& w) {
   watchdogs.only_keys({"tracker_silent_s", "planner_stall_s", "max_overruns_per_s"});
   w.tracker_silent_s = watchdogs["tracker_silent_s"].number_or(w.tracker_silent_s, 1e-3, 10.0);
@@ -191,7 +222,7 @@ void parse_planner(const Value& planner_node, PlannerSettings& p) {
 
 ControllerConfig parse_document(const Value& root) {
   root.only_keys({"hand", "can", "tracker", "input", "object", "X_WorldTracker", "rt", "watchdogs",
-                  "recovery", "interaction", "threads", "planner"});
+                  "recovery", "interaction", "threads", "planner", "posture_channel"});
   ControllerConfig config;
   parse_hand(root["hand"], config);
 
@@ -227,6 +258,9 @@ ControllerConfig parse_document(const Value& root) {
   }
   if (const Value threads = root["threads"]) {
     parse_threads(threads, config);
+  }
+  if (const Value posture = root["posture_channel"]) {
+    parse_posture_channel(posture, config.posture_channel);
   }
   return config;
 }

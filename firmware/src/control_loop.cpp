@@ -44,12 +44,25 @@ void log_selected_grasp(LogRing& log, hal::TimeNs now_ns,
 
 }  // namespace
 
-ControlLoop::ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports) noexcept
+namespace {
+
+InteractionParams with_eigengrasps(InteractionParams params,
+                                   const planner::online::EigengraspBasis& eigengrasps) noexcept {
+  params.eigengrasps = eigengrasps;
+  return params;
+}
+
+}  // namespace
+
+ControlLoop::ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports,
+                         const planner::online::EigengraspBasis& eigengrasps) noexcept
     : ports_(ports),
       wrist_frame_(config.mounting),
       wrist_filter_(config.tracker.filter),
+      posture_enabled_(config.posture_channel.enabled),
+      posture_(config.posture_channel, eigengrasps),
       envelope_(config.envelope_limits(), config.period_s()),
-      interaction_(config.interaction_params()),
+      interaction_(with_eigengrasps(config.interaction_params(), eigengrasps)),
       tracker_silent_ns_(seconds_to_ns(config.watchdogs.tracker_silent_s)),
       planner_stall_ns_(seconds_to_ns(config.watchdogs.planner_stall_s)),
       recovery_(config.recovery),
@@ -71,6 +84,7 @@ void ControlLoop::run_cycle(hal::TimeNs now_ns) noexcept {
   telemetry_.setpoint_rad.fill(std::numeric_limits<double>::quiet_NaN());
   const LifecycleState at_start = ports_.lifecycle.state();
   if (at_start != LifecycleState::unconfigured && at_start != LifecycleState::shut_down) {
+    poll_posture_channel(now_ns);
     poll_tracker(now_ns);
     poll_commands(now_ns);
     if (recovery_requested_) {
@@ -106,6 +120,21 @@ void ControlLoop::run_cycle(hal::TimeNs now_ns) noexcept {
   ports_.telemetry.write(telemetry_);
 }
 
+void ControlLoop::poll_posture_channel(hal::TimeNs now_ns) noexcept {
+  if (!posture_enabled_) {
+    return;
+  }
+  hal::PostureChannelReading reading;
+  hal::Status status = hal::Status::would_block;
+  if (ports_.posture_channel != nullptr) {
+    status = ports_.posture_channel->poll(reading);
+  }
+  const bool failed = status != hal::Status::ok && status != hal::Status::would_block;
+  posture_.update(status == hal::Status::ok ? &reading : nullptr, failed, now_ns);
+  telemetry_.posture_wish = posture_.wish();
+  telemetry_.posture_channel = posture_.counters();
+}
+
 void ControlLoop::poll_tracker(hal::TimeNs now_ns) noexcept {
   if (ports_.tracker.poll(sample_) == hal::Status::ok &&
       sample_.status == hal::WristSampleStatus::valid) {
@@ -121,6 +150,7 @@ void ControlLoop::poll_tracker(hal::TimeNs now_ns) noexcept {
     out.X_ObjectHand = planner::to_row_major(*X_ObjectHand_);
     out.position_sigma_m = estimate.position_sigma_m;
     out.angle_sigma_rad = estimate.angle_sigma_rad;
+    out.posture_wish = posture_.wish();
     telemetry_.has_hand_pose = true;
     telemetry_.X_ObjectHand = out.X_ObjectHand;
     telemetry_.wrist_noise_m = estimate.input_position_noise_m;
@@ -217,6 +247,7 @@ void ControlLoop::command_hand(hal::TimeNs now_ns) noexcept {
   inputs.open_requested = open_requested_;
   inputs.hand_moving = feedback_.moving;
   inputs.setpoint_rad = envelope_.setpoint();
+  inputs.posture_wish = posture_enabled_ ? &posture_.wish() : nullptr;
   const InteractionOutputs outputs = interaction_.step(inputs);
 
   if (interaction_.state() != before) {

@@ -98,8 +98,8 @@ bool ControllerAssembly::bring_up(const AssemblyDevices& devices, hal::Clock& br
   }
   tracker_ = std::make_unique<FlockWristTracker>(*flock_);
   session_ = std::make_unique<ControllerSession>(
-      config_, ControllerDevices{*actuator_, *tracker_, devices.commands}, *planner_, rt_clock_,
-      lifecycle_, *log_, options_.measurement);
+      config_, ControllerDevices{*actuator_, *tracker_, devices.commands, devices.posture_channel},
+      *planner_, rt_clock_, lifecycle_, *log_, options_.measurement);
   return true;
 }
 
@@ -180,6 +180,8 @@ ControllerReport ControllerAssembly::live_report() const {
   r.tracker_resyncs = tracker.parser.resyncs;
   r.tracker_rejected_bytes = tracker.parser.bytes_dropped;
   r.tracker_out_of_range = telemetry.tracker.out_of_range;
+  r.posture_channel_enabled = config_.posture_channel.enabled;
+  r.posture_channel = telemetry.posture_channel;
   return r;
 }
 

@@ -25,6 +25,7 @@ InteractionParams ControllerConfig::interaction_params() const noexcept {
     params.selection.max_rad[dof] = dofs[dof].limits.max_rad;
   }
   params.close_torque_nm = close_torque_nm;
+  params.selection.wish_weight = posture_channel.selection_weight;
   return params;
 }
 

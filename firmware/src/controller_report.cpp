@@ -86,6 +86,16 @@ nlohmann::json controller_report_json(const ControllerReport& r) {
                        {"resyncs", r.tracker_resyncs},
                        {"rejected_bytes", r.tracker_rejected_bytes},
                        {"out_of_range", r.tracker_out_of_range}};
+  if (r.posture_channel_enabled) {
+    const PostureChannelCounters& c = r.posture_channel;
+    report["posture_channel"] = {{"readings", c.readings},
+                                 {"invalid_values", c.invalid_values},
+                                 {"clamped_values", c.clamped_values},
+                                 {"stale_losses", c.stale_losses},
+                                 {"device_errors", c.device_errors}};
+  } else {
+    report["posture_channel"] = nullptr;
+  }
   report["log"] = {{"records_dropped", r.log_records_dropped}};
   return report;
 }

@@ -14,9 +14,11 @@ ControllerSession::ControllerSession(const ControllerConfig& config,
       telemetry_box_(std::make_unique<TelemetryBox>()),
       observed_snapshots_(std::make_unique<SnapshotBox>()) {
   loop_ = std::make_unique<ControlLoop>(
-      config, ControlLoopPorts{devices.actuator, devices.tracker, devices.commands,
-                               planner.hand_box(), planner.snapshot_box(), *telemetry_box_,
-                               lifecycle, log, observed_snapshots_.get()});
+      config,
+      ControlLoopPorts{devices.actuator, devices.tracker, devices.commands, planner.hand_box(),
+                       planner.snapshot_box(), *telemetry_box_, lifecycle, log,
+                       observed_snapshots_.get(), devices.posture_channel},
+      planner.eigengrasp_basis());
   driver_ = std::make_unique<PeriodicDriver>(clock, *loop_, lifecycle, log, config.rate_hz,
                                              config.watchdogs.max_overruns_per_s, measurement);
   lifecycle_.configure(clock_.now_ns());

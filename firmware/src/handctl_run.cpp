@@ -8,6 +8,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -25,6 +26,7 @@
 #include "cli/command_line.hpp"
 #include "cli/validators.hpp"
 #include "drivers/linux/evdev_command_input.hpp"
+#include "drivers/linux/evdev_posture_channel.hpp"
 #include "drivers/linux/posix_clock.hpp"
 #include "drivers/linux/termios_serial_port.hpp"
 #include "firmware/config_parser.hpp"
@@ -165,6 +167,9 @@ struct LinuxDevices {
   std::unique_ptr<hal::CanBus> can;
   drivers::TermiosSerialPort serial;
   std::optional<drivers::EvdevCommandInput> input;
+  std::optional<drivers::EvdevPostureChannel> posture;  // posture_channel.device
+
+  hal::PostureChannelInput* posture_channel() noexcept { return posture ? &*posture : nullptr; }
 
   bool open(const ControllerConfig& config, hal::Clock& clock) {
     std::string error;
@@ -187,6 +192,21 @@ struct LinuxDevices {
       std::fprintf(stderr, "handctl run: input device '%s' (input.device): %s\n",
                    config.input.device.c_str(), error.c_str());
       return false;
+    }
+    const PostureChannelConfig& channels = config.posture_channel;
+    if (channels.enabled && !channels.device.empty()) {
+      std::array<drivers::EvdevAxis, hal::kMaxPostureChannels> axes{};
+      for (std::size_t c = 0; c < channels.channel_count; ++c) {
+        axes[c].code = *abs_axis_code_from_name(channels.channels[c].axis);  // parser checked
+      }
+      posture.emplace(clock,
+                      std::span<const drivers::EvdevAxis>(axes.data(), channels.channel_count));
+      if (posture->open(channels.device, error) != hal::Status::ok) {
+        std::fprintf(stderr,
+                     "handctl run: posture channel device '%s' (posture_channel.device): %s\n",
+                     channels.device.c_str(), error.c_str());
+        return false;
+      }
     }
     return true;
   }
@@ -369,8 +389,9 @@ int handctl_run(std::span<const std::string_view> arguments,
   if (!devices.open(config, clock)) {
     return 1;
   }
-  if (!assembly->bring_up({devices.can.get(), nullptr, devices.serial, *devices.input}, clock,
-                          error)) {
+  if (!assembly->bring_up(
+          {devices.can.get(), nullptr, devices.serial, *devices.input, devices.posture_channel()},
+          clock, error)) {
     std::fprintf(stderr, "handctl run: %s\n", error.c_str());
     return 1;
   }

@@ -54,6 +54,31 @@ void InteractionStateMachine::fill_open_posture(std::span<const double> setpoint
                       {command.targets_rad.data(), params_.dof_count});
 }
 
+void InteractionStateMachine::fill_wished_posture(const planner::online::PostureWish& wish,
+                                                  std::span<const double> setpoint,
+                                                  HandCommand& command) const noexcept {
+  const planner::online::EigengraspBasis& basis = params_.eigengrasps;
+  std::array<double, planner::online::kMaxSolutionDofs> wished{};
+  planner::online::wished_dofs(wish, basis, wished);
+  std::array<double, kMaxHandDofs> desired{};
+  for (std::size_t dof = 0; dof < params_.dof_count; ++dof) {
+    bool moved_by_wish = false;
+    for (std::size_t k = 0; k < basis.eigengrasp_count && dof < basis.dof_count; ++k) {
+      moved_by_wish = moved_by_wish || (wish.wishes(k) && basis.direction[k][dof] != 0.0);
+    }
+    if (moved_by_wish) {
+      desired[dof] = wished[dof];
+    } else {
+      desired[dof] = params_.opens_with_distance[dof] || dof >= setpoint.size()
+                         ? params_.open_posture_rad[dof]
+                         : setpoint[dof];
+    }
+  }
+  command.kind = HandCommandKind::position;
+  order_opening_first(setpoint, {desired.data(), params_.dof_count}, params_,
+                      {command.targets_rad.data(), params_.dof_count});
+}
+
 void InteractionStateMachine::fill_preshape(const planner::online::GraspSolution& solution,
                                             double translation_m, std::span<const double> setpoint,
                                             HandCommand& command) const noexcept {
@@ -131,7 +156,7 @@ InteractionOutputs InteractionStateMachine::step(const InteractionInputs& inputs
   }
   if (inputs.snapshot != nullptr && !opened_at_m_) {
     outputs.selection = selector_.select(*inputs.snapshot, X_ObjectHand, inputs.position_sigma_m,
-                                         inputs.angle_sigma_rad);
+                                         inputs.angle_sigma_rad, inputs.posture_wish);
   }
   if (outputs.selection) {
     state_ = InteractionState::preshape;
@@ -144,7 +169,13 @@ InteractionOutputs InteractionStateMachine::step(const InteractionInputs& inputs
                   inputs.setpoint_rad, command);
   } else {
     state_ = InteractionState::approach;
-    fill_open_posture(inputs.setpoint_rad, command);
+    const bool wished = inputs.posture_wish != nullptr && inputs.posture_wish->any() &&
+                        params_.eigengrasps.dof_count == params_.dof_count && !opened_at_m_;
+    if (wished) {
+      fill_wished_posture(*inputs.posture_wish, inputs.setpoint_rad, command);
+    } else {
+      fill_open_posture(inputs.setpoint_rad, command);
+    }
   }
   return outputs;
 }

@@ -79,15 +79,40 @@ constexpr std::array kKeys{
     Entry{"BTN_TRIGGER", BTN_TRIGGER},
 };
 
-}  // namespace
+constexpr std::array kAxes{
+    Entry{"ABS_X", ABS_X},
+    Entry{"ABS_Y", ABS_Y},
+    Entry{"ABS_Z", ABS_Z},
+    Entry{"ABS_RX", ABS_RX},
+    Entry{"ABS_RY", ABS_RY},
+    Entry{"ABS_RZ", ABS_RZ},
+    Entry{"ABS_THROTTLE", ABS_THROTTLE},
+    Entry{"ABS_RUDDER", ABS_RUDDER},
+    Entry{"ABS_WHEEL", ABS_WHEEL},
+    Entry{"ABS_GAS", ABS_GAS},
+    Entry{"ABS_BRAKE", ABS_BRAKE},
+    Entry{"ABS_MISC", ABS_MISC},
+};
 
-std::optional<std::uint16_t> key_code_from_name(std::string_view name) noexcept {
-  for (const auto& [key_name, code] : kKeys) {
-    if (key_name == name) {
+template <std::size_t N>
+std::optional<std::uint16_t> find_code(const std::array<Entry, N>& table,
+                                       std::string_view name) noexcept {
+  for (const auto& [entry_name, code] : table) {
+    if (entry_name == name) {
       return code;
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::uint16_t> abs_axis_code_from_name(std::string_view name) noexcept {
+  return find_code(kAxes, name);
+}
+
+std::optional<std::uint16_t> key_code_from_name(std::string_view name) noexcept {
+  return find_code(kKeys, name);
 }
 
 }  // namespace firmware

@@ -42,10 +42,11 @@ bool solution_is_usable(const planner::online::GraspSolution& solution, std::siz
          rotation.determinant() > 0.0;
 }
 
-std::optional<Selection> SolutionSelector::select(const planner::online::SolutionSnapshot& snapshot,
-                                                  const planner::Pose& X_ObjectHandNow,
-                                                  double position_sigma_m,
-                                                  double angle_sigma_rad) noexcept {
+std::optional<Selection> SolutionSelector::select(
+    const planner::online::SolutionSnapshot& snapshot, const planner::Pose& X_ObjectHandNow,
+    double position_sigma_m, double angle_sigma_rad,
+    const planner::online::PostureWish* wish) noexcept {
+  const bool wished = wish != nullptr && wish->any();
   const std::size_t count =
       std::min<std::size_t>(snapshot.solution_count, planner::online::kMaxSolutions);
   std::optional<Selection> best;
@@ -63,7 +64,14 @@ std::optional<Selection> SolutionSelector::select(const planner::online::Solutio
     if (distance.value > params_.max_distance) {
       continue;  // the user moved away from it: dropped
     }
-    const Selection candidate{index, solution.solution_id, distance};
+    Selection candidate{index, solution.solution_id, distance};
+    if (wished) {
+      candidate.wish_distance = planner::online::wish_distance(
+          *wish, {solution.pregrasp_amplitudes.data(),
+                  std::min<std::size_t>(solution.amplitude_count,
+                                        planner::online::kMaxSolutionAmplitudes)});
+      candidate.weighted_wish_distance = params_.wish_weight * candidate.wish_distance;
+    }
     if (current_id_ && *current_id_ == solution.solution_id) {
       current = candidate;
     }
@@ -71,7 +79,7 @@ std::optional<Selection> SolutionSelector::select(const planner::online::Solutio
       best = candidate;
       continue;
     }
-    const double difference = distance.value - best->distance.value;
+    const double difference = candidate.score() - best->score();
     const bool nearer = difference < -params_.tie_tolerance;
     const bool tie_but_better = std::abs(difference) <= params_.tie_tolerance &&
                                 solution.epsilon > snapshot.solutions[best->index].epsilon;
@@ -80,9 +88,11 @@ std::optional<Selection> SolutionSelector::select(const planner::online::Solutio
     }
   }
   // Keep the present choice unless the best one is clearly nearer.
-  const double hysteresis = params_.hysteresis + 3.0 * (position_sigma_m / params_.lateral_scale_m +
-                                                        angle_sigma_rad / params_.angle_scale_rad);
-  if (current && best && best->distance.value > current->distance.value - hysteresis) {
+  const double wish_noise = wished ? params_.wish_weight * wish->noise : 0.0;
+  const double hysteresis =
+      params_.hysteresis + 3.0 * (position_sigma_m / params_.lateral_scale_m +
+                                  angle_sigma_rad / params_.angle_scale_rad + wish_noise);
+  if (current && best && best->score() > current->score() - hysteresis) {
     best = current;
   }
   current_id_ = best ? std::optional<std::uint64_t>(best->solution_id) : std::nullopt;

@@ -9,6 +9,7 @@ add_library(planner_online STATIC
   src/closing_grasp_tester.cpp
   src/online_grasp_planner.cpp
   src/online_planner.cpp
+  src/posture_wish.cpp
   src/solution_list.cpp
   src/stage2_bench.cpp
   src/user_success_bench.cpp)

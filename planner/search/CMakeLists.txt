@@ -6,6 +6,7 @@ add_library(planner_search STATIC
   src/annealing_schedule.cpp
   src/approach_space.cpp
   src/candidate_buffer.cpp
+  src/posture_wish_energy.cpp
   src/stage1_planner.cpp)
 target_include_directories(planner_search PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(planner_search PUBLIC planner_core Eigen3::Eigen PRIVATE hand_warnings)

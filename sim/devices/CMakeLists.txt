@@ -9,6 +9,7 @@ add_library(sim_devices STATIC
   src/pty_serial_port.cpp
   src/puck_joint_model.cpp
   src/scripted_command_input.cpp
+  src/scripted_posture_channel.cpp
   src/serial_pipe.cpp
   src/simulated_clock.cpp
   src/uart_misread.cpp

@@ -4,7 +4,8 @@
 # The scenario reader on its own (the YAML reader and scenario.hpp), so the
 # fuzz preset (clang) builds it without the planner.
 add_library(sim_scenario STATIC src/scenario_loader.cpp)
-target_include_directories(sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${PROJECT_SOURCE_DIR}/sim/devices/include)
 target_link_libraries(sim_scenario PUBLIC planner_yaml PRIVATE yaml-cpp hand_warnings)
 
 # The HIL's reader of handctl's log lines on its own, for the same reason.

@@ -6,6 +6,7 @@ hand_add_gtest(drivers_tests
           flock_parser_test.cpp
           flock_tracker_test.cpp
           command_input_test.cpp
+          evdev_posture_channel_test.cpp
           device_parsers_allocation_test.cpp
           socketcan_bus_test.cpp
           termios_serial_port_test.cpp

@@ -8,38 +8,10 @@
 #include "drivers/linux/evdev_command_input.hpp"
 #include "drivers/linux/text_command_input.hpp"
 #include "fake_devices.hpp"
+#include "test_pipe.hpp"
 #include "test_support/allocation_counter.hpp"
 
-namespace {
-
-struct Pipe {
-  int read_end = -1;
-  int write_end = -1;
-  Pipe() {
-    int fds[2];
-    if (::pipe(fds) == 0) {
-      read_end = fds[0];
-      write_end = fds[1];
-    }
-  }
-  ~Pipe() {
-    close_write();
-    if (read_end >= 0) {
-      ::close(read_end);
-    }
-  }
-  void write(std::string_view text) const {
-    ASSERT_EQ(::write(write_end, text.data(), text.size()), static_cast<ssize_t>(text.size()));
-  }
-  void close_write() {
-    if (write_end >= 0) {
-      ::close(write_end);
-      write_end = -1;
-    }
-  }
-};
-
-}  // namespace
+using test_fakes::Pipe;
 
 TEST(TextCommandInput, ParsesKnownWordsWithBlanks) {
   EXPECT_EQ(drivers::parse_command_line("close"), hal::UserCommand::close);

@@ -16,6 +16,8 @@ hand_add_gtest(firmware_tests
     interaction_test.cpp
     lifecycle_test.cpp
     log_ring_test.cpp
+    posture_channel_test.cpp
+    posture_wish_selection_test.cpp
     safety_envelope_test.cpp
     solution_selection_test.cpp
     wrist_filter_test.cpp

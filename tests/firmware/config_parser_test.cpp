@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <span>
 #include <string>
 
@@ -103,6 +104,41 @@ TEST(ConfigParser, TheWristFilterIsOnByDefaultAndEveryKeyIsRead) {
   bad.replace(bad.find("tracker: {port: /dev/ttyUSB0}"), 29,
               "tracker: {port: /dev/ttyUSB0, filter: {max_gap_s: 0}}");
   EXPECT_EQ(error_of(bad).key, "tracker.filter.max_gap_s");
+}
+
+TEST(ConfigParser, PostureChannelsAreOffByDefaultAndEveryKeyIsRead) {
+  const firmware::ConfigResult defaults = firmware::parse_config(minimal(), "test.yaml");
+  ASSERT_TRUE(defaults.ok()) << defaults.error.message();
+  EXPECT_FALSE(defaults.config->posture_channel.enabled);
+  const firmware::ConfigResult result = firmware::parse_config(
+      minimal("posture_channel:\n  enabled: true\n  device: /dev/input/event7\n"
+              "  channels:\n    - {axis: ABS_GAS, eigengrasp: 1, amplitude_at_0: -0.5, "
+              "amplitude_at_1: 1.5}\n    - {axis: ABS_RX}\n"
+              "  stale_after_s: 0.2\n  smoothing_time_constant_s: 0.1\n"
+              "  max_rate_per_s: 4\n  planner_weight: 3\n  selection_weight: 0.5\n"),
+      "test.yaml");
+  ASSERT_TRUE(result.ok()) << result.error.message();
+  const firmware::PostureChannelConfig& channels = result.config->posture_channel;
+  EXPECT_TRUE(channels.enabled);
+  EXPECT_EQ(channels.device, "/dev/input/event7");
+  ASSERT_EQ(channels.channel_count, 2u);
+  EXPECT_EQ(channels.channels[0].axis, "ABS_GAS");
+  EXPECT_EQ(channels.channels[0].eigengrasp, 1u);
+  EXPECT_DOUBLE_EQ(channels.channels[0].amplitude_at_0, -0.5);
+  EXPECT_DOUBLE_EQ(channels.channels[0].amplitude_at_1, 1.5);
+  EXPECT_EQ(channels.channels[1].axis, "ABS_RX");
+  EXPECT_TRUE(std::isnan(channels.channels[1].amplitude_at_0)) << "unset: the eigengrasp's range";
+  EXPECT_DOUBLE_EQ(channels.stale_after_s, 0.2);
+  EXPECT_DOUBLE_EQ(channels.smoothing_time_constant_s, 0.1);
+  EXPECT_DOUBLE_EQ(channels.max_rate_per_s, 4.0);
+  EXPECT_DOUBLE_EQ(channels.planner_weight, 3.0);
+  EXPECT_DOUBLE_EQ(result.config->interaction_params().selection.wish_weight, 0.5);
+  EXPECT_EQ(error_of(minimal("posture_channel:\n  channels:\n    - {axis: KEY_A}\n")).key,
+            "posture_channel.channels[0].axis");
+  EXPECT_EQ(error_of(minimal("posture_channel:\n  channels: [{}, {}, {}]\n")).key,
+            "posture_channel.channels");
+  EXPECT_EQ(error_of(minimal("posture_channel:\n  stale_after_s: 0\n")).key,
+            "posture_channel.stale_after_s");
 }
 
 TEST(ConfigParser, ModelsDirIsTakenAsGiven) {

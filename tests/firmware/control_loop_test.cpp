@@ -150,6 +150,55 @@ TEST(ControlLoop, NoAllocationAfterArming) {
   EXPECT_GT(rig->actuator.count(ActuatorCall::position), 10'000U);
 }
 
+// The posture channel on (issue 16 §1): the loop polls it every cycle, the
+// wish rides to the planner with the hand pose and into the telemetry, a
+// dead channel ends the wish, and none of it allocates.
+TEST(ControlLoop, ThePostureWishGoesToThePlannerWithTheHandPose) {
+  firmware::ControllerConfig config = firmware_test::barrett_test_config();
+  config.posture_channel.enabled = true;
+  config.posture_channel.channel_count = 1;
+  config.posture_channel.channels[0].eigengrasp = 0;
+  config.posture_channel.channels[0].amplitude_at_0 = -1.0;
+  config.posture_channel.channels[0].amplitude_at_1 = 1.0;
+  auto rig = std::make_unique<LoopRig>(config);
+  rig->posture.set(0.75, rig->now_ns);
+  for (int cycle = 0; cycle < 10; ++cycle) {
+    rig->cycle_with_sample(0, 0, -0.2);
+  }
+  const planner::online::HandPoseInput* sent = rig->hand_box.read();
+  ASSERT_NE(sent, nullptr);
+  ASSERT_TRUE(sent->posture_wish.wishes(0));
+  EXPECT_NEAR(sent->posture_wish.amplitudes[0], 0.5, 0.05);
+  EXPECT_TRUE(rig->telemetry().posture_wish.wishes(0));
+  EXPECT_EQ(rig->posture.polls, 10u);
+  test_support::AllocationScope scope;
+  for (int cycle = 0; cycle < 2000; ++cycle) {
+    rig->posture.set(0.5 + 0.4 * std::sin(cycle * 1e-2), rig->now_ns);
+    rig->cycle_with_sample(0, 0, -0.2);
+  }
+  EXPECT_EQ(scope.allocations(), 0U);
+  // The device gone: after the stale time (100 ms) no wish.
+  rig->posture.status = hal::Status::closed;
+  for (int cycle = 0; cycle < 60; ++cycle) {
+    rig->cycle_with_sample(0, 0, -0.2);
+  }
+  const planner::online::HandPoseInput* after = rig->hand_box.read();
+  ASSERT_NE(after, nullptr);
+  EXPECT_FALSE(after->posture_wish.any());
+  EXPECT_EQ(rig->telemetry().posture_channel.stale_losses, 1u);
+  EXPECT_EQ(rig->telemetry().posture_channel.device_errors, 60u);
+}
+
+TEST(ControlLoop, APostureChannelOffInTheConfigurationIsNeverPolled) {
+  auto rig = std::make_unique<LoopRig>();
+  rig->posture.set(0.75, rig->now_ns);
+  rig->cycle_with_sample(0, 0, -0.2);
+  EXPECT_EQ(rig->posture.polls, 0u);
+  const planner::online::HandPoseInput* sent = rig->hand_box.read();
+  ASSERT_NE(sent, nullptr);
+  EXPECT_FALSE(sent->posture_wish.any());
+}
+
 TEST(ControlLoop, CloseReachesTheActuatorWithinTwoCycles) {
   auto rig = std::make_unique<LoopRig>();
   rig->cycle_with_sample(0, 0, -0.1);

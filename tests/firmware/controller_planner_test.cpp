@@ -98,7 +98,8 @@ TEST(ControllerAssembly, ActuatorWithAnotherDofOrderFailsBringUpNamingBothOrders
   actuator.dof_names = {"spread", "f1", "f3", "f2"};
   SilentSerialPort tracker_port;
   firmware_test::FakeCommandInput commands;
-  EXPECT_FALSE(assembly->bring_up({nullptr, &actuator, tracker_port, commands}, clock, error));
+  EXPECT_FALSE(
+      assembly->bring_up({nullptr, &actuator, tracker_port, commands, nullptr}, clock, error));
   EXPECT_NE(error.find("key 'hand.dofs': the configuration lists [spread, f1, f2, f3], the "
                        "hand's actuator has [spread, f1, f3, f2]"),
             std::string::npos)
@@ -145,8 +146,8 @@ TEST(ControllerPlanner, RealPlannerThreadsServeTheLoopAndStopCleanly) {
   StandoffTracker tracker(clock);
   firmware_test::FakeCommandInput commands;
   firmware_test::FakeHandActuator actuator(4);
-  firmware::ControllerSession session(config, {actuator, tracker, commands}, *planner, clock,
-                                      lifecycle, *log);
+  firmware::ControllerSession session(config, {actuator, tracker, commands, nullptr}, *planner,
+                                      clock, lifecycle, *log);
   firmware::RtSetupReport report;
   ASSERT_TRUE(session.arm(/*best_effort=*/true, report));
   EXPECT_TRUE(planner->running());

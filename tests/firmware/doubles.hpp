@@ -15,7 +15,9 @@
 #include "firmware/ports/wrist_tracker.hpp"
 #include "hal/clock.hpp"
 #include "hal/command_input.hpp"
+#include "hal/posture_channel.hpp"
 #include "planner/core/pose.hpp"
+#include "planner/online/posture_wish.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware_test {
@@ -236,6 +238,42 @@ inline planner::online::GraspSolution solution_at(std::uint64_t id, double x_m, 
   solution.epsilon = epsilon;
   solution.volume = epsilon * 0.1;
   return solution;
+}
+
+// A posture channel whose next poll() the test sets: a reading (ok) or a
+// status (would_block, closed).
+class FakePostureChannel final : public hal::PostureChannelInput {
+ public:
+  hal::Status poll(hal::PostureChannelReading& reading) noexcept override {
+    ++polls;
+    if (status == hal::Status::ok) {
+      reading = next;
+    }
+    return status;
+  }
+  void set(double value_0, hal::TimeNs time_ns) {
+    next.values[0] = value_0;
+    next.fresh_mask = 1;
+    next.time_ns = time_ns;
+    status = hal::Status::ok;
+  }
+  hal::PostureChannelReading next{};
+  hal::Status status = hal::Status::would_block;
+  std::uint64_t polls = 0;
+};
+
+// The Barrett's two eigengrasps: spread (origin 1.13 rad), three fingers together.
+inline planner::online::EigengraspBasis barrett_like_basis() {
+  planner::online::EigengraspBasis basis;
+  basis.dof_count = 4;
+  basis.eigengrasp_count = 2;
+  basis.origin_rad = {1.13, 0.79, 0.79, 0.79};
+  basis.direction[0] = {1, 0, 0, 0};
+  const double third = 1.0 / std::sqrt(3.0);
+  basis.direction[1] = {0, third, third, third};
+  basis.min_amplitude = {-1.13, -1.37};
+  basis.max_amplitude = {2.01, 2.86};
+  return basis;
 }
 
 }  // namespace firmware_test

@@ -38,7 +38,7 @@ struct HandLoopRig {
         std::make_unique<firmware::BarrettHandActuator>(*link, firmware::BarrettActuatorConfig{});
     loop = std::make_unique<firmware::ControlLoop>(
         config, firmware::ControlLoopPorts{*actuator, tracker, commands, hand_box, snapshot_box,
-                                           telemetry_box, lifecycle, *log, nullptr});
+                                           telemetry_box, lifecycle, *log, nullptr, nullptr});
     lifecycle.configure(clock.now_ns());
     lifecycle.arm(clock.now_ns());
   }

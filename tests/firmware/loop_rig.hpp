@@ -13,8 +13,10 @@ namespace firmware_test {
 struct LoopRig {
   explicit LoopRig(const firmware::ControllerConfig& configuration = barrett_test_config())
       : config(configuration),
-        loop(config, {actuator, tracker, commands, hand_box, snapshot_box, telemetry_box, lifecycle,
-                      *log, &observed_box}) {
+        loop(config,
+             {actuator, tracker, commands, hand_box, snapshot_box, telemetry_box, lifecycle, *log,
+              &observed_box, &posture},
+             barrett_like_basis()) {
     lifecycle.configure(now_ns);
     lifecycle.arm(now_ns);
   }
@@ -58,6 +60,7 @@ struct LoopRig {
   std::uint64_t sequence = 0;
   FakeTracker tracker;
   FakeCommandInput commands;
+  FakePostureChannel posture;  // read only with config.posture_channel.enabled
   FakeHandActuator actuator{4};
   firmware::HandPoseBox hand_box;
   firmware::SnapshotBox snapshot_box;

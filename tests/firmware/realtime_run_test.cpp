@@ -65,7 +65,7 @@ TEST(RealtimeRun, FiveHundredHertzOnTheRealClock) {
   firmware::Lifecycle lifecycle(*log);
   auto loop = std::make_unique<firmware::ControlLoop>(
       config, firmware::ControlLoopPorts{actuator, tracker, commands, *hand_box, *snapshot_box,
-                                         *telemetry_box, lifecycle, *log, nullptr});
+                                         *telemetry_box, lifecycle, *log, nullptr, nullptr});
   auto driver = std::make_unique<firmware::PeriodicDriver>(clock, *loop, lifecycle, *log, 500.0,
                                                            config.watchdogs.max_overruns_per_s);
   lifecycle.configure(clock.now_ns());

@@ -81,7 +81,7 @@ struct SessionOnDoubles {
   explicit SessionOnDoubles(const hal::WristSample& wrist)
       : tracker(clock, wrist),
         planner(clock),
-        session(config, {actuator, tracker, commands}, planner, clock, lifecycle, *log) {}
+        session(config, {actuator, tracker, commands, nullptr}, planner, clock, lifecycle, *log) {}
 
   firmware::ControllerConfig config = barrett_test_config();
   drivers::PosixClock clock;

@@ -1,6 +1,6 @@
 # Fuzz targets for the parsers of bytes from outside: the tracker's records,
 # the hand's CAN frames, cannelloni datagrams, SocketCAN error frames, the
-# text and evdev command inputs, handctl's configuration, handsim's
+# text and evdev command inputs, the evdev posture channel, handctl's configuration, handsim's
 # scenarios, hand descriptions, URDF files, mesh files and grasp-tool's
 # contacts JSON. libFuzzer binaries need clang and
 # HAND_BUILD_FUZZERS (the ci helper's hand_add_fuzzer); the same bodies also
@@ -30,6 +30,10 @@ if(COMMAND hand_add_fuzzer)
     SOURCES evdev_command_fuzz.cpp
     LIBRARIES drivers
     SEEDS seeds/evdev_command)
+  hand_add_fuzzer(evdev_posture_fuzzer
+    SOURCES evdev_posture_fuzz.cpp
+    LIBRARIES drivers
+    SEEDS seeds/evdev_posture)
   hand_add_fuzzer(controller_config_fuzzer
     SOURCES controller_config_fuzz.cpp
     LIBRARIES firmware_config
@@ -72,7 +76,7 @@ endif()
 hand_add_gtest(fuzz_entry_points_tests
   SOURCES fuzz_entry_points_test.cpp flock_parser_fuzz.cpp barrett_frame_fuzz.cpp
     cannelloni_datagram_fuzz.cpp can_error_frame_fuzz.cpp text_command_fuzz.cpp
-    contacts_json_fuzz.cpp evdev_command_fuzz.cpp controller_config_fuzz.cpp
+    contacts_json_fuzz.cpp evdev_command_fuzz.cpp evdev_posture_fuzz.cpp controller_config_fuzz.cpp
     hand_description_fuzz.cpp mesh_file_fuzz.cpp scenario_fuzz.cpp urdf_fuzz.cpp
     controller_log_view_fuzz.cpp
   LIBRARIES drivers planner_quality firmware_config planner_models sim_scenario sim_log_view)

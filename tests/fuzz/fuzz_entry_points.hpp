@@ -15,6 +15,7 @@ int can_error_frame_one_input(const std::uint8_t* data, std::size_t size);
 int text_command_one_input(const std::uint8_t* data, std::size_t size);
 int contacts_json_one_input(const std::uint8_t* data, std::size_t size);
 int evdev_command_one_input(const std::uint8_t* data, std::size_t size);
+int evdev_posture_one_input(const std::uint8_t* data, std::size_t size);
 int controller_config_one_input(const std::uint8_t* data, std::size_t size);
 int hand_description_one_input(const std::uint8_t* data, std::size_t size);
 int mesh_file_one_input(const std::uint8_t* data, std::size_t size);

@@ -229,6 +229,33 @@ TEST(FuzzEntryPoints, EvdevCommandInputAccountsForEveryKeyPress) {
   }
 }
 
+TEST(FuzzEntryPoints, EvdevPostureChannelMatchesItsReference) {
+  std::mt19937 rng(23);
+  constexpr std::array<std::uint16_t, 5> codes{ABS_Z, ABS_RX, ABS_X, ABS_GAS, 0};
+  for (int i = 0; i < 300; ++i) {
+    std::vector<std::uint8_t> bytes;
+    if (i % 3 == 0) {
+      bytes = random_bytes(rng, 24 * 50);
+    } else {
+      // Axis events of configured and other axes, keys and sync reports,
+      // values beyond the declared ranges, sometimes a cut-off record.
+      const std::size_t count = rng() % 200;
+      for (std::size_t r = 0; r < count; ++r) {
+        input_event record{};
+        record.type = (rng() % 4) != 0 ? EV_ABS : (rng() % 2 != 0 ? EV_SYN : EV_KEY);
+        record.code = codes[rng() % codes.size()];
+        record.value = static_cast<std::int32_t>(rng() % 2000) - 1000;
+        const auto* raw = reinterpret_cast<const std::uint8_t*>(&record);
+        bytes.insert(bytes.end(), raw, raw + sizeof(record));
+      }
+      if (i % 3 == 2 && !bytes.empty()) {
+        bytes.resize(bytes.size() - 1 - rng() % 10);
+      }
+    }
+    ASSERT_EQ(hand_fuzz::evdev_posture_one_input(bytes.data(), bytes.size()), 0);
+  }
+}
+
 TEST(FuzzEntryPoints, ControllerConfigReaderSurvivesMutatedConfigurations) {
   // The shipped configuration, with values replaced, lines dropped or the
   // text cut short: most mutants fail with a message, some still parse.

@@ -7,32 +7,14 @@ the most pre-shape target changes in any second (median and max over runs).
 
   usage: tests/scenario/input_sweep.py [BUILD_DIR] [SEEDS]   (default build, 10)
 """
-import json
-import math
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from sweep_support import ROOT, run, wilson
+
 SCENARIOS = ["input_noise", "input_dropouts", "input_drift", "input_arm_lag"]
-
-
-def wilson(successes, n, z=1.96):
-    if n == 0:
-        return (0.0, 0.0)
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return (max(0.0, centre - half), min(1.0, centre + half))
-
-
-def run(handsim, scenario_path, seed, report_path):
-    subprocess.run([handsim, "run", scenario_path, "--seed", str(seed), "--quiet", "--report",
-                    report_path], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-    with open(report_path, encoding="utf-8") as f:
-        return json.load(f)
 
 
 def scenario_file(name, folder, filter_on):

@@ -173,6 +173,50 @@ TEST(ImperfectInputEstimate, TheNoiseEstimateFollowsTheStream) {
   EXPECT_LT(clean.wrist_noise_estimate_rad, 0.002);
 }
 
+// The posture channel (issue 16 §1): the same approach, the user asking
+// for the power grasp (spread 0) or the pinch (spread 180 deg) through a
+// noisy channel; the executed grasps differ as asked and both hold.
+TEST(PostureChannelScenario, PowerAndPinchGiveTheGraspsAsked) {
+  const sim::SessionResult power = run_file("posture_power.yaml");
+  const sim::SessionResult pinch = run_file("posture_pinch.yaml");
+  ASSERT_TRUE(power.posture_at_close.has_value()) << sim::summary_text(power);
+  ASSERT_TRUE(pinch.posture_at_close.has_value()) << sim::summary_text(pinch);
+  // handctl.yaml maps channel 0 onto eigengrasp 0 from -1.13 to 2.01.
+  EXPECT_NEAR(power.posture_at_close->wished_amplitudes[0], -1.13, 0.3);
+  EXPECT_NEAR(pinch.posture_at_close->wished_amplitudes[0], 2.01, 0.3);
+  const double power_spread = power.posture_at_close->grasp_amplitudes[0];
+  const double pinch_spread = pinch.posture_at_close->grasp_amplitudes[0];
+  EXPECT_GT(pinch_spread - power_spread, 0.5)
+      << "power " << power_spread << ", pinch " << pinch_spread;
+  EXPECT_TRUE(power.grasp_held);
+  EXPECT_TRUE(pinch.grasp_held);
+  EXPECT_GT(power.posture_channel.clamped_values, 0u) << "noise around 0 leaves [0, 1]";
+}
+
+// A channel that fails in every way a real one does: NaN readings, values
+// out of range, a silence beyond the stale time. Each is counted; the
+// session goes on (the planner without the wish while the channel is dead).
+TEST(PostureChannelScenario, AFaultyChannelIsCountedAndSurvived) {
+  sim::SessionOptions options;
+  options.scenario =
+      sim::load_scenario_file(std::string(HAND_DATA_DIR) + "/scenarios/posture_pinch.yaml");
+  sim::PostureChannelScript& script = *options.scenario.posture_channel;
+  script.nan_s = {{0.2, 0.4}};
+  script.out_of_range_s = {{0.5, 0.6}};
+  script.silences_s = {{0.7, 1.2}};
+  options.thread_allocations = &test_support::thread_allocation_count;
+  const sim::SessionResult result = sim::run_lockstep_session(options);
+  EXPECT_EQ(result.lifecycle, "armed");
+  EXPECT_TRUE(result.time_to_close_s.has_value()) << sim::summary_text(result);
+  EXPECT_GE(result.posture_channel.invalid_values, 15u);  // 0.2 s at 100 Hz
+  EXPECT_GE(result.posture_channel.clamped_values, 8u);
+  // Two losses: the silence, and the 0.2 s of NaN (no valid value for longer
+  // than the 0.1 s stale time is as dead as no value).
+  EXPECT_EQ(result.posture_channel.stale_losses, 2u);
+  ASSERT_TRUE(result.allocations_after_arm.has_value());
+  EXPECT_EQ(*result.allocations_after_arm, 0u);
+}
+
 TEST(FaultScenario, PuckLossLatchesTheFaultAndIdlesTheOtherMotors) {
   const sim::SessionResult result = run_file("fault_puck_loss.yaml");
   EXPECT_EQ(result.lifecycle, "fault");

@@ -75,6 +75,46 @@ expect: {max_target_changes_per_s: 3}
   }
 }
 
+TEST(ScenarioLoader, ReadsThePostureChannelScript) {
+  const sim::Scenario constant = sim::parse_scenario(
+      "posture_channel: {values: [0.2, 0.9], noise: 0.05, rate_hz: 50, nan_s: [[1, 2]], "
+      "silences_s: [[3, 4]], out_of_range_s: [[5, 6]]}\n",
+      "test.yaml");
+  ASSERT_TRUE(constant.posture_channel.has_value());
+  const sim::PostureChannelScript& script = *constant.posture_channel;
+  EXPECT_EQ(script.channel_count, 2u);
+  ASSERT_EQ(script.schedule.size(), 1u);
+  EXPECT_DOUBLE_EQ(script.schedule[0][1], 0.2);
+  EXPECT_DOUBLE_EQ(script.schedule[0][2], 0.9);
+  EXPECT_DOUBLE_EQ(script.noise, 0.05);
+  EXPECT_DOUBLE_EQ(script.rate_hz, 50.0);
+  EXPECT_EQ(script.nan_s.size(), 1u);
+  EXPECT_EQ(script.silences_s.size(), 1u);
+  EXPECT_EQ(script.out_of_range_s.size(), 1u);
+  const sim::Scenario stepped =
+      sim::parse_scenario("posture_channel: {schedule: [[0, 0.1], [2.5, 0.8]]}\n", "test.yaml");
+  ASSERT_EQ(stepped.posture_channel->schedule.size(), 2u);
+  EXPECT_EQ(stepped.posture_channel->channel_count, 1u);
+  EXPECT_DOUBLE_EQ(stepped.posture_channel->schedule[1][0], 2.5);
+  EXPECT_FALSE(sim::parse_scenario("name: plain\n", "plain.yaml").posture_channel.has_value());
+  const auto key_of = [](const char* text) {
+    try {
+      sim::parse_scenario(text, "bad.yaml");
+    } catch (const sim::ScenarioError& error) {
+      return error.key();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(key_of("posture_channel: {values: [0.1], schedule: [[0, 0.1]]}\n"),
+            "posture_channel.schedule");
+  EXPECT_EQ(key_of("posture_channel: {noise: 0.1}\n"), "posture_channel");
+  EXPECT_EQ(key_of("posture_channel: {values: [0.1, 0.2, 0.3]}\n"), "posture_channel.values");
+  EXPECT_EQ(key_of("posture_channel: {schedule: [[2, 0.1], [1, 0.2]]}\n"),
+            "posture_channel.schedule[1]");
+  EXPECT_EQ(key_of("posture_channel: {schedule: [[0, 0.1], [1, 0.2, 0.3]]}\n"),
+            "posture_channel.schedule[1]");
+}
+
 TEST(ScenarioLoader, UnknownKeyNamesTheFileAndTheKey) {
   try {
     sim::parse_scenario("user: {sped_m_per_s: 0.05}\n", "bad.yaml");

@@ -3,6 +3,7 @@ hand_add_gtest(search_tests
     annealing_schedule_test.cpp
     approach_space_test.cpp
     candidate_buffer_test.cpp
+    posture_wish_energy_test.cpp
     stage1_planner_test.cpp
   LIBRARIES planner_search)
 

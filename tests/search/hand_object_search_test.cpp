@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <vector>
 
 #include "barrett_scene.hpp"
@@ -111,6 +113,52 @@ TEST_F(BarrettStage1, TheSameSeedGivesTheSameCandidatesOnTheRealEnergy) {
   for (std::size_t i = 0; i < first.planner().candidates().size(); ++i) {
     EXPECT_EQ(first.planner().candidates()[i].state, second.planner().candidates()[i].state);
   }
+}
+
+// The Barrett's spread (eigengrasp 0) steered by a wish: the walk's
+// candidates gather on the wished side, and the wished posture is seeded.
+double mean_spread_amplitude(HandObjectSearch& search) {
+  const CandidateBuffer& candidates = search.planner().candidates();
+  double sum = 0.0;
+  for (const Candidate& candidate : candidates.candidates()) {
+    sum += candidate.amplitudes()[0];
+  }
+  return candidates.size() == 0 ? 0.0 : sum / static_cast<double>(candidates.size());
+}
+
+TEST_F(BarrettStage1, APostureWishSeedsTheWishedPostureAndPullsTheWalkTowardIt) {
+  const std::array<double, 2> scales{3.14, 2.2};
+  // Power (spread 0), no wish, pinch (spread 180 deg); each the mean over
+  // six walks (random streams), the same six for every case.
+  constexpr int kWalks = 6;
+  std::array<double, 3> spreads{};
+  for (int side = 0; side < 3; ++side) {
+    for (int walk = 0; walk < kWalks; ++walk) {
+      HandObjectSearchConfig config;
+      config.stage1.seed = 100 + static_cast<std::uint64_t>(walk);
+      HandObjectSearch search(hand, cylinder, field, X_ObjectReference, config);
+      if (side != 1) {
+        const std::array<double, 2> wish{side == 0 ? -1.13 : 2.01, 0.0};
+        search.set_posture_wish(wish, scales, 0b01, 2.0);
+      }
+      search.planner().clear_candidates();
+      search.retarget(X_ObjectReference);
+      bool wished_seed = false;  // one seed in the wished posture per standoff
+      for (const Candidate& seed : search.planner().candidates().candidates()) {
+        wished_seed =
+            wished_seed || std::abs(seed.amplitudes()[0] - (side == 0 ? -1.13 : 2.01)) < 1e-9;
+      }
+      EXPECT_EQ(wished_seed, side != 1) << "side " << side;
+      search.planner().clear_candidates();
+      search.planner().step(4000);
+      ASSERT_GT(search.planner().candidates().size(), 0u);
+      spreads[static_cast<std::size_t>(side)] += mean_spread_amplitude(search) / kWalks;
+    }
+  }
+  // Measured when it was added: power -0.27, no wish 0.09, pinch 0.26 (the
+  // spread's amplitude; the session's selection weighs the wish as well).
+  EXPECT_LT(spreads[0], spreads[1] - 0.1) << "power " << spreads[0] << ", none " << spreads[1];
+  EXPECT_GT(spreads[2], spreads[1] + 0.1) << "pinch " << spreads[2] << ", none " << spreads[1];
 }
 
 }  // namespace

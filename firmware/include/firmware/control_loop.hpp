@@ -16,12 +16,15 @@
 #include "firmware/log_ring.hpp"
 #include "firmware/ports/hand_actuator.hpp"
 #include "firmware/ports/wrist_tracker.hpp"
+#include "firmware/posture_channel.hpp"
 #include "firmware/safety_envelope.hpp"
 #include "firmware/telemetry.hpp"
 #include "firmware/wrist_filter.hpp"
 #include "firmware/wrist_frame.hpp"
 #include "hal/command_input.hpp"
+#include "hal/posture_channel.hpp"
 #include "planner/core/latest_value_box.hpp"
+#include "planner/online/posture_wish.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
@@ -43,12 +46,18 @@ struct ControlLoopPorts {
   // here, for one observer off the RT path (handctl's session report); a
   // copy of a few kB when the planner publishes, wait-free.
   SnapshotBox* snapshots_to_observer;
+  // Optional (nullptr: none): the user's posture channels (posture_channel.*
+  // in the configuration turns them on).
+  hal::PostureChannelInput* posture_channel;
 };
 
 class ControlLoop {
  public:
   // Configuration time: copies what it needs into fixed-size members.
-  ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports) noexcept;
+  // `eigengrasps`: the hand model's (PlannerService::eigengrasp_basis), for
+  // the posture channels; empty: the channels wish nothing.
+  ControlLoop(const ControllerConfig& config, const ControlLoopPorts& ports,
+              const planner::online::EigengraspBasis& eigengrasps = {}) noexcept;
 
   // One cycle at time now_ns (the loop's own clock). Motors are commanded
   // only while the lifecycle is armed; entering fault stops them once.
@@ -71,6 +80,7 @@ class ControlLoop {
   std::span<const double> setpoint() const noexcept { return envelope_.setpoint(); }
 
  private:
+  void poll_posture_channel(hal::TimeNs now_ns) noexcept;
   void poll_tracker(hal::TimeNs now_ns) noexcept;
   void poll_commands(hal::TimeNs now_ns) noexcept;
   void read_snapshot(hal::TimeNs now_ns) noexcept;
@@ -89,6 +99,8 @@ class ControlLoop {
   WristFilter wrist_filter_;
   double wrist_sigma_m_ = 0.0;  // the newest estimate's uncertainty
   double wrist_sigma_rad_ = 0.0;
+  bool posture_enabled_;
+  PostureChannelProcessor posture_;
   SafetyEnvelope envelope_;
   InteractionStateMachine interaction_;
   hal::TimeNs tracker_silent_ns_;

@@ -28,6 +28,7 @@
 #include "hal/can_bus.hpp"
 #include "hal/clock.hpp"
 #include "hal/command_input.hpp"
+#include "hal/posture_channel.hpp"
 #include "hal/serial_port.hpp"
 
 namespace firmware {
@@ -43,6 +44,7 @@ struct AssemblyDevices {
   HandActuator* actuator = nullptr;  // or a hand without a CAN model
   hal::SerialPort& tracker_port;
   hal::CommandInput& commands;
+  hal::PostureChannelInput* posture_channel = nullptr;  // none: nullptr
 };
 
 class ControllerAssembly {

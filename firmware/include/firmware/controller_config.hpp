@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "firmware/interaction.hpp"
+#include "firmware/posture_channel.hpp"
 #include "firmware/safety_envelope.hpp"
 #include "firmware/thread_table.hpp"
 #include "firmware/wrist_filter.hpp"
@@ -101,6 +102,7 @@ struct ControllerConfig {
   WatchdogConfig watchdogs;
   RecoveryConfig recovery;
   InteractionParams interaction;  // dof-dependent fields filled from dofs
+  PostureChannelConfig posture_channel;
   ThreadTable threads = kDefaultThreadTable;
 
   double period_s() const noexcept { return 1.0 / rate_hz; }

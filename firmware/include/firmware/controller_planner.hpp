@@ -69,6 +69,9 @@ class ControllerPlanner final : public PlannerService {
   // batch plus one closing check. Lockstep (planner.lockstep set): starts
   // nothing, the caller runs run_deterministic_slice().
   bool start(planner::online::Executor& executor) override;
+  planner::online::EigengraspBasis eigengrasp_basis() const override {
+    return planner::online::eigengrasp_basis_of(*hand_);
+  }
 
   // Lockstep only: one slice of fixed work on the calling thread.
   void run_deterministic_slice() noexcept;

@@ -14,6 +14,7 @@
 #include "drivers/barrett/hand_link.hpp"
 #include "firmware/controller_planner.hpp"
 #include "firmware/duration_histogram.hpp"
+#include "firmware/posture_channel.hpp"
 #include "hal/can_bus.hpp"
 
 namespace firmware {
@@ -64,6 +65,10 @@ struct ControllerReport {
   std::uint64_t tracker_resyncs = 0;
   std::uint64_t tracker_rejected_bytes = 0;
   std::uint64_t tracker_out_of_range = 0;
+
+  // posture channels (posture_channel.enabled)
+  bool posture_channel_enabled = false;
+  PostureChannelCounters posture_channel{};
 
   std::uint64_t log_records_dropped = 0;
 };

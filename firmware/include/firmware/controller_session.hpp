@@ -18,6 +18,7 @@
 #include "firmware/thread_table_executor.hpp"
 #include "hal/clock.hpp"
 #include "hal/command_input.hpp"
+#include "hal/posture_channel.hpp"
 
 namespace firmware {
 
@@ -25,6 +26,7 @@ struct ControllerDevices {
   HandActuator& actuator;
   WristTracker& tracker;
   hal::CommandInput& commands;
+  hal::PostureChannelInput* posture_channel = nullptr;  // none: nullptr
 };
 
 class ControllerSession {

@@ -5,6 +5,8 @@
 //               distance / 200 mm), in opening-first order;
 //   closing   - after the user's "close": the hand's own close with torque stop;
 //   holding   - the close has finished; hold until "open".
+// With a posture wish (the user's posture channels) the approach posture
+// is the wished one, and the selection weighs the wish.
 // "open" returns to approach (open posture). Pre-shaping resumes only once
 // the wrist has moved reopen_distance_m from where "open" was given, so the
 // fingers do not close straight back onto the object just released.
@@ -22,6 +24,7 @@
 #include "firmware/solution_selection.hpp"
 #include "hal/clock.hpp"
 #include "planner/core/pose.hpp"
+#include "planner/online/posture_wish.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
@@ -39,6 +42,10 @@ struct InteractionParams {
   double close_timeout_s = 3.0;  // ... or at the latest after this
   double reopen_distance_m = 0.05;
   SelectionParams selection;
+  // The hand's eigengrasps (from the planner's hand model; empty: none).
+  // With a posture wish and no solution to follow, the fingers take the
+  // wished posture instead of the open one (issue 16 §1).
+  planner::online::EigengraspBasis eigengrasps{};
 };
 
 struct InteractionInputs {
@@ -53,6 +60,8 @@ struct InteractionInputs {
   bool open_requested = false;
   bool hand_moving = false;              // from the actuator feedback
   std::span<const double> setpoint_rad;  // the envelope's present setpoint
+  // The user's posture wish (posture_channel.hpp), or nullptr / none.
+  const planner::online::PostureWish* posture_wish = nullptr;
 };
 
 struct InteractionOutputs {
@@ -75,6 +84,10 @@ class InteractionStateMachine {
 
  private:
   void fill_open_posture(std::span<const double> setpoint, HandCommand& command) const noexcept;
+  // The wished posture on the DOFs the wished eigengrasps move; the open
+  // posture's rule on the others.
+  void fill_wished_posture(const planner::online::PostureWish& wish,
+                           std::span<const double> setpoint, HandCommand& command) const noexcept;
   void fill_preshape(const planner::online::GraspSolution& solution, double translation_m,
                      std::span<const double> setpoint, HandCommand& command) const noexcept;
 

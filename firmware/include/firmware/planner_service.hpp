@@ -7,6 +7,7 @@
 
 #include "firmware/control_loop.hpp"
 #include "planner/online/executor.hpp"
+#include "planner/online/posture_wish.hpp"
 
 namespace firmware {
 
@@ -16,6 +17,8 @@ class PlannerService {
   // The RT loop writes the hand pose here and reads the snapshots there.
   virtual HandPoseBox& hand_box() noexcept = 0;
   virtual SnapshotBox& snapshot_box() noexcept = 0;
+  // The hand's eigengrasps, for the posture channels (empty: none).
+  virtual planner::online::EigengraspBasis eigengrasp_basis() const { return {}; }
   // Control thread. False: a thread could not start (nothing left running).
   virtual bool start(planner::online::Executor& executor) = 0;
   // Control thread. Stops and joins the planner threads; bounded; idempotent.

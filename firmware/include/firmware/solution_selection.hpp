@@ -13,6 +13,7 @@
 #include "firmware/hand_limits.hpp"
 #include "planner/core/pose.hpp"
 #include "planner/online/approach_distance.hpp"
+#include "planner/online/posture_wish.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
 namespace firmware {
@@ -32,6 +33,9 @@ struct SelectionParams {
   double max_distance = 1.0;    // farther solutions are dropped (the reference's cut-off)
   double hysteresis = 0.1;      // a new choice must be nearer by this much
   double tie_tolerance = 0.02;  // distances closer than this are ties: higher epsilon wins
+  // With a posture wish: a solution's distance grows by this times its
+  // wish_distance (posture_wish.hpp; posture_channel.selection_weight).
+  double wish_weight = 1.0;
   // The joint ranges: a solution with a posture outside them is not the
   // planner's (a corrupted or foreign output) and is not followed.
   std::array<double, kMaxHandDofs> min_rad =
@@ -60,6 +64,10 @@ struct Selection {
   std::size_t index = 0;  // into SolutionSnapshot::solutions
   std::uint64_t solution_id = 0;
   ApproachDistance distance;
+  double wish_distance = 0.0;  // of its pre-grasp from the posture wish (0: no wish)
+  // What the choice compares: distance.value + wish_weight * wish_distance.
+  double score() const noexcept { return distance.value + weighted_wish_distance; }
+  double weighted_wish_distance = 0.0;
 };
 
 class SolutionSelector {
@@ -70,12 +78,16 @@ class SolutionSelector {
   // The solution to follow now, or nothing (no usable solution near enough).
   // The hysteresis grows by three standard deviations of the wrist estimate
   // (position_sigma_m, angle_sigma_rad per axis, in the distance's units),
-  // so a noisy wrist does not flip between two solutions.
+  // so a noisy wrist does not flip between two solutions. With a posture
+  // wish, solutions far from the wished
+  // posture count farther (SelectionParams::wish_weight), and the
+  // hysteresis grows by three of the channel's standard deviations (the
+  // wish's noise, weighted alike), so a noisy channel does not flip it.
   // \note real-time safe
   std::optional<Selection> select(const planner::online::SolutionSnapshot& snapshot,
                                   const planner::Pose& X_ObjectHandNow,
-                                  double position_sigma_m = 0.0,
-                                  double angle_sigma_rad = 0.0) noexcept;
+                                  double position_sigma_m = 0.0, double angle_sigma_rad = 0.0,
+                                  const planner::online::PostureWish* wish = nullptr) noexcept;
 
   void forget() noexcept { current_id_.reset(); }
 

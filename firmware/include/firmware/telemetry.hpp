@@ -10,6 +10,7 @@
 #include "firmware/lifecycle.hpp"
 #include "firmware/ports/hand_actuator.hpp"
 #include "firmware/ports/wrist_tracker.hpp"
+#include "firmware/posture_channel.hpp"
 #include "hal/clock.hpp"
 #include "planner/online/solution_snapshot.hpp"
 
@@ -48,6 +49,10 @@ struct ControlTelemetry {
   // The wrist input's noise as the wrist filter estimates it (per axis).
   double wrist_noise_m = 0.0;
   double wrist_noise_rad = 0.0;
+  // The user's posture wish this cycle and the channels' counters
+  // (posture_channel.hpp; all zero with the channels off).
+  planner::online::PostureWish posture_wish{};
+  PostureChannelCounters posture_channel{};
   std::uint32_t dof_count = 0;
   std::array<double, kMaxHandDofs> measured_rad{};
   std::array<double, kMaxHandDofs> setpoint_rad{};

@@ -195,7 +195,7 @@ int measure(const firmware::ControllerConfig& config, const LatencyOptions& opti
   firmware::Lifecycle lifecycle(*log);
   auto loop = std::make_unique<firmware::ControlLoop>(
       config, firmware::ControlLoopPorts{hand, tracker, button, *hand_box, *snapshot_box,
-                                         *telemetry_box, lifecycle, *log, nullptr});
+                                         *telemetry_box, lifecycle, *log, nullptr, nullptr});
   auto driver = std::make_unique<firmware::PeriodicDriver>(
       clock, *loop, lifecycle, *log, config.rate_hz, config.watchdogs.max_overruns_per_s);
   lifecycle.configure(clock.now_ns());

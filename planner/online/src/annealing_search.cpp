@@ -2,6 +2,7 @@
 #include "planner/online/annealing_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "planner/search/posed_hand.hpp"
 #include "planner/search/random.hpp"
@@ -27,6 +28,10 @@ bool AnnealingSearch::begin_thread() noexcept {
     ode_ = std::make_unique<models::OdeThreadScope>();
     search_ = std::make_unique<search::HandObjectSearch>(hand_, object_, distance_field_,
                                                          X_ObjectHandTarget_, config_);
+    if (posture_wish_.any()) {
+      apply_posture_wish();
+      search_->retarget(X_ObjectHandTarget_);
+    }
     // A new search numbers its candidates from 1 again (a stop() and start()).
     last_candidate_id_ = 0;
     return true;
@@ -67,6 +72,32 @@ void AnnealingSearch::retarget(const Pose& X_ObjectHand) noexcept {
   if (search_) {
     search_->retarget(X_ObjectHand);
   }
+}
+
+void AnnealingSearch::set_posture_wish(const PostureWish& wish) noexcept {
+  bool changed =
+      wish.wished_mask != posture_wish_.wished_mask || wish.weight != posture_wish_.weight;
+  const std::size_t count = std::min(hand_.eigengrasp_count(), kMaxSolutionAmplitudes);
+  for (std::size_t k = 0; !changed && k < count; ++k) {
+    changed = wish.wishes(k) && std::abs(wish.amplitudes[k] - posture_wish_.amplitudes[k]) >
+                                    kWishChangeFraction * wish.scales[k];
+  }
+  if (!changed) {
+    return;
+  }
+  posture_wish_ = wish;
+  recent_count_ = 0;
+  if (search_) {
+    apply_posture_wish();
+    search_->retarget(X_ObjectHandTarget_);
+  }
+}
+
+void AnnealingSearch::apply_posture_wish() noexcept {
+  const std::size_t count = std::min(hand_.eigengrasp_count(), kMaxSolutionAmplitudes);
+  search_->set_posture_wish({posture_wish_.amplitudes.data(), count},
+                            {posture_wish_.scales.data(), count}, posture_wish_.wished_mask,
+                            posture_wish_.weight);
 }
 
 void AnnealingSearch::restart() noexcept {

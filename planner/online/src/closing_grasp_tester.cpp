@@ -162,6 +162,13 @@ bool ClosingGraspTester::close_and_record(const Pose& X_ObjectHand,
   std::copy_n(closed.dofs.begin(), dof_count, solution.closed_dofs_rad.begin());
   std::copy_n(closed.breakaway_at.begin(), dof_count, result.breakaway_at.begin());
   solution.X_ObjectHand = to_row_major(closed.X_ObjectHand);
+  const std::size_t amplitude_count = hand_.eigengrasp_count();
+  solution.amplitude_count = 0;
+  if (amplitude_count <= solution.pregrasp_amplitudes.size() &&
+      hand_.dofs_to_amplitudes(pregrasp_dofs_rad,
+                               {solution.pregrasp_amplitudes.data(), amplitude_count})) {
+    solution.amplitude_count = static_cast<std::uint32_t>(amplitude_count);
+  }
   solution.epsilon = checked.quality.epsilon;
   solution.volume = checked.quality.volume;
   result.closing_status = to_online(closed.status);

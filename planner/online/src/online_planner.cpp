@@ -2,6 +2,7 @@
 #include "planner/online/online_planner.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 #include "planner/online/target_motion.hpp"
@@ -157,8 +158,17 @@ void OnlinePlanner::begin_slice(std::int64_t now_ns) noexcept {
         !same_pose(hand->X_ObjectHand, last_hand_.X_ObjectHand)) {
       const bool moved =
           !have_hand_input_ || !same_pose(hand->X_ObjectHand, last_hand_.X_ObjectHand);
+      const bool wish_changed =
+          std::memcmp(&hand->posture_wish, &last_hand_.posture_wish, sizeof(PostureWish)) != 0;
       last_hand_ = *hand;
       have_hand_input_ = true;
+      if (wish_changed) {
+        // Before the re-target below, so its seeds include the wished posture.
+        search_.set_posture_wish(last_hand_.posture_wish);
+        if (!moved) {
+          publish_search_target();
+        }
+      }
       if (moved) {
         // The box holds the hand pose itself (solution_snapshot.hpp).
         X_ObjectHandNow_ = from_row_major(last_hand_.X_ObjectHand);
@@ -399,6 +409,7 @@ void OnlinePlanner::publish_search_target() noexcept {
   target.X_ObjectHand = to_row_major(X_ObjectHandNow_);
   target.generation = target_generation_;
   target.restarts = restarts_;
+  target.posture_wish = last_hand_.posture_wish;
   for (const auto& lane : lanes_) {
     if (lane->idle_search != nullptr) {
       lane->target.write(target);
@@ -412,6 +423,7 @@ bool OnlinePlanner::run_idle_search(TesterLane& lane, std::size_t lane_index,
   if (target == nullptr) {
     return false;
   }
+  lane.idle_search->set_posture_wish(target->posture_wish);  // the search ignores repeats
   if (!lane.following || target->generation != lane.followed.generation) {
     lane.idle_search->retarget(from_row_major(target->X_ObjectHand));
     lane.idle_outbox.set_target_generation(target->generation);

@@ -41,17 +41,32 @@ HandObjectSearch::HandObjectSearch(const models::HandModel& hand, const models::
                                         .include_obstacles = true})),
       legality_(posed_hand_, *world_, distance_field, object, config.check_self_collision),
       energy_(posed_hand_, distance_field, object, config.energy),
-      planner_(with_hand_space(hand, config.stage1), legality_, energy_, X_ObjectReference) {
+      wish_energy_(energy_),
+      planner_(with_hand_space(hand, config.stage1), legality_, wish_energy_, X_ObjectReference) {
   retarget(X_ObjectReference);
   planner_.reset(config.stage1.seed);  // clears the candidates: seed again
   offer_seeds(object_distance_m_);
 }
 
+void HandObjectSearch::set_posture_wish(std::span<const double> amplitudes,
+                                        std::span<const double> scales, std::uint32_t wished_mask,
+                                        double weight) noexcept {
+  const ApproachSpace& space = planner_.space();
+  const std::size_t count = std::min({space.eigengrasp_count(), amplitudes.size(), scales.size()});
+  for (std::size_t k = 0; k < count; ++k) {
+    const SearchVariable& amplitude = space.variable(k);
+    wish_amplitudes_[k] = std::clamp(amplitudes[k], amplitude.min_value, amplitude.max_value);
+  }
+  wish_energy_.set_wish({wish_amplitudes_.data(), count}, wished_mask, weight, scales.first(count));
+}
+
 void HandObjectSearch::offer_seeds(double object_distance_m) noexcept {
   const ApproachSpace& space = planner_.space();
   const std::size_t amplitudes = space.eigengrasp_count();
+  // Shape 0 (the wished posture) only while a wish stands.
+  const std::size_t first_shape = wish_energy_.has_wish() ? 0 : 1;
   for (const double standoff_m : config_.seed_standoffs_m) {
-    for (std::size_t shape = 0; shape < 3; ++shape) {
+    for (std::size_t shape = first_shape; shape < 4; ++shape) {
       SearchState state = space.default_state();
       state.values[space.wrist1_index()] = 0.0;
       state.values[space.wrist2_index()] = 0.0;
@@ -59,8 +74,12 @@ void HandObjectSearch::offer_seeds(double object_distance_m) noexcept {
       state.values[space.distance_index()] =
           std::clamp(object_distance_m - standoff_m, distance.min_value, distance.max_value);
       for (std::size_t i = 0; i < amplitudes; ++i) {
-        const bool at_minimum = (shape == 1 && i > 0) || shape == 2;
-        if (at_minimum) {
+        const bool at_minimum = (shape == 2 && i > 0) || shape == 3;
+        if (shape == 0) {
+          if (wish_energy_.wishes(i)) {
+            state.values[i] = wish_amplitudes_[i];
+          }
+        } else if (at_minimum) {
           state.values[i] = space.variable(i).min_value;
         }
       }

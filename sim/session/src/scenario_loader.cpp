@@ -31,6 +31,7 @@ namespace {
 using planner::yaml::Value;
 
 constexpr double kBig = 1e6;
+constexpr std::size_t kMaxScriptedChannels = 2;  // hal::kMaxPostureChannels
 constexpr std::int64_t kBigCount = 1'000'000'000'000'000;
 
 void read_user(const Value& node, UserBehaviour& user) {
@@ -110,6 +111,57 @@ void read_windows(const Value& node, std::vector<std::array<double, 2>>& windows
     }
     windows.push_back({pair[0], pair[1]});
   }
+}
+
+// posture_channel: {values: [v0, (v1)]} or {schedule: [[t_s, v0, (v1)], ...]},
+// with noise, rate_hz and fault windows (ScriptedPostureChannel).
+void read_posture_channel(const Value& node, PostureChannelScript& script) {
+  node.only_keys(
+      {"values", "schedule", "noise", "rate_hz", "silences_s", "nan_s", "out_of_range_s"});
+  const Value values = node["values"];
+  const Value schedule = node["schedule"];
+  if (values && schedule) {
+    schedule.fail("give either values or schedule, not both");
+  }
+  if (!values && !schedule) {
+    node.fail("needs values: [v0, (v1)] or schedule: [[t_s, v0, (v1)], ...]");
+  }
+  // Values may lie outside [0, 1] on purpose: the controller clamps and counts them.
+  script.schedule.clear();
+  if (values) {
+    const std::vector<double> list = values.number_list(-10.0, 10.0);
+    if (list.empty() || list.size() > kMaxScriptedChannels) {
+      values.fail("must list 1 or 2 channel values");
+    }
+    script.channel_count = static_cast<std::uint32_t>(list.size());
+    script.schedule.push_back({0.0, list[0], list.size() > 1 ? list[1] : 0.0});
+  } else {
+    for (const Value& step : schedule.items(1, 1000, "[t_s, v0, (v1)] steps")) {
+      const std::vector<double> list = step.number_list(-10.0, kBig);
+      if (list.size() < 2 || list.size() > 1 + kMaxScriptedChannels) {
+        step.fail("must be [t_s, v0] or [t_s, v0, v1]");
+      }
+      for (std::size_t i = 1; i < list.size(); ++i) {
+        if (list[i] > 10.0) {
+          step.fail("channel values must lie in [-10, 10]");
+        }
+      }
+      if (list[0] < 0.0 || (!script.schedule.empty() && list[0] < script.schedule.back()[0])) {
+        step.fail("times must be >= 0 and in order");
+      }
+      const std::uint32_t count = static_cast<std::uint32_t>(list.size() - 1);
+      if (!script.schedule.empty() && count != script.channel_count) {
+        step.fail("every step must give the same number of channels");
+      }
+      script.channel_count = count;
+      script.schedule.push_back({list[0], list[1], list.size() > 2 ? list[2] : 0.0});
+    }
+  }
+  script.noise = node["noise"].number_or(script.noise, 0.0, 1.0);
+  script.rate_hz = node["rate_hz"].number_or(script.rate_hz, 1.0, 10000.0);
+  read_windows(node["silences_s"], script.silences_s);
+  read_windows(node["nan_s"], script.nan_s);
+  read_windows(node["out_of_range_s"], script.out_of_range_s);
 }
 
 void read_tracker(const Value& node, TrackerFaults& tracker) {
@@ -213,7 +265,7 @@ void read_expect(const Value& node, Expectations& expect) {
 
 Scenario read_scenario(const Value& root, std::string_view yaml_text) {
   root.only_keys({"name", "hand", "object", "approaches_from", "seed", "duration_s", "rate_hz",
-                  "user", "planner", "tracker", "can", "expect", "controller"});
+                  "user", "posture_channel", "planner", "tracker", "can", "expect", "controller"});
   Scenario scenario;
   scenario.source = root.source();
   scenario.name = root["name"].text_or(scenario.name);
@@ -235,6 +287,9 @@ Scenario read_scenario(const Value& root, std::string_view yaml_text) {
   }
   if (const Value user = root["user"]) {
     read_user(user, scenario.user);
+  }
+  if (const Value posture = root["posture_channel"]) {
+    read_posture_channel(posture, scenario.posture_channel.emplace());
   }
   if (const Value planner_node = root["planner"]) {
     read_planner(planner_node, scenario.planner);

@@ -25,6 +25,9 @@ std::string short_form_overlay(const Scenario& scenario) {
     overlay["rt"]["rate_hz"] = *scenario.rate_hz;
   }
   overlay["planner"]["seed"] = scenario.seed;
+  if (scenario.posture_channel) {
+    overlay["posture_channel"]["enabled"] = true;
+  }
   if (scenario.planner.slice_s) {
     overlay["planner"]["slice_s"] = *scenario.planner.slice_s;
   }

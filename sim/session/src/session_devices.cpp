@@ -16,6 +16,11 @@ SessionDevices::SessionDevices(const Scenario& scenario, const planner::models::
       user_(scenario.user, approach_directions(scenario), world, commands_),
       pipe_(8192),
       tracker_simulator_(pipe_.device_end(), user_, tracker_config_for(scenario)) {
+  if (scenario.posture_channel) {
+    // Its own random stream (from the seed), so no other device's changes.
+    posture_ = std::make_unique<ScriptedPostureChannel>(
+        rt_clock, *scenario.posture_channel, scenario.seed ^ 0x5EED'C4A7'0000'0001ULL, kArmTimeNs);
+  }
   check_faults_fit(scenario, *rig_);
   rig_->set_hand_pose(user_.X_ObjectHand());
   tracker_simulator_.follow_rts_of(pipe_.device_end());
@@ -26,7 +31,7 @@ std::array<SteppedDevice*, 2> SessionDevices::stepped_devices() noexcept {
 }
 
 firmware::AssemblyDevices SessionDevices::devices() noexcept {
-  return {rig_->can_bus(), rig_->own_actuator(), pipe_.host_end(), commands_};
+  return {rig_->can_bus(), rig_->own_actuator(), pipe_.host_end(), commands_, posture_.get()};
 }
 
 void SessionDevices::finish(SessionResult& result, double run_s) {

@@ -16,6 +16,7 @@
 #include "sim/flock_tracker_simulator.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scripted_command_input.hpp"
+#include "sim/scripted_posture_channel.hpp"
 #include "sim/scripted_user.hpp"
 #include "sim/serial_pipe.hpp"
 #include "sim/session_result.hpp"
@@ -44,6 +45,8 @@ class SessionDevices {
   SimulatedHandRig& rig() noexcept { return *rig_; }
   ScriptedUser& user() noexcept { return user_; }
   ScriptedCommandInput& commands() noexcept { return commands_; }
+  // The scenario's posture channel, or nullptr.
+  ScriptedPostureChannel* posture_channel() noexcept { return posture_.get(); }
 
   // The devices' and the user's measurements after run_s of armed time.
   void finish(SessionResult& result, double run_s);
@@ -60,6 +63,7 @@ class SessionDevices {
   ScriptedUser user_;
   SerialPipe pipe_;
   FlockTrackerSimulator tracker_simulator_;
+  std::unique_ptr<ScriptedPostureChannel> posture_;
 };
 
 }  // namespace sim::detail

@@ -1,6 +1,8 @@
 // Pieces both session runners use; see the header.
 #include "session_parts.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace sim::detail {
@@ -23,6 +25,7 @@ SessionResult start_result(const Scenario& scenario, const firmware::ControllerC
   result.mode = mode;
   result.rate_hz = config.rate_hz;
   result.seed = scenario.seed;
+  result.posture_channel_enabled = config.posture_channel.enabled;
   return result;
 }
 
@@ -49,6 +52,7 @@ void record_controller(SessionResult& result, const firmware::ControllerReport& 
   result.stage2_hold_checks = report.planner.pipeline.stage2_hold_checks;
   result.stage2_not_held = report.planner.pipeline.stage2_not_held;
   result.tracker_records = report.tracker_samples;
+  result.posture_channel = report.posture_channel;
   result.tracker_resyncs = report.tracker_resyncs;
   result.tracker_rejected_bytes = report.tracker_rejected_bytes;
   if (report.has_can) {
@@ -147,6 +151,22 @@ void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser&
     result.grasp_position_error_m = (planner::from_row_major(executed.X_ObjectHand).translation() -
                                      user.X_ObjectHand().translation())
                                         .norm();
+  }
+}
+
+void record_posture_at_close(SessionResult& result, const firmware::ControlTelemetry& telemetry,
+                             const planner::online::GraspSolution& executed) {
+  if (result.posture_at_close) {
+    return;
+  }
+  PostureAtClose& at_close = result.posture_at_close.emplace();
+  const planner::online::PostureWish& wish = telemetry.posture_wish;
+  const std::size_t count =
+      std::min<std::size_t>(executed.amplitude_count, planner::online::kMaxSolutionAmplitudes);
+  for (std::size_t k = 0; k < count; ++k) {
+    at_close.wished_amplitudes.push_back(wish.wishes(k) ? wish.amplitudes[k]
+                                                        : std::numeric_limits<double>::quiet_NaN());
+    at_close.grasp_amplitudes.push_back(executed.pregrasp_amplitudes[k]);
   }
 }
 

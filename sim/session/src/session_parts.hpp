@@ -70,6 +70,10 @@ const planner::online::GraspSolution* find_solution(
 LiftOutcome lift_outcome(const planner::closing::LiftTestResult& result);
 
 // The first "close": what was planned, how far the wrist was from it.
+// The posture wish at the first "close" (none with the channel off) and
+// the executed grasp's amplitudes.
+void record_posture_at_close(SessionResult& result, const firmware::ControlTelemetry& telemetry,
+                             const planner::online::GraspSolution& executed);
 void record_close(SessionResult& result, hal::TimeNs now_ns, const ScriptedUser& user,
                   planner::online::GraspSolution& executed);
 

@@ -1,6 +1,7 @@
 // Report, summary and expectations of a session; see the header.
 #include "sim/session_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -192,6 +193,16 @@ std::string report_json(const SessionResult& r) {
                                {"max_changes_per_s", r.max_target_changes_per_s}};
   report["wrist_filter"] = {{"noise_estimate_m", r.wrist_noise_estimate_m},
                             {"noise_estimate_rad", r.wrist_noise_estimate_rad}};
+  if (r.posture_at_close) {
+    nlohmann::json wished = nlohmann::json::array();
+    for (const double amplitude : r.posture_at_close->wished_amplitudes) {
+      wished.push_back(std::isnan(amplitude) ? nlohmann::json(nullptr) : nlohmann::json(amplitude));
+    }
+    report["posture_at_close"] = {{"wished_amplitudes", wished},
+                                  {"grasp_amplitudes", r.posture_at_close->grasp_amplitudes}};
+  } else {
+    report["posture_at_close"] = nullptr;
+  }
   report["epsilon"] = optional_json(r.epsilon);
   if (r.lift_test) {
     const LiftOutcome& lift = *r.lift_test;
@@ -316,6 +327,30 @@ std::string summary_text(const SessionResult& r) {
                 r.lifecycle.c_str(), r.interaction.c_str(),
                 r.fault_reason.empty() ? "" : ", fault ", r.fault_reason.c_str());
   text += line;
+  if (r.posture_channel_enabled) {
+    std::string amplitudes;
+    if (r.posture_at_close) {
+      const PostureAtClose& at = *r.posture_at_close;
+      for (std::size_t k = 0; k < at.grasp_amplitudes.size(); ++k) {
+        const std::string wished = std::isnan(at.wished_amplitudes[k])
+                                       ? std::string("free")
+                                       : format("wished %.2f", at.wished_amplitudes[k]);
+        std::snprintf(line, sizeof line, " e%zu %s -> %.2f", k, wished.c_str(),
+                      at.grasp_amplitudes[k]);
+        amplitudes += line;
+      }
+    }
+    const firmware::PostureChannelCounters& c = r.posture_channel;
+    std::snprintf(
+        line, sizeof line,
+        "posture channel: %llu readings, %llu invalid, %llu clamped, %llu stale losses%s%s\n",
+        static_cast<unsigned long long>(c.readings),
+        static_cast<unsigned long long>(c.invalid_values),
+        static_cast<unsigned long long>(c.clamped_values),
+        static_cast<unsigned long long>(c.stale_losses),
+        amplitudes.empty() ? "" : "   at close:", amplitudes.c_str());
+    text += line;
+  }
   std::snprintf(line, sizeof line,
                 "planner: %llu slices, %llu stage-1 steps, %llu closings, %llu accepted, "
                 "%llu hold checks (%llu dropped)   %.1f s simulated in %.1f s\n",

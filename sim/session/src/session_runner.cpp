@@ -163,6 +163,7 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
   const UserEvents events = user_.update(now_ns, view);
   if (events.close_pressed) {
     detail::record_close(result_, now_ns, user_, executed_);
+    detail::record_posture_at_close(result_, telemetry_, executed_);
   }
   if (events.lift_done && lifts_.size() < lifts_.capacity()) {
     const bool holding = telemetry_.interaction == firmware::InteractionState::holding &&

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/posture_channel_script.hpp"
+
 namespace sim {
 
 // The arm between the user's intent and the wrist: a second-order lag (as an
@@ -165,6 +167,9 @@ struct Scenario {
   // the configuration parser, so its errors name this file and line).
   std::string controller_overlay_text;
   UserBehaviour user;
+  // The user's posture channel (posture_channel: in the file); set, it also
+  // turns the controller's posture_channel.enabled on.
+  std::optional<PostureChannelScript> posture_channel;
   PlannerWork planner;
   TrackerFaults tracker;
   CanFaults can;

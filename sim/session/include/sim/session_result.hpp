@@ -22,6 +22,14 @@ struct LiftOutcome {
   std::array<bool, 6> held_per_direction{};  // gravity along +x, -x, +y, -y, +z, -z
 };
 
+// The user's posture wish at the first "close" against the grasp executed
+// (eigengrasp amplitudes in the hand's units; NaN where nothing was wished,
+// everywhere with the posture channel off).
+struct PostureAtClose {
+  std::vector<double> wished_amplitudes;
+  std::vector<double> grasp_amplitudes;  // the executed grasp's pre-grasp
+};
+
 struct SessionResult {
   std::string scenario;
   std::string hand;
@@ -40,6 +48,10 @@ struct SessionResult {
   // The wrist filter's on-line estimate of the input's noise, at the end.
   double wrist_noise_estimate_m = 0.0;
   double wrist_noise_estimate_rad = 0.0;
+  // The posture channel (posture_channel.enabled): its counters at the end.
+  bool posture_channel_enabled = false;
+  firmware::PostureChannelCounters posture_channel{};
+  std::optional<PostureAtClose> posture_at_close;
   std::optional<double> epsilon;         // planned epsilon of the grasp executed
   std::optional<LiftOutcome> lift_test;  // of the first executed grasp
   // The first executed grasp: what the planner planned and what the hand did.

@@ -50,6 +50,14 @@ class AnnealingSearch final : public PreGraspSearch {
   bool begin_thread() noexcept override;
   void end_thread() noexcept override;
   void retarget(const Pose& X_ObjectHand) noexcept override;
+  // A wish that differs from the one in use (another mask or weight, or an
+  // amplitude moved by more than kWishChangeFraction of its scale, the
+  // channel's span) is taken:
+  // the energy gets it, the novelty memory is emptied (the pre-grasps sent
+  // were for another posture) and the wished posture is seeded at once.
+  // Smaller changes are channel noise and ignored.
+  void set_posture_wish(const PostureWish& wish) noexcept override;
+  static constexpr double kWishChangeFraction = 0.05;
   // Resets the annealing (hot again, from the default state) with the next
   // seed of a fixed sequence, so runs stay reproducible per seed.
   void restart() noexcept override;
@@ -71,6 +79,8 @@ class AnnealingSearch final : public PreGraspSearch {
   search::HandObjectSearchConfig config_;
   AnnealingSearchOptions options_;
   Pose X_ObjectHandTarget_ = Pose::Identity();
+  PostureWish posture_wish_{};  // in use; applied again to a search rebuilt by begin_thread()
+  void apply_posture_wish() noexcept;
   std::unique_ptr<models::OdeThreadScope> ode_;
   std::unique_ptr<search::HandObjectSearch> search_;
   std::uint64_t last_candidate_id_ = 0;

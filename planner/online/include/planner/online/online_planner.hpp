@@ -138,6 +138,7 @@ class OnlinePlanner {
     RowMajorPose X_ObjectHand{};
     std::uint64_t generation = 0;
     std::uint64_t restarts = 0;
+    PostureWish posture_wish{};
   };
   struct TesterLane {
     TesterLane(std::size_t candidate_capacity, std::size_t result_capacity,

@@ -15,6 +15,9 @@ namespace planner::online {
 
 // Enough for the 20-DOF human hand model; the Barrett uses 4.
 inline constexpr std::size_t kMaxSolutionDofs = 20;
+// Eigengrasps a solution's amplitudes and a posture wish can hold (the
+// human hand's glove set has 6).
+inline constexpr std::size_t kMaxSolutionAmplitudes = 8;
 // GraspIt!'s on-line planner keeps the 10 nearest solutions (graspit-planner.md §1).
 inline constexpr std::size_t kMaxSolutions = 10;
 
@@ -32,6 +35,10 @@ struct GraspSolution {
   std::array<double, kMaxSolutionDofs> pregrasp_dofs_rad{};  // posture before closing
   std::array<double, kMaxSolutionDofs> closed_dofs_rad{};    // posture after closing on the object
   RowMajorPose X_ObjectHand = kIdentityPose;                 // hand pose of the grasp
+  // The pre-grasp's eigengrasp amplitudes (least squares of its DOFs): how
+  // near the user's posture wish it is.
+  std::uint32_t amplitude_count = 0;
+  std::array<double, kMaxSolutionAmplitudes> pregrasp_amplitudes{};
   double epsilon = 0.0;  // Ferrari-Canny epsilon of the closed grasp
   double volume = 0.0;   // grasp wrench space volume
 };
@@ -43,6 +50,28 @@ struct SolutionSnapshot {
   std::array<GraspSolution, kMaxSolutions> solutions{};
 };
 
+// The user's posture wish from the posture channels (firmware's
+// posture_channel.hpp; issue 16 §1): desired eigengrasp amplitudes in the
+// hand's units (as HandModel's amplitudes_to_dofs takes them); only the
+// wished ones count. No wish while the channels are off or dead.
+struct PostureWish {
+  std::array<double, kMaxSolutionAmplitudes> amplitudes{};
+  std::uint32_t wished_mask = 0;  // bit k: amplitudes[k] is wished
+  // Amplitude per unit of the user's channel (the span its [0, 1] maps
+  // onto, > 0): how far off the wish a posture is counts in these units.
+  std::array<double, kMaxSolutionAmplitudes> scales{};
+  // The planner's stage-1 energy adds weight * sum_k ((a_k - wish_k) / scale_k)^2.
+  double weight = 0.0;
+  // The channels' noise as estimated on line (standard deviation, channel
+  // units, the largest channel's): the selection's hysteresis grows by it.
+  double noise = 0.0;
+
+  bool any() const noexcept { return wished_mask != 0; }
+  bool wishes(std::size_t eigengrasp) const noexcept {
+    return eigengrasp < kMaxSolutionAmplitudes && ((wished_mask >> eigengrasp) & 1U) != 0;
+  }
+};
+
 // The user's hand now: the tracked wrist pose times X_WristHand.
 struct HandPoseInput {
   RowMajorPose X_ObjectHand = kIdentityPose;
@@ -52,10 +81,12 @@ struct HandPoseInput {
   // approach by it, so noise does not restart the search.
   double position_sigma_m = 0.0;
   double angle_sigma_rad = 0.0;
+  PostureWish posture_wish{};
 };
 
 static_assert(std::is_trivially_copyable_v<GraspSolution>);
 static_assert(std::is_trivially_copyable_v<SolutionSnapshot>);
+static_assert(std::is_trivially_copyable_v<PostureWish>);
 static_assert(std::is_trivially_copyable_v<HandPoseInput>);
 
 }  // namespace planner::online

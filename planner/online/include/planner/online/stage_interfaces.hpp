@@ -24,6 +24,9 @@ class PreGraspSearch {
   virtual void end_thread() noexcept {}
   // The user's hand moved: the search now pivots around X_ObjectHand.
   virtual void retarget(const Pose& X_ObjectHand) noexcept = 0;
+  // The user's posture wish changed (or ended: wish.any() false). Searches
+  // that cannot use one ignore it.
+  virtual void set_posture_wish(const PostureWish& wish) noexcept { (void)wish; }
   // Stage 2 found nothing for a while: start afresh around the same target
   // with a new random stream (an annealing walk can settle where the
   // potential quality is good and the closed grasps are not).

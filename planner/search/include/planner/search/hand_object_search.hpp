@@ -8,7 +8,10 @@
 // allocates; step/retarget/candidates do not.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "planner/models/collision_world.hpp"
@@ -17,6 +20,7 @@
 #include "planner/models/signed_distance_field.hpp"
 #include "planner/search/hand_legality.hpp"
 #include "planner/search/posed_hand.hpp"
+#include "planner/search/posture_wish_energy.hpp"
 #include "planner/search/potential_quality_energy.hpp"
 #include "planner/search/stage1_planner.hpp"
 
@@ -59,6 +63,15 @@ class HandObjectSearch {
   // approach, re-ranges d and re-targets the planner. \note real-time safe.
   void retarget(const Pose& X_ObjectReference, RetargetMode mode = RetargetMode::follow_reference);
 
+  // The user's posture wish (PostureWishEnergy): amplitudes[k] for the bits
+  // of wished_mask, in the hand's amplitude units, scales[k] (> 0) the
+  // amplitude per unit of the user's channel; weight 0 or mask 0 ends it. While a wish stands,
+  // every re-target also seeds the wished posture (before the others). Takes effect from the next
+  // step; call retarget() to re-seed at once. \note real-time safe.
+  void set_posture_wish(std::span<const double> amplitudes, std::span<const double> scales,
+                        std::uint32_t wished_mask, double weight) noexcept;
+  const PostureWishEnergy& posture_wish() const { return wish_energy_; }
+
   Stage1Planner& planner() { return planner_; }
   const Stage1Planner& planner() const { return planner_; }
   PosedHand& posed_hand() { return posed_hand_; }
@@ -68,9 +81,9 @@ class HandObjectSearch {
 
  private:
   static Stage1Config with_hand_space(const models::HandModel& hand, Stage1Config config);
-  // Pre-shapes: the eigengrasp origin; the origin with every amplitude but
-  // the first at its minimum; every amplitude at its minimum (Barrett: spread
-  // 1.13 rad with fingers at 0.79 rad, spread 1.13 open, spread 0 open).
+  // Pre-shapes: with a posture wish, the wished amplitudes first; the eigengrasp origin; the origin
+  // with every amplitude but the first at its minimum; every amplitude at its minimum (Barrett:
+  // spread 1.13 rad with fingers at 0.79 rad, spread 1.13 open, spread 0 open).
   void offer_seeds(double object_distance_m) noexcept;
 
   const models::SignedDistanceField& distance_field_;
@@ -79,6 +92,8 @@ class HandObjectSearch {
   std::unique_ptr<models::CollisionWorld> world_;
   HandLegality legality_;
   PotentialQualityEnergy energy_;
+  PostureWishEnergy wish_energy_;  // energy_ plus the user's posture wish
+  std::array<double, kMaxEigengrasps> wish_amplitudes_{};
   Stage1Planner planner_;
   double object_distance_m_ = 0.0;
 };
