@@ -13,6 +13,7 @@ add_library(drivers STATIC
   src/flock/pose_conversion.cpp
   src/flock/record_parser.cpp
   src/linux/evdev_command_input.cpp
+  src/linux/evdev_event_reader.cpp
   src/linux/evdev_posture_channel.cpp
   src/linux/socketcan_bus.cpp
   src/linux/socketcan_error_frames.cpp

@@ -40,14 +40,18 @@ void order_opening_first(std::span<const double> setpoint, std::span<const doubl
 InteractionStateMachine::InteractionStateMachine(const InteractionParams& params) noexcept
     : params_(params), selector_(params.selection, params.dof_count) {}
 
+double InteractionStateMachine::open_target(std::size_t dof,
+                                            std::span<const double> setpoint) const noexcept {
+  // DOFs that do not open (the spread) stay where they are.
+  return params_.opens_with_distance[dof] || dof >= setpoint.size() ? params_.open_posture_rad[dof]
+                                                                    : setpoint[dof];
+}
+
 void InteractionStateMachine::fill_open_posture(std::span<const double> setpoint,
                                                 HandCommand& command) const noexcept {
   std::array<double, kMaxHandDofs> desired{};
   for (std::size_t dof = 0; dof < params_.dof_count; ++dof) {
-    // DOFs that do not open (the spread) stay where they are.
-    desired[dof] = params_.opens_with_distance[dof] || dof >= setpoint.size()
-                       ? params_.open_posture_rad[dof]
-                       : setpoint[dof];
+    desired[dof] = open_target(dof, setpoint);
   }
   command.kind = HandCommandKind::position;
   order_opening_first(setpoint, {desired.data(), params_.dof_count}, params_,
@@ -66,13 +70,7 @@ void InteractionStateMachine::fill_wished_posture(const planner::online::Posture
     for (std::size_t k = 0; k < basis.eigengrasp_count && dof < basis.dof_count; ++k) {
       moved_by_wish = moved_by_wish || (wish.wishes(k) && basis.direction[k][dof] != 0.0);
     }
-    if (moved_by_wish) {
-      desired[dof] = wished[dof];
-    } else {
-      desired[dof] = params_.opens_with_distance[dof] || dof >= setpoint.size()
-                         ? params_.open_posture_rad[dof]
-                         : setpoint[dof];
-    }
+    desired[dof] = moved_by_wish ? wished[dof] : open_target(dof, setpoint);
   }
   command.kind = HandCommandKind::position;
   order_opening_first(setpoint, {desired.data(), params_.dof_count}, params_,

@@ -34,7 +34,10 @@ int evdev_command_one_input(const std::uint8_t* data, std::size_t size) {
   for (std::size_t polls = 0; polls < size / 8 + 16; ++polls) {
     hal::CommandEvent event{};
     const hal::Status status = input.poll(event);
-    check(status == hal::Status::ok || status == hal::Status::would_block);
+    // closed: the pipe's writer is gone (all of the input written), as a
+    // device unplugged.
+    check(status == hal::Status::ok || status == hal::Status::would_block ||
+          status == hal::Status::closed);
     if (status == hal::Status::ok) {
       received.push_back(event.command);
     }

@@ -83,6 +83,8 @@ class InteractionStateMachine {
   std::uint64_t rejected_solutions() const noexcept { return selector_.rejected_solutions(); }
 
  private:
+  // The open posture's target for one DOF.
+  double open_target(std::size_t dof, std::span<const double> setpoint) const noexcept;
   void fill_open_posture(std::span<const double> setpoint, HandCommand& command) const noexcept;
   // The wished posture on the DOFs the wished eigengrasps move; the open
   // posture's rule on the others.

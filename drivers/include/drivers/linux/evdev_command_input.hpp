@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "drivers/linux/command_queue.hpp"
+#include "drivers/linux/evdev_event_reader.hpp"
 #include "hal/clock.hpp"
 #include "hal/command_input.hpp"
 
@@ -40,7 +41,6 @@ struct EvdevCounters {
 class EvdevCommandInput final : public hal::CommandInput {
  public:
   EvdevCommandInput(const hal::Clock& clock, const KeyMap& key_map) noexcept;
-  ~EvdevCommandInput() override;
   EvdevCommandInput(const EvdevCommandInput&) = delete;
   EvdevCommandInput& operator=(const EvdevCommandInput&) = delete;
 
@@ -48,17 +48,17 @@ class EvdevCommandInput final : public hal::CommandInput {
   // Takes over an already open descriptor (tests use a pipe).
   void adopt_fd(int fd) noexcept;
 
+  // The oldest pending command; closed / io_error once the device is gone
+  // and nothing is pending.
   hal::Status poll(hal::CommandEvent& event) noexcept override;
   EvdevCounters counters() const noexcept;
 
  private:
   const hal::Clock& clock_;
   KeyMap key_map_;
-  int fd_ = -1;
+  EvdevEventReader reader_;
   CommandQueue queue_;
   EvdevCounters counters_{};
-  std::array<std::uint8_t, 24> partial_{};  // sizeof(input_event) on 64-bit
-  std::size_t partial_size_ = 0;
 };
 
 }  // namespace drivers

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include "drivers/linux/evdev_event_reader.hpp"
 #include "hal/clock.hpp"
 #include "hal/posture_channel.hpp"
 
@@ -37,7 +38,6 @@ class EvdevPostureChannel final : public hal::PostureChannelInput {
  public:
   // axes: one per channel (at most hal::kMaxPostureChannels are used).
   EvdevPostureChannel(const hal::Clock& clock, std::span<const EvdevAxis> axes) noexcept;
-  ~EvdevPostureChannel() override;
   EvdevPostureChannel(const EvdevPostureChannel&) = delete;
   EvdevPostureChannel& operator=(const EvdevPostureChannel&) = delete;
 
@@ -49,7 +49,11 @@ class EvdevPostureChannel final : public hal::PostureChannelInput {
   void adopt_fd(int fd) noexcept;
 
   hal::Status poll(hal::PostureChannelReading& reading) noexcept override;
-  EvdevAxisCounters counters() const noexcept { return counters_; }
+  EvdevAxisCounters counters() const noexcept {
+    EvdevAxisCounters counters = counters_;
+    counters.short_reads = reader_.short_reads();
+    return counters;
+  }
 
  private:
   void apply(std::uint16_t code, std::int32_t value) noexcept;
@@ -59,10 +63,8 @@ class EvdevPostureChannel final : public hal::PostureChannelInput {
   std::size_t axis_count_ = 0;
   std::array<std::int32_t, hal::kMaxPostureChannels> raw_{};
   std::uint32_t known_mask_ = 0;
-  int fd_ = -1;
+  EvdevEventReader reader_;
   EvdevAxisCounters counters_{};
-  std::array<std::uint8_t, 24> partial_{};  // sizeof(input_event) on 64-bit
-  std::size_t partial_size_ = 0;
 };
 
 }  // namespace drivers
