@@ -21,11 +21,14 @@ target_link_libraries(sim_audit_limits PUBLIC firmware_config sim_devices PRIVAT
 add_library(sim_session STATIC
   src/barrett_hand_rig.cpp
   src/html_report.cpp
+  src/human_reach.cpp
+  src/minimum_jerk.cpp
   src/motor_hand_rig.cpp
   src/pucks_scenario.cpp
   src/replay_writer.cpp
   src/scene_export.cpp
   src/scripted_user.cpp
+  src/scripted_user_human.cpp
   src/session_config.cpp
   src/session_devices.cpp
   src/session_monitor.cpp

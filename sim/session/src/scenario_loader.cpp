@@ -33,12 +33,31 @@ using planner::yaml::Value;
 constexpr double kBig = 1e6;
 constexpr std::int64_t kBigCount = 1'000'000'000'000'000;
 
+// user.human: the minimum_jerk user (HumanReachBehaviour has the meanings).
+void read_human(const Value& node, HumanReachBehaviour& human) {
+  node.only_keys({"start_distance_m", "min_elevation_rad", "endpoint_noise", "path_noise",
+                  "reaction_s", "close_timeout_s", "retry_on_slip", "max_attempts"});
+  if (const Value range = node["start_distance_m"]) {
+    const std::vector<Value> ends = range.items(2, 2, "distances [min, max]");
+    human.start_distance_min_m = ends[0].number(0.05, 0.8);
+    human.start_distance_max_m = ends[1].number(human.start_distance_min_m, 0.8);
+  }
+  human.min_elevation_rad = node["min_elevation_rad"].number_or(human.min_elevation_rad, 0.0, 1.5);
+  human.endpoint_noise = node["endpoint_noise"].number_or(human.endpoint_noise, 0.0, 0.5);
+  human.path_noise = node["path_noise"].number_or(human.path_noise, 0.0, 0.5);
+  human.reaction_s = node["reaction_s"].number_or(human.reaction_s, 0.0, 2.0);
+  human.close_timeout_s = node["close_timeout_s"].number_or(human.close_timeout_s, 0.1, 3600.0);
+  human.retry_on_slip = node["retry_on_slip"].boolean_or(human.retry_on_slip);
+  human.max_attempts =
+      static_cast<std::uint32_t>(node["max_attempts"].integer_or(human.max_attempts, 1, 1000));
+}
+
 void read_user(const Value& node, UserBehaviour& user) {
-  node.only_keys({"speed_m_per_s", "turn_rad_per_s", "start_distance_m", "min_distance_m",
-                  "approach_timeout_s", "grasp_tolerance_m", "grasp_tolerance_rad",
-                  "preshape_tolerance_rad", "reach_timeout_s", "lift", "lift_height_m",
-                  "hold_before_lift_s", "cycles", "open_wait_s", "recovery_gestures_at_s",
-                  "arm_lag", "follows_display"});
+  node.only_keys({"reach", "human", "speed_m_per_s", "turn_rad_per_s", "start_distance_m",
+                  "min_distance_m", "approach_timeout_s", "grasp_tolerance_m",
+                  "grasp_tolerance_rad", "preshape_tolerance_rad", "reach_timeout_s", "lift",
+                  "lift_height_m", "hold_before_lift_s", "cycles", "open_wait_s",
+                  "recovery_gestures_at_s", "arm_lag", "follows_display"});
   auto num = [&](const char* key, double& field, double min, double max) {
     field = node[key].number_or(field, min, max);
   };
@@ -54,6 +73,13 @@ void read_user(const Value& node, UserBehaviour& user) {
   num("lift_height_m", user.lift_height_m, 0.0, 0.5);
   num("hold_before_lift_s", user.hold_before_lift_s, 0.0, 10.0);
   num("open_wait_s", user.open_wait_s, 0.0, 10.0);
+  if (const Value reach = node["reach"]) {
+    user.reach = reach.one_of({"steady", "minimum_jerk"}) == "steady" ? ReachStyle::steady
+                                                                      : ReachStyle::minimum_jerk;
+  }
+  if (const Value human = node["human"]) {
+    read_human(human, user.human);
+  }
   user.lift = node["lift"].boolean_or(user.lift);
   user.follows_display = node["follows_display"].boolean_or(user.follows_display);
   user.cycles = static_cast<std::uint32_t>(node["cycles"].integer_or(user.cycles, 1, 100000));

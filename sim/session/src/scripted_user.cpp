@@ -47,7 +47,7 @@ const char* to_string(UserPhase phase) noexcept {
 
 ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
                            std::vector<planner::Vector3> approaches_from, const UserWorld& world,
-                           ScriptedCommandInput& commands)
+                           ScriptedCommandInput& commands, std::uint64_t seed)
     : behaviour_(behaviour),
       approaches_from_(std::move(approaches_from)),
       world_(world),
@@ -59,7 +59,15 @@ ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
   for (planner::Vector3& direction : approaches_from_) {
     direction.normalize();
   }
-  X_ObjectHand_ = approach_start_X_ObjectHand(0);
+  if (behaviour_.reach == ReachStyle::minimum_jerk) {
+    const planner::Vector3 up_Object =
+        world_.X_WorldObject.linear().transpose() * planner::Vector3::UnitZ();
+    human_.emplace(behaviour_.human, up_Object, seed);
+    human_start_ = draw_human_start(nullptr);
+    X_ObjectHand_ = approach_pose(human_start_.from_Object, human_start_.distance_m);
+  } else {
+    X_ObjectHand_ = approach_start_X_ObjectHand(0);
+  }
   intent_X_ObjectHand_ = X_ObjectHand_;
   target_ = X_ObjectHand_;
   last_hand_dofs_.reserve(64);
@@ -68,7 +76,11 @@ ScriptedUser::ScriptedUser(const UserBehaviour& behaviour,
 // As grasp-tool plan's wrist_pose: approach axis at the centre, the hand's x
 // axis as close to object +z as the approach allows.
 planner::Pose ScriptedUser::approach_start_X_ObjectHand(std::size_t index) const {
-  const planner::Vector3& from = approaches_from_[index % approaches_from_.size()];
+  return approach_pose(approaches_from_[index % approaches_from_.size()],
+                       behaviour_.start_distance_m);
+}
+
+planner::Pose ScriptedUser::approach_pose(const planner::Vector3& from, double distance_m) const {
   const planner::Vector3 approach_Object = -from;
   planner::Vector3 up = planner::Vector3::UnitZ();
   if (std::abs(up.dot(approach_Object)) > 0.95) {
@@ -80,7 +92,7 @@ planner::Pose ScriptedUser::approach_start_X_ObjectHand(std::size_t index) const
   R_ObjectApproach.col(1) = R_ObjectApproach.col(2).cross(R_ObjectApproach.col(0));
   planner::Pose X_ObjectHand = planner::Pose::Identity();
   X_ObjectHand.linear() = R_ObjectApproach * world_.R_HandApproach.transpose();
-  X_ObjectHand.translation() = world_.center_Object + behaviour_.start_distance_m * from;
+  X_ObjectHand.translation() = world_.center_Object + distance_m * from;
   return X_ObjectHand;
 }
 
@@ -168,11 +180,62 @@ void ScriptedUser::next_approach(hal::TimeNs now_ns) noexcept {
   set_phase(UserPhase::repositioning, now_ns);
 }
 
+bool ScriptedUser::fingers_ready(const UserView& view,
+                                 const planner::online::GraspSolution& selected,
+                                 double dt_s) noexcept {
+  bool preshaped = view.hand_dofs_rad.size() >= selected.dof_count;
+  for (std::uint32_t dof = 0; preshaped && dof < selected.dof_count; ++dof) {
+    preshaped = std::abs(view.hand_dofs_rad[dof] - selected.pregrasp_dofs_rad[dof]) <=
+                behaviour_.preshape_tolerance_rad;
+  }
+  // Fingers that stopped short of the pre-shape (a link already touching)
+  // do not keep the user waiting: once they have been still a while, close.
+  bool still = view.hand_dofs_rad.size() == last_hand_dofs_.size();
+  for (std::size_t dof = 0; still && dof < last_hand_dofs_.size(); ++dof) {
+    still = std::abs(view.hand_dofs_rad[dof] - last_hand_dofs_[dof]) < 1e-5;
+  }
+  hand_still_s_ = still ? hand_still_s_ + dt_s : 0.0;
+  last_hand_dofs_.assign(view.hand_dofs_rad.begin(), view.hand_dofs_rad.end());
+  return preshaped || hand_still_s_ >= kStillBeforeCloseS;
+}
+
+void ScriptedUser::press_close(hal::TimeNs now_ns, UserEvents& events) noexcept {
+  commands_.schedule(hal::UserCommand::close, now_ns);
+  grasp_X_ObjectHand_ = X_ObjectHand_;
+  last_close_press_ns_ = now_ns;
+  events.close_pressed = true;
+  set_phase(UserPhase::closing, now_ns);
+}
+
+void ScriptedUser::update_closing(hal::TimeNs now_ns, const UserView& view,
+                                  double in_phase_s) noexcept {
+  if (view.state == firmware::InteractionState::holding) {
+    holding_since_ns_ = now_ns;
+    set_phase(UserPhase::holding, now_ns);
+  } else if (view.state != firmware::InteractionState::closing &&
+             now_ns - last_close_press_ns_ >= kRepressNs) {
+    // The hand did not start closing (the controller refused: tracker
+    // silent): press again, as a person would.
+    commands_.schedule(hal::UserCommand::close, now_ns);
+    last_close_press_ns_ = now_ns;
+  }
+  if (phase_ == UserPhase::closing && in_phase_s > 10.0) {
+    gave_up_ = true;  // the hand never held (a fault, or close refused)
+    set_phase(UserPhase::done, now_ns);
+  }
+}
+
 UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexcept {
   UserEvents events;
   if (last_update_ns_ < 0) {
     last_update_ns_ = now_ns;
-    start_approach(0, now_ns);
+    reach_started_ns_ = now_ns;
+    if (human_) {
+      human_->rest_at(X_ObjectHand_, seconds(now_ns));
+      start_human_attempt(now_ns);
+    } else {
+      start_approach(0, now_ns);
+    }
     return events;
   }
   const double dt_s = seconds(now_ns - last_update_ns_);
@@ -186,6 +249,11 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
   }
   const bool preshaping = have_last_selected_;
   const planner::online::GraspSolution& selected = last_selected_;
+  if (human_) {
+    update_human(now_ns, view, dt_s, in_phase_s, events);
+    follow_intent(dt_s);
+    return events;
+  }
 
   switch (phase_) {
     case UserPhase::approaching:
@@ -214,46 +282,17 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
       move_toward(grasp, dt_s);
       const double position_error = (planned.translation() - seen_hand.translation()).norm();
       const double angle_error = rotation_angle(planned.linear(), seen_hand.linear());
-      bool preshaped = view.hand_dofs_rad.size() >= selected.dof_count;
-      for (std::uint32_t dof = 0; preshaped && dof < selected.dof_count; ++dof) {
-        preshaped = std::abs(view.hand_dofs_rad[dof] - selected.pregrasp_dofs_rad[dof]) <=
-                    behaviour_.preshape_tolerance_rad;
-      }
-      // Fingers that stopped short of the pre-shape (a link already touching)
-      // do not keep the user waiting: once they have been still a while, close.
-      bool still = view.hand_dofs_rad.size() == last_hand_dofs_.size();
-      for (std::size_t dof = 0; still && dof < last_hand_dofs_.size(); ++dof) {
-        still = std::abs(view.hand_dofs_rad[dof] - last_hand_dofs_[dof]) < 1e-5;
-      }
-      hand_still_s_ = still ? hand_still_s_ + dt_s : 0.0;
-      last_hand_dofs_.assign(view.hand_dofs_rad.begin(), view.hand_dofs_rad.end());
+      const bool ready = fingers_ready(view, selected, dt_s);
       if (position_error <= behaviour_.grasp_tolerance_m &&
-          angle_error <= behaviour_.grasp_tolerance_rad &&
-          (preshaped || hand_still_s_ >= kStillBeforeCloseS)) {
-        commands_.schedule(hal::UserCommand::close, now_ns);
-        grasp_X_ObjectHand_ = X_ObjectHand_;
-        last_close_press_ns_ = now_ns;
-        events.close_pressed = true;
-        set_phase(UserPhase::closing, now_ns);
+          angle_error <= behaviour_.grasp_tolerance_rad && ready) {
+        press_close(now_ns, events);
       } else if (in_phase_s > behaviour_.reach_timeout_s) {
         next_approach(now_ns);
       }
       break;
     }
     case UserPhase::closing:
-      if (view.state == firmware::InteractionState::holding) {
-        set_phase(UserPhase::holding, now_ns);
-      } else if (view.state != firmware::InteractionState::closing &&
-                 now_ns - last_close_press_ns_ >= kRepressNs) {
-        // The hand did not start closing (the controller refused: tracker
-        // silent): press again, as a person would.
-        commands_.schedule(hal::UserCommand::close, now_ns);
-        last_close_press_ns_ = now_ns;
-      }
-      if (phase_ == UserPhase::closing && in_phase_s > 10.0) {
-        gave_up_ = true;  // the hand never held (a fault, or close refused)
-        set_phase(UserPhase::done, now_ns);
-      }
+      update_closing(now_ns, view, in_phase_s);
       break;
     case UserPhase::holding:
       if (in_phase_s >= behaviour_.hold_before_lift_s) {

@@ -13,7 +13,7 @@ SessionDevices::SessionDevices(const Scenario& scenario, const planner::models::
       object_(object),
       rig_(make_hand_rig(hand, object, config)),
       commands_(rt_clock, 256),
-      user_(scenario.user, approach_directions(scenario), world, commands_),
+      user_(scenario.user, approach_directions(scenario), world, commands_, scenario.seed),
       pipe_(8192),
       tracker_simulator_(pipe_.device_end(), user_, tracker_config_for(scenario)) {
   check_faults_fit(scenario, *rig_);
@@ -32,6 +32,8 @@ firmware::AssemblyDevices SessionDevices::devices() noexcept {
 void SessionDevices::finish(SessionResult& result, double run_s) {
   result.approaches_tried = user_.approaches_tried();
   result.user_gave_up = user_.gave_up();
+  result.retries = user_.retries();
+  result.slips = user_.slips();
   rig_->finish(result, run_s);
 }
 

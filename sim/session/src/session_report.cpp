@@ -210,6 +210,9 @@ std::string report_json(const SessionResult& r) {
     report["lift_test"] = nullptr;
   }
   report["approaches_tried"] = r.approaches_tried;
+  report["time_to_hold_s"] = optional_json(r.time_to_hold_s);
+  report["retries"] = r.retries;
+  report["slips"] = r.slips;
   report["executed_grasp"] = {
       {"planned_closed_dofs_rad", r.planned_closed_dofs_rad},
       {"executed_dofs_rad", r.executed_dofs_rad},

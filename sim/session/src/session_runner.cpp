@@ -64,7 +64,7 @@ class SessionWorld {
         replay_(options.replay_path),
         slice_ns_(to_ns(assembly.config().planner.slice_s)),
         monitor_(scenario_.duration_s, scenario_.expect.rss_warm_up_s) {
-    lifts_.reserve(scenario_.user.cycles + 1);
+    lifts_.reserve(std::max(scenario_.user.cycles, scenario_.user.human.max_attempts) + 1);
     if (!options.html_path.empty()) {
       recording_.emplace(scenario_.duration_s);
     }
@@ -97,6 +97,10 @@ class SessionWorld {
   void relay_planner_output(hal::TimeNs now_ns) noexcept;
   void watch_for_jumps(const HandPosture& hand_now) noexcept;
   void note_target_change(hal::TimeNs now_ns) noexcept;
+  // The minimum_jerk user with retry_on_slip sees at once whether the object
+  // came along: the lift test now, on this thread (in realtime the devices
+  // wait for it), its verdict to the user.
+  void judge_lift_now(hal::TimeNs now_ns, const PendingLift& lift);
 
   const SessionOptions& options_;
   const Scenario& scenario_;
@@ -119,6 +123,7 @@ class SessionWorld {
   planner::online::SolutionSnapshot snapshot_seen_{};  // the relay's copy, the user's "screen"
   planner::online::GraspSolution executed_{};          // the grasp the user closed on first
   std::vector<PendingLift> lifts_;
+  std::optional<planner::closing::LiftTest> lift_test_now_;  // judge_lift_now's, built on first use
   bool puck_silenced_ = false;
   bool bus_off_injected_ = false;
   bool puck_back_ = false;
@@ -172,6 +177,9 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
     if (recording_) {
       recording_->note_executed(user_.grasp_X_ObjectHand(), hand_now);
     }
+    if (user_.awaits_lift_verdict()) {
+      judge_lift_now(now_ns, lifts_.back());
+    }
   }
   // Lockstep: the planner's fixed work for this slice of simulated time.
   if (planner_.lockstep() && now_ns >= next_slice_ns_) {
@@ -199,6 +207,20 @@ void SessionWorld::after_cycle(hal::TimeNs now_ns) {
     next_progress_ns_ += kNsPerS;
     progress(now_ns, hand_now);
   }
+}
+
+void SessionWorld::judge_lift_now(hal::TimeNs now_ns, const PendingLift& lift) {
+  if (!lift_test_now_) {
+    lift_test_now_.emplace(planner_.hand(), planner_.object(), planner::closing::LiftTestConfig{});
+  }
+  const bool held =
+      lift.controller_holding &&
+      lift_test_now_->run(lift.grasp_X_ObjectHand, lift.posture.dofs(), lift.posture.breakaway())
+          .held;
+  if (held && !result_.time_to_hold_s) {
+    result_.time_to_hold_s = to_s(user_.holding_since_ns() - user_.reach_started_ns());
+  }
+  user_.lift_tested(held, now_ns);
 }
 
 void SessionWorld::note_target_change(hal::TimeNs now_ns) noexcept {

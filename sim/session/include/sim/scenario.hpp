@@ -21,7 +21,65 @@ struct ArmLag {
   double damping_ratio = 0.5;
 };
 
+// How the user's wrist moves toward the object and toward the grasp shown.
+enum class ReachStyle : std::uint8_t {
+  // At speed_m_per_s and turn_rad_per_s along the scenario's approaches
+  // (the paper's §3 user, steady and exact).
+  steady,
+  // Human reaches (human_reach.hpp): minimum-jerk sub-movements from a random
+  // start, with noise, corrections toward the pre-shape shown, and a new
+  // direction when a grasp slips (issue 16 §3).
+  minimum_jerk,
+};
+
+// The minimum_jerk user. Directions are drawn from the scenario's seed.
+struct HumanReachBehaviour {
+  // Each attempt starts this far from the object's centre (uniform), from a
+  // direction uniform over the sphere's cap at least min_elevation_rad above
+  // the table (world horizontal), so no reach comes from under the table.
+  double start_distance_min_m = 0.30;
+  double start_distance_max_m = 0.50;
+  double min_elevation_rad = 0.26;  // 15 deg
+  // Fitts' law for a sub-movement's duration: intercept + slope *
+  // log2(1 + distance / width), the longer of the position's and the
+  // rotation's (a 40 cm reach takes 0.9 s, a 2 cm correction 0.34 s).
+  double fitts_intercept_s = 0.10;
+  double fitts_slope_s = 0.15;
+  double fitts_width_m = 0.01;
+  double fitts_width_rad = 0.05;
+  // Signal-dependent noise (Harris & Wolpert 1998): a sub-movement's end
+  // misses its aim by a normal error whose standard deviation is this
+  // fraction of the distance (and the angle) moved, so corrections shrink.
+  double endpoint_noise = 0.05;
+  // The path's sideways wander: its peak is normal with this fraction of the
+  // distance as standard deviation, perpendicular to the move.
+  double path_noise = 0.02;
+  // From seeing a new pre-shape (or the hand short of it) to the correction.
+  double reaction_s = 0.15;
+  // The pre-shape's wrist pose this far from where the hand is heading: correct.
+  double correction_m = 0.005;
+  double correction_rad = 0.05;
+  // Before any pre-shape is shown the reach aims at the object, stopping
+  // this far from its centre (the wrist frame: a Barrett grasp's wrist is
+  // 0.15-0.25 m out; aimed at min_distance_m, the hand at full speed swept
+  // its fingers into a mug before the pre-shape shown mid-reach could turn
+  // it, and a finger whose inner link hit it broke away for the rest of the
+  // session).
+  double aim_distance_m = 0.20;
+  // The hand goes first to this far back along the grasp's approach axis,
+  // then straight in.
+  double standoff_m = 0.05;
+  // A pre-shape shown this long without the tolerances met: close anyway.
+  double close_timeout_s = 10.0;
+  // The lift test fails (the grasp slips): open, retreat, reach again from a
+  // new direction, at most max_attempts reaches in all.
+  bool retry_on_slip = true;
+  std::uint32_t max_attempts = 10;
+};
+
 struct UserBehaviour {
+  ReachStyle reach = ReachStyle::steady;
+  HumanReachBehaviour human;
   double speed_m_per_s = 0.05;      // along the approach and toward the grasp
   double turn_rad_per_s = 0.5;      // wrist rotation toward the planned grasp
   double start_distance_m = 0.30;   // from the object's centre of mass

@@ -4,6 +4,11 @@
 // tolerance; optionally lifts; for a soak, opens, retreats and starts again.
 // No pre-shape within approach_timeout_s (or the grasp not reached within
 // reach_timeout_s): tries the next approach direction of the scenario.
+// With UserBehaviour::reach minimum_jerk the wrist moves as a person's
+// does instead (human_reach.hpp; the phases' code for it is in
+// scripted_user_human.cpp): from a random start, closing when at the grasp
+// or after a timeout, and after a slip (the runner's lift test, reported by
+// lift_tested) opening and reaching again from a new direction.
 // It is also the tracker's WristTrajectory: the simulated Flock reads the
 // sensor pose that follows from the user's wrist.
 #pragma once
@@ -18,6 +23,7 @@
 #include "planner/core/pose.hpp"
 #include "planner/online/solution_snapshot.hpp"
 #include "sim/flock_tracker_simulator.hpp"
+#include "sim/human_reach.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scripted_command_input.hpp"
 
@@ -65,8 +71,9 @@ struct UserEvents {
 class ScriptedUser final : public WristTrajectory {
  public:
   // approaches_from: unit directions from the object toward the hand (object frame).
+  // seed: the minimum_jerk user's draws (start directions, noise).
   ScriptedUser(const UserBehaviour& behaviour, std::vector<planner::Vector3> approaches_from,
-               const UserWorld& world, ScriptedCommandInput& commands);
+               const UserWorld& world, ScriptedCommandInput& commands, std::uint64_t seed = 0);
 
   // Start pose of approach `index` (wrist start_distance_m out, pointing at the centre).
   planner::Pose approach_start_X_ObjectHand(std::size_t index) const;
@@ -84,6 +91,18 @@ class ScriptedUser final : public WristTrajectory {
   const planner::online::GraspSolution* shown_grasp() const noexcept {
     return have_last_selected_ ? &last_selected_ : nullptr;
   }
+  // The lift test's verdict on the lift just finished (minimum_jerk users
+  // with retry_on_slip wait for it in phase done): a slip sends the user to
+  // open and reach again, unless max_attempts are used up.
+  void lift_tested(bool held, hal::TimeNs now_ns) noexcept;
+  bool awaits_lift_verdict() const noexcept { return awaiting_lift_verdict_; }
+  // When the first reach started (the first update), and when the hand last
+  // began to hold (the controller in holding after a "close").
+  hal::TimeNs reach_started_ns() const noexcept { return reach_started_ns_; }
+  hal::TimeNs holding_since_ns() const noexcept { return holding_since_ns_; }
+  // minimum_jerk: reaches started again (a slip, or no pre-shape in time), slips.
+  std::uint32_t retries() const noexcept { return retries_; }
+  std::uint32_t slips() const noexcept { return slips_; }
   UserPhase phase() const noexcept { return phase_; }
   std::uint32_t approaches_tried() const noexcept { return approaches_tried_; }
   std::uint32_t cycles_done() const noexcept { return cycles_done_; }
@@ -100,6 +119,20 @@ class ScriptedUser final : public WristTrajectory {
   void start_approach(std::size_t index, hal::TimeNs now_ns) noexcept;
   void next_approach(hal::TimeNs now_ns) noexcept;
   void set_phase(UserPhase phase, hal::TimeNs now_ns) noexcept;
+  // The hand pointing at the centre from `from`, distance_m out.
+  planner::Pose approach_pose(const planner::Vector3& from, double distance_m) const;
+  // The fingers show the selected pre-shape (or stopped short of it a while).
+  bool fingers_ready(const UserView& view, const planner::online::GraspSolution& selected,
+                     double dt_s) noexcept;
+  void press_close(hal::TimeNs now_ns, UserEvents& events) noexcept;
+  // The phases shared by both reach styles once "close" is pressed.
+  void update_closing(hal::TimeNs now_ns, const UserView& view, double in_phase_s) noexcept;
+  // minimum_jerk (scripted_user_human.cpp).
+  void update_human(hal::TimeNs now_ns, const UserView& view, double dt_s, double in_phase_s,
+                    UserEvents& events) noexcept;
+  void start_human_attempt(hal::TimeNs now_ns) noexcept;
+  void human_retry(hal::TimeNs now_ns) noexcept;
+  HumanReach::Start draw_human_start(const planner::Vector3* previous) noexcept;
 
   UserBehaviour behaviour_;
   std::vector<planner::Vector3> approaches_from_;
@@ -129,6 +162,20 @@ class ScriptedUser final : public WristTrajectory {
   bool gave_up_ = false;
   bool reposition_outward_done_ = false;
   std::size_t reposition_to_ = 0;
+  hal::TimeNs reach_started_ns_ = 0;
+  hal::TimeNs holding_since_ns_ = 0;
+  // minimum_jerk
+  std::optional<HumanReach> human_;
+  HumanReach::Start human_start_;     // the current attempt's direction and distance
+  hal::TimeNs attempt_since_ns_ = 0;  // the current attempt's reach (for approach_timeout_s)
+  std::optional<hal::TimeNs> correction_due_ns_;  // a correction seen, starting after reaction_s
+  planner::Pose going_for_ = planner::Pose::Identity();  // the grasp the reach goes for
+  bool final_approach_ = false;
+  bool crept_in_ = false;  // this attempt crept in toward the object, nothing shown yet  // past
+                           // its standoff, moving in along its approach axis
+  bool awaiting_lift_verdict_ = false;
+  std::uint32_t retries_ = 0;
+  std::uint32_t slips_ = 0;
 };
 
 }  // namespace sim

@@ -51,6 +51,12 @@ struct SessionResult {
   std::optional<std::uint32_t> dofs_stopped_on_object;  // the same test at the planned grasp
   double grasp_position_error_m = 0.0;                  // true wrist vs planned, at "close"
   std::uint32_t approaches_tried = 0;
+  // The minimum_jerk user (issue 16 §3): from the first reach's start to the
+  // controller holding the grasp that then passed the lift test (unset: none
+  // held); reaches started again, and grasps that slipped in the lift test.
+  std::optional<double> time_to_hold_s;
+  std::uint32_t retries = 0;
+  std::uint32_t slips = 0;
   std::uint32_t grasps_executed = 0;
   std::uint32_t grasps_held = 0;
 
