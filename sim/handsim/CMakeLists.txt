@@ -1,7 +1,13 @@
 # handsim: the simulated interactive grasping session (the main job). It
 # counts what the RT cycle allocates after arming for its report.
+# `handsim tasks` on its own, so its tests call it without the executable.
+add_library(handsim_tasks STATIC tasks_command.cpp)
+target_include_directories(handsim_tasks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(handsim_tasks PUBLIC hand_cli PRIVATE sim_session hand_warnings)
+
 add_executable(handsim handsim_main.cpp)
-target_link_libraries(handsim PRIVATE sim_session hand_cli hand_allocation_counter hand_warnings)
+target_link_libraries(handsim PRIVATE sim_session handsim_tasks hand_cli hand_allocation_counter
+                      hand_warnings)
 install(TARGETS handsim RUNTIME DESTINATION bin COMPONENT tools)
 
 # handsim-pucks, the HIL's puck emulator and tracker simulator as a process of

@@ -16,6 +16,7 @@
 #include "sim/scenario_loader.hpp"
 #include "sim/session_report.hpp"
 #include "sim/session_runner.hpp"
+#include "tasks_command.hpp"
 
 namespace {
 
@@ -154,8 +155,13 @@ int run_command(std::span<const std::string_view> arguments) {
   return met ? cli::kExitOk : kExitFailed;
 }
 
-constexpr std::array<cli::Command, 1> kCommands{{
+int tasks_command(std::span<const std::string_view> arguments) {
+  return handsim::run_tasks_command(arguments);
+}
+
+constexpr std::array<cli::Command, 2> kCommands{{
     {"run", "a simulated interactive grasping session", run_command},
+    {"tasks", "task completion with a simulated user (time to a held grasp)", tasks_command},
 }};
 
 }  // namespace

@@ -37,6 +37,9 @@ add_library(sim_session STATIC
   src/session_runner.cpp
   src/session_time.cpp
   src/simulated_hand_rig.cpp
+  src/task_completion.cpp
+  src/task_figures.cpp
+  src/task_report.cpp
   src/text_file_follower.cpp)
 target_include_directories(sim_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # handsim's default configuration: the shipped one of the source tree.
