@@ -57,3 +57,22 @@ hand_add_gtest(scenario_realtime_tests
   LIBRARIES sim_session
   LABELS integration
   TIMEOUT 120)
+
+# Issue 16 §3's human-like scripted user: the minimum-jerk profile, the
+# reach's draws and noise, the task figures (unit).
+hand_add_gtest(human_user_unit_tests
+  SOURCES minimum_jerk_test.cpp human_reach_test.cpp task_figures_test.cpp
+  LIBRARIES sim_session)
+
+# The same user in lockstep sessions (a hold; a slip and its retry) and
+# `handsim tasks` (its command line, JSON, determinism); about 30 s.
+hand_add_gtest(human_user_session_tests
+  SOURCES human_user_session_test.cpp
+  LIBRARIES sim_session
+  LABELS scenario
+  TIMEOUT 300)
+hand_add_gtest(tasks_command_tests
+  SOURCES tasks_command_test.cpp
+  LIBRARIES handsim_tasks sim_session nlohmann_json::nlohmann_json
+  LABELS scenario
+  TIMEOUT 300)

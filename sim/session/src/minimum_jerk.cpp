@@ -44,7 +44,7 @@ double minimum_jerk_acceleration(double tau) noexcept {
 
 MinimumJerkAxis::MinimumJerkAxis(double x0, double v0, double a0, double x1,
                                  double duration_s) noexcept
-    : duration_s_(std::max(duration_s, 1e-6)) {
+    : end_(x1), duration_s_(std::max(duration_s, 1e-6)) {
   const double T = duration_s_;
   const double h = x1 - x0;
   coefficients_ = {x0,
@@ -56,7 +56,10 @@ MinimumJerkAxis::MinimumJerkAxis(double x0, double v0, double a0, double x1,
 }
 
 double MinimumJerkAxis::position(double t_s) const noexcept {
-  const double t = std::clamp(t_s, 0.0, duration_s_);
+  if (t_s >= duration_s_) {
+    return end_;
+  }
+  const double t = std::max(t_s, 0.0);
   const auto& c = coefficients_;
   return c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
 }

@@ -32,6 +32,7 @@ class MinimumJerkAxis {
 
  private:
   std::array<double, 6> coefficients_{};  // of t^0 .. t^5
+  double end_ = 0.0;                      // held exactly from duration_s on
   double duration_s_ = 0.0;
 };
 
