@@ -5,6 +5,9 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <string>
+
+#include "sim/scenario_loader.hpp"
 
 namespace {
 
@@ -91,6 +94,40 @@ TEST(HumanReach, AMoveLastsAsFittsLawSays) {
   EXPECT_TRUE(reach.moving(10.0 + expected_s / 2));
   EXPECT_FALSE(reach.moving(10.0 + expected_s + 1e-6));
   EXPECT_LT(reach.motion(10.0 + expected_s).X.translation().norm(), 1e-12);  // noise off: exact
+}
+
+}  // namespace
+
+namespace {
+
+TEST(HumanUserScenario, ReachAndHumanKeysAreReadFromTheScenarioFile) {
+  const sim::Scenario scenario = sim::parse_scenario(
+      "user: {reach: minimum_jerk, human: {start_distance_m: [0.35, 0.45], max_attempts: 3,\n"
+      "       retry_on_slip: false, close_timeout_s: 4}}\n",
+      "human.yaml");
+  EXPECT_EQ(scenario.user.reach, sim::ReachStyle::minimum_jerk);
+  EXPECT_DOUBLE_EQ(scenario.user.human.start_distance_min_m, 0.35);
+  EXPECT_DOUBLE_EQ(scenario.user.human.start_distance_max_m, 0.45);
+  EXPECT_EQ(scenario.user.human.max_attempts, 3U);
+  EXPECT_FALSE(scenario.user.human.retry_on_slip);
+  EXPECT_DOUBLE_EQ(scenario.user.human.close_timeout_s, 4.0);
+  EXPECT_EQ(sim::parse_scenario("name: x\n", "plain.yaml").user.reach, sim::ReachStyle::steady);
+}
+
+TEST(HumanUserScenario, BadReachKeysAreNamedWithTheirLine) {
+  const auto message = [](const char* text) {
+    try {
+      (void)sim::parse_scenario(text, "bad.yaml");
+    } catch (const sim::ScenarioError& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("user:\n  reach: fast\n").find("bad.yaml:2: key 'user.reach'"),
+            std::string::npos);
+  EXPECT_NE(message("user: {human: {start_distance_m: [0.5, 0.3]}}\n").find("start_distance_m"),
+            std::string::npos);
+  EXPECT_NE(message("user: {human: {wobble: 1}}\n").find("unknown key"), std::string::npos);
 }
 
 }  // namespace
