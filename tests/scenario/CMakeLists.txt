@@ -65,7 +65,8 @@ hand_add_gtest(human_user_unit_tests
   LIBRARIES sim_session)
 
 # The same user in lockstep sessions (a hold; a slip and its retry) and
-# `handsim tasks` (its command line, JSON, determinism); about 30 s.
+# `handsim tasks` (its command line, JSON, determinism); about 55 s of test
+# time together (30 s with ctest -j2).
 hand_add_gtest(human_user_session_tests
   SOURCES human_user_session_test.cpp
   LIBRARIES sim_session
