@@ -22,11 +22,14 @@ target_link_libraries(sim_audit_limits PUBLIC firmware_config sim_devices PRIVAT
 add_library(sim_session STATIC
   src/barrett_hand_rig.cpp
   src/html_report.cpp
+  src/human_reach.cpp
+  src/minimum_jerk.cpp
   src/motor_hand_rig.cpp
   src/pucks_scenario.cpp
   src/replay_writer.cpp
   src/scene_export.cpp
   src/scripted_user.cpp
+  src/scripted_user_human.cpp
   src/session_config.cpp
   src/session_devices.cpp
   src/session_monitor.cpp
@@ -35,6 +38,9 @@ add_library(sim_session STATIC
   src/session_runner.cpp
   src/session_time.cpp
   src/simulated_hand_rig.cpp
+  src/task_completion.cpp
+  src/task_figures.cpp
+  src/task_report.cpp
   src/text_file_follower.cpp)
 target_include_directories(sim_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # handsim's default configuration: the shipped one of the source tree.
