@@ -81,8 +81,8 @@ std::optional<int> parse(std::span<const std::string_view> arguments, TasksArgum
                    {"dropouts", sim::TaskInput::dropouts},
                    {"lag", sim::TaskInput::lag}},
                   "the wrist input (issue 16 §2's imperfections;\ndefault clean)");
-  // Issue 16 §1's --posture-channel goes here once the channel exists; it
-  // sets tasks.conditions.posture_channel.
+  app.add_flag("--posture-channel", tasks.conditions.posture_channel,
+               "the user also asks for a posture on a noisy channel\n(a random wish per session)");
   app.add_option("--seed", tasks.seed, "base seed of the sessions (default 1)")
       ->type_name("S")
       ->transform(cli::whole_number(0, 1'000'000'000'000ULL));

@@ -2,6 +2,7 @@
 // quantiles with failed sessions, totals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "sim/task_completion.hpp"
@@ -75,6 +76,24 @@ TEST(TaskScenario, InputPresetsSetTheScenarioKeysOfIssue16) {
   EXPECT_EQ(clean.user.reach, sim::ReachStyle::minimum_jerk);
   EXPECT_EQ(clean.hand, "barrett");
   EXPECT_EQ(clean.seed, 5U);
+  EXPECT_FALSE(clean.posture_channel.has_value());
+}
+
+TEST(TaskScenario, ThePostureChannelAsksForADrawnPosturePerSession) {
+  double lowest = 1.0;
+  double highest = 0.0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const sim::Scenario scenario = sim::task_scenario("mug", seed, {sim::TaskInput::clean, true});
+    ASSERT_TRUE(scenario.posture_channel.has_value());
+    const sim::PostureChannelScript& channel = *scenario.posture_channel;
+    EXPECT_EQ(channel.channel_count, 1u);
+    EXPECT_DOUBLE_EQ(channel.noise, 0.05);
+    ASSERT_EQ(channel.schedule.size(), 1u);
+    lowest = std::min(lowest, channel.schedule[0][1]);
+    highest = std::max(highest, channel.schedule[0][1]);
+  }
+  EXPECT_LT(lowest, 0.2) << "the wishes spread over the channel's range";
+  EXPECT_GT(highest, 0.8);
 }
 
 }  // namespace

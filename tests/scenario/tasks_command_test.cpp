@@ -55,7 +55,8 @@ TEST(TasksCommand, BadCommandLinesExitTwoNamingTheOption) {
 TEST(TasksCommand, HelpExitsZeroAndListsTheOptions) {
   const CommandRun run = tasks({"--help"});
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* option : {"--sessions", "--objects", "--input", "--seed", "--json"}) {
+  for (const char* option :
+       {"--sessions", "--objects", "--input", "--seed", "--json", "--posture-channel"}) {
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
   }
 }

@@ -2,6 +2,7 @@
 #include "sim/task_completion.hpp"
 
 #include <algorithm>
+#include <random>
 
 namespace sim {
 
@@ -62,6 +63,15 @@ Scenario task_scenario(std::string_view object, std::uint64_t session_seed,
       user.arm_lag.natural_frequency_hz = 1.5;
       user.arm_lag.damping_ratio = 0.4;
       break;
+  }
+  if (conditions.posture_channel) {
+    // Its own draw from the session's seed: the user's wish for this grasp.
+    std::mt19937_64 wish_random(session_seed ^ 0x9057'C4A7'11F0'0001ULL);
+    const double wish = std::uniform_real_distribution<double>(0.0, 1.0)(wish_random);
+    PostureChannelScript& channel = scenario.posture_channel.emplace();
+    channel.channel_count = 1;
+    channel.schedule = {{0.0, wish, 0.0}};
+    channel.noise = 0.05;
   }
   return scenario;
 }

@@ -64,6 +64,7 @@ std::string tasks_json(const TaskRun& run) {
   json["hand"] = "barrett";
   json["mode"] = "lockstep";
   json["input"] = to_string(run.conditions.input);
+  json["posture_channel"] = run.conditions.posture_channel;
   json["sessions_per_object"] = run.sessions_per_object;
   json["seed"] = run.seed;
   json["limit_s"] = kTaskLimit_s;
@@ -87,9 +88,10 @@ std::string tasks_json(const TaskRun& run) {
 std::string tasks_table(const TaskRun& run) {
   char head[200];
   std::snprintf(head, sizeof head,
-                "handsim tasks: barrett hand, input %s, %u sessions per object, seed %llu, "
+                "handsim tasks: barrett hand, input %s%s, %u sessions per object, seed %llu, "
                 "lockstep\n",
-                to_string(run.conditions.input), run.sessions_per_object,
+                to_string(run.conditions.input),
+                run.conditions.posture_channel ? ", posture channel" : "", run.sessions_per_object,
                 static_cast<unsigned long long>(run.seed));
   std::string text = head;
   text += "object    sessions  held<=30s  rate [Wilson 95%]    median       p90 retries (mean)\n";

@@ -37,9 +37,10 @@ const char* to_string(TaskInput input) noexcept;
 
 struct TaskConditions {
   TaskInput input = TaskInput::clean;
-  // Reserved for issue 16 §1's posture channel (`handsim tasks
-  // --posture-channel`, not built yet): task_scenario will ask the user to
-  // steer the posture when it is set.
+  // Issue 16 §1's posture channel (`handsim tasks --posture-channel`): the
+  // user asks for a posture on a noisy channel (sigma 0.05), its value drawn
+  // per session uniformly in [0, 1] (channel 0, the Barrett's grasp type
+  // from power to pinch: handctl.yaml).
   bool posture_channel = false;
 };
 
