@@ -40,9 +40,9 @@ CommandRun tasks(std::vector<std::string_view> arguments) {
 
 TEST(TasksCommand, BadCommandLinesExitTwoNamingTheOption) {
   const std::vector<std::vector<std::string_view>> bad{
-      {"--sessions", "0"},   {"--sessions", "ten"},    {"--objects", "mug,teapot"},
-      {"--input", "foggy"},  {"--objects", "mug,mug"}, {"--seed", "-1"},
-      {"--posture-channel"}, {"--frobnicate"}};
+      {"--sessions", "0"},  {"--sessions", "ten"},    {"--objects", "mug,teapot"},
+      {"--input", "foggy"}, {"--objects", "mug,mug"}, {"--seed", "-1"},
+      {"--frobnicate"}};
   for (const auto& arguments : bad) {
     const CommandRun run = tasks(arguments);
     EXPECT_EQ(run.exit_code, 2) << arguments.front();

@@ -12,7 +12,7 @@ namespace sim {
 
 namespace {
 
-bool inside(const std::vector<std::array<double, 2>>& windows, double time_s) noexcept {
+bool in_any_window(const std::vector<std::array<double, 2>>& windows, double time_s) noexcept {
   return std::any_of(windows.begin(), windows.end(), [time_s](const std::array<double, 2>& w) {
     return time_s >= w[0] && time_s < w[1];
   });
@@ -52,14 +52,14 @@ hal::Status ScriptedPostureChannel::poll(hal::PostureChannelReading& reading) no
   // On time: the next period; late (the first poll): a period from now.
   next_sample_ns_ = std::max(next_sample_ns_, now_ns - period_ns_) + period_ns_;
   const double time_s = hal::ns_to_seconds(now_ns - time_origin_ns_);
-  if (inside(script_.silences_s, time_s)) {
+  if (in_any_window(script_.silences_s, time_s)) {
     return hal::Status::would_block;
   }
   for (std::size_t channel = 0; channel < script_.channel_count; ++channel) {
     double value = scripted_value(channel, time_s) + script_.noise * noise_(random_);
-    if (inside(script_.nan_s, time_s)) {
+    if (in_any_window(script_.nan_s, time_s)) {
       value = std::numeric_limits<double>::quiet_NaN();
-    } else if (inside(script_.out_of_range_s, time_s)) {
+    } else if (in_any_window(script_.out_of_range_s, time_s)) {
       value = 1.5;
     }
     reading.values[channel] = value;

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "user_alignment.hpp"
+
 namespace sim {
 
 namespace {
@@ -13,13 +15,8 @@ namespace {
 constexpr hal::TimeNs kRepressNs = 500'000'000;
 constexpr double kStillBeforeCloseS = 0.5;
 
-double seconds(hal::TimeNs duration_ns) {
-  return static_cast<double>(duration_ns) * 1e-9;
-}
-
-double rotation_angle(const planner::Matrix3& a, const planner::Matrix3& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
+using detail::rotation_angle;
+using detail::seconds;
 
 }  // namespace
 
@@ -273,12 +270,9 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
         break;
       }
       const planner::Pose planned = planner::from_row_major(selected.X_ObjectHand);
-      // The user following the display moves the wrist by what separates the
-      // hand shown from the grasp shown.
-      const bool on_display = behaviour_.follows_display && view.believed_X_ObjectHand != nullptr;
-      const planner::Pose& seen_hand = on_display ? *view.believed_X_ObjectHand : X_ObjectHand_;
-      const planner::Pose grasp =
-          on_display ? planner::Pose(X_ObjectHand_ * (seen_hand.inverse() * planned)) : planned;
+      const auto [seen_hand, grasp] = detail::align_with_grasp(
+          planned, X_ObjectHand_,
+          behaviour_.follows_display ? view.believed_X_ObjectHand : nullptr);
       move_toward(grasp, dt_s);
       const double position_error = (planned.translation() - seen_hand.translation()).norm();
       const double angle_error = rotation_angle(planned.linear(), seen_hand.linear());

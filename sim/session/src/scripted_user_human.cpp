@@ -5,18 +5,14 @@
 #include <cmath>
 
 #include "sim/scripted_user.hpp"
+#include "user_alignment.hpp"
 
 namespace sim {
 
 namespace {
 
-double seconds(hal::TimeNs duration_ns) {
-  return static_cast<double>(duration_ns) * 1e-9;
-}
-
-double rotation_angle(const planner::Matrix3& a, const planner::Matrix3& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
+using detail::rotation_angle;
+using detail::seconds;
 
 // The simulated Flock's reach: a sensor at most this far from the
 // transmitter (its range is 36 inches, 0.914 m), and in front of it (the
@@ -120,10 +116,9 @@ void ScriptedUser::update_human(hal::TimeNs now_ns, const UserView& view, double
         break;
       }
       const planner::Pose planned = planner::from_row_major(last_selected_.X_ObjectHand);
-      const bool on_display = behaviour_.follows_display && view.believed_X_ObjectHand != nullptr;
-      const planner::Pose& seen_hand = on_display ? *view.believed_X_ObjectHand : X_ObjectHand_;
-      const planner::Pose grasp =
-          on_display ? planner::Pose(X_ObjectHand_ * (seen_hand.inverse() * planned)) : planned;
+      const auto [seen_hand, grasp] = detail::align_with_grasp(
+          planned, X_ObjectHand_,
+          behaviour_.follows_display ? view.believed_X_ObjectHand : nullptr);
       const bool at_grasp =
           (planned.translation() - seen_hand.translation()).norm() <=
               behaviour_.grasp_tolerance_m &&

@@ -6,14 +6,13 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "optional_json.hpp"
+
 namespace sim {
 
 namespace {
 
-template <typename T>
-nlohmann::json optional_json(const std::optional<T>& value) {
-  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
-}
+using detail::optional_json;
 
 std::string format(const char* pattern, double value) {
   char text[64];

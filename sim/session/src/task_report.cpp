@@ -3,15 +3,14 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "optional_json.hpp"
 #include "sim/task_completion.hpp"
 
 namespace sim {
 
 namespace {
 
-nlohmann::json optional_json(const std::optional<double>& value) {
-  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
-}
+using detail::optional_json;
 
 nlohmann::json figures_json(const TaskFigures& figures) {
   nlohmann::json json;
