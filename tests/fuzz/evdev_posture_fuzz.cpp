@@ -58,7 +58,11 @@ int evdev_posture_one_input(const std::uint8_t* data, std::size_t size) {
         break;
       }
     }
-    matched ? ++axis_events : ++other_events;
+    if (matched) {
+      ++axis_events;
+    } else {
+      ++other_events;
+    }
   }
   const drivers::EvdevAxisCounters counters = channel.counters();
   check(counters.axis_events == axis_events);
