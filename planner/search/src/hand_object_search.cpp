@@ -53,11 +53,12 @@ void HandObjectSearch::set_posture_wish(std::span<const double> amplitudes,
                                         double weight) noexcept {
   const ApproachSpace& space = planner_.space();
   const std::size_t count = std::min({space.eigengrasp_count(), amplitudes.size(), scales.size()});
+  std::array<double, kMaxEigengrasps> clamped{};
   for (std::size_t k = 0; k < count; ++k) {
     const SearchVariable& amplitude = space.variable(k);
-    wish_amplitudes_[k] = std::clamp(amplitudes[k], amplitude.min_value, amplitude.max_value);
+    clamped[k] = std::clamp(amplitudes[k], amplitude.min_value, amplitude.max_value);
   }
-  wish_energy_.set_wish({wish_amplitudes_.data(), count}, wished_mask, weight, scales.first(count));
+  wish_energy_.set_wish({clamped.data(), count}, wished_mask, weight, scales.first(count));
 }
 
 void HandObjectSearch::offer_seeds(double object_distance_m) noexcept {
@@ -77,7 +78,7 @@ void HandObjectSearch::offer_seeds(double object_distance_m) noexcept {
         const bool at_minimum = (shape == 2 && i > 0) || shape == 3;
         if (shape == 0) {
           if (wish_energy_.wishes(i)) {
-            state.values[i] = wish_amplitudes_[i];
+            state.values[i] = wish_energy_.wished_amplitude(i);
           }
         } else if (at_minimum) {
           state.values[i] = space.variable(i).min_value;

@@ -108,6 +108,12 @@ TrackerPose ScriptedUser::sensor_pose_at(hal::TimeNs /*time_ns*/) const noexcept
   return pose;
 }
 
+planner::Vector3 ScriptedUser::lift_offset_Object() const noexcept {
+  // Straight up in the world.
+  return world_.X_WorldObject.linear().transpose() *
+         planner::Vector3(0.0, 0.0, behaviour_.lift ? behaviour_.lift_height_m : 0.0);
+}
+
 bool ScriptedUser::move_toward(const planner::Pose& target, double dt_s) noexcept {
   const planner::Vector3 delta = target.translation() - intent_X_ObjectHand_.translation();
   const double distance = delta.norm();
@@ -291,10 +297,7 @@ UserEvents ScriptedUser::update(hal::TimeNs now_ns, const UserView& view) noexce
     case UserPhase::holding:
       if (in_phase_s >= behaviour_.hold_before_lift_s) {
         target_ = X_ObjectHand_;
-        // Straight up in the world.
-        target_.translation() +=
-            world_.X_WorldObject.linear().transpose() *
-            planner::Vector3(0.0, 0.0, behaviour_.lift ? behaviour_.lift_height_m : 0.0);
+        target_.translation() += lift_offset_Object();
         set_phase(UserPhase::lifting, now_ns);
       }
       break;

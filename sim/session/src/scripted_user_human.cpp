@@ -178,9 +178,7 @@ void ScriptedUser::update_human(hal::TimeNs now_ns, const UserView& view, double
     case UserPhase::holding:
       if (in_phase_s >= behaviour_.hold_before_lift_s) {
         planner::Pose up = reach.motion(now_s).X;
-        up.translation() +=
-            world_.X_WorldObject.linear().transpose() *
-            planner::Vector3(0.0, 0.0, behaviour_.lift ? behaviour_.lift_height_m : 0.0);
+        up.translation() += lift_offset_Object();
         reach.move_to(up, now_s, /*noisy=*/false);
         set_phase(UserPhase::lifting, now_ns);
       }

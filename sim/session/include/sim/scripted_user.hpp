@@ -109,6 +109,9 @@ class ScriptedUser final : public WristTrajectory {
   bool gave_up() const noexcept { return gave_up_; }
 
  private:
+  // The lift's move of the wrist, object frame: lift_height_m straight up in
+  // the world (none with lift off).
+  planner::Vector3 lift_offset_Object() const noexcept;
   // Moves toward target by at most the user's speed / turn rate over dt.
   // Returns true once there (within a hair).
   // (It moves the user's intent: the wrist follows that through the arm's

@@ -93,7 +93,6 @@ class HandObjectSearch {
   HandLegality legality_;
   PotentialQualityEnergy energy_;
   PostureWishEnergy wish_energy_;  // energy_ plus the user's posture wish
-  std::array<double, kMaxEigengrasps> wish_amplitudes_{};
   Stage1Planner planner_;
   double object_distance_m_ = 0.0;
 };

@@ -31,6 +31,9 @@ class PostureWishEnergy final : public SearchEnergy {
     return has_wish() && eigengrasp < kMaxEigengrasps && ((wished_mask_ >> eigengrasp) & 1U) != 0;
   }
 
+  // The wished amplitude of a wished eigengrasp.
+  double wished_amplitude(std::size_t eigengrasp) const noexcept { return wish_[eigengrasp]; }
+
   // The wish's term alone for these amplitudes.
   double wish_term(std::span<const double> amplitudes) const noexcept;
 
