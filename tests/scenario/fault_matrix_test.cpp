@@ -314,7 +314,7 @@ namespace {
 // At 1.2 s: on the real clock the first pre-shape comes at about 0.7 s
 // (threaded planner), and the fingers move until the close at about 2 s.
 // The threaded planner's first pre-shape can come after 1.2 s: at d7d8f5b
-// and later, in about 6 runs of 10 on this machine (none of 4 at a58b123;
+// and later, in 5 runs of 10 on this machine (none of 4 at a58b123;
 // not yet understood, see the session-16 note). The fingers have not moved
 // then, so the row cannot show a stop of moving motors and is skipped,
 // saying so.
